@@ -1,0 +1,29 @@
+# Finds every third-party dependency (all Debian 12 packages) and wraps the ones without
+# CMake packages (SuiteSparse 5.12) in imported targets, so the rest of the build only names
+# targets. Used both by the build and, through xefgConfig.cmake, by out-of-tree plugins.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# SuiteSparse 5.12 (Debian 12) ships no CMake config: find headers and libraries directly.
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+foreach(lib cholmod umfpack klu amd colamd camd ccolamd btf suitesparseconfig)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
+endforeach()
+if(NOT TARGET xefg_suitesparse)
+  add_library(xefg_suitesparse INTERFACE IMPORTED)
+  target_include_directories(xefg_suitesparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+  target_link_libraries(xefg_suitesparse INTERFACE
+    ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_umfpack_LIBRARY} ${SUITESPARSE_klu_LIBRARY}
+    ${SUITESPARSE_btf_LIBRARY} ${SUITESPARSE_amd_LIBRARY} ${SUITESPARSE_colamd_LIBRARY}
+    ${SUITESPARSE_camd_LIBRARY} ${SUITESPARSE_ccolamd_LIBRARY} ${SUITESPARSE_suitesparseconfig_LIBRARY})
+endif()
+
+if(NOT XEFG_CONFIG_MODE)
+  # Only the build itself needs these; installed headers do not include them.
+  find_package(SUNDIALS 6 REQUIRED COMPONENTS arkode kinsol nvecserial sunlinsolklu)
+  find_package(CGAL 5.5 REQUIRED)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+  find_package(CLI11 REQUIRED)
+endif()

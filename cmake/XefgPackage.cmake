@@ -1,0 +1,19 @@
+# Installs the framework library, its headers and a CMake package so that out-of-tree code
+# (plugins) can do find_package(xefg) and link xefg::framework.
+include(CMakePackageConfigHelpers)
+include(GNUInstallDirs)
+install(TARGETS xefg_framework EXPORT xefgTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS xefg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/framework
+  FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT xefgTargets NAMESPACE xefg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/xefg)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/xefgConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/xefgConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/xefg)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/xefgConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/xefgConfig.cmake ${CMAKE_BINARY_DIR}/xefgConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/XefgDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/xefg)

@@ -1,0 +1,63 @@
+// The one evaluation abstraction: a set of basis functions φ_I(x) forming a partition of
+// unity (Σ φ_I = 1). At a point (with an optional cell hint) an Approximation reports which
+// basis functions are non-zero there, with values and gradients. FEM (LagrangeFE), MLS (EFG),
+// SPH kernel interpolants and enriched approximations all implement it.
+//
+// Index space: basis index I ∈ [0, n_basis()). Each basis function is attached to a node
+// (basis_node(I)), used for output, boundary conditions and neighbour searches. Component dofs
+// live in DofMap (framework/field/dof_map.hpp), not here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "framework/core/types.hpp"
+
+namespace xefg {
+
+/// Where a point lies in a cell of the mesh that generated it, when known (quadrature points
+/// always know it). cell = -1 means "no hint": the approximation must locate the point.
+template <int dim>
+struct PointHint {
+  Index cell = -1;
+  Vec<dim> xi = Vec<dim>::Zero();  ///< reference coordinates in that cell
+};
+
+/// Non-zero basis functions at one point: ids, values, gradients (same length).
+/// Storage is reused across calls; clear() keeps capacity, so evaluation does not allocate.
+template <int dim>
+struct ShapeSet {
+  std::vector<Index> ids;
+  std::vector<double> values;
+  std::vector<Vec<dim>> grads;
+  void clear() {
+    ids.clear();
+    values.clear();
+    grads.clear();
+  }
+  [[nodiscard]] int size() const { return static_cast<int>(ids.size()); }
+};
+
+template <int dim>
+class Approximation {
+ public:
+  virtual ~Approximation() = default;
+  [[nodiscard]] virtual Index n_basis() const = 0;
+  /// Fills `out` with the basis functions that are non-zero at x. Throws NumericalError when
+  /// the approximation cannot be formed at x (e.g. a singular MLS moment matrix).
+  virtual void evaluate(const Vec<dim>& x, const PointHint<dim>& hint, ShapeSet<dim>& out) const = 0;
+  /// Only the ids of the non-zero basis functions at x (for sparsity patterns).
+  virtual void support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const;
+  /// The node a basis function is attached to.
+  [[nodiscard]] virtual Vec<dim> basis_node(Index i) const = 0;
+  /// True when φ_I(x_J) = δ_IJ, so nodal values are point values and direct BCs are exact.
+  [[nodiscard]] virtual bool is_interpolating() const = 0;
+  /// Upper bound on the number of non-zero functions at a point (to reserve storage).
+  [[nodiscard]] virtual int max_support_size() const = 0;
+  [[nodiscard]] virtual std::string name() const = 0;
+};
+
+extern template class Approximation<2>;
+extern template class Approximation<3>;
+
+}  // namespace xefg

@@ -1,0 +1,202 @@
+#include "framework/assembly/assembler.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+template <int dim>
+Assembler<dim>::Assembler(const Approximation<dim>& approximation, const DofMap& dofs, int n_threads)
+    : approximation_(approximation), dofs_(dofs), n_threads_(std::max(1, n_threads)) {
+  if (dofs.n_basis() != approximation.n_basis())
+    throw Error("Assembler: dof map has " + std::to_string(dofs.n_basis()) + " basis functions, approximation " +
+                std::to_string(approximation.n_basis()));
+}
+
+template <int dim>
+void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>*>& schemes) {
+  const auto n = static_cast<std::size_t>(approximation_.n_basis());
+  // Two passes over the cells' supports: count (with repeats), then fill; then sort/unique
+  // each row in place. Memory is Σ_cells |support|², reserved exactly.
+  std::vector<Index> count(n + 1, 0);
+  std::vector<Index> ids;
+  for (const auto* s : schemes)
+    for (Index c = 0; c < s->n_cells(); ++c) {
+      s->cell_support(c, approximation_, ids);
+      for (const Index i : ids) count[static_cast<std::size_t>(i) + 1] += static_cast<Index>(ids.size());
+    }
+  std::vector<std::size_t> start(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::size_t>(count[i + 1]);
+  std::vector<Index> cols(start[n]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (const auto* s : schemes)
+    for (Index c = 0; c < s->n_cells(); ++c) {
+      s->cell_support(c, approximation_, ids);
+      for (const Index i : ids)
+        for (const Index j : ids) cols[fill[static_cast<std::size_t>(i)]++] = j;
+    }
+  graph_offsets_.assign(n + 1, 0);
+  graph_cols_.clear();
+  graph_cols_.reserve(cols.size() / 4 + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto b = cols.begin() + static_cast<std::ptrdiff_t>(start[i]);
+    auto e = cols.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
+    std::sort(b, e);
+    e = std::unique(b, e);
+    if (b == e) graph_cols_.push_back(static_cast<Index>(i));  // isolated basis: keep the diagonal
+    graph_cols_.insert(graph_cols_.end(), b, e);
+    graph_offsets_[i + 1] = static_cast<Index>(graph_cols_.size());
+  }
+}
+
+template <int dim>
+SparseMatrix Assembler<dim>::make_matrix() const {
+  if (graph_offsets_.empty()) throw Error("Assembler::make_matrix: build_pattern() was not called");
+  const int nc = dofs_.n_components();
+  const Index n = dofs_.n_field_dofs();
+  SparseMatrix K(n, n);
+  const std::size_t nnz = graph_cols_.size() * static_cast<std::size_t>(nc * nc);
+  K.resizeNonZeros(static_cast<Index>(nnz));
+  Index* outer = K.outerIndexPtr();
+  Index* inner = K.innerIndexPtr();
+  std::fill(K.valuePtr(), K.valuePtr() + nnz, 0.0);
+  Index pos = 0;
+  for (Index I = 0; I < dofs_.n_basis(); ++I) {
+    const Index row_begin = graph_offsets_[static_cast<std::size_t>(I)];
+    const Index row_end = graph_offsets_[static_cast<std::size_t>(I) + 1];
+    for (int k = 0; k < nc; ++k) {
+      // Column dofs_.dof(I, k) holds rows dof(J, l) for J in graph(I), l = 0..nc-1 (sorted).
+      outer[dofs_.dof(I, k)] = pos;
+      for (Index e = row_begin; e < row_end; ++e)
+        for (int l = 0; l < nc; ++l) inner[pos++] = dofs_.dof(graph_cols_[static_cast<std::size_t>(e)], l);
+    }
+  }
+  outer[n] = pos;
+  return K;
+}
+
+template <int dim>
+void Assembler<dim>::add_range(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, Index begin,
+                               Index end, double* values, double* rhs) const {
+  const int nc = dofs_.n_components();
+  PointValues<dim> pv(approximation_.n_basis());
+  Matrix ke;
+  Vector fe;
+  std::vector<Index> column_start;  // per local basis b: position of graph row b's first entry
+  std::vector<Index> position;      // per (a, b) pair: offset of a within graph row b
+  for (Index c = begin; c < end; ++c) {
+    scheme.reinit(c, approximation_, pv);
+    const int n = pv.n_shapes();
+    if (n == 0) continue;
+    const auto ids = pv.basis_ids();
+    const int nd = n * nc;
+    if (values) {
+      if (ke.rows() < nd) ke.resize(nd, nd);
+      auto kv = ke.topLeftCorner(nd, nd);
+      kv.setZero();
+      integrand.add_cell_matrix(pv, kv);
+      position.resize(static_cast<std::size_t>(n * n));
+      for (int b = 0; b < n; ++b) {
+        const auto row_b = static_cast<std::size_t>(ids[static_cast<std::size_t>(b)]);
+        const auto first = graph_cols_.begin() + graph_offsets_[row_b];
+        const auto last = graph_cols_.begin() + graph_offsets_[row_b + 1];
+        for (int a = 0; a < n; ++a) {
+          const auto it = std::lower_bound(first, last, ids[static_cast<std::size_t>(a)]);
+          if (it == last || *it != ids[static_cast<std::size_t>(a)])
+            throw Error("Assembler: integration cell couples basis functions outside the pattern (scheme '" +
+                        scheme.name() + "' was not passed to build_pattern)");
+          position[static_cast<std::size_t>(b * n + a)] = static_cast<Index>(it - first);
+        }
+      }
+      // Column dof(b, l) starts at graph_offsets_[b]·nc² + l · (row length · nc).
+      for (int b = 0; b < n; ++b) {
+        const auto row_b = static_cast<std::size_t>(ids[static_cast<std::size_t>(b)]);
+        const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
+        const std::size_t base = static_cast<std::size_t>(graph_offsets_[row_b]) * static_cast<std::size_t>(nc * nc);
+        for (int l = 0; l < nc; ++l) {
+          double* col = values + base + static_cast<std::size_t>(l) * static_cast<std::size_t>(row_len * nc);
+          for (int a = 0; a < n; ++a) {
+            double* dst = col + static_cast<std::size_t>(position[static_cast<std::size_t>(b * n + a)]) * static_cast<std::size_t>(nc);
+            for (int k = 0; k < nc; ++k) dst[k] += kv(a * nc + k, b * nc + l);
+          }
+        }
+      }
+    }
+    if (rhs) {
+      if (fe.size() < nd) fe.resize(nd);
+      auto fv = fe.head(nd);
+      fv.setZero();
+      integrand.add_cell_vector(pv, fv);
+      for (int a = 0; a < n; ++a)
+        for (int k = 0; k < nc; ++k) rhs[dofs_.dof(ids[static_cast<std::size_t>(a)], k)] += fv(a * nc + k);
+    }
+  }
+}
+
+template <int dim>
+void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K,
+                         Vector* f) const {
+  double* values = nullptr;
+  double* rhs = nullptr;
+  if (K && integrand.has_matrix()) {
+    if (K->nonZeros() != static_cast<Index>(graph_cols_.size()) * dofs_.n_components() * dofs_.n_components())
+      throw Error("Assembler::add: matrix does not have this assembler's pattern (use make_matrix())");
+    values = K->valuePtr();
+  }
+  if (f && integrand.has_vector()) {
+    if (f->size() < dofs_.n_field_dofs()) throw Error("Assembler::add: right-hand side too short");
+    rhs = f->data();
+  }
+  if (!values && !rhs) return;
+  const Index n_cells = scheme.n_cells();
+  const int n_threads = static_cast<int>(std::min<Index>(n_threads_, 1 + n_cells / 2000));
+  if (n_threads == 1) {
+    add_range(scheme, integrand, 0, n_cells, values, rhs);
+    return;
+  }
+  // Thread 0 adds into K and f directly; the others into private copies, summed afterwards.
+  const std::size_t nnz = values ? static_cast<std::size_t>(K->nonZeros()) : 0;
+  const std::size_t nf = rhs ? static_cast<std::size_t>(f->size()) : 0;
+  std::vector<std::vector<double>> private_values(static_cast<std::size_t>(n_threads - 1));
+  std::vector<std::vector<double>> private_rhs(static_cast<std::size_t>(n_threads - 1));
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  auto work = [&](int t) {
+    const Index b = n_cells * t / n_threads, e = n_cells * (t + 1) / n_threads;
+    try {
+      double* v = values;
+      double* r = rhs;
+      if (t > 0) {
+        auto& pv = private_values[static_cast<std::size_t>(t - 1)];
+        auto& pr = private_rhs[static_cast<std::size_t>(t - 1)];
+        if (values) pv.assign(nnz, 0.0), v = pv.data();
+        if (rhs) pr.assign(nf, 0.0), r = pr.data();
+      }
+      add_range(scheme, integrand, b, e, v, r);
+    } catch (...) {
+      errors[static_cast<std::size_t>(t)] = std::current_exception();
+    }
+  };
+  for (int t = 1; t < n_threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (auto& w : workers) w.join();
+  for (const auto& err : errors)
+    if (err) std::rethrow_exception(err);
+  for (int t = 1; t < n_threads; ++t) {
+    if (values) {
+      const auto& pv = private_values[static_cast<std::size_t>(t - 1)];
+      for (std::size_t i = 0; i < nnz; ++i) values[i] += pv[i];
+    }
+    if (rhs) {
+      const auto& pr = private_rhs[static_cast<std::size_t>(t - 1)];
+      for (std::size_t i = 0; i < nf; ++i) rhs[i] += pr[i];
+    }
+  }
+}
+
+template class Assembler<2>;
+template class Assembler<3>;
+
+}  // namespace xefg

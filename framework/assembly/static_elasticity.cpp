@@ -1,0 +1,58 @@
+#include "framework/assembly/static_elasticity.hpp"
+
+#include <chrono>
+
+#include "framework/assembly/linear_elasticity.hpp"
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+template <int dim>
+ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                                    const QuadratureScheme<dim>& domain, const DofMap& dofs,
+                                    const ElasticityProblem<dim>& problem, const BcOptions& bc,
+                                    const SolverOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  ElasticitySolution out;
+  Assembler<dim> assembler(approximation, dofs, options.n_threads);
+  std::vector<FacetGauss<dim>> traction_schemes;
+  for (const auto& [name, t] : problem.tractions) traction_schemes.emplace_back(boundary_mesh, name, options.boundary_degree);
+  const auto bc_schemes = essential_bc_schemes(problem.dirichlet, bc, boundary_mesh);
+  std::vector<const QuadratureScheme<dim>*> all{&domain};
+  for (const auto& s : bc_schemes) all.push_back(&s);
+  assembler.build_pattern(all);
+
+  LinearSystem sys;
+  sys.K = assembler.make_matrix();
+  sys.f = Vector::Zero(dofs.n_field_dofs());
+  assembler.add(domain, LinearElasticity<dim>(problem.model, problem.material), &sys.K, nullptr);
+  if (problem.body_force) assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
+  for (std::size_t i = 0; i < traction_schemes.size(); ++i)
+    assembler.add(traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second), nullptr, &sys.f);
+  const Vector loads = sys.f;
+  impose_essential_bcs(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh, assembler, sys);
+  const auto t1 = clock::now();
+  out.assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
+
+  MatrixTraits traits;
+  traits.positive_definite = sys.positive_definite;
+  auto solver = make_linear_solver(options.solver, traits);
+  out.report.solver = solver->name();
+  Vector x = solver->solve(sys.K, sys.f, out.report);
+  check_solution(sys.K, sys.f, x, out.report);
+  out.solve_seconds = std::chrono::duration<double>(clock::now() - t1).count();
+  out.n_dofs = sys.K.rows();
+  out.nnz = sys.K.nonZeros();
+  out.u = x.head(dofs.n_field_dofs());
+  if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
+  out.external_work = loads.dot(out.u);
+  return out;
+}
+
+template ElasticitySolution solve_elasticity<2>(const Approximation<2>&, const Mesh<2>&, const QuadratureScheme<2>&,
+                                                const DofMap&, const ElasticityProblem<2>&, const BcOptions&, const SolverOptions&);
+template ElasticitySolution solve_elasticity<3>(const Approximation<3>&, const Mesh<3>&, const QuadratureScheme<3>&,
+                                                const DofMap&, const ElasticityProblem<3>&, const BcOptions&, const SolverOptions&);
+
+}  // namespace xefg

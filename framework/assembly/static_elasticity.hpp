@@ -1,0 +1,49 @@
+// The static linear-elasticity solve shared by every method: assemble stiffness, loads and
+// essential BCs for any Approximation over any domain QuadratureScheme, then solve with the
+// chosen SuiteSparse solver. Apps (cantilever, thick cylinder, patch tests) only describe the
+// problem; the method is whatever approximation and scheme they pass in.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/loads.hpp"
+#include "framework/solvers/linear_solver.hpp"
+
+namespace xefg {
+
+template <int dim>
+struct ElasticityProblem {
+  ElasticModel model = dim == 2 ? ElasticModel::PlaneStress : ElasticModel::Solid3D;
+  IsotropicElastic material;
+  std::vector<DirichletCondition<dim>> dirichlet;
+  std::vector<std::pair<std::string, SurfaceFunction<dim>>> tractions;  ///< boundary → t(x, n)
+  VectorFunction<dim> body_force;                                          ///< empty: none
+};
+
+struct SolverOptions {
+  std::string solver = "auto";
+  int n_threads = 2;
+  int boundary_degree = 4;  ///< Gauss degree on boundary facets (tractions)
+};
+
+struct ElasticitySolution {
+  Vector u;  ///< field dofs
+  Vector lambda;  ///< multipliers (empty unless lagrange BCs)
+  Index n_dofs = 0;  ///< unknowns of the solved system (field + multipliers)
+  Index nnz = 0;
+  double assembly_seconds = 0.0;
+  double solve_seconds = 0.0;
+  double external_work = 0.0;  ///< fᵀu of the loads (before BC modification)
+  SolveReport report;
+};
+
+template <int dim>
+ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                                    const QuadratureScheme<dim>& domain, const DofMap& dofs,
+                                    const ElasticityProblem<dim>& problem, const BcOptions& bc,
+                                    const SolverOptions& options);
+
+}  // namespace xefg

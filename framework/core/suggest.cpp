@@ -1,0 +1,87 @@
+#include "framework/core/suggest.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace xefg {
+
+namespace {
+
+char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+
+}  // namespace
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  // Three rows suffice for the transposition term d(i-2, j-2).
+  std::vector<std::size_t> two_back(m + 1), previous(m + 1), current(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) previous[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    current[0] = i;
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      std::size_t d = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d = std::min(d, two_back[j - 2] + 1);
+      current[j] = d;
+    }
+    std::swap(two_back, previous);
+    std::swap(previous, current);
+  }
+  return previous[m];
+}
+
+std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string* best = nullptr;
+  std::size_t best_distance = 0;
+  for (const auto& candidate : candidates) {
+    if (candidate == name) continue;
+    const std::size_t d = edit_distance(name, candidate);
+    const std::size_t longest = std::max(name.size(), candidate.size());
+    const std::size_t allowed = std::max<std::size_t>(1, longest / 3);
+    // d == 0 is a case-only difference, always worth suggesting; otherwise the names must be
+    // close, and replacing every character of a short name is no suggestion ('E' -> 'G').
+    if (d != 0 && (d > allowed || d >= name.size())) continue;
+    if (best == nullptr || d < best_distance) {
+      best = &candidate;
+      best_distance = d;
+    }
+  }
+  if (best != nullptr) return *best;
+  if (name.size() >= 3) {
+    const std::string* completion = nullptr;
+    for (const auto& candidate : candidates) {
+      if (candidate.size() > name.size() && candidate.compare(0, name.size(), name) == 0) {
+        if (completion != nullptr) return {};  // ambiguous prefix
+        completion = &candidate;
+      }
+    }
+    if (completion != nullptr) return *completion;
+  }
+  return {};
+}
+
+std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string nearest = nearest_name(name, candidates);
+  if (nearest.empty()) return {};
+  return "; did you mean '" + nearest + "'?";
+}
+
+std::string join_names(const std::vector<std::string>& names, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += separator;
+    out += names[i];
+  }
+  return out;
+}
+
+std::string unknown_name_message(std::string_view kind, std::string_view name,
+                                 const std::vector<std::string>& known) {
+  std::string message = "unknown " + std::string(kind) + " '" + std::string(name) + "'";
+  if (known.empty()) return message + "; none are registered";
+  return message + "; known: " + join_names(known) + did_you_mean_suffix(name, known);
+}
+
+}  // namespace xefg

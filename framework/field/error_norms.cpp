@@ -1,0 +1,79 @@
+#include "framework/field/error_norms.hpp"
+
+#include <cmath>
+
+namespace xefg {
+
+template <int dim>
+VoigtVector voigt_strain(ElasticModel model, const Vec<dim>& u, const Mat<dim>& g, const Vec<dim>& x) {
+  VoigtVector e(n_strains(model));
+  if constexpr (dim == 3) {
+    e << g(0, 0), g(1, 1), g(2, 2), g(1, 2) + g(2, 1), g(0, 2) + g(2, 0), g(0, 1) + g(1, 0);
+    (void)u, (void)x, (void)model;
+  } else {
+    if (model == ElasticModel::Axisymmetric) {
+      e << g(0, 0), g(1, 1), u[0] / x[0], g(0, 1) + g(1, 0);
+    } else {
+      e << g(0, 0), g(1, 1), g(0, 1) + g(1, 0);
+    }
+  }
+  return e;
+}
+
+template <int dim>
+void for_each_point(const Field<dim>& field, const QuadratureScheme<dim>& scheme,
+                    const std::function<void(Index, const Vec<dim>&, const Vec<dim>&, const Mat<dim>&, double)>& f) {
+  std::vector<QuadraturePoint<dim>> points;
+  ShapeSet<dim> shapes;
+  Vec<dim> u;
+  Mat<dim> g;
+  for (Index c = 0; c < scheme.n_cells(); ++c) {
+    scheme.cell_points(c, points);
+    for (const auto& p : points) {
+      field.approximation().evaluate(p.x, p.hint, shapes);
+      field.evaluate(shapes, u, g);
+      f(c, p.x, u, g, p.JxW);
+    }
+  }
+}
+
+template <int dim>
+ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim>& scheme, ElasticModel model,
+                             const IsotropicElastic& material, const ExactSolution<dim>& exact) {
+  const VoigtMatrix D = material.stiffness(model);
+  double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
+  for_each_point<dim>(field, scheme, [&](Index, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& g, double JxW) {
+    const double w = JxW * measure_factor(model, x[0]);
+    const Vec<dim> ue = exact.displacement(x);
+    const Mat<dim> ge = exact.gradient(x);
+    const VoigtVector e = voigt_strain<dim>(model, u, g, x);
+    const VoigtVector ee = voigt_strain<dim>(model, ue, ge, x);
+    const VoigtVector d = e - ee;
+    l2 += w * (u - ue).squaredNorm();
+    l2_ex += w * ue.squaredNorm();
+    en += w * d.dot(D * d);
+    en_ex += w * ee.dot(D * ee);
+    energy += 0.5 * w * e.dot(D * e);
+  });
+  ErrorNorms n;
+  n.l2_abs = std::sqrt(l2);
+  n.l2_rel = l2_ex > 0 ? std::sqrt(l2 / l2_ex) : n.l2_abs;
+  n.energy_abs = std::sqrt(en);
+  n.exact_energy_norm = std::sqrt(en_ex);
+  n.energy_rel = en_ex > 0 ? std::sqrt(en / en_ex) : n.energy_abs;
+  n.strain_energy = energy;
+  return n;
+}
+
+template VoigtVector voigt_strain<2>(ElasticModel, const Vec<2>&, const Mat<2>&, const Vec<2>&);
+template VoigtVector voigt_strain<3>(ElasticModel, const Vec<3>&, const Mat<3>&, const Vec<3>&);
+template void for_each_point<2>(const Field<2>&, const QuadratureScheme<2>&,
+                                const std::function<void(Index, const Vec<2>&, const Vec<2>&, const Mat<2>&, double)>&);
+template void for_each_point<3>(const Field<3>&, const QuadratureScheme<3>&,
+                                const std::function<void(Index, const Vec<3>&, const Vec<3>&, const Mat<3>&, double)>&);
+template ErrorNorms elasticity_errors<2>(const Field<2>&, const QuadratureScheme<2>&, ElasticModel,
+                                         const IsotropicElastic&, const ExactSolution<2>&);
+template ErrorNorms elasticity_errors<3>(const Field<3>&, const QuadratureScheme<3>&, ElasticModel,
+                                         const IsotropicElastic&, const ExactSolution<3>&);
+
+}  // namespace xefg

@@ -1,0 +1,43 @@
+// Error norms of an elasticity field against an exact solution, integrated with a given
+// quadrature scheme (use a richer rule than the solve's):
+//   L2:      ‖u − u_ex‖ = (∫ |u − u_ex|² dμ)^½,           relative to ‖u_ex‖
+//   energy:  ‖u − u_ex‖_E = (∫ (ε − ε_ex)ᵀ D (ε − ε_ex) dμ)^½, relative to ‖u_ex‖_E
+// dμ includes 2πr for axisymmetry. Also the strain energy ½ ∫ εᵀ D ε of the computed field.
+#pragma once
+
+#include <functional>
+
+#include "framework/field/field.hpp"
+#include "framework/materials/elastic_model.hpp"
+#include "framework/quadrature/quadrature_scheme.hpp"
+
+namespace xefg {
+
+template <int dim>
+struct ExactSolution {
+  std::function<Vec<dim>(const Vec<dim>&)> displacement;
+  std::function<Mat<dim>(const Vec<dim>&)> gradient;  ///< ∂u_i/∂x_j
+};
+
+struct ErrorNorms {
+  double l2_abs = 0.0, l2_rel = 0.0;
+  double energy_abs = 0.0, energy_rel = 0.0;
+  double exact_energy_norm = 0.0;
+  double strain_energy = 0.0;  ///< ½ ∫ εᵀ D ε of the computed field
+};
+
+/// Voigt strain of the model from u, ∇u and the point (hoop strain u_r / r for axisymmetry).
+template <int dim>
+VoigtVector voigt_strain(ElasticModel model, const Vec<dim>& u, const Mat<dim>& grad, const Vec<dim>& x);
+
+template <int dim>
+ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim>& scheme, ElasticModel model,
+                             const IsotropicElastic& material, const ExactSolution<dim>& exact);
+
+/// Integrates f(x, u, ∇u, JxW·measure) over the scheme: a generic reduction for derived
+/// quantities (energy density, error density per cell).
+template <int dim>
+void for_each_point(const Field<dim>& field, const QuadratureScheme<dim>& scheme,
+                    const std::function<void(Index cell, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW)>& f);
+
+}  // namespace xefg

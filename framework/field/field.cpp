@@ -1,0 +1,50 @@
+#include "framework/field/field.hpp"
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+template <int dim>
+Field<dim>::Field(const Approximation<dim>& approximation, const DofMap& dofs, Vector coefficients)
+    : approximation_(approximation), dofs_(dofs), coefficients_(std::move(coefficients)) {
+  if (coefficients_.size() < dofs.n_field_dofs())
+    throw Error("Field: " + std::to_string(coefficients_.size()) + " coefficients for " +
+                std::to_string(dofs.n_field_dofs()) + " field dofs");
+  coefficients_.conservativeResize(dofs.n_field_dofs());
+}
+
+template <int dim>
+void Field<dim>::evaluate(const ShapeSet<dim>& s, Vec<dim>& u, Mat<dim>& grad) const {
+  u.setZero();
+  grad.setZero();
+  for (std::size_t a = 0; a < s.ids.size(); ++a) {
+    const Vec<dim> ua = coefficients_.template segment<dim>(dofs_.dof(s.ids[a], 0));
+    u += s.values[a] * ua;
+    grad += ua * s.grads[a].transpose();
+  }
+}
+
+template <int dim>
+Vec<dim> Field<dim>::value(const Vec<dim>& x, const PointHint<dim>& hint) const {
+  thread_local ShapeSet<dim> s;
+  approximation_.evaluate(x, hint, s);
+  Vec<dim> u;
+  Mat<dim> g;
+  evaluate(s, u, g);
+  return u;
+}
+
+template <int dim>
+Mat<dim> Field<dim>::gradient(const Vec<dim>& x, const PointHint<dim>& hint) const {
+  thread_local ShapeSet<dim> s;
+  approximation_.evaluate(x, hint, s);
+  Vec<dim> u;
+  Mat<dim> g;
+  evaluate(s, u, g);
+  return g;
+}
+
+template class Field<2>;
+template class Field<3>;
+
+}  // namespace xefg

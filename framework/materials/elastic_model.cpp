@@ -1,0 +1,59 @@
+#include "framework/materials/elastic_model.hpp"
+
+#include <numbers>
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+ElasticModel parse_elastic_model(const std::string& name) {
+  if (name == "plane_stress") return ElasticModel::PlaneStress;
+  if (name == "plane_strain") return ElasticModel::PlaneStrain;
+  if (name == "axisymmetric") return ElasticModel::Axisymmetric;
+  if (name == "3d") return ElasticModel::Solid3D;
+  throw InputError("unknown elastic model '" + name + "'; known: plane_stress, plane_strain, axisymmetric, 3d");
+}
+
+std::string to_string(ElasticModel model) {
+  switch (model) {
+    case ElasticModel::PlaneStress: return "plane_stress";
+    case ElasticModel::PlaneStrain: return "plane_strain";
+    case ElasticModel::Axisymmetric: return "axisymmetric";
+    case ElasticModel::Solid3D: return "3d";
+  }
+  return "?";
+}
+
+VoigtMatrix IsotropicElastic::stiffness(ElasticModel model) const {
+  const double E = youngs_modulus, nu = poisson_ratio;
+  const int n = n_strains(model);
+  VoigtMatrix D = VoigtMatrix::Zero(n, n);
+  if (model == ElasticModel::PlaneStress) {
+    const double c = E / (1.0 - nu * nu);
+    D << c, c * nu, 0, c * nu, c, 0, 0, 0, c * (1.0 - nu) / 2.0;
+    return D;
+  }
+  const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  const double mu = shear_modulus();
+  const int n_normal = model == ElasticModel::PlaneStrain ? 2 : (model == ElasticModel::Axisymmetric ? 3 : 3);
+  for (int i = 0; i < n_normal; ++i) {
+    for (int j = 0; j < n_normal; ++j) D(i, j) = lambda;
+    D(i, i) += 2.0 * mu;
+  }
+  if (model == ElasticModel::PlaneStrain) {
+    // (ε_xx, ε_yy, γ_xy): normals occupy 0, 1; shear at 2.
+    D(2, 2) = mu;
+  } else if (model == ElasticModel::Axisymmetric) {
+    // (ε_rr, ε_zz, ε_θθ, γ_rz): normals 0..2, shear at 3.
+    D(3, 3) = mu;
+  } else {
+    for (int i = 3; i < 6; ++i) D(i, i) = mu;
+  }
+  return D;
+}
+
+double measure_factor(ElasticModel model, double r) {
+  return model == ElasticModel::Axisymmetric ? 2.0 * std::numbers::pi * r : 1.0;
+}
+
+}  // namespace xefg

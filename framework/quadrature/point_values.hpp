@@ -1,0 +1,52 @@
+// Shape data on one integration cell (deal.II's FEValues): reinit() evaluates the
+// approximation at every point of the cell and gathers the union of non-zero basis functions,
+// so integrands read shape(i, q), grad(i, q), JxW(q) with i a cell-local index and
+// basis_ids()[i] its global basis index. Entries of functions not supported at q are zero.
+// Invariant: after the first few cells reinit() does not allocate (storage is reused).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "framework/approx/approximation.hpp"
+#include "framework/quadrature/quadrature_point.hpp"
+
+namespace xefg {
+
+template <int dim>
+class PointValues {
+ public:
+  /// n_basis: size of the approximation's basis index space (for the local-index marker).
+  explicit PointValues(Index n_basis);
+
+  /// The points of the cell; fill it, then call evaluate(). Kept separate so a scheme can
+  /// fill points and then replace gradients (SCNI smoothing) after evaluate().
+  std::vector<QuadraturePoint<dim>>& points() { return points_; }
+  void evaluate(const Approximation<dim>& approximation);
+
+  [[nodiscard]] int n_points() const { return static_cast<int>(points_.size()); }
+  [[nodiscard]] int n_shapes() const { return static_cast<int>(ids_.size()); }
+  [[nodiscard]] std::span<const Index> basis_ids() const { return ids_; }
+  [[nodiscard]] double shape(int i, int q) const { return values_[idx(i, q)]; }
+  [[nodiscard]] const Vec<dim>& grad(int i, int q) const { return grads_[idx(i, q)]; }
+  Vec<dim>& grad_mutable(int i, int q) { return grads_[idx(i, q)]; }
+  [[nodiscard]] double JxW(int q) const { return points_[static_cast<std::size_t>(q)].JxW; }
+  [[nodiscard]] const Vec<dim>& x(int q) const { return points_[static_cast<std::size_t>(q)].x; }
+  [[nodiscard]] const QuadraturePoint<dim>& point(int q) const { return points_[static_cast<std::size_t>(q)]; }
+
+ private:
+  [[nodiscard]] std::size_t idx(int i, int q) const {
+    return static_cast<std::size_t>(q) * static_cast<std::size_t>(ids_.size()) + static_cast<std::size_t>(i);
+  }
+  std::vector<QuadraturePoint<dim>> points_;
+  std::vector<Index> ids_;
+  std::vector<double> values_;
+  std::vector<Vec<dim>> grads_;
+  std::vector<ShapeSet<dim>> per_point_;
+  std::vector<Index> local_of_;  ///< basis id → local index, -1 when absent (reset after use)
+};
+
+extern template class PointValues<2>;
+extern template class PointValues<3>;
+
+}  // namespace xefg

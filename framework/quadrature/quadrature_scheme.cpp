@@ -1,0 +1,114 @@
+#include "framework/quadrature/quadrature_scheme.hpp"
+
+#include <algorithm>
+
+#include "framework/approx/lagrange_fe.hpp"
+#include "framework/core/error.hpp"
+#include "framework/mesh/reference_element.hpp"
+
+namespace xefg {
+
+template <int dim>
+void QuadratureScheme<dim>::cell_support(Index c, const Approximation<dim>& approximation,
+                                         std::vector<Index>& ids) const {
+  thread_local std::vector<QuadraturePoint<dim>> points;
+  thread_local std::vector<Index> at_point;
+  cell_points(c, points);
+  ids.clear();
+  for (const auto& p : points) {
+    approximation.support(p.x, p.hint, at_point);
+    ids.insert(ids.end(), at_point.begin(), at_point.end());
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
+template <int dim>
+MeshGauss<dim>::MeshGauss(const Mesh<dim>& mesh, int degree)
+    : MeshGauss(mesh, reference_rule(mesh.cell_type, degree)) {}
+
+template <int dim>
+MeshGauss<dim>::MeshGauss(const Mesh<dim>& mesh, ReferenceRule rule) : mesh_(mesh), rule_(std::move(rule)) {}
+
+template <int dim>
+MeshGauss<dim> MeshGauss<dim>::with_points_per_direction(const Mesh<dim>& mesh, int n) {
+  const CellType t = mesh.cell_type;
+  if (t == CellType::T3 || t == CellType::T6) return MeshGauss(mesh, 2 * n - 1);
+  return MeshGauss(mesh, tensor_gauss(dim, n));
+}
+
+template <int dim>
+void MeshGauss<dim>::cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const {
+  const int nq = rule_.n_points();
+  out.resize(static_cast<std::size_t>(nq));
+  double N[max_nodes_per_cell], dN[max_nodes_per_cell * 3];
+  Mat<dim> J;
+  for (int q = 0; q < nq; ++q) {
+    QuadraturePoint<dim>& p = out[static_cast<std::size_t>(q)];
+    p.hint.cell = c;
+    p.hint.xi = Eigen::Map<const Vec<dim>>(rule_.point(q));
+    cell_map(mesh_, c, p.hint.xi, p.x, J, N, dN);
+    const double det = J.determinant();
+    if (!(det > 0.0))
+      throw NumericalError("cell " + std::to_string(c) + " has non-positive Jacobian " + std::to_string(det) +
+                           " at a Gauss point (inverted or degenerate element)");
+    p.JxW = rule_.weights[static_cast<std::size_t>(q)] * det;
+  }
+}
+
+template <int dim>
+FacetGauss<dim>::FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, int degree)
+    : mesh_(mesh), boundary_(boundary), facets_(mesh.boundary(boundary)),
+      rule_(reference_rule(face_type(mesh.cell_type), degree)) {}
+
+template <int dim>
+void FacetGauss<dim>::cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const {
+  const BoundaryFacet& f = facets_[static_cast<std::size_t>(c)];
+  const int nq = rule_.n_points();
+  out.resize(static_cast<std::size_t>(nq));
+  double N[max_nodes_per_cell], dN[max_nodes_per_cell * 3];
+  Mat<dim> J;
+  // Tangents of the face in the cell's reference coordinates (the face map is affine or
+  // bilinear in reference space; we differentiate it numerically-exactly by the vertex map).
+  for (int q = 0; q < nq; ++q) {
+    QuadraturePoint<dim>& p = out[static_cast<std::size_t>(q)];
+    const double* s = rule_.point(q);
+    double xi[3] = {0, 0, 0};
+    face_to_cell(mesh_.cell_type, f.face, s, xi);
+    p.hint.cell = f.cell;
+    p.hint.xi = Eigen::Map<const Vec<dim>>(xi);
+    p.facet = c;
+    p.face_s.setZero();
+    for (int k = 0; k < dim - 1; ++k) p.face_s[k] = s[k];
+    cell_map(mesh_, f.cell, p.hint.xi, p.x, J, N, dN);
+    // dξ/ds columns from the face vertex map (exact: face_to_cell is affine/bilinear in s).
+    Eigen::Matrix<double, dim, dim - 1> dxi_ds;
+    for (int k = 0; k < dim - 1; ++k) {
+      double sp[2] = {s[0], dim == 3 ? s[1] : 0.0}, sm[2] = {s[0], dim == 3 ? s[1] : 0.0};
+      sp[k] += 0.5, sm[k] -= 0.5;
+      double xp[3], xm[3];
+      face_to_cell(mesh_.cell_type, f.face, sp, xp);
+      face_to_cell(mesh_.cell_type, f.face, sm, xm);
+      for (int l = 0; l < dim; ++l) dxi_ds(l, k) = xp[l] - xm[l];
+    }
+    const Eigen::Matrix<double, dim, dim - 1> T = J * dxi_ds;  // physical tangents
+    Vec<dim> n;
+    if constexpr (dim == 2) {
+      n = Vec<dim>(T(1, 0), -T(0, 0));  // cell to the left of the face direction
+    } else {
+      n = T.col(0).cross(T.col(1));
+    }
+    const double measure = n.norm();
+    p.normal = n / measure;
+    p.JxW = rule_.weights[static_cast<std::size_t>(q)] * measure;
+  }
+}
+
+template class QuadratureScheme<2>;
+template class QuadratureScheme<3>;
+template class MeshGauss<2>;
+template class MeshGauss<3>;
+template class FacetGauss<2>;
+template class FacetGauss<3>;
+
+}  // namespace xefg

@@ -1,0 +1,79 @@
+// A QuadratureScheme covers a domain (or a boundary) with integration cells, each a list of
+// weighted points; reinit() fills a PointValues with the points and the approximation's shape
+// data there. Schemes that replace gradients (SCNI's smoothed gradients) override reinit().
+// Implementations: MeshGauss (Gauss on the cells of a mesh), FacetGauss (Gauss on a named
+// boundary group), later background cells, cut cells, tip rules and nodal integration.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/mesh/mesh.hpp"
+#include "framework/quadrature/gauss_rules.hpp"
+#include "framework/quadrature/point_values.hpp"
+
+namespace xefg {
+
+template <int dim>
+class QuadratureScheme {
+ public:
+  virtual ~QuadratureScheme() = default;
+  [[nodiscard]] virtual Index n_cells() const = 0;
+  /// Replaces `out` with the points of cell c.
+  virtual void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const = 0;
+  /// Points and shape data of cell c.
+  virtual void reinit(Index c, const Approximation<dim>& approximation, PointValues<dim>& pv) const {
+    cell_points(c, pv.points());
+    pv.evaluate(approximation);
+  }
+  /// Basis functions touched by cell c (for the sparsity pattern), default via support().
+  virtual void cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const;
+  [[nodiscard]] virtual std::string name() const = 0;
+};
+
+/// Gauss rule of a given polynomial degree on every cell of a mesh.
+template <int dim>
+class MeshGauss final : public QuadratureScheme<dim> {
+ public:
+  MeshGauss(const Mesh<dim>& mesh, int degree);
+  /// n × n (× n) tensor Gauss on quads/hexes ("2×2 Gauss"); simplices use degree 2n − 1.
+  static MeshGauss with_points_per_direction(const Mesh<dim>& mesh, int n);
+  [[nodiscard]] Index n_cells() const override { return mesh_.n_cells(); }
+  void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override;
+  [[nodiscard]] std::string name() const override { return "mesh-gauss"; }
+  [[nodiscard]] const ReferenceRule& rule() const { return rule_; }
+
+ private:
+  MeshGauss(const Mesh<dim>& mesh, ReferenceRule rule);
+  const Mesh<dim>& mesh_;
+  ReferenceRule rule_;
+};
+
+/// Gauss rule on the facets of a named boundary group of a mesh; points carry the outward
+/// unit normal, the adjacent cell and its reference coordinates.
+template <int dim>
+class FacetGauss final : public QuadratureScheme<dim> {
+ public:
+  FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, int degree);
+  [[nodiscard]] Index n_cells() const override { return static_cast<Index>(facets_.size()); }
+  void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override;
+  [[nodiscard]] std::string name() const override { return "facet-gauss(" + boundary_ + ")"; }
+  [[nodiscard]] const Mesh<dim>& mesh() const { return mesh_; }
+  [[nodiscard]] const std::vector<BoundaryFacet>& facets() const { return facets_; }
+
+ private:
+  const Mesh<dim>& mesh_;
+  std::string boundary_;
+  std::vector<BoundaryFacet> facets_;
+  ReferenceRule rule_;
+};
+
+extern template class QuadratureScheme<2>;
+extern template class QuadratureScheme<3>;
+extern template class MeshGauss<2>;
+extern template class MeshGauss<3>;
+extern template class FacetGauss<2>;
+extern template class FacetGauss<3>;
+
+}  // namespace xefg

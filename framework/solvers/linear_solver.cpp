@@ -1,0 +1,145 @@
+#include "framework/solvers/linear_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/KLUSupport>
+#include <Eigen/UmfPackSupport>
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string singular_hint() {
+  return " Likely cause: rigid-body modes left free (no essential BC, or constraints on too few "
+         "components), a basis function no integration point touches, or a zero material modulus.";
+}
+
+// Rows/cols with an all-zero column are unused dofs: name the first few.
+void check_unused_dofs(const SparseMatrix& K) {
+  std::string unused;
+  int count = 0;
+  for (Index j = 0; j < K.outerSize(); ++j) {
+    double s = 0.0;
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it) s += std::abs(it.value());
+    if (s == 0.0) {
+      if (count < 5) unused += (unused.empty() ? "" : ", ") + std::to_string(j);
+      ++count;
+    }
+  }
+  if (count > 0)
+    throw NumericalError("singular system: " + std::to_string(count) + " dof(s) have an all-zero column (dofs " + unused +
+                         (count > 5 ? ", ..." : "") + "); no integration point touches their basis function.");
+}
+
+// Thin subclasses that expose the factor data Eigen keeps protected, for condition estimates.
+struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+  double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : -1.0; }
+};
+struct UmfpackLU : Eigen::UmfPackLU<SparseMatrix> {
+  [[nodiscard]] double rcond() const { return m_umfpackInfo[UMFPACK_RCOND]; }
+};
+struct KluLU : Eigen::KLU<SparseMatrix> {
+  double rcond() {
+    if (!m_numeric || !m_symbolic) return -1.0;
+    klu_rcond(m_symbolic, m_numeric, &m_common);
+    return m_common.rcond;
+  }
+};
+
+class CholmodSolver final : public LinearSolver {
+ public:
+  Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
+    check_unused_dofs(K);
+    auto t0 = std::chrono::steady_clock::now();
+    CholmodLLT llt;
+    llt.compute(K);
+    report.factor_seconds = seconds_since(t0);
+    if (llt.info() != Eigen::Success)
+      throw NumericalError("CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint() +
+                           " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".");
+    report.rcond_estimate = llt.rcond();
+    t0 = std::chrono::steady_clock::now();
+    Vector u = llt.solve(f);
+    report.solve_seconds = seconds_since(t0);
+    return u;
+  }
+  [[nodiscard]] std::string name() const override { return "cholmod"; }
+};
+
+class UmfpackSolver final : public LinearSolver {
+ public:
+  Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
+    check_unused_dofs(K);
+    auto t0 = std::chrono::steady_clock::now();
+    UmfpackLU lu;
+    lu.compute(K);
+    report.factor_seconds = seconds_since(t0);
+    if (lu.info() != Eigen::Success) throw NumericalError("UMFPACK: the matrix is singular (LU failed)." + singular_hint());
+    report.rcond_estimate = lu.rcond();
+    t0 = std::chrono::steady_clock::now();
+    Vector u = lu.solve(f);
+    report.solve_seconds = seconds_since(t0);
+    return u;
+  }
+  [[nodiscard]] std::string name() const override { return "umfpack"; }
+};
+
+class KluSolver final : public LinearSolver {
+ public:
+  Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
+    check_unused_dofs(K);
+    auto t0 = std::chrono::steady_clock::now();
+    KluLU klu;
+    klu.compute(K);
+    report.factor_seconds = seconds_since(t0);
+    if (klu.info() != Eigen::Success) throw NumericalError("KLU: the matrix is singular (LU failed)." + singular_hint());
+    report.rcond_estimate = klu.rcond();
+    t0 = std::chrono::steady_clock::now();
+    Vector u = klu.solve(f);
+    report.solve_seconds = seconds_since(t0);
+    return u;
+  }
+  [[nodiscard]] std::string name() const override { return "klu"; }
+};
+
+}  // namespace
+
+std::vector<std::string> linear_solver_names() { return {"auto", "cholmod", "klu", "umfpack"}; }
+
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits) {
+  if (name == "cholmod") {
+    if (!traits.positive_definite || !traits.symmetric)
+      throw InputError("solver 'cholmod' needs a symmetric positive definite system, but this one is " +
+                       std::string(traits.symmetric ? "indefinite (Lagrange multipliers)" : "unsymmetric") +
+                       "; use 'umfpack', 'klu' or 'auto'");
+    return std::make_unique<CholmodSolver>();
+  }
+  if (name == "umfpack") return std::make_unique<UmfpackSolver>();
+  if (name == "klu") return std::make_unique<KluSolver>();
+  if (name == "auto") {
+    if (traits.symmetric && traits.positive_definite) return std::make_unique<CholmodSolver>();
+    return std::make_unique<UmfpackSolver>();
+  }
+  throw InputError("unknown solver '" + name + "'; known: auto, cholmod, klu, umfpack");
+}
+
+void check_solution(const SparseMatrix& K, const Vector& f, const Vector& u, SolveReport& report) {
+  if (!u.allFinite()) throw NumericalError(report.solver + ": the solution contains NaN or Inf." + singular_hint());
+  const double fn = f.norm();
+  report.relative_residual = (K * u - f).norm() / (fn > 0.0 ? fn : 1.0);
+  if (report.rcond_estimate >= 0.0 && report.rcond_estimate < 1e-14)
+    throw NumericalError(report.solver + ": the matrix is numerically singular (reciprocal condition estimate " +
+                         std::to_string(report.rcond_estimate) + ")." + singular_hint());
+  if (report.relative_residual > 1e-6)
+    throw NumericalError(report.solver + ": relative residual " + std::to_string(report.relative_residual) +
+                         " after the direct solve; the system is singular or very ill-conditioned." + singular_hint());
+}
+
+}  // namespace xefg

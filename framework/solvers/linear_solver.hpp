@@ -1,0 +1,45 @@
+// Sparse direct solves of K u = f, all through SuiteSparse: CHOLMOD (supernodal Cholesky, for
+// symmetric positive definite systems), UMFPACK (multifrontal LU) and KLU (for general or
+// indefinite systems, e.g. saddle points of Lagrange multipliers). A solver never returns a
+// NaN result: a failed factorisation, a tiny reciprocal condition estimate or a large
+// residual raises NumericalError naming the likely cause (free rigid-body modes, an unused dof).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/core/types.hpp"
+
+namespace xefg {
+
+struct SolveReport {
+  std::string solver;
+  double factor_seconds = 0.0;
+  double solve_seconds = 0.0;
+  double relative_residual = 0.0;
+  double rcond_estimate = -1.0;  ///< CHOLMOD/UMFPACK/KLU reciprocal condition estimate (−1: n/a)
+};
+
+/// What the caller knows of the matrix, used by the automatic choice and the diagnostics.
+struct MatrixTraits {
+  bool symmetric = true;
+  bool positive_definite = true;  ///< false for saddle-point (multiplier) systems
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Solves K u = f; K is a full (both triangles) square matrix.
+  virtual Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) = 0;
+  [[nodiscard]] virtual std::string name() const = 0;
+};
+
+/// "cholmod", "umfpack", "klu", or "auto" (CHOLMOD for SPD, UMFPACK otherwise).
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits);
+std::vector<std::string> linear_solver_names();
+
+/// Checks a solution and throws NumericalError with a diagnostic if it is not usable.
+void check_solution(const SparseMatrix& K, const Vector& f, const Vector& u, SolveReport& report);
+
+}  // namespace xefg

@@ -1,0 +1,1 @@
+# out-of-tree plugin test (see README)
