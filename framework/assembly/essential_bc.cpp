@@ -77,17 +77,23 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
   PointValues<dim> pv(approx.n_basis());
   const CellType ft = face_type(mesh.cell_type);
   const int n_face_nodes = cell_info(ft).n_nodes;
+  // One multiplier per (boundary node, constrained component), shared by all conditions
+  // that constrain it: a corner on two fixed edges gets one row (the sum of both edges'
+  // integrals), so G keeps full row rank.
+  std::map<std::pair<Index, int>, Index> multiplier_of;
   for (const auto& c : conditions) {
-    // Multiplier index per (boundary node, masked component).
-    std::map<Index, Index> node_index;
-    for (const Index node : mesh.boundary_nodes(c.boundary)) node_index.emplace(node, static_cast<Index>(node_index.size()));
     std::vector<int> comps;
     for (int k = 0; k < dim; ++k)
       if (c.mask.on[static_cast<std::size_t>(k)]) comps.push_back(k);
-    const auto nk = static_cast<Index>(comps.size());
-    const Index first = n_mult;
-    n_mult += static_cast<Index>(node_index.size()) * nk;
-    q.resize(static_cast<std::size_t>(n_mult), 0.0);
+    for (const Index node : mesh.boundary_nodes(c.boundary))
+      for (const int k : comps)
+        if (multiplier_of.emplace(std::pair{node, k}, n_mult).second) ++n_mult;
+  }
+  q.assign(static_cast<std::size_t>(n_mult), 0.0);
+  for (const auto& c : conditions) {
+    std::vector<int> comps;
+    for (int k = 0; k < dim; ++k)
+      if (c.mask.on[static_cast<std::size_t>(k)]) comps.push_back(k);
     FacetGauss<dim> scheme(mesh, c.boundary, options.quadrature_degree);
     for (Index f = 0; f < scheme.n_cells(); ++f) {
       scheme.reinit(f, approx, pv);
@@ -102,13 +108,12 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
         const Vec<dim> g = c.value(p.x);
         for (int m = 0; m < n_face_nodes; ++m) {
           const Index node = cell[static_cast<std::size_t>(local[static_cast<std::size_t>(m)])];
-          const Index row0 = first + node_index.at(node) * nk;
-          for (Index kk = 0; kk < nk; ++kk) {
-            const int k = comps[static_cast<std::size_t>(kk)];
-            q[static_cast<std::size_t>(row0 + kk)] += w * psi[m] * g[k];
+          for (const int k : comps) {
+            const Index row = multiplier_of.at({node, k});
+            q[static_cast<std::size_t>(row)] += w * psi[m] * g[k];
             for (int b = 0; b < pv.n_shapes(); ++b) {
               const double v = w * psi[m] * pv.shape(b, qp);
-              if (v != 0.0) g_triplets.emplace_back(n_field + row0 + kk, dofs.dof(pv.basis_ids()[static_cast<std::size_t>(b)], k), v);
+              if (v != 0.0) g_triplets.emplace_back(n_field + row, dofs.dof(pv.basis_ids()[static_cast<std::size_t>(b)], k), v);
             }
           }
         }

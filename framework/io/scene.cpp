@@ -16,23 +16,34 @@ namespace {
 
 std::string node_type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array";
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "floating-point number";
-    case toml::node_type::boolean: return "boolean";
-    case toml::node_type::date: return "date";
-    case toml::node_type::time: return "time";
-    case toml::node_type::date_time: return "date-time";
-    case toml::node_type::none: break;
+    case toml::node_type::table:
+      return "table";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "floating-point number";
+    case toml::node_type::boolean:
+      return "boolean";
+    case toml::node_type::date:
+      return "date";
+    case toml::node_type::time:
+      return "time";
+    case toml::node_type::date_time:
+      return "date-time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
 
 // "an integer", "a table": for sentences.
 std::string with_article(const std::string& noun) {
-  return (std::string_view("aeiou").find(noun.front()) != std::string_view::npos ? "an " : "a ") + noun;
+  return (std::string_view("aeiou").find(noun.front()) != std::string_view::npos ? "an " : "a ") +
+         noun;
 }
 
 std::string join_path(const std::string& path, std::string_view name) {
@@ -147,7 +158,8 @@ class Validator {
   void report_missing(const std::string& what) {
     issues_.push_back({3, 0, 0, file_ + ": missing required " + what});
   }
-  void type_error(const toml::node& node, const std::string& key_path, const std::string& expected) {
+  void type_error(const toml::node& node, const std::string& key_path,
+                  const std::string& expected) {
     report(locate(node.source(), key_path),
            "key '" + key_path + "' must be " + expected + ", got " + node_type_name(node));
   }
@@ -166,15 +178,17 @@ class Validator {
     if (tbl != nullptr) {
       for (auto&& [key, node] : *tbl) {
         const std::string name(key.str());
-        if ((selection != nullptr && name == selection->key) || schema.find(name) != nullptr) continue;
+        if ((selection != nullptr && name == selection->key) || schema.find(name) != nullptr)
+          continue;
         std::vector<std::string> known;
         if (selection != nullptr) known.push_back(selection->key);
         for (auto& n : schema.names()) known.push_back(std::move(n));
         const std::string label = path.empty() ? "at top level" : "in [" + path + "]";
         const std::string known_text =
             known.empty() ? " (this table takes no keys)" : " (known: " + join_names(known) + ")";
-        report(locate(key.source(), join_path(path, name)),
-               "unknown key '" + name + "' " + label + did_you_mean_suffix(name, known) + known_text);
+        report(
+            locate(key.source(), join_path(path, name)),
+            "unknown key '" + name + "' " + label + did_you_mean_suffix(name, known) + known_text);
       }
     }
     for (const ParamSpec& spec : schema.params()) {
@@ -196,7 +210,9 @@ class Validator {
       return;
     }
     std::optional<ParamValue> value = convert(spec, *node, key_path);
-    if (value) builder.add_value(spec.name, spec.type, std::move(value), locate(node->source(), key_path).text, true);
+    if (value)
+      builder.add_value(spec.name, spec.type, std::move(value),
+                        locate(node->source(), key_path).text, true);
   }
 
   std::optional<double> number(const ParamSpec& spec, const toml::node& node,
@@ -211,7 +227,8 @@ class Validator {
       return std::nullopt;
     }
     if (std::isnan(x)) {
-      report(locate(node.source(), key_path), "key '" + key_path + "' must be a number (double), got nan");
+      report(locate(node.source(), key_path),
+             "key '" + key_path + "' must be a number (double), got nan");
       return std::nullopt;
     }
     if (!check_range(spec, node, key_path, x, format_value(x))) return std::nullopt;
@@ -248,8 +265,9 @@ class Validator {
   bool check_length(const ParamSpec& spec, const toml::node& node, const std::string& key_path,
                     std::size_t n) {
     if ((spec.min_length && n < *spec.min_length) || (spec.max_length && n > *spec.max_length)) {
-      report(locate(node.source(), key_path), "key '" + key_path + "' must have " +
-                                                  format_length(spec) + ", got " + std::to_string(n));
+      report(
+          locate(node.source(), key_path),
+          "key '" + key_path + "' must have " + format_length(spec) + ", got " + std::to_string(n));
       return false;
     }
     return true;
@@ -311,7 +329,8 @@ class Validator {
         if (doubles) return ParamValue(std::move(xs));
         return ParamValue(std::move(ss));
       }
-      case ParamType::Table: break;
+      case ParamType::Table:
+        break;
     }
     return std::nullopt;
   }
@@ -344,11 +363,12 @@ class Validator {
           type_error((*array)[k], element_path, "a table");
           continue;
         }
-        auto parameters = one_table(spec, element, element_path,
-                                    locate(element->source(), element_path).text);
+        auto parameters =
+            one_table(spec, element, element_path, locate(element->source(), element_path).text);
         if (parameters) tables.push_back(std::move(*parameters));
       }
-      builder.add_table_array(spec.name, std::move(tables), locate(node->source(), key_path).text, true);
+      builder.add_table_array(spec.name, std::move(tables), locate(node->source(), key_path).text,
+                              true);
       return;
     }
     if (node == nullptr) {
@@ -407,9 +427,13 @@ class Validator {
       return std::nullopt;
     }
     if (alternative == nullptr) {
-      report(location, unknown_name_message(alternatives_kind(spec), name, spec.alternatives->names()));
+      report(location,
+             unknown_name_message(alternatives_kind(spec), name, spec.alternatives->names()));
       return std::nullopt;
     }
+    if (alternative->find(spec.selector_key) != nullptr)
+      throw Error("schema: alternative '" + name + "' of [" + path +
+                  "] declares the selector key '" + spec.selector_key + "' itself");
     const Selection selection{spec.selector_key, name, selector};
     return table(*alternative, tbl, path, where, &selection);
   }
@@ -431,7 +455,11 @@ std::string segment_path(const std::vector<PathSegment>& segments, std::size_t n
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0) out += '.';
     out += segments[k].name;
-    if (segments[k].index) out += "[" + std::to_string(*segments[k].index) + "]";
+    if (segments[k].index) {  // appended piecewise: GCC 12 -O3 warns (-Wrestrict) on "[" + s
+      out += '[';
+      out += std::to_string(*segments[k].index);
+      out += ']';
+    }
   }
   return out;
 }
@@ -510,7 +538,8 @@ void apply_override(SceneSource& scene, std::string_view assignment) {
     if (const auto bracket = segment.find('['); bracket != std::string_view::npos) {
       const std::string_view index = segment.substr(bracket + 1);
       if (index.size() < 2 || index.back() != ']' ||
-          index.substr(0, index.size() - 1).find_first_not_of("0123456789") != std::string_view::npos)
+          index.substr(0, index.size() - 1).find_first_not_of("0123456789") !=
+              std::string_view::npos)
         fail("invalid index in key '" + std::string(key) + "' (write name[0].key)");
       parsed.index = std::stoul(std::string(index.substr(0, index.size() - 1)));
       segment = segment.substr(0, bracket);

@@ -5,10 +5,11 @@
 // by an override are reported as "--set <assignment>".
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "framework/io/parameters.hpp"
@@ -25,8 +26,8 @@ struct SceneSource {
 
   std::filesystem::path file;  // as given; messages print it as is ("scene.toml:12:5")
   toml::table table;
-  std::string text;                  // the document as read
-  std::vector<Override> overrides;   // in the order applied
+  std::string text;                 // the document as read
+  std::vector<Override> overrides;  // in the order applied
 
   SceneSource() = default;
   SceneSource(const SceneSource& other);

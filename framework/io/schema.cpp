@@ -38,19 +38,28 @@ bool in_choices(const ParamSpec& spec, const std::string& s) {
   return false;
 }
 
-std::string pad(int indent) { return std::string(static_cast<std::size_t>(std::max(indent, 0)), ' '); }
+std::string pad(int indent) {
+  return std::string(static_cast<std::size_t>(std::max(indent, 0)), ' ');
+}
 
 }  // namespace
 
 std::string_view to_string(ParamType type) {
   switch (type) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::DoubleList: return "list of double";
-    case ParamType::StringList: return "list of string";
-    case ParamType::Table: return "table";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::String:
+      return "string";
+    case ParamType::DoubleList:
+      return "list of double";
+    case ParamType::StringList:
+      return "list of string";
+    case ParamType::Table:
+      return "table";
   }
   return "unknown";
 }
@@ -110,8 +119,7 @@ ParamBuilder& ParamBuilder::set_bounds(std::optional<double> lo, bool lo_exclusi
   if (!is_numeric(s.type))
     throw Error("schema: a range on " + std::string(to_string(s.type)) + " parameter '" + s.name +
                 "' (only int, double and list of double have ranges)");
-  if (lo && hi && !(*lo <= *hi))
-    throw Error("schema: empty range for parameter '" + s.name + "'");
+  if (lo && hi && !(*lo <= *hi)) throw Error("schema: empty range for parameter '" + s.name + "'");
   s.min = lo;
   s.min_exclusive = lo_exclusive;
   s.max = hi;
@@ -130,15 +138,24 @@ ParamBuilder& ParamBuilder::range_exclusive_min(double lo, double hi) {
 ParamBuilder& ParamBuilder::range_exclusive(double lo, double hi) {
   return set_bounds(lo, true, hi, true);
 }
-ParamBuilder& ParamBuilder::at_least(double lo) { return set_bounds(lo, false, spec().max, spec().max_exclusive); }
-ParamBuilder& ParamBuilder::greater_than(double lo) { return set_bounds(lo, true, spec().max, spec().max_exclusive); }
-ParamBuilder& ParamBuilder::at_most(double hi) { return set_bounds(spec().min, spec().min_exclusive, hi, false); }
-ParamBuilder& ParamBuilder::less_than(double hi) { return set_bounds(spec().min, spec().min_exclusive, hi, true); }
+ParamBuilder& ParamBuilder::at_least(double lo) {
+  return set_bounds(lo, false, spec().max, spec().max_exclusive);
+}
+ParamBuilder& ParamBuilder::greater_than(double lo) {
+  return set_bounds(lo, true, spec().max, spec().max_exclusive);
+}
+ParamBuilder& ParamBuilder::at_most(double hi) {
+  return set_bounds(spec().min, spec().min_exclusive, hi, false);
+}
+ParamBuilder& ParamBuilder::less_than(double hi) {
+  return set_bounds(spec().min, spec().min_exclusive, hi, true);
+}
 
 ParamBuilder& ParamBuilder::choices(std::vector<std::string> allowed) {
   ParamSpec& s = mutable_spec();
   if (s.type != ParamType::String && s.type != ParamType::StringList)
-    throw Error("schema: choices on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
+    throw Error("schema: choices on " + std::string(to_string(s.type)) + " parameter '" + s.name +
+                "'");
   if (allowed.empty()) throw Error("schema: empty choices for parameter '" + s.name + "'");
   s.choices = std::move(allowed);
   check_default();
@@ -150,7 +167,8 @@ ParamBuilder& ParamBuilder::length(std::size_t n) { return length_range(n, n); }
 ParamBuilder& ParamBuilder::length_range(std::size_t lo, std::size_t hi) {
   ParamSpec& s = mutable_spec();
   if (!is_list(s.type) && !(s.type == ParamType::Table && s.is_array))
-    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
+    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name +
+                "'");
   if (lo > hi) throw Error("schema: empty length range for parameter '" + s.name + "'");
   s.min_length = lo;
   s.max_length = hi;
@@ -161,7 +179,8 @@ ParamBuilder& ParamBuilder::length_range(std::size_t lo, std::size_t hi) {
 ParamBuilder& ParamBuilder::min_length(std::size_t lo) {
   ParamSpec& s = mutable_spec();
   if (!is_list(s.type) && !(s.type == ParamType::Table && s.is_array))
-    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
+    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name +
+                "'");
   s.min_length = lo;
   s.max_length.reset();
   check_default();
@@ -232,7 +251,8 @@ ParamBuilder Schema::add(ParamSpec spec) {
   if (spec.name.empty()) throw Error("schema: a parameter without a name");
   for (const char c : spec.name)
     if (c == '.' || c == '[' || c == ']' || c == '=' || c == ' ' || c == '"')
-      throw Error("schema: parameter name '" + spec.name + "' contains '" + std::string(1, c) + "'");
+      throw Error("schema: parameter name '" + spec.name + "' contains '" + std::string(1, c) +
+                  "'");
   if (find(spec.name) != nullptr)
     throw Error("schema: parameter '" + spec.name + "' declared twice");
   if (spec.type == ParamType::Table) {
@@ -265,7 +285,8 @@ ParamBuilder Schema::add_value(std::string name, ParamType type,
 }
 
 ParamBuilder Schema::add_bool(std::string name, bool default_value, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, default_value, false, std::move(description), "");
+  return add_value(std::move(name), ParamType::Bool, default_value, false, std::move(description),
+                   "");
 }
 ParamBuilder Schema::add_int(std::string name, std::int64_t default_value, std::string description,
                              std::string units) {
@@ -277,7 +298,8 @@ ParamBuilder Schema::add_double(std::string name, double default_value, std::str
   return add_value(std::move(name), ParamType::Double, default_value, false, std::move(description),
                    std::move(units));
 }
-ParamBuilder Schema::add_string(std::string name, std::string default_value, std::string description) {
+ParamBuilder Schema::add_string(std::string name, std::string default_value,
+                                std::string description) {
   return add_value(std::move(name), ParamType::String, std::move(default_value), false,
                    std::move(description), "");
 }
@@ -293,7 +315,8 @@ ParamBuilder Schema::add_string_list(std::string name, std::vector<std::string> 
 }
 
 ParamBuilder Schema::required_bool(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, std::nullopt, true, std::move(description), "");
+  return add_value(std::move(name), ParamType::Bool, std::nullopt, true, std::move(description),
+                   "");
 }
 ParamBuilder Schema::required_int(std::string name, std::string description, std::string units) {
   return add_value(std::move(name), ParamType::Int, std::nullopt, true, std::move(description),
@@ -304,7 +327,8 @@ ParamBuilder Schema::required_double(std::string name, std::string description, 
                    std::move(units));
 }
 ParamBuilder Schema::required_string(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::String, std::nullopt, true, std::move(description), "");
+  return add_value(std::move(name), ParamType::String, std::nullopt, true, std::move(description),
+                   "");
 }
 ParamBuilder Schema::required_list(std::string name, std::string description, std::string units) {
   return add_value(std::move(name), ParamType::DoubleList, std::nullopt, true,
@@ -316,7 +340,8 @@ ParamBuilder Schema::required_string_list(std::string name, std::string descript
 }
 
 ParamBuilder Schema::optional_bool(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, std::nullopt, false, std::move(description), "");
+  return add_value(std::move(name), ParamType::Bool, std::nullopt, false, std::move(description),
+                   "");
 }
 ParamBuilder Schema::optional_int(std::string name, std::string description, std::string units) {
   return add_value(std::move(name), ParamType::Int, std::nullopt, false, std::move(description),
@@ -327,7 +352,8 @@ ParamBuilder Schema::optional_double(std::string name, std::string description, 
                    std::move(units));
 }
 ParamBuilder Schema::optional_string(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::String, std::nullopt, false, std::move(description), "");
+  return add_value(std::move(name), ParamType::String, std::nullopt, false, std::move(description),
+                   "");
 }
 ParamBuilder Schema::optional_list(std::string name, std::string description, std::string units) {
   return add_value(std::move(name), ParamType::DoubleList, std::nullopt, false,
@@ -349,7 +375,8 @@ ParamBuilder Schema::add_section(std::string name, Schema schema, std::string de
 }
 
 ParamBuilder Schema::add_selector_section(std::string name, std::string selector_key,
-                                          SchemaAlternatives alternatives, std::string description) {
+                                          SchemaAlternatives alternatives,
+                                          std::string description) {
   ParamSpec spec;
   spec.name = std::move(name);
   spec.description = std::move(description);
@@ -429,7 +456,8 @@ std::string Schema::describe(int indent) const {
       out << "optional section";
     if (s.min_length || s.max_length) out << ", " << format_length(s);
     if (s.alternatives) {
-      out << ", selected by " << s.selector_key << " = " << join_names(s.alternatives->names(), " | ");
+      out << ", selected by " << s.selector_key << " = "
+          << join_names(s.alternatives->names(), " | ");
       if (s.default_selection) out << ", default '" << *s.default_selection << "'";
     }
     out << "): " << s.description << '\n';

@@ -34,7 +34,6 @@ using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::ve
 /// A value as written in messages and describe(): 2, 0.25, 'plane_stress', [0, 1].
 std::string format_value(const ParamValue& value);
 
-
 class Schema;
 class SchemaAlternatives;
 
@@ -57,10 +56,10 @@ struct ParamSpec {
   std::optional<std::size_t> max_length;
 
   // type == Table only.
-  bool is_array = false;         // [[name]]: a list of tables, each validated alike
-  bool fill_defaults = false;    // an absent section is validated as an empty table
+  bool is_array = false;                  // [[name]]: a list of tables, each validated alike
+  bool fill_defaults = false;             // an absent section is validated as an empty table
   std::shared_ptr<const Schema> section;  // the fixed schema of the table(s), or null with:
-  std::string selector_key;      // the table's key whose value names one of the alternatives
+  std::string selector_key;  // the table's key whose value names one of the alternatives
   std::shared_ptr<const SchemaAlternatives> alternatives;
   std::optional<std::string> default_selection;  // used when the selector key is absent
 };

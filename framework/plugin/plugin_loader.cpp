@@ -63,7 +63,8 @@ void load_plugin(const std::filesystem::path& lib, Registries& registries) {
     dlclose(handle);
     throw InputError(name + " has no entry point '" + plugin_abi_symbol + "' " + entry_points_hint);
   }
-  auto register_function = reinterpret_cast<RegisterFunction>(dlsym(handle, plugin_register_symbol));
+  auto register_function =
+      reinterpret_cast<RegisterFunction>(dlsym(handle, plugin_register_symbol));
   if (register_function == nullptr) {
     dlclose(handle);
     throw InputError(name + " has no entry point '" + plugin_register_symbol + "' " +

@@ -30,8 +30,7 @@ class Registry {
   };
 
   /// kind names the interface in messages: "approximation".
-  explicit Registry(std::string kind)
-      : kind_(std::move(kind)), entries_(std::make_shared<Map>()) {}
+  explicit Registry(std::string kind) : kind_(std::move(kind)), entries_(std::make_shared<Map>()) {}
 
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
