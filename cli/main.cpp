@@ -1,1 +1,121 @@
-int main(){}
+// xefg: the command-line front end. Subcommands: run (one scene), study (a sweep), list
+// (everything registered), describe NAME (parameters, defaults, units). Global --plugin LIB
+// loads out-of-tree components before anything else. Exit codes: 0 ok, 1 run failed
+// (summary.json holds the diagnostic), 2 bad input.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iomanip>
+#include <iostream>
+
+#include "apps/register_apps.hpp"
+#include "framework/core/error.hpp"
+#include "framework/io/scene.hpp"
+#include "framework/plugin/plugin_loader.hpp"
+#include "framework/study/run_scene.hpp"
+#include "framework/study/study.hpp"
+
+namespace {
+
+template <class R>
+void list_registry(const R& registry) {
+  std::cout << registry.kind() << "s:\n";
+  for (const auto& name : registry.names())
+    std::cout << "  " << std::left << std::setw(18) << name << registry.get(name).description << "\n";
+}
+
+template <class R>
+bool describe_in(const R& registry, const std::string& name) {
+  if (!registry.contains(name)) return false;
+  const auto& e = registry.get(name);
+  std::cout << registry.kind() << " '" << name << "': " << e.description << "\n" << e.schema.describe(2);
+  return true;
+}
+
+void print_summary(const nlohmann::json& s) {
+  std::cout << "status " << s.value("status", "?");
+  if (s.contains("method")) std::cout << "  method " << s["method"].get<std::string>();
+  if (s.contains("dofs")) std::cout << "  dofs " << s["dofs"];
+  if (s.contains("errors"))
+    for (const auto& [k, v] : s["errors"].items()) std::cout << "  " << k << " " << v;
+  if (s.contains("timings") && s["timings"].contains("total_s")) std::cout << "  total_s " << s["timings"]["total_s"];
+  std::cout << "\n";
+  if (s.contains("error")) std::cerr << "error: " << s["error"].get<std::string>() << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"xefg: partition-of-unity methods (FEM, EFG, SPH, X-FEM) on one core"};
+  cli.require_subcommand(1);
+  std::vector<std::string> plugins;
+  cli.add_option("--plugin", plugins, "load an out-of-tree plugin (shared library) first")->type_name("LIB.so");
+
+  auto* run = cli.add_subcommand("run", "run one scene: DIR/summary.json, VTK files");
+  std::string scene_file, out_dir = "out";
+  std::vector<std::string> overrides;
+  run->add_option("scene", scene_file, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output directory (created)");
+  run->add_option("--set", overrides, "override a scene value, e.g. --set mesh.nx=32")->type_name("KEY=VALUE");
+
+  auto* study = cli.add_subcommand("study", "run a study: study.csv, rates.json, work_precision.png");
+  std::string study_file, study_out = "out/study";
+  std::vector<std::string> study_overrides;
+  study->add_option("study", study_file, "study file (TOML)")->required();
+  study->add_option("--out", study_out, "output directory (created)");
+  study->add_option("--set", study_overrides, "override a value of the base scene")->type_name("KEY=VALUE");
+
+  auto* list = cli.add_subcommand("list", "list registered apps, methods, solvers and BC methods");
+  auto* describe = cli.add_subcommand("describe", "describe a registered component's parameters");
+  std::string describe_name;
+  describe->add_option("name", describe_name, "component name")->required();
+
+  CLI11_PARSE(cli, argc, argv);
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  try {
+    xefg::Registries registries;
+    xefg::apps::register_builtin(registries);
+    for (const auto& p : plugins) xefg::load_plugin(p, registries);
+    if (*list) {
+      list_registry(registries.apps);
+      list_registry(registries.methods);
+      list_registry(registries.solvers);
+      list_registry(registries.bc_methods);
+      return 0;
+    }
+    if (*describe) {
+      if (describe_in(registries.apps, describe_name) || describe_in(registries.methods, describe_name) ||
+          describe_in(registries.solvers, describe_name) || describe_in(registries.bc_methods, describe_name))
+        return 0;
+      std::cerr << "error: nothing registered as '" << describe_name << "'; try `xefg list`\n";
+      return 2;
+    }
+    if (*run) {
+      xefg::SceneSource scene = xefg::parse_scene_file(scene_file);
+      for (const auto& o : overrides) xefg::apply_override(scene, o);
+      const auto summary = xefg::run_scene(registries, scene, out_dir, tty);
+      print_summary(summary);
+      std::cout << "wrote " << (std::filesystem::path(out_dir) / "summary.json").string() << "\n";
+      return summary.value("status", "") == "ok" ? 0 : 1;
+    }
+    if (*study) {
+      const auto r = xefg::run_study(registries, study_file, study_out, study_overrides, tty);
+      std::cout << "rates (successive refinements, in h):\n";
+      for (const auto& rate : r.rates) {
+        std::cout << "  " << std::left << std::setw(16) << rate.variant << std::setw(20) << rate.quantity;
+        for (const double v : rate.rates) std::cout << " " << std::fixed << std::setprecision(2) << v;
+        std::cout << "\n";
+      }
+      std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, "
+                << r.n_failed << " failed)\n";
+      return r.n_failed == 0 ? 0 : 1;
+    }
+  } catch (const xefg::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -12,3 +12,4 @@ target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=1)
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE xefg_suitesparse CGAL::CGAL VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

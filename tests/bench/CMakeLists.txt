@@ -1,1 +1,15 @@
+# Google Benchmark programs (XEFG_BUILD_BENCHMARKS). Executables go to the default runtime
+# output directory (${CMAKE_BINARY_DIR}/bin). See README.md for how to run them.
+find_package(benchmark REQUIRED)
 
+# Q4 plane-stress elasticity: pattern build, stiffness assembly and CHOLMOD factor/solve at
+# about 1e4, 1e5 and 1e6 dofs.
+add_executable(xefg_bench_q4 bench_q4_elasticity.cpp)
+target_link_libraries(xefg_bench_q4 PRIVATE xefg_framework benchmark::benchmark)
+
+# Smoke test: the smallest size only, minimal run time; asserts nothing about timings, only
+# that the program runs (and that the CHOLMOD residual check does not report an error).
+add_test(NAME bench.q4_smoke
+         COMMAND xefg_bench_q4 --benchmark_filter=/10000$ --benchmark_min_time=0.01)
+set_tests_properties(bench.q4_smoke PROPERTIES LABELS bench TIMEOUT 120
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")

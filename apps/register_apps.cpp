@@ -1,0 +1,11 @@
+#include "apps/register_apps.hpp"
+
+namespace xefg::apps {
+
+void register_builtin(Registries& r) {
+  register_framework(r);
+  register_cantilever(r);
+  register_thick_cylinder(r);
+}
+
+}  // namespace xefg::apps

@@ -1,0 +1,14 @@
+// Registration of the built-in experiment apps with the CLI's registries (explicit, called
+// from register_builtin; see DESIGN.md "Plugins").
+#pragma once
+
+#include "framework/plugin/registries.hpp"
+
+namespace xefg::apps {
+
+void register_cantilever(Registries& r);
+void register_thick_cylinder(Registries& r);
+/// Framework components plus every built-in app.
+void register_builtin(Registries& r);
+
+}  // namespace xefg::apps

@@ -1,0 +1,50 @@
+#include "apps/scene_sections.hpp"
+
+namespace xefg::apps {
+
+Schema material_schema(double default_E, double default_nu) {
+  Schema s("isotropic linear elastic material");
+  s.add_double("E", default_E, "Young's modulus", "Pa").positive();
+  s.add_double("nu", default_nu, "Poisson's ratio", "1").range_exclusive_max(0.0, 0.5);
+  return s;
+}
+
+Schema bc_schema(const Registries& r) {
+  Schema s("how essential (displacement) boundary conditions are imposed");
+  s.add_string("method", "direct", "essential-BC method").choices(r.bc_methods.names());
+  s.add_double("penalty_factor", 1e7, "penalty: beta * h / E", "1").greater_than(0.0);
+  s.add_double("nitsche_factor", 100.0, "Nitsche: beta * h / E (stable above ~10 for Q4)", "1").greater_than(0.0);
+  s.add_int("quadrature_degree", 4, "Gauss degree on the constrained boundary").range(1, 20);
+  return s;
+}
+
+Schema solver_schema(const Registries& r) {
+  Schema s("sparse direct solver (SuiteSparse) and threads");
+  s.add_string("type", "auto", "solver").choices(r.solvers.names());
+  s.add_int("threads", 2, "assembly threads").range(1, 64);
+  return s;
+}
+
+Schema output_schema() {
+  Schema s("what the run writes besides summary.json");
+  s.add_bool("vtk", true, "write the ParaView .vtu of the solution");
+  return s;
+}
+
+void add_method_section(Schema& s, const Registries& r, const std::string& default_method) {
+  s.add_selector_section("method", "type", r.methods.alternatives(), "discretisation method")
+      .default_selection(default_method);
+}
+
+IsotropicElastic read_material(const Parameters& p) { return {p.get_double("E"), p.get_double("nu")}; }
+
+BcOptions read_bc(const Parameters& p) {
+  BcOptions bc;
+  bc.method = parse_bc_method(p.get_string("method"));
+  bc.penalty_factor = p.get_double("penalty_factor");
+  bc.nitsche_factor = p.get_double("nitsche_factor");
+  bc.quadrature_degree = static_cast<int>(p.get_int("quadrature_degree"));
+  return bc;
+}
+
+}  // namespace xefg::apps

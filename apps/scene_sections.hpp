@@ -1,0 +1,20 @@
+// Scene sections shared by the elasticity apps, so every app reads material, method, bc,
+// solver and output keys the same way and documents them once.
+#pragma once
+
+#include "framework/assembly/essential_bc.hpp"
+#include "framework/plugin/registries.hpp"
+
+namespace xefg::apps {
+
+Schema material_schema(double default_E, double default_nu);
+Schema bc_schema(const Registries& r);
+Schema solver_schema(const Registries& r);
+Schema output_schema();
+/// Adds the method selector section ([method] type = "fem-q4", ...).
+void add_method_section(Schema& s, const Registries& r, const std::string& default_method);
+
+IsotropicElastic read_material(const Parameters& p);
+BcOptions read_bc(const Parameters& p);
+
+}  // namespace xefg::apps

@@ -1,0 +1,211 @@
+#include "framework/study/study.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "framework/core/error.hpp"
+#include "framework/core/timer.hpp"
+#include "framework/io/csv_writer.hpp"
+#include "framework/io/json_file.hpp"
+#include "framework/io/scene.hpp"
+#include "framework/study/run_scene.hpp"
+
+#ifndef XEFG_SCRIPTS_DIR
+#define XEFG_SCRIPTS_DIR "scripts"
+#endif
+
+namespace xefg {
+namespace {
+
+std::string at(const std::filesystem::path& file, const toml::node& n) {
+  return file.string() + ":" + std::to_string(n.source().begin.line) + ":" + std::to_string(n.source().begin.column) + ": ";
+}
+
+std::string toml_text(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&os](const auto& v) { os << v; });
+  return os.str();
+}
+
+void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, double>>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it.key() == "inputs") continue;
+    if (it->is_object()) {
+      flatten(*it, key, out);
+    } else if (it->is_number()) {
+      out.emplace_back(key, it->get<double>());
+    }
+  }
+}
+
+struct Variant {
+  std::string label;
+  std::vector<std::string> overrides;
+};
+
+struct Row {
+  std::string variant, status, error;
+  int level;
+  std::vector<std::pair<std::string, double>> values;
+  [[nodiscard]] double get(const std::string& k) const {
+    for (const auto& [key, v] : values)
+      if (key == k) return v;
+    return std::nan("");
+  }
+};
+
+}  // namespace
+
+std::vector<double> observed_rates(const std::vector<double>& h, const std::vector<double>& e) {
+  std::vector<double> r;
+  for (std::size_t i = 0; i + 1 < std::min(h.size(), e.size()); ++i)
+    r.push_back(std::log(e[i] / e[i + 1]) / std::log(h[i] / h[i + 1]));
+  return r;
+}
+
+std::string chart_python() {
+  if (const char* p = std::getenv("PYTHON"); p && *p) return p;
+  if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
+  return "python3";
+}
+
+StudyResult run_study(const Registries& registries, const std::filesystem::path& study_file,
+                      const std::filesystem::path& out_dir, const std::vector<std::string>& extra_overrides,
+                      bool show_progress) {
+  const SceneSource study = parse_scene_file(study_file);
+  const auto& t = study.table;
+  static const char* known[] = {"scene", "title", "y", "x_extra", "levels", "variant"};
+  for (const auto& [key, node] : t) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key.str() == k;
+    if (!ok) throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in a study; known: scene, title, y, x_extra, levels, variant");
+  }
+  const auto scene_name = t["scene"].value<std::string>();
+  if (!scene_name) throw InputError(study_file.string() + ": missing required key 'scene' (base scene, relative to the study file)");
+  const std::filesystem::path base_scene = study_file.parent_path() / *scene_name;
+  const std::string title = t["title"].value_or(std::string(study_file.stem().string()));
+  std::vector<std::string> y_keys;
+  if (const auto* arr = t["y"].as_array()) {
+    for (const auto& v : *arr) y_keys.push_back(v.value_or(std::string{}));
+  } else {
+    y_keys = {"errors.energy_rel"};
+  }
+  const std::string x_extra = t["x_extra"].value_or(std::string{});
+
+  // Levels: zipped lists.
+  std::vector<std::pair<std::string, std::vector<std::string>>> level_keys;
+  std::size_t n_levels = 1;
+  if (const auto* levels = t["levels"].as_table()) {
+    n_levels = 0;
+    for (const auto& [key, node] : *levels) {
+      const auto* arr = node.as_array();
+      if (!arr || arr->empty()) throw InputError(at(study_file, node) + "levels." + std::string(key.str()) + " must be a non-empty array");
+      if (n_levels && arr->size() != n_levels)
+        throw InputError(at(study_file, node) + "levels." + std::string(key.str()) + " has " + std::to_string(arr->size()) +
+                         " values, the other level keys " + std::to_string(n_levels) + " (levels are zipped)");
+      n_levels = arr->size();
+      std::vector<std::string> values;
+      for (const auto& v : *arr) values.push_back(toml_text(v));
+      level_keys.emplace_back(std::string(key.str()), std::move(values));
+    }
+  }
+  std::vector<Variant> variants;
+  if (const auto* arr = t["variant"].as_array()) {
+    for (const auto& v : *arr) {
+      const auto* vt = v.as_table();
+      if (!vt) throw InputError(at(study_file, v) + "each [[variant]] must be a table");
+      Variant var;
+      var.label = (*vt)["label"].value_or(std::string("variant") + std::to_string(variants.size()));
+      if (const auto* set = (*vt)["set"].as_array())
+        for (const auto& s : *set) var.overrides.push_back(s.value_or(std::string{}));
+      variants.push_back(std::move(var));
+    }
+  }
+  if (variants.empty()) variants.push_back({"base", {}});
+
+  std::filesystem::create_directories(out_dir);
+  std::vector<Row> rows;
+  StudyResult result;
+  const int total = static_cast<int>(variants.size() * n_levels);
+  Stopwatch clock;
+  for (const auto& var : variants) {
+    for (std::size_t level = 0; level < n_levels; ++level) {
+      SceneSource scene = parse_scene_file(base_scene);
+      for (const auto& o : extra_overrides) apply_override(scene, o);
+      for (const auto& o : var.overrides) apply_override(scene, o);
+      Row row{var.label, "ok", "", static_cast<int>(level), {}};
+      for (const auto& [key, values] : level_keys) {
+        apply_override(scene, key + "=" + values[level]);
+        row.values.emplace_back("level." + key, std::atof(values[level].c_str()));
+      }
+      const auto dir = out_dir / "runs" / (var.label + "-" + std::to_string(level));
+      const nlohmann::json summary = run_scene(registries, scene, dir, false);
+      flatten(summary, "", row.values);
+      row.status = summary.value("status", "ok");
+      if (summary.contains("error")) row.error = summary["error"].get<std::string>();
+      ++result.n_runs;
+      if (row.status != "ok") ++result.n_failed;
+      if (show_progress) {
+        const double elapsed = clock.elapsed();
+        const double eta = elapsed / result.n_runs * (total - result.n_runs);
+        std::cerr << "[" << result.n_runs << "/" << total << "] " << var.label << " level " << level << ": "
+                  << row.status << "  elapsed " << std::fixed << std::setprecision(1) << elapsed << " s, ETA " << eta
+                  << " s\n";
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  // study.csv: fixed leading columns, then every numeric field in order of first appearance.
+  std::vector<std::string> columns = {"variant", "level", "status", "error"};
+  std::vector<std::string> numeric;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r.values)
+      if (std::find(numeric.begin(), numeric.end(), k) == numeric.end()) numeric.push_back(k);
+  columns.insert(columns.end(), numeric.begin(), numeric.end());
+  CsvTable csv(columns);
+  for (const auto& r : rows) {
+    std::vector<std::string> cells = {r.variant, std::to_string(r.level), r.status, r.error};
+    for (const auto& k : numeric) {
+      const double v = r.get(k);
+      cells.push_back(std::isnan(v) ? "" : format_number(v));
+    }
+    csv.add_row(std::move(cells));
+  }
+  result.csv = out_dir / "study.csv";
+  csv.write(result.csv);
+
+  // Rates per variant and quantity, in terms of h when the app reports it, else dofs.
+  nlohmann::json rates_json = nlohmann::json::object();
+  for (const auto& var : variants)
+    for (const auto& y : y_keys) {
+      std::vector<double> h, e;
+      for (const auto& r : rows) {
+        if (r.variant != var.label || r.status != "ok") continue;
+        double hv = r.get("h");
+        if (std::isnan(hv)) hv = std::pow(r.get("dofs"), -0.5);
+        h.push_back(hv);
+        e.push_back(r.get(y));
+      }
+      StudyRates sr{var.label, y, observed_rates(h, e)};
+      rates_json[var.label][y] = sr.rates;
+      result.rates.push_back(std::move(sr));
+    }
+  write_json(out_dir / "rates.json", rates_json);
+
+  // Chart: matplotlib through the plot script; a missing matplotlib is reported, the data stay.
+  result.chart = out_dir / "work_precision.png";
+  std::string cmd = chart_python() + " " + std::string(XEFG_SCRIPTS_DIR) + "/plot_work_precision.py --csv '" +
+                    result.csv.string() + "' --out '" + result.chart.string() + "' --title '" + title + "'";
+  for (const auto& y : y_keys) cmd += " --y " + y;
+  if (!x_extra.empty()) cmd += " --x-extra level." + x_extra;
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "xefg study: the chart could not be drawn (" << cmd << "); study.csv and rates.json are written\n";
+  return result;
+}
+
+}  // namespace xefg
