@@ -39,8 +39,7 @@ def main():
                 pts = [p for p in pts if p[1] > 0 and math.isfinite(p[1])]
                 if not pts:
                     continue
-                if xkey != args.x_extra:
-                    pts.sort()
+                # Keep level order (refinement order): timings of tiny runs are noisy.
                 label = v if len(ys) == 1 else f"{v} {y}"
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=label)
         if xkey != args.x_extra:

@@ -25,3 +25,39 @@ add_subdirectory(plugin)
 if(XEFG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Bad scenes through the CLI: each must fail with its message, file:line:column first.
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/scenes/cli)
+set(xefg_bad_scenes
+  "unknown_key|unknown_key.toml:5:1: unknown key 'nxx' in \\[mesh\\]. did you mean 'nx'\\?"
+  "wrong_type|wrong_type.toml:5:5: key 'material.E' must be a number \\(double\\), got string"
+  "out_of_range|out_of_range.toml:5:6: key 'material.nu' = 0.7 is out of range .0, 0.5\\)"
+  "unknown_method|unknown_method.toml:5:8: unknown method 'fem-q5'. known: fem-q4, fem-q9, fem-t3, fem-t6. did you mean 'fem-q4'\\?"
+  "unknown_app|unknown_app.toml:2:7: unknown app 'cantilevr'; known: .*did you mean 'cantilever'\\?"
+  "unknown_choice|unknown_choice.toml:3:9: key 'model' = 'plane_stres' is not one of .*did you mean 'plane_stress'\\?"
+  "malformed|malformed.toml:5:[0-9]+: malformed TOML")
+foreach(entry IN LISTS xefg_bad_scenes)
+  string(FIND "${entry}" "|" bar)
+  string(SUBSTRING "${entry}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${entry}" ${rest} -1 regex)
+  add_test(NAME scene.bad.${name} COMMAND $<TARGET_FILE:xefg> run ${name}.toml --out ${CMAKE_BINARY_DIR}/bad-out
+    WORKING_DIRECTORY ${bad})
+  set_tests_properties(scene.bad.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS regression)
+endforeach()
+
+# Every app's sample scenes are smoke tests; the studies run end to end (csv, rates, chart).
+file(GLOB xefg_app_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*/fem-*.toml)
+foreach(scene IN LISTS xefg_app_scenes)
+  get_filename_component(app_dir ${scene} DIRECTORY)
+  get_filename_component(app ${app_dir} NAME)
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME app.${app}.${stem} COMMAND $<TARGET_FILE:xefg> run ${scene} --out ${CMAKE_BINARY_DIR}/app-out/${app}-${stem})
+  set_tests_properties(app.${app}.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "status ok" LABELS regression)
+endforeach()
+foreach(study study distortion_study)
+  add_test(NAME app.cantilever.${study} COMMAND $<TARGET_FILE:xefg> study ${PROJECT_SOURCE_DIR}/apps/cantilever/${study}.toml
+    --out ${CMAKE_BINARY_DIR}/app-out/cantilever-${study})
+  set_tests_properties(app.cantilever.${study} PROPERTIES LABELS regression
+    PASS_REGULAR_EXPRESSION "work_precision.png \\([0-9]+ runs, 0 failed\\)")
+endforeach()

@@ -1,1 +1,28 @@
-# out-of-tree plugin test (see README)
+# Plugin tests: install xefg into a scratch prefix, build tests/plugin/example against the
+# installed package with find_package(xefg), load it with `xefg --plugin` and run its app;
+# then the loader's three failure cases (missing file, no entry point, wrong ABI).
+set(prefix ${CMAKE_BINARY_DIR}/plugin-prefix)
+set(pbuild ${CMAKE_BINARY_DIR}/plugin-build)
+add_test(NAME plugin.install COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
+add_test(NAME plugin.configure COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/example -B ${pbuild}
+  -G ${CMAKE_GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+add_test(NAME plugin.build COMMAND ${CMAKE_COMMAND} --build ${pbuild})
+set_tests_properties(plugin.install PROPERTIES FIXTURES_SETUP plugin_installed LABELS plugin)
+set_tests_properties(plugin.configure PROPERTIES FIXTURES_REQUIRED plugin_installed FIXTURES_SETUP plugin_configured LABELS plugin)
+set_tests_properties(plugin.build PROPERTIES FIXTURES_REQUIRED plugin_configured FIXTURES_SETUP plugin_built LABELS plugin)
+
+add_test(NAME plugin.load_and_run COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so
+  run ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out)
+set_tests_properties(plugin.load_and_run PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "status ok  method fem-q4  dofs [0-9]+  tip_rel [0-9.]+e-1[0-9]")
+add_test(NAME plugin.listed COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so list)
+set_tests_properties(plugin.listed PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "plugin-bar +bar under axial tension")
+add_test(NAME plugin.missing_file COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/does_not_exist.so list)
+set_tests_properties(plugin.missing_file PROPERTIES LABELS plugin PASS_REGULAR_EXPRESSION "no such file")
+add_test(NAME plugin.no_entry_point COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libnot_a_plugin.so list)
+set_tests_properties(plugin.no_entry_point PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "has no entry point 'xefg_plugin_[a-z_]+'")
+add_test(NAME plugin.wrong_abi COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libwrong_abi_plugin.so list)
+set_tests_properties(plugin.wrong_abi PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "built for xefg plugin ABI 99, this xefg has ABI 1")

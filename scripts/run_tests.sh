@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The whole test suite: install dependencies, build Release and run every CTest test (unit,
+# convergence, regression, plugin, bench smoke), then build the fast unit tests with
+# AddressSanitizer + UndefinedBehaviorSanitizer and run them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+ctest --test-dir build --output-on-failure -j 2
+BUILD_DIR=build-asan TARGETS=xefg_unit_tests bash scripts/build.sh -DXEFG_SANITIZE=ON -DXEFG_BUILD_BENCHMARKS=OFF
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -L unit --output-on-failure -j 2
