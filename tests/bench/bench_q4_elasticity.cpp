@@ -214,7 +214,7 @@ struct Size {
 void register_all() {
   // The 1e6 CHOLMOD factorisation takes seconds (reference BLAS): few fixed iterations for
   // the large sizes; the smallest size stays automatic so --benchmark_min_time governs it.
-  const Size sizes[] = {{10000, 0, 0, 0}, {100000, 0, 10, 3}, {1000000, 5, 5, 2}};
+  const Size sizes[] = {{10000, 0, 0, 0}, {100000, 0, 10, 3}, {1000000, 5, 5, 1}};
   for (const Size& s : sizes) {
     auto* pattern = benchmark::RegisterBenchmark("BM_Q4Pattern", BM_Q4Pattern);
     auto* assembly = benchmark::RegisterBenchmark("BM_Q4Assembly", BM_Q4Assembly);
