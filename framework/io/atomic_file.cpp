@@ -14,7 +14,12 @@
 namespace xefg {
 namespace {
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+// Built with append: GCC 12 reports a false -Wrestrict for "'" + std::string (GCC PR 105329).
+std::string quoted(const std::filesystem::path& path) {
+  std::string q(1, '\'');
+  q.append(path.string()).push_back('\'');
+  return q;
+}
 
 // The reason for the last failed stream operation; streams keep no error of their own, so
 // errno is the best information there is (zero means the library did not set it).
@@ -35,8 +40,9 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
   if (name.empty() || name == "." || name == "..") {
     throw Error("temporary_sibling: " + quoted(path) + " does not name a file");
   }
-  const std::string tmp_name = "." + name.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                               std::to_string(counter.fetch_add(1));
+  std::string tmp_name(1, '.');
+  tmp_name.append(name.string()).append(".tmp.").append(std::to_string(::getpid())).append(".");
+  tmp_name.append(std::to_string(counter.fetch_add(1)));
   return path.parent_path() / tmp_name;
 }
 
