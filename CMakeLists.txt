@@ -28,6 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(XefgDependencies)
 
 add_subdirectory(framework)
+add_subdirectory(meshfree)
 add_subdirectory(apps)
 add_subdirectory(cli)
 if(XEFG_BUILD_TESTS)

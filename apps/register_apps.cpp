@@ -1,9 +1,12 @@
 #include "apps/register_apps.hpp"
 
+#include "meshfree/register_meshfree.hpp"
+
 namespace xefg::apps {
 
 void register_builtin(Registries& r) {
   register_framework(r);
+  register_meshfree(r);
   register_cantilever(r);
   register_thick_cylinder(r);
 }

@@ -1,15 +1,25 @@
 # The framework library: core, mesh, approximations, quadrature, fields, assembly, materials,
 # solvers, io, plugins and studies. Shared, so that the CLI and dlopen-ed plugins see one copy
-# of the registries. CGAL and VTK are private and included by a few .cpp files only.
+# of the registries. CGAL and VTK are private and included by one .cpp file each; CGAL's TU
+# is an object library of its own because CGAL imposes -frounding-math on what it compiles.
 file(GLOB XEFG_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-add_library(xefg_framework SHARED ${XEFG_FRAMEWORK_SOURCES})
+list(REMOVE_ITEM XEFG_FRAMEWORK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh/polygon_mesher.cpp)
+add_library(xefg_cgal_mesher OBJECT mesh/polygon_mesher.cpp)
+target_include_directories(xefg_cgal_mesher PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(xefg_cgal_mesher PRIVATE Eigen3::Eigen CGAL::CGAL)
+
+find_library(XEFG_GMP gmp REQUIRED)
+find_library(XEFG_MPFR mpfr REQUIRED)
+set(XEFG_GMP_LIBRARIES ${XEFG_MPFR} ${XEFG_GMP})
+
+add_library(xefg_framework SHARED ${XEFG_FRAMEWORK_SOURCES} $<TARGET_OBJECTS:xefg_cgal_mesher>)
 add_library(xefg::framework ALIAS xefg_framework)
 set_target_properties(xefg_framework PROPERTIES OUTPUT_NAME xefg EXPORT_NAME framework)
 target_include_directories(xefg_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/xefg>)
 target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=1)
+target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE xefg_suitesparse CGAL::CGAL VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

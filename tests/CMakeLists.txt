@@ -32,7 +32,7 @@ set(xefg_bad_scenes
   "unknown_key|unknown_key.toml:5:1: unknown key 'nxx' in \\[mesh\\]. did you mean 'nx'\\?"
   "wrong_type|wrong_type.toml:5:5: key 'material.E' must be a number \\(double\\), got string"
   "out_of_range|out_of_range.toml:5:6: key 'material.nu' = 0.7 is out of range .0, 0.5\\)"
-  "unknown_method|unknown_method.toml:5:8: unknown method 'fem-q5'. known: fem-q4, fem-q9, fem-t3, fem-t6. did you mean 'fem-q4'\\?"
+  "unknown_method|unknown_method.toml:5:8: unknown method 'fem-q5'. known: efg, fem-h8, fem-q4, fem-q9, fem-t3, fem-t6. did you mean 'fem-q4'\\?"
   "unknown_app|unknown_app.toml:2:7: unknown app 'cantilevr'. known: .*did you mean 'cantilever'\\?"
   "unknown_choice|unknown_choice.toml:3:9: key 'model' = 'plane_stres' is not one of .*did you mean 'plane_stress'\\?"
   "malformed|malformed.toml:5:[0-9]+: malformed TOML")

@@ -1,5 +1,7 @@
 #include "apps/cantilever/cantilever.hpp"
 
+#include <cmath>
+
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/static_elasticity.hpp"
 #include "framework/core/error.hpp"
@@ -9,27 +11,12 @@
 
 namespace xefg::apps {
 
-CellType fe_cell_type(const std::string& method) {
-  if (method == "fem-t3") return CellType::T3;
-  if (method == "fem-t6") return CellType::T6;
-  if (method == "fem-q4") return CellType::Q4;
-  if (method == "fem-q9") return CellType::Q9;
-  throw InputError("cantilever: unknown method '" + method + "'; known: fem-q4, fem-q9, fem-t3, fem-t6");
-}
-
-int default_gauss_points(CellType t) {
-  // Exact stiffness on affine cells: degree 2(p−1) in each direction / in total.
-  switch (t) {
-    case CellType::T3: return 1;
-    case CellType::T6: return 2;
-    case CellType::Q9: return 3;
-    default: return 2;
-  }
-}
+CellType fe_cell_type(const std::string& method) { return fem_method(method).cell_type; }
 
 CantileverResult run_cantilever(const CantileverOptions& o, const std::filesystem::path& out_dir) {
   Stopwatch total, phase;
-  const CellType type = fe_cell_type(o.method);
+  const MethodInfo method = o.method_info ? *o.method_info : fem_method(o.method);
+  const CellType type = method.cell_type;
   BoxSpec<2> box;
   box.origin = Vec<2>(0.0, -o.geometry.depth / 2.0);
   box.size = Vec<2>(o.geometry.length, o.geometry.depth);
@@ -38,9 +25,10 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
   box.perturbation = o.perturbation;
   box.seed = o.seed;
   const Mesh<2> mesh = structured_mesh(box);
-  const LagrangeFE<2> fe(mesh);
+  const std::unique_ptr<Approximation<2>> approximation = method.make_2d(mesh);
+  const Approximation<2>& fe = *approximation;
   const DofMap dofs(fe.n_basis(), 2);
-  const int n_gauss = o.gauss_points > 0 ? o.gauss_points : default_gauss_points(type);
+  const int n_gauss = method.gauss_points;
   const auto domain = MeshGauss<2>::with_points_per_direction(mesh, n_gauss);
   const CantileverExact exact(o.geometry, o.material, o.model);
 
@@ -76,7 +64,8 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
   const double total_s = total.elapsed();
   r.summary = {
       {"app", "cantilever"},
-      {"method", o.method},
+      {"method", method.name},
+      {"method_options", method.options},
       {"model", to_string(o.model)},
       {"bc_method", to_string(o.bc.method)},
       {"solver", sol.report.solver},
@@ -94,6 +83,8 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
       {"tip_deflection", tip},
       {"tip_deflection_exact", exact.tip_deflection()},
       {"tip_deflection_ratio", r.tip_deflection_ratio},
+      {"tip_deflection_error", std::abs(r.tip_deflection_ratio - 1.0)},
+      {"ux_top_tip", field.value(Vec<2>(o.geometry.length, o.geometry.depth / 2.0))[0]},
       {"solve_report", {{"relative_residual", sol.report.relative_residual}, {"rcond_estimate", sol.report.rcond_estimate},
                         {"factor_s", sol.report.factor_seconds}}},
       {"timings", {{"setup_s", setup_s}, {"assembly_s", sol.assembly_seconds}, {"solve_s", sol.solve_seconds},

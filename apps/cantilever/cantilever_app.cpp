@@ -48,8 +48,7 @@ nlohmann::json run_cantilever_scene(const Registries& r, const Parameters& p, co
   o.material = read_material(p.section("material"));
   const Parameters& method = p.section("method");
   o.method = method.selected();
-  const MethodInfo info = r.methods.get(o.method).factory(method);
-  o.gauss_points = info.default_gauss_points;
+  o.method_info = r.methods.get(o.method).factory(method);
   const Parameters& mesh = p.section("mesh");
   o.nx = static_cast<int>(mesh.get_int("nx"));
   o.ny = static_cast<int>(mesh.get_int("ny"));

@@ -1,6 +1,8 @@
 #include "framework/assembly/assembler.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <thread>
 
 #include "framework/core/error.hpp"
@@ -31,12 +33,37 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
   for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::size_t>(count[i + 1]);
   std::vector<Index> cols(start[n]);
   std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (const auto* s : schemes)
+  colorings_.clear();
+  std::vector<std::uint64_t> used(n);  // per basis function: colours of the cells touching it
+  for (const auto* s : schemes) {
+    std::fill(used.begin(), used.end(), 0);
+    std::vector<int> color(static_cast<std::size_t>(s->n_cells()), -1);
+    bool colorable = true;
     for (Index c = 0; c < s->n_cells(); ++c) {
       s->cell_support(c, approximation_, ids);
-      for (const Index i : ids)
+      std::uint64_t taken = 0;
+      for (const Index i : ids) {
         for (const Index j : ids) cols[fill[static_cast<std::size_t>(i)]++] = j;
+        taken |= used[static_cast<std::size_t>(i)];
+      }
+      if (!colorable || taken == ~std::uint64_t{0}) {
+        colorable = false;
+        continue;
+      }
+      const int k = std::countr_one(taken);
+      color[static_cast<std::size_t>(c)] = k;
+      for (const Index i : ids) used[static_cast<std::size_t>(i)] |= std::uint64_t{1} << k;
     }
+    if (!colorable) continue;  // > 64 colours: this scheme is assembled on one thread
+    Coloring& col = colorings_[s];
+    const int n_colors = 1 + *std::max_element(color.begin(), color.end());
+    col.offsets.assign(static_cast<std::size_t>(n_colors) + 1, 0);
+    for (const int k : color) ++col.offsets[static_cast<std::size_t>(k) + 1];
+    for (int k = 0; k < n_colors; ++k) col.offsets[static_cast<std::size_t>(k) + 1] += col.offsets[static_cast<std::size_t>(k)];
+    col.cells.resize(color.size());
+    std::vector<Index> next(col.offsets.begin(), col.offsets.end() - 1);
+    for (std::size_t c = 0; c < color.size(); ++c) col.cells[static_cast<std::size_t>(next[static_cast<std::size_t>(color[c])]++)] = static_cast<Index>(c);
+  }
   graph_offsets_.assign(n + 1, 0);
   graph_cols_.clear();
   graph_cols_.reserve(cols.size() / 4 + n);
@@ -78,15 +105,16 @@ SparseMatrix Assembler<dim>::make_matrix() const {
 }
 
 template <int dim>
-void Assembler<dim>::add_range(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, Index begin,
-                               Index end, double* values, double* rhs) const {
+void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand,
+                               const Index* cells, Index n_cells, double* values, double* rhs) const {
   const int nc = dofs_.n_components();
   PointValues<dim> pv(approximation_.n_basis());
   Matrix ke;
   Vector fe;
   std::vector<Index> column_start;  // per local basis b: position of graph row b's first entry
   std::vector<Index> position;      // per (a, b) pair: offset of a within graph row b
-  for (Index c = begin; c < end; ++c) {
+  for (Index e = 0; e < n_cells; ++e) {
+    const Index c = cells ? cells[e] : e;
     scheme.reinit(c, approximation_, pv);
     const int n = pv.n_shapes();
     if (n == 0) continue;
@@ -151,48 +179,33 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
   }
   if (!values && !rhs) return;
   const Index n_cells = scheme.n_cells();
-  const int n_threads = static_cast<int>(std::min<Index>(n_threads_, 1 + n_cells / 2000));
-  if (n_threads == 1) {
-    add_range(scheme, integrand, 0, n_cells, values, rhs);
+  const auto coloring = colorings_.find(&scheme);
+  if (n_threads_ == 1 || n_cells < 4000 || coloring == colorings_.end()) {
+    add_cells(scheme, integrand, nullptr, n_cells, values, rhs);
     return;
   }
-  // Thread 0 adds into K and f directly; the others into private copies, summed afterwards.
-  const std::size_t nnz = values ? static_cast<std::size_t>(K->nonZeros()) : 0;
-  const std::size_t nf = rhs ? static_cast<std::size_t>(f->size()) : 0;
-  std::vector<std::vector<double>> private_values(static_cast<std::size_t>(n_threads - 1));
-  std::vector<std::vector<double>> private_rhs(static_cast<std::size_t>(n_threads - 1));
-  std::vector<std::thread> workers;
+  // Colour by colour; within a colour no two cells share a basis function, so the threads
+  // write disjoint entries of K and f.
+  const Coloring& col = coloring->second;
+  const int n_threads = n_threads_;
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
-  auto work = [&](int t) {
-    const Index b = n_cells * t / n_threads, e = n_cells * (t + 1) / n_threads;
-    try {
-      double* v = values;
-      double* r = rhs;
-      if (t > 0) {
-        auto& pv = private_values[static_cast<std::size_t>(t - 1)];
-        auto& pr = private_rhs[static_cast<std::size_t>(t - 1)];
-        if (values) pv.assign(nnz, 0.0), v = pv.data();
-        if (rhs) pr.assign(nf, 0.0), r = pr.data();
+  for (std::size_t k = 0; k + 1 < col.offsets.size(); ++k) {
+    const Index* first = col.cells.data() + col.offsets[k];
+    const Index count = col.offsets[k + 1] - col.offsets[k];
+    auto work = [&](int t) {
+      const Index b = count * t / n_threads, e = count * (t + 1) / n_threads;
+      try {
+        add_cells(scheme, integrand, first + b, e - b, values, rhs);
+      } catch (...) {
+        errors[static_cast<std::size_t>(t)] = std::current_exception();
       }
-      add_range(scheme, integrand, b, e, v, r);
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  for (int t = 1; t < n_threads; ++t) workers.emplace_back(work, t);
-  work(0);
-  for (auto& w : workers) w.join();
-  for (const auto& err : errors)
-    if (err) std::rethrow_exception(err);
-  for (int t = 1; t < n_threads; ++t) {
-    if (values) {
-      const auto& pv = private_values[static_cast<std::size_t>(t - 1)];
-      for (std::size_t i = 0; i < nnz; ++i) values[i] += pv[i];
-    }
-    if (rhs) {
-      const auto& pr = private_rhs[static_cast<std::size_t>(t - 1)];
-      for (std::size_t i = 0; i < nf; ++i) rhs[i] += pr[i];
-    }
+    };
+    std::vector<std::thread> workers;
+    for (int t = 1; t < n_threads; ++t) workers.emplace_back(work, t);
+    work(0);
+    for (auto& w : workers) w.join();
+    for (const auto& err : errors)
+      if (err) std::rethrow_exception(err);
   }
 }
 

@@ -2,10 +2,13 @@
 // pattern is built once from the basis-function graph (which basis functions share an
 // integration cell), expanded to component dofs (DofMap interleaving). Cell matrices are
 // added in place through the graph, so there are no triplets, no sorting per assembly and no
-// allocation per point; cells are split over up to n_threads threads, each with private
-// value storage summed at the end (deterministic result for a given thread count).
+// allocation per point. Threads: build_pattern colours each scheme's cells so that no two
+// cells of one colour share a basis function (greedy, ≤ 64 colours; 4 for a structured Q4
+// mesh); add() runs colour after colour, the cells of a colour split over the threads, all
+// writing straight into K — no private copies, and the same result for any thread count.
 #pragma once
 
+#include <map>
 #include <vector>
 
 #include "framework/assembly/integrand.hpp"
@@ -32,11 +35,16 @@ class Assembler {
   [[nodiscard]] const DofMap& dofs() const { return dofs_; }
 
  private:
-  void add_range(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, Index begin, Index end,
-                 double* values, double* rhs) const;
+  struct Coloring {
+    std::vector<Index> offsets;  ///< CSR: cells of colour k are cells[offsets[k] .. offsets[k+1])
+    std::vector<Index> cells;
+  };
+  void add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
+                 Index n_cells, double* values, double* rhs) const;
   const Approximation<dim>& approximation_;
   const DofMap& dofs_;
   int n_threads_;
+  std::map<const QuadratureScheme<dim>*, Coloring> colorings_;
   std::vector<Index> graph_offsets_;  ///< CSR of the basis graph: neighbours of basis I, sorted
   std::vector<Index> graph_cols_;
 };

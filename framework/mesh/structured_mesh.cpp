@@ -43,7 +43,10 @@ void perturb(Mesh<dim>& m, const BoxSpec<dim>& spec, const std::array<int, dim>&
       if (odd_x == 0 && odd_y == 0) continue;
       auto at = [&](int i, int j) { return m.nodes[static_cast<std::size_t>(j * n_pts[0] + i)]; };
       const int i = idx[0], j = idx[1];
-      if (odd_x && odd_y) {
+      if (odd_x && odd_y && m.cell_type == CellType::T6) {
+        // The centre of a box is the midpoint of the T6 pair's shared diagonal v0–v2.
+        m.nodes[static_cast<std::size_t>(p)] = 0.5 * (at(i - 1, j - 1) + at(i + 1, j + 1));
+      } else if (odd_x && odd_y) {
         m.nodes[static_cast<std::size_t>(p)] =
             0.25 * (at(i - 1, j - 1) + at(i + 1, j - 1) + at(i - 1, j + 1) + at(i + 1, j + 1));
       } else if (odd_x) {

@@ -1,5 +1,8 @@
 #include "framework/plugin/registries.hpp"
 
+#include "framework/approx/lagrange_fe.hpp"
+#include "framework/core/error.hpp"
+
 namespace xefg {
 namespace {
 
@@ -12,21 +15,45 @@ Schema fe_method_schema(const char* description, int default_points) {
   return s;
 }
 
-void add_fe_method(Registries& r, const char* name, const char* description, CellType type, int default_points) {
-  r.methods.add(name, description, fe_method_schema(description, default_points),
-                [type, default_points](const Parameters& p) {
-                  const auto n = static_cast<int>(p.get_int("gauss_points"));
-                  return MethodInfo{type, n > 0 ? n : default_points};
-                });
-}
+struct FeKind {
+  const char* name;
+  const char* description;
+  CellType type;
+  int default_points;
+};
+
+constexpr FeKind fe_kinds[] = {
+    {"fem-t3", "linear triangles (T3), 1-point rule", CellType::T3, 1},
+    {"fem-t6", "quadratic triangles (T6), 3-point rule", CellType::T6, 2},
+    {"fem-q4", "bilinear quadrilaterals (Q4), 2x2 Gauss", CellType::Q4, 2},
+    {"fem-q9", "biquadratic quadrilaterals (Q9), 3x3 Gauss", CellType::Q9, 3},
+    {"fem-h8", "trilinear hexahedra (H8), 2x2x2 Gauss", CellType::H8, 2},
+};
 
 }  // namespace
 
+MethodInfo fem_method(const std::string& name, int gauss_points) {
+  for (const FeKind& k : fe_kinds) {
+    if (name != k.name) continue;
+    MethodInfo m;
+    m.name = name;
+    m.cell_type = k.type;
+    m.gauss_points = gauss_points > 0 ? gauss_points : k.default_points;
+    m.make_2d = [](const Mesh<2>& mesh) { return std::make_unique<LagrangeFE<2>>(mesh); };
+    m.make_3d = [](const Mesh<3>& mesh) { return std::make_unique<LagrangeFE<3>>(mesh); };
+    m.options = {{"gauss_points", m.gauss_points}};
+    return m;
+  }
+  throw InputError("unknown FE method '" + name + "'; known: fem-h8, fem-q4, fem-q9, fem-t3, fem-t6");
+}
+
 void register_framework(Registries& r) {
-  add_fe_method(r, "fem-t3", "linear triangles (T3), 1-point rule", CellType::T3, 1);
-  add_fe_method(r, "fem-t6", "quadratic triangles (T6), 3-point rule", CellType::T6, 2);
-  add_fe_method(r, "fem-q4", "bilinear quadrilaterals (Q4), 2x2 Gauss", CellType::Q4, 2);
-  add_fe_method(r, "fem-q9", "biquadratic quadrilaterals (Q9), 3x3 Gauss", CellType::Q9, 3);
+  for (const FeKind& k : fe_kinds) {
+    const std::string name = k.name;
+    r.methods.add(name, k.description, fe_method_schema(k.description, k.default_points), [name](const Parameters& p) {
+      return fem_method(name, static_cast<int>(p.get_int("gauss_points")));
+    });
+  }
   auto name_only = [](std::string n) { return [n] { return n; }; };
   r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, name_only("auto"));
   r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, name_only("cholmod"));

@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/approx/approximation.hpp"
 #include "framework/io/parameters.hpp"
+#include "framework/mesh/mesh.hpp"
 #include "framework/mesh/cell_type.hpp"
 #include "framework/plugin/registry.hpp"
 
@@ -25,12 +27,25 @@ struct RunContext {
 /// An experiment app: runs a validated scene and returns its summary (summary.json).
 using AppRunner = std::function<nlohmann::json(const Parameters& scene, const RunContext& context)>;
 
-/// A discretisation method of the Lagrange family: the mesh cell it needs and its default
-/// per-direction Gauss order. (Meshfree methods extend this entry in their own modules.)
+template <int dim>
+using ApproximationMaker = std::function<std::unique_ptr<Approximation<dim>>(const Mesh<dim>& mesh)>;
+
+/// A discretisation method as an app needs it: the cell type of the structured mesh that
+/// carries the nodes and integrates (FE mesh, or EFG's node/background mesh, LS-DYNA's
+/// choice), Gauss points per direction on its cells, and how to build the approximation on
+/// that mesh. FEM methods come from register_framework, EFG from meshfree's register_meshfree.
 struct MethodInfo {
-  CellType cell_type;
-  int default_gauss_points;
+  std::string name;
+  CellType cell_type = CellType::Q4;
+  int gauss_points = 2;
+  ApproximationMaker<2> make_2d;
+  ApproximationMaker<3> make_3d;
+  nlohmann::json options = nlohmann::json::object();  ///< echoed into summary.json
 };
+
+/// A Lagrange FE method by name (fem-t3, fem-t6, fem-q4, fem-q9, fem-h8); gauss_points 0 =
+/// the element's default rule.
+MethodInfo fem_method(const std::string& name, int gauss_points = 0);
 using MethodFactory = std::function<MethodInfo(const Parameters& method_section)>;
 
 /// A marker factory for components that are selected by name and read their own keys.

@@ -57,6 +57,17 @@ void MeshGauss<dim>::cell_points(Index c, std::vector<QuadraturePoint<dim>>& out
 }
 
 template <int dim>
+void MeshGauss<dim>::cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const {
+  const auto* fe = dynamic_cast<const LagrangeFE<dim>*>(&approximation);
+  if (fe && &fe->mesh() == &mesh_) {
+    const auto nodes = mesh_.cell_nodes(c);
+    ids.assign(nodes.begin(), nodes.end());
+    return;
+  }
+  QuadratureScheme<dim>::cell_support(c, approximation, ids);
+}
+
+template <int dim>
 FacetGauss<dim>::FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, int degree)
     : mesh_(mesh), boundary_(boundary), facets_(mesh.boundary(boundary)),
       rule_(reference_rule(face_type(mesh.cell_type), degree)) {}

@@ -41,6 +41,8 @@ class MeshGauss final : public QuadratureScheme<dim> {
   static MeshGauss with_points_per_direction(const Mesh<dim>& mesh, int n);
   [[nodiscard]] Index n_cells() const override { return mesh_.n_cells(); }
   void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override;
+  /// Fast path for a Lagrange approximation on this very mesh: the cell's nodes.
+  void cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const override;
   [[nodiscard]] std::string name() const override { return "mesh-gauss"; }
   [[nodiscard]] const ReferenceRule& rule() const { return rule_; }
 

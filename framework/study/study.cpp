@@ -12,6 +12,7 @@
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/json_file.hpp"
 #include "framework/io/scene.hpp"
+#include "framework/io/vtk_output.hpp"
 #include "framework/study/run_scene.hpp"
 
 #ifndef XEFG_SCRIPTS_DIR
@@ -178,6 +179,19 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   }
   result.csv = out_dir / "study.csv";
   csv.write(result.csv);
+
+  // One ParaView series per variant: the runs' .vtu files with the level as the "time", so
+  // ParaView steps through the refinements (or distortions) of one method.
+  for (const auto& var : variants) {
+    PvdSeries series(out_dir / (var.label + ".pvd"));
+    for (std::size_t level = 0; level < n_levels; ++level) {
+      const auto dir = out_dir / "runs" / (var.label + "-" + std::to_string(level));
+      if (!std::filesystem::is_directory(dir)) continue;
+      for (const auto& f : std::filesystem::directory_iterator(dir))
+        if (f.path().extension() == ".vtu") series.add(static_cast<double>(level), f.path());
+    }
+    if (series.size() > 0) series.write();
+  }
 
   // Rates per variant and quantity, in terms of h when the app reports it, else dofs.
   nlohmann::json rates_json = nlohmann::json::object();

@@ -55,17 +55,36 @@ TEST(CantileverFem, PlaneStrainTipDeflectionMatchesReference) {
   const auto r = run_cantilever(o);
   EXPECT_NEAR(r.summary["tip_deflection"].get<double>(), 8.138e-3, 0.5e-6);
   EXPECT_NEAR(r.tip_deflection_ratio, 1.0, 1e-4);
+  EXPECT_NEAR(r.summary["ux_top_tip"].get<double>(), -1.456e-3, 0.5e-6);  // u_x(L, D/2)
 }
 
-TEST(CantileverFem, PlaneStressStrainEnergyMatchesReference) {
+TEST(CantileverFem, PlaneStressReferenceValues) {
+  // Reference table, plane stress: u_y(L, 0) = 8.9000e-3, u_x(L, D/2) = -1.600e-3,
+  // U = ½ ∫ εᵀDε = P²L³/(6EI) + 0.6 P²L/(GD) = 4.474667. For a Galerkin solution
+  // U_h ≈ U (1 − e_E²); Q9 on 32×8 has e_E = 1.3e-3, so U_h is low by ≈ 1e-5.
   CantileverOptions o;
   o.method = "fem-q9";
   o.nx = 32;
   o.ny = 8;
   const auto r = run_cantilever(o);
-  // U = ½ ∫ εᵀDε of the exact field: compare with the reference table (4.47467 is the
-  // complementary work P δ-based value; see the note in the test below).
   EXPECT_NEAR(r.summary["tip_deflection"].get<double>(), 8.9e-3, 1e-6);
+  EXPECT_NEAR(r.summary["ux_top_tip"].get<double>(), -1.600e-3, 0.5e-6);
+  EXPECT_NEAR(r.strain_energy, 4.474667, 2e-5);
+  EXPECT_LT(r.strain_energy, 4.474667);  // Galerkin: the discrete solution is too stiff
+}
+
+TEST(CantileverFem, DistortedMeshesDegradeQ4MoreThanQ9) {
+  // The seed paper's Fig. 6 effect for FEM: 20×8 with interior nodes perturbed by 40 % of the
+  // spacing. The energy error grows for every element; we require it to grow measurably
+  // (> 10 %) for Q4 and the tip ratio to stay a valid approximation (> 0.8).
+  CantileverOptions o;
+  o.nx = 20;
+  o.ny = 8;
+  const double regular = run_cantilever(o).energy_rel;
+  o.perturbation = 0.4;
+  const auto distorted = run_cantilever(o);
+  EXPECT_GT(distorted.energy_rel, 1.1 * regular);
+  EXPECT_GT(distorted.tip_deflection_ratio, 0.8);
 }
 
 }  // namespace

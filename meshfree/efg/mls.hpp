@@ -1,0 +1,62 @@
+// Moving least squares (MLS) shape functions, the approximation of element-free Galerkin
+// (Belytschko, Lu & Gu 1994; the seed paper's eqs. 10–14): at x,
+//   A(x) = Σ_I w_I(x) p_I p_Iᵀ,   φ_I(x) = p(x)ᵀ A(x)⁻¹ p_I w_I(x),
+// with a linear or quadratic basis p shifted to the evaluation point and scaled by the local
+// support size (conditioning), and exact first derivatives
+//   ∂γ = A⁻¹(∂p − ∂A γ),  ∂φ_I = ∂γᵀ p_I w_I + γᵀ p_I ∂w_I,   γ = A⁻¹ p.
+// Weights come from meshfree/kernels; supports are circular or rectangular (tensor product),
+// with per-node radii ρ_I = dilation × local nodal spacing (LS-DYNA's DX, DY, DZ).
+// Invariant: the shape functions reproduce the basis exactly (Σφ_I = 1, Σφ_I x_I = x).
+// A singular moment matrix raises NumericalError naming the point and its neighbours.
+#pragma once
+
+#include <memory>
+
+#include "framework/approx/approximation.hpp"
+#include "framework/mesh/mesh.hpp"
+#include "meshfree/kernels/kernel.hpp"
+#include "meshfree/search/cell_list.hpp"
+
+namespace xefg {
+
+struct MlsOptions {
+  int basis_order = 1;       ///< 1 linear, 2 quadratic
+  double dilation = 2.0;     ///< support radius / nodal spacing
+  KernelType kernel = KernelType::CubicSpline;
+  bool rectangular = true;   ///< tensor-product support (else circular/spherical)
+  double min_rcond = 1e-12;  ///< smallest accepted reciprocal condition of A (scaled basis)
+};
+
+template <int dim>
+class Mls final : public Approximation<dim> {
+ public:
+  /// nodes and per-node, per-direction support radii (rectangular: half-widths; circular:
+  /// the radius is radii[I].maxCoeff()).
+  Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const MlsOptions& options);
+  /// Nodes of a mesh, radii = dilation × the largest extent of the node's cells per direction.
+  static std::unique_ptr<Mls> on_mesh_nodes(const Mesh<dim>& mesh, const MlsOptions& options);
+
+  [[nodiscard]] Index n_basis() const override { return static_cast<Index>(nodes_.size()); }
+  void evaluate(const Vec<dim>& x, const PointHint<dim>& hint, ShapeSet<dim>& out) const override;
+  void support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const override;
+  [[nodiscard]] Vec<dim> basis_node(Index i) const override { return nodes_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] bool is_interpolating() const override { return false; }
+  [[nodiscard]] int max_support_size() const override { return max_support_; }
+  [[nodiscard]] std::string name() const override { return "efg"; }
+  [[nodiscard]] int basis_size() const { return basis_size_; }
+  [[nodiscard]] const MlsOptions& options() const { return options_; }
+
+ private:
+  [[nodiscard]] bool weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const;
+  std::vector<Vec<dim>> nodes_;
+  std::vector<Vec<dim>> radii_;
+  MlsOptions options_;
+  int basis_size_;
+  int max_support_ = 64;
+  std::unique_ptr<CellList<dim>> search_;
+};
+
+extern template class Mls<2>;
+extern template class Mls<3>;
+
+}  // namespace xefg

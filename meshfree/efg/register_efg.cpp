@@ -1,0 +1,34 @@
+#include "meshfree/register_meshfree.hpp"
+
+namespace xefg {
+
+MethodInfo efg_method(const MlsOptions& o, int gauss_points) {
+  MethodInfo m;
+  m.name = "efg";
+  m.cell_type = CellType::Q4;
+  m.gauss_points = gauss_points;
+  m.make_2d = [o](const Mesh<2>& mesh) -> std::unique_ptr<Approximation<2>> { return Mls<2>::on_mesh_nodes(mesh, o); };
+  m.make_3d = [o](const Mesh<3>& mesh) -> std::unique_ptr<Approximation<3>> { return Mls<3>::on_mesh_nodes(mesh, o); };
+  m.options = {{"basis_order", o.basis_order}, {"dilation", o.dilation}, {"kernel", to_string(o.kernel)},
+               {"support", o.rectangular ? "rectangular" : "circular"}, {"gauss_points", gauss_points}};
+  return m;
+}
+
+void register_meshfree(Registries& r) {
+  Schema s("element-free Galerkin: MLS shape functions on the nodes, Gauss on background cells");
+  s.add_int("basis_order", 1, "MLS basis order: 1 linear, 2 quadratic").range(1, 2);
+  s.add_double("dilation", 2.0, "support radius / nodal spacing (LS-DYNA DX, DY)", "1").range(1.0, 6.0);
+  s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
+  s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});
+  s.add_int("gauss_points", 4, "Gauss points per direction per background cell").range(1, 12);
+  r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s), [](const Parameters& p) {
+    MlsOptions o;
+    o.basis_order = static_cast<int>(p.get_int("basis_order"));
+    o.dilation = p.get_double("dilation");
+    o.kernel = parse_kernel(p.get_string("kernel"));
+    o.rectangular = p.get_string("support") == "rectangular";
+    return efg_method(o, static_cast<int>(p.get_int("gauss_points")));
+  });
+}
+
+}  // namespace xefg

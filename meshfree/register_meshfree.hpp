@@ -1,0 +1,16 @@
+// Registration of the meshfree methods (EFG today) with the registries: explicit, called from
+// apps' register_builtin.
+#pragma once
+
+#include "framework/plugin/registries.hpp"
+#include "meshfree/efg/mls.hpp"
+
+namespace xefg {
+
+void register_meshfree(Registries& registries);
+
+/// EFG as an app uses it: MLS on the nodes of a structured Q4 node mesh whose cells are the
+/// background integration cells (LS-DYNA's choice), gauss_points per direction per cell.
+MethodInfo efg_method(const MlsOptions& options, int gauss_points = 4);
+
+}  // namespace xefg
