@@ -47,7 +47,8 @@ foreach(entry IN LISTS xefg_bad_scenes)
 endforeach()
 
 # Every app's sample scenes are smoke tests; the studies run end to end (csv, rates, chart).
-file(GLOB xefg_app_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*/fem-*.toml)
+file(GLOB xefg_app_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*/*.toml)
+list(FILTER xefg_app_scenes EXCLUDE REGEX "study[^/]*\\.toml$")
 foreach(scene IN LISTS xefg_app_scenes)
   get_filename_component(app_dir ${scene} DIRECTORY)
   get_filename_component(app ${app_dir} NAME)

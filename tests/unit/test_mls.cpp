@@ -1,0 +1,163 @@
+// MLS (EFG) shape functions: reproduction of the basis and of its gradients on perturbed
+// nodes in 2D and 3D, for both support shapes and every kernel; the too-small-support
+// diagnostic; and the linear patch test with Gauss integration of increasing order.
+#include <gtest/gtest.h>
+
+#include "framework/assembly/static_elasticity.hpp"
+#include "framework/core/error.hpp"
+#include "framework/mesh/structured_mesh.hpp"
+#include "framework/field/field.hpp"
+#include "meshfree/efg/mls.hpp"
+
+namespace xefg {
+namespace {
+
+template <int dim>
+Mesh<dim> perturbed_nodes(int n, double perturbation) {
+  BoxSpec<dim> box;
+  box.size = Vec<dim>::Constant(2.0);
+  box.divisions.fill(n);
+  box.cell_type = dim == 2 ? CellType::Q4 : CellType::H8;
+  box.perturbation = perturbation;
+  box.seed = 3;
+  return structured_mesh(box);
+}
+
+template <int dim>
+void check_reproduction(const MlsOptions& o) {
+  const Mesh<dim> mesh = perturbed_nodes<dim>(dim == 2 ? 6 : 4, 0.2);
+  const auto mls = Mls<dim>::on_mesh_nodes(mesh, o);
+  ShapeSet<dim> s;
+  for (const Vec<dim>& x : {Vec<dim>(Vec<dim>::Constant(0.37)), Vec<dim>(Vec<dim>::Constant(1.91)),
+                            Vec<dim>(Vec<dim>::Constant(1.0)), Vec<dim>(Vec<dim>::Constant(0.02))}) {
+    mls->evaluate(x, {}, s);
+    double sum = 0.0;
+    Vec<dim> sum_x = Vec<dim>::Zero(), sum_grad = Vec<dim>::Zero();
+    Mat<dim> grad_x = Mat<dim>::Zero(), sum_xx = Mat<dim>::Zero();
+    std::array<Mat<dim>, dim> grad_xx{};
+    for (auto& g : grad_xx) g.setZero();
+    for (int i = 0; i < s.size(); ++i) {
+      const Vec<dim>& xi = mesh.nodes[static_cast<std::size_t>(s.ids[static_cast<std::size_t>(i)])];
+      const double phi = s.values[static_cast<std::size_t>(i)];
+      const Vec<dim>& g = s.grads[static_cast<std::size_t>(i)];
+      sum += phi;
+      sum_x += phi * xi;
+      sum_grad += g;
+      grad_x += xi * g.transpose();  // ∂/∂x_l Σ φ x_k = δ_kl
+      sum_xx += phi * xi * xi.transpose();
+      for (int l = 0; l < dim; ++l) grad_xx[l] += g[l] * xi * xi.transpose();
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+    EXPECT_LT((sum_x - x).norm(), 1e-12);
+    EXPECT_LT(sum_grad.norm(), 1e-11);
+    EXPECT_LT((grad_x - Mat<dim>::Identity()).norm(), 1e-11);
+    if (o.basis_order == 2) {
+      EXPECT_LT((sum_xx - x * x.transpose()).norm(), 1e-11);
+      for (int l = 0; l < dim; ++l) {
+        // ∂/∂x_l (x_k x_m) = δ_kl x_m + x_k δ_ml
+        Mat<dim> expected = Mat<dim>::Zero();
+        expected.row(l) += x.transpose();
+        expected.col(l) += x;
+        EXPECT_LT((grad_xx[l] - expected).norm(), 1e-10);
+      }
+    }
+  }
+}
+
+TEST(Mls, ReproducesLinearAndQuadraticBasesIn2D) {
+  for (const int order : {1, 2})
+    for (const bool rectangular : {true, false})
+      for (const KernelType k : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+        MlsOptions o;
+        o.basis_order = order;
+        o.rectangular = rectangular;
+        o.kernel = k;
+        o.dilation = order == 1 ? 2.0 : 3.0;
+        check_reproduction<2>(o);
+      }
+}
+
+TEST(Mls, ReproducesLinearAndQuadraticBasesIn3D) {
+  for (const int order : {1, 2}) {
+    MlsOptions o;
+    o.basis_order = order;
+    o.dilation = order == 1 ? 2.0 : 3.0;
+    check_reproduction<3>(o);
+  }
+}
+
+TEST(Mls, GradientsMatchFiniteDifferences) {
+  const Mesh<2> mesh = perturbed_nodes<2>(5, 0.2);
+  MlsOptions o;
+  o.dilation = 2.5;
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
+  ShapeSet<2> s, sp, sm;
+  const Vec<2> x(0.83, 1.17);
+  mls->evaluate(x, {}, s);
+  for (int k = 0; k < 2; ++k) {
+    const double h = 1e-6;
+    Vec<2> e = Vec<2>::Zero();
+    e[k] = h;
+    mls->evaluate(x + e, {}, sp);
+    mls->evaluate(x - e, {}, sm);
+    ASSERT_EQ(sp.ids, s.ids);
+    ASSERT_EQ(sm.ids, s.ids);
+    for (int i = 0; i < s.size(); ++i)
+      EXPECT_NEAR(s.grads[static_cast<std::size_t>(i)][k], (sp.values[static_cast<std::size_t>(i)] - sm.values[static_cast<std::size_t>(i)]) / (2 * h), 1e-7);
+  }
+}
+
+TEST(Mls, TooSmallSupportRaisesTheDiagnostic) {
+  const Mesh<2> mesh = perturbed_nodes<2>(4, 0.0);
+  MlsOptions o;
+  o.dilation = 1.0;  // each point sees at most the 4 nodes of its cell; at a node only 1
+  o.basis_order = 2;
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
+  ShapeSet<2> s;
+  try {
+    mls->evaluate(Vec<2>(0.5, 0.5), {}, s);
+    FAIL() << "no diagnostic";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("MLS moment matrix is singular at x = (0.5, 0.5)"), std::string::npos) << m;
+    EXPECT_NE(m.find("neighbour(s) for a quadratic basis of 6 terms"), std::string::npos) << m;
+    EXPECT_NE(m.find("Increase the dilation (now 1)"), std::string::npos) << m;
+  }
+}
+
+// Linear patch test (shared/references/elasticity.md): [0,2]², 5×5 nodes perturbed by 20 %,
+// dilation 2, linear field imposed by Lagrange multipliers on the whole boundary: the error
+// comes from integration only, and falls with the Gauss order on the node cells.
+double efg_patch_error(int gauss_points) {
+  const Mesh<2> mesh = perturbed_nodes<2>(4, 0.2);
+  MlsOptions o;
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
+  const DofMap dofs(mls->n_basis(), 2);
+  const auto linear = [](const Vec<2>& x) { return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]); };
+  ElasticityProblem<2> p;
+  p.material = {200e3, 0.3};
+  for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) p.dirichlet.push_back({b, ComponentMask<2>::all(), linear});
+  BcOptions bc;
+  bc.method = BcMethod::Lagrange;
+  bc.quadrature_degree = 8;
+  const auto domain = MeshGauss<2>::with_points_per_direction(mesh, gauss_points);
+  const auto sol = solve_elasticity<2>(*mls, mesh, domain, dofs, p, bc, SolverOptions{});
+  const Field<2> u(*mls, dofs, sol.u);
+  double err = 0.0, scale = 0.0;
+  for (const auto& x : mesh.nodes) {
+    err = std::max(err, (u.value(x) - linear(x)).cwiseAbs().maxCoeff());
+    scale = std::max(scale, linear(x).cwiseAbs().maxCoeff());
+  }
+  return err / scale;
+}
+
+TEST(EfgPatch, GaussErrorIsSmallAndFallsWithTheOrder) {
+  const double e2 = efg_patch_error(2), e4 = efg_patch_error(4), e8 = efg_patch_error(8);
+  EXPECT_LT(e4, 1e-3);
+  EXPECT_LT(e4, e2);
+  EXPECT_LT(e8, e4);
+  EXPECT_GT(e2, 1e-10);  // MLS is rational: Gauss integration is never exact
+}
+
+}  // namespace
+}  // namespace xefg
