@@ -9,6 +9,7 @@ void register_builtin(Registries& r) {
   register_meshfree(r);
   register_cantilever(r);
   register_thick_cylinder(r);
+  register_plate_hole(r);
 }
 
 }  // namespace xefg::apps

@@ -41,6 +41,9 @@ struct MethodInfo {
   ApproximationMaker<2> make_2d;
   ApproximationMaker<3> make_3d;
   nlohmann::json options = nlohmann::json::object();  ///< echoed into summary.json
+  /// Meshfree: the mesh only supplies nodes and background cells, so any cell type serves
+  /// (apps on unstructured domains use triangles); essential BCs must be weak.
+  bool mesh_free = false;
 };
 
 /// A Lagrange FE method by name (fem-t3, fem-t6, fem-q4, fem-q9, fem-h8); gauss_points 0 =

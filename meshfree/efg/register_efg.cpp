@@ -7,6 +7,7 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points) {
   m.name = "efg";
   m.cell_type = CellType::Q4;
   m.gauss_points = gauss_points;
+  m.mesh_free = true;
   m.make_2d = [o](const Mesh<2>& mesh) -> std::unique_ptr<Approximation<2>> { return Mls<2>::on_mesh_nodes(mesh, o); };
   m.make_3d = [o](const Mesh<3>& mesh) -> std::unique_ptr<Approximation<3>> { return Mls<3>::on_mesh_nodes(mesh, o); };
   m.options = {{"basis_order", o.basis_order}, {"dilation", o.dilation}, {"kernel", to_string(o.kernel)},
