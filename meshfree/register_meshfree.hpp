@@ -11,6 +11,7 @@ void register_meshfree(Registries& registries);
 
 /// EFG as an app uses it: MLS on the nodes of a structured Q4 node mesh whose cells are the
 /// background integration cells (LS-DYNA's choice), gauss_points per direction per cell.
-MethodInfo efg_method(const MlsOptions& options, int gauss_points = 4);
+/// integration: "gauss" (gauss_points per direction per cell), "scni" or "nodal" (direct).
+MethodInfo efg_method(const MlsOptions& options, int gauss_points = 4, const std::string& integration = "gauss");
 
 }  // namespace xefg

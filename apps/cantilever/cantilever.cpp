@@ -29,7 +29,10 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
   const Approximation<2>& fe = *approximation;
   const DofMap dofs(fe.n_basis(), 2);
   const int n_gauss = method.gauss_points;
-  const auto domain = MeshGauss<2>::with_points_per_direction(mesh, n_gauss);
+  const std::unique_ptr<QuadratureScheme<2>> domain_scheme =
+      method.make_scheme_2d ? method.make_scheme_2d(mesh)
+                            : std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, n_gauss));
+  const QuadratureScheme<2>& domain = *domain_scheme;
   const CantileverExact exact(o.geometry, o.material, o.model);
 
   ElasticityProblem<2> problem;
@@ -80,6 +83,8 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
       {"errors", {{"l2_rel", err.l2_rel}, {"energy_rel", err.energy_rel}, {"l2_abs", err.l2_abs}, {"energy_abs", err.energy_abs}}},
       {"strain_energy", err.strain_energy},
       {"external_work_half", 0.5 * sol.external_work},
+      {"integration", domain.name()},
+      {"integration_residual", sol.integration_residual},
       {"tip_deflection", tip},
       {"tip_deflection_exact", exact.tip_deflection()},
       {"tip_deflection_ratio", r.tip_deflection_ratio},

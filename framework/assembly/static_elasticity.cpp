@@ -4,6 +4,7 @@
 
 #include "framework/assembly/linear_elasticity.hpp"
 #include "framework/core/error.hpp"
+#include "framework/quadrature/integration_constraint.hpp"
 
 namespace xefg {
 
@@ -15,6 +16,25 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   ElasticitySolution out;
+  if (options.check_integration && !approximation.is_interpolating()) {
+    std::vector<FacetGauss<dim>> all_boundary;
+    for (const auto& [name, facets] : boundary_mesh.boundaries) all_boundary.emplace_back(boundary_mesh, name, 8);
+    std::vector<const QuadratureScheme<dim>*> ptrs;
+    for (const auto& b : all_boundary) ptrs.push_back(&b);
+    const auto report = integration_constraint(approximation, domain, ptrs);
+    out.integration_residual = report.max_relative_residual;
+    if (report.max_relative_residual > options.max_integration_residual) {
+      const Vec<dim> x = approximation.basis_node(report.worst_basis);
+      std::string where = "(" + std::to_string(x[0]);
+      for (int k = 1; k < dim; ++k) where += ", " + std::to_string(x[k]);
+      throw NumericalError("integration scheme '" + domain.name() + "' violates the integration constraint of '" +
+                           approximation.name() + "': relative residual " + std::to_string(report.max_relative_residual) +
+                           " at the basis function of node " + where + ") exceeds " +
+                           std::to_string(options.max_integration_residual) +
+                           ". The linear patch test fails and zero-energy (spurious) modes are likely; use stabilised "
+                           "conforming nodal integration (scni) or Gauss integration with more points.");
+    }
+  }
   Assembler<dim> assembler(approximation, dofs, options.n_threads);
   std::vector<FacetGauss<dim>> traction_schemes;
   for (const auto& [name, t] : problem.tractions) traction_schemes.emplace_back(boundary_mesh, name, options.boundary_degree);

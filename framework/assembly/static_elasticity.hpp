@@ -27,6 +27,11 @@ struct SolverOptions {
   std::string solver = "auto";
   int n_threads = 2;
   int boundary_degree = 4;  ///< Gauss degree on boundary facets (tractions)
+  /// For non-interpolating (meshfree) bases: check the integration constraint
+  /// (framework/quadrature/integration_constraint.hpp) over all boundary groups of the mesh
+  /// and stop with a diagnostic when it is violated by more than this (relative) amount.
+  bool check_integration = true;
+  double max_integration_residual = 1e-2;
 };
 
 struct ElasticitySolution {
@@ -37,6 +42,7 @@ struct ElasticitySolution {
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
   double external_work = 0.0;  ///< fᵀu of the loads (before BC modification)
+  double integration_residual = -1.0;  ///< integration-constraint residual (−1: not checked)
   SolveReport report;
 };
 

@@ -12,6 +12,7 @@
 #include "framework/approx/approximation.hpp"
 #include "framework/io/parameters.hpp"
 #include "framework/mesh/mesh.hpp"
+#include "framework/quadrature/quadrature_scheme.hpp"
 #include "framework/mesh/cell_type.hpp"
 #include "framework/plugin/registry.hpp"
 
@@ -40,6 +41,8 @@ struct MethodInfo {
   int gauss_points = 2;
   ApproximationMaker<2> make_2d;
   ApproximationMaker<3> make_3d;
+  /// Domain integration other than Gauss on the mesh cells (e.g. SCNI); empty: MeshGauss.
+  std::function<std::unique_ptr<QuadratureScheme<2>>(const Mesh<2>& mesh)> make_scheme_2d;
   nlohmann::json options = nlohmann::json::object();  ///< echoed into summary.json
   /// Meshfree: the mesh only supplies nodes and background cells, so any cell type serves
   /// (apps on unstructured domains use triangles); essential BCs must be weak.

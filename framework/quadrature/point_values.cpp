@@ -34,6 +34,15 @@ void PointValues<dim>::evaluate(const Approximation<dim>& approximation) {
   for (const Index id : ids_) local_of_[static_cast<std::size_t>(id)] = -1;
 }
 
+template <int dim>
+void PointValues<dim>::assign_single_point(const std::vector<Index>& ids, const std::vector<double>& values,
+                                          const std::vector<Vec<dim>>& grads) {
+  points_.resize(1);
+  ids_.assign(ids.begin(), ids.end());
+  values_.assign(values.begin(), values.end());
+  grads_.assign(grads.begin(), grads.end());
+}
+
 template class PointValues<2>;
 template class PointValues<3>;
 

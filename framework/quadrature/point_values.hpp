@@ -24,6 +24,11 @@ class PointValues {
   std::vector<QuadraturePoint<dim>>& points() { return points_; }
   void evaluate(const Approximation<dim>& approximation);
 
+  /// Fills the shape data of a one-point cell directly (schemes that compute their own shape
+  /// data, e.g. SCNI's smoothed gradients): ids, values and gradients of that point.
+  void assign_single_point(const std::vector<Index>& ids, const std::vector<double>& values,
+                           const std::vector<Vec<dim>>& grads);
+
   [[nodiscard]] int n_points() const { return static_cast<int>(points_.size()); }
   [[nodiscard]] int n_shapes() const { return static_cast<int>(ids_.size()); }
   [[nodiscard]] std::span<const Index> basis_ids() const { return ids_; }

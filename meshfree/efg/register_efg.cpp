@@ -1,8 +1,11 @@
 #include "meshfree/register_meshfree.hpp"
 
+#include "framework/core/error.hpp"
+#include "meshfree/efg/nodal_integration.hpp"
+
 namespace xefg {
 
-MethodInfo efg_method(const MlsOptions& o, int gauss_points) {
+MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& integration) {
   MethodInfo m;
   m.name = "efg";
   m.cell_type = CellType::Q4;
@@ -10,8 +13,17 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points) {
   m.mesh_free = true;
   m.make_2d = [o](const Mesh<2>& mesh) -> std::unique_ptr<Approximation<2>> { return Mls<2>::on_mesh_nodes(mesh, o); };
   m.make_3d = [o](const Mesh<3>& mesh) -> std::unique_ptr<Approximation<3>> { return Mls<3>::on_mesh_nodes(mesh, o); };
+  if (integration == "scni" || integration == "nodal") {
+    const bool smoothed = integration == "scni";
+    m.make_scheme_2d = [smoothed](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {
+      return std::make_unique<NodalIntegration>(mesh.nodes, NodalIntegration::convex_domain_of(mesh), smoothed);
+    };
+  } else if (integration != "gauss") {
+    throw InputError("unknown EFG integration '" + integration + "'; known: gauss, nodal, scni");
+  }
   m.options = {{"basis_order", o.basis_order}, {"dilation", o.dilation}, {"kernel", to_string(o.kernel)},
-               {"support", o.rectangular ? "rectangular" : "circular"}, {"gauss_points", gauss_points}};
+               {"support", o.rectangular ? "rectangular" : "circular"}, {"gauss_points", gauss_points},
+               {"integration", integration}};
   return m;
 }
 
@@ -22,13 +34,16 @@ void register_meshfree(Registries& r) {
   s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
   s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});
   s.add_int("gauss_points", 4, "Gauss points per direction per background cell").range(1, 12);
+  s.add_string("integration", "gauss", "domain integration: Gauss on the node cells, stabilised conforming nodal "
+               "integration (Chen et al. 2001), or direct nodal (unstable; kept to show the failure)")
+      .choices({"gauss", "scni", "nodal"});
   r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s), [](const Parameters& p) {
     MlsOptions o;
     o.basis_order = static_cast<int>(p.get_int("basis_order"));
     o.dilation = p.get_double("dilation");
     o.kernel = parse_kernel(p.get_string("kernel"));
     o.rectangular = p.get_string("support") == "rectangular";
-    return efg_method(o, static_cast<int>(p.get_int("gauss_points")));
+    return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"));
   });
 }
 

@@ -13,3 +13,16 @@ add_test(NAME bench.q4_smoke
          COMMAND xefg_bench_q4 --benchmark_filter=/10000$ --benchmark_min_time=0.01)
 set_tests_properties(bench.q4_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# MLS (EFG) shape-function evaluation throughput (2D, 3D, quadratic) and EFG vs Q4 stiffness
+# assembly on the same structured grid (n = 50, 200; 1 and 2 assembly threads).
+add_executable(xefg_bench_mls_efg bench_mls_efg.cpp)
+target_link_libraries(xefg_bench_mls_efg PRIVATE xefg_meshfree benchmark::benchmark)
+
+# Smoke test: the 2D MLS evaluation and the n = 50, 1-thread assembly pair, minimal run time;
+# fails only if the program errors (including the MLS reproduction check).
+add_test(NAME bench.mls_efg_smoke
+         COMMAND xefg_bench_mls_efg "--benchmark_filter=BM_MlsEvaluate2D/|cells:50/asm_threads:1$"
+                 --benchmark_min_time=0.01)
+set_tests_properties(bench.mls_efg_smoke PROPERTIES LABELS bench TIMEOUT 120
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
