@@ -65,7 +65,8 @@ struct Row {
 std::vector<double> observed_rates(const std::vector<double>& h, const std::vector<double>& e) {
   std::vector<double> r;
   for (std::size_t i = 0; i + 1 < std::min(h.size(), e.size()); ++i)
-    r.push_back(std::log(e[i] / e[i + 1]) / std::log(h[i] / h[i + 1]));
+    // No refinement between the levels (e.g. a distortion sweep): no rate.
+    r.push_back(h[i] == h[i + 1] ? std::nan("") : std::log(e[i] / e[i + 1]) / std::log(h[i] / h[i + 1]));
   return r;
 }
 
