@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -106,6 +107,9 @@ int main(int argc, char** argv) {
         for (const double v : rate.rates) std::cout << " " << std::fixed << std::setprecision(2) << v;
         std::cout << "\n";
       }
+      for (const auto& [label, t] : r.time_to_target)
+        std::cout << "  time to target  " << std::left << std::setw(16) << label
+                  << (std::isnan(t) ? std::string("not reached") : std::to_string(t) + " s") << "\n";
       std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, "
                 << r.n_failed << " failed)\n";
       return r.n_failed == 0 ? 0 : 1;

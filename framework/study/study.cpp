@@ -47,6 +47,8 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std
 struct Variant {
   std::string label;
   std::vector<std::string> overrides;
+  std::vector<std::pair<std::string, std::vector<std::string>>> levels;
+  std::size_t n_levels = 1;
 };
 
 struct Row {
@@ -81,11 +83,11 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
                       bool show_progress) {
   const SceneSource study = parse_scene_file(study_file);
   const auto& t = study.table;
-  static const char* known[] = {"scene", "title", "y", "x_extra", "levels", "variant"};
+  static const char* known[] = {"scene", "title", "y", "x_extra", "levels", "variant", "target"};
   for (const auto& [key, node] : t) {
     bool ok = false;
     for (const char* k : known) ok = ok || key.str() == k;
-    if (!ok) throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in a study; known: scene, title, y, x_extra, levels, variant");
+    if (!ok) throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in a study; known: scene, title, y, x_extra, levels, variant, target");
   }
   const auto scene_name = t["scene"].value<std::string>();
   if (!scene_name) throw InputError(study_file.string() + ": missing required key 'scene' (base scene, relative to the study file)");
@@ -99,23 +101,31 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   }
   const std::string x_extra = t["x_extra"].value_or(std::string{});
 
-  // Levels: zipped lists.
-  std::vector<std::pair<std::string, std::vector<std::string>>> level_keys;
-  std::size_t n_levels = 1;
-  if (const auto* levels = t["levels"].as_table()) {
-    n_levels = 0;
-    for (const auto& [key, node] : *levels) {
+  // Levels: zipped lists, global or per variant (a variant's own [variant.levels] replaces
+  // the global table, so cheap and expensive methods can sweep different resolutions).
+  using Levels = std::vector<std::pair<std::string, std::vector<std::string>>>;
+  auto read_levels = [&](const toml::table& levels, const std::string& prefix, std::size_t& n) {
+    Levels out;
+    n = 0;
+    for (const auto& [key, node] : levels) {
       const auto* arr = node.as_array();
-      if (!arr || arr->empty()) throw InputError(at(study_file, node) + "levels." + std::string(key.str()) + " must be a non-empty array");
-      if (n_levels && arr->size() != n_levels)
-        throw InputError(at(study_file, node) + "levels." + std::string(key.str()) + " has " + std::to_string(arr->size()) +
-                         " values, the other level keys " + std::to_string(n_levels) + " (levels are zipped)");
-      n_levels = arr->size();
+      const std::string name = prefix + std::string(key.str());
+      if (!arr || arr->empty()) throw InputError(at(study_file, node) + name + " must be a non-empty array");
+      if (n && arr->size() != n)
+        throw InputError(at(study_file, node) + name + " has " + std::to_string(arr->size()) + " values, the other level keys " +
+                         std::to_string(n) + " (levels are zipped)");
+      n = arr->size();
       std::vector<std::string> values;
       for (const auto& v : *arr) values.push_back(toml_text(v));
-      level_keys.emplace_back(std::string(key.str()), std::move(values));
+      out.emplace_back(std::string(key.str()), std::move(values));
     }
-  }
+    return out;
+  };
+  Levels global_levels;
+  std::size_t global_n = 1;
+  if (const auto* levels = t["levels"].as_table()) global_levels = read_levels(*levels, "levels.", global_n);
+  // Target accuracy: report each variant's interpolated cost to reach it.
+  const double target = t["target"].value_or(0.0);
   std::vector<Variant> variants;
   if (const auto* arr = t["variant"].as_array()) {
     for (const auto& v : *arr) {
@@ -125,23 +135,30 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       var.label = (*vt)["label"].value_or(std::string("variant") + std::to_string(variants.size()));
       if (const auto* set = (*vt)["set"].as_array())
         for (const auto& s : *set) var.overrides.push_back(s.value_or(std::string{}));
+      if (const auto* own = (*vt)["levels"].as_table()) {
+        var.levels = read_levels(*own, "variant." + var.label + ".levels.", var.n_levels);
+      } else {
+        var.levels = global_levels;
+        var.n_levels = global_n;
+      }
       variants.push_back(std::move(var));
     }
   }
-  if (variants.empty()) variants.push_back({"base", {}});
+  if (variants.empty()) variants.push_back({"base", {}, global_levels, global_n});
 
   std::filesystem::create_directories(out_dir);
   std::vector<Row> rows;
   StudyResult result;
-  const int total = static_cast<int>(variants.size() * n_levels);
+  int total = 0;
+  for (const auto& var : variants) total += static_cast<int>(var.n_levels);
   Stopwatch clock;
   for (const auto& var : variants) {
-    for (std::size_t level = 0; level < n_levels; ++level) {
+    for (std::size_t level = 0; level < var.n_levels; ++level) {
       SceneSource scene = parse_scene_file(base_scene);
       for (const auto& o : extra_overrides) apply_override(scene, o);
       for (const auto& o : var.overrides) apply_override(scene, o);
       Row row{var.label, "ok", "", static_cast<int>(level), {}};
-      for (const auto& [key, values] : level_keys) {
+      for (const auto& [key, values] : var.levels) {
         apply_override(scene, key + "=" + values[level]);
         row.values.emplace_back("level." + key, std::atof(values[level].c_str()));
       }
@@ -185,7 +202,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   // ParaView steps through the refinements (or distortions) of one method.
   for (const auto& var : variants) {
     PvdSeries series(out_dir / (var.label + ".pvd"));
-    for (std::size_t level = 0; level < n_levels; ++level) {
+    for (std::size_t level = 0; level < var.n_levels; ++level) {
       const auto dir = out_dir / "runs" / (var.label + "-" + std::to_string(level));
       if (!std::filesystem::is_directory(dir)) continue;
       for (const auto& f : std::filesystem::directory_iterator(dir))
@@ -210,6 +227,28 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       rates_json[var.label][y] = sr.rates;
       result.rates.push_back(std::move(sr));
     }
+  // Cost to reach the target error, log-log interpolated between the bracketing levels.
+  if (target > 0.0 && !y_keys.empty()) {
+    for (const auto& var : variants) {
+      std::vector<std::pair<double, double>> pts;  // (time, error) in level order
+      for (const auto& r : rows)
+        if (r.variant == var.label && r.status == "ok") pts.emplace_back(r.get("timings.total_s"), r.get(y_keys[0]));
+      double t_target = std::nan("");
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const auto [t0, e0] = pts[i];
+        const auto [t1, e1] = pts[i + 1];
+        if (e0 >= target && e1 <= target && e0 > e1) {
+          const double f = std::log(e0 / target) / std::log(e0 / e1);
+          t_target = std::exp(std::log(t0) + f * (std::log(t1) - std::log(t0)));
+          break;
+        }
+      }
+      if (!pts.empty() && pts.front().second <= target) t_target = pts.front().first;
+      rates_json[var.label]["time_to_target_s"] = std::isnan(t_target) ? nlohmann::json() : nlohmann::json(t_target);
+      result.time_to_target.emplace_back(var.label, t_target);
+    }
+    rates_json["target"] = {{"quantity", y_keys[0]}, {"value", target}};
+  }
   write_json(out_dir / "rates.json", rates_json);
 
   // Chart: matplotlib through the plot script; a missing matplotlib is reported, the data stay.

@@ -10,9 +10,12 @@
 //   x_extra = "mesh.perturbation"     optional: also chart error against this level key
 //   [levels]                          zipped lists: level i sets each key to its i-th value
 //   "mesh.nx" = [8, 16, 32]
+//   target = 0.01                     optional: report each variant's total time to reach
+//                                     this value of the first y quantity (interpolated)
 //   [[variant]]                       one line per variant in the chart
 //   label = "Q4"
 //   set = ["method.type=\"fem-q4\""]  --set style overrides
+//   [variant.levels]                  optional: this variant's own levels (replaces [levels])
 #pragma once
 
 #include <filesystem>
@@ -32,6 +35,7 @@ struct StudyRates {
 struct StudyResult {
   std::filesystem::path csv, chart;
   std::vector<StudyRates> rates;
+  std::vector<std::pair<std::string, double>> time_to_target;  ///< NaN when not reached
   int n_runs = 0, n_failed = 0;
 };
 
