@@ -103,12 +103,12 @@ int main(int argc, char** argv) {
       const auto r = xefg::run_study(registries, study_file, study_out, study_overrides, tty);
       std::cout << "rates (successive refinements, in h):\n";
       for (const auto& rate : r.rates) {
-        std::cout << "  " << std::left << std::setw(16) << rate.variant << std::setw(20) << rate.quantity;
+        std::cout << "  " << std::left << std::setw(20) << rate.variant << " " << std::setw(20) << rate.quantity;
         for (const double v : rate.rates) std::cout << " " << std::fixed << std::setprecision(2) << v;
         std::cout << "\n";
       }
       for (const auto& [label, t] : r.time_to_target)
-        std::cout << "  time to target  " << std::left << std::setw(16) << label
+        std::cout << "  time to target  " << std::left << std::setw(20) << label << " "
                   << (std::isnan(t) ? std::string("not reached") : std::to_string(t) + " s") << "\n";
       std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, "
                 << r.n_failed << " failed)\n";

@@ -14,7 +14,8 @@ BcMethod parse_bc_method(const std::string& name) {
   if (name == "penalty") return BcMethod::Penalty;
   if (name == "nitsche") return BcMethod::Nitsche;
   if (name == "lagrange") return BcMethod::Lagrange;
-  throw InputError("unknown essential-BC method '" + name + "'; known: direct, lagrange, nitsche, penalty");
+  if (name == "transformation") return BcMethod::Transformation;
+  throw InputError("unknown essential-BC method '" + name + "'; known: direct, lagrange, nitsche, penalty, transformation");
 }
 
 std::string to_string(BcMethod method) {
@@ -23,24 +24,17 @@ std::string to_string(BcMethod method) {
     case BcMethod::Penalty: return "penalty";
     case BcMethod::Nitsche: return "nitsche";
     case BcMethod::Lagrange: return "lagrange";
+    case BcMethod::Transformation: return "transformation";
   }
   return "?";
 }
 
 namespace {
 
+// Fixed dofs and their values from nodal conditions (basis index = mesh node index).
 template <int dim>
-void impose_direct(const std::vector<DirichletCondition<dim>>& conditions, const Mesh<dim>& mesh,
-                   const Assembler<dim>& assembler, LinearSystem& sys) {
-  const Approximation<dim>& approx = assembler.approximation();
-  if (!approx.is_interpolating())
-    throw InputError("essential BC method 'direct' needs an interpolating basis, but '" + approx.name() +
-                     "' is not; use lagrange, penalty or nitsche");
-  if (approx.n_basis() != mesh.n_nodes())
-    throw InputError("essential BC method 'direct': the boundary mesh is not the approximation's mesh");
-  const DofMap& dofs = assembler.dofs();
-  std::vector<double> value(static_cast<std::size_t>(sys.K.rows()), 0.0);
-  std::vector<char> fixed(static_cast<std::size_t>(sys.K.rows()), 0);
+void collect_nodal_constraints(const std::vector<DirichletCondition<dim>>& conditions, const Mesh<dim>& mesh,
+                               const DofMap& dofs, std::vector<char>& fixed, std::vector<double>& value) {
   for (const auto& c : conditions)
     for (const Index node : mesh.boundary_nodes(c.boundary)) {
       const Vec<dim> g = c.value(mesh.nodes[static_cast<std::size_t>(node)]);
@@ -51,11 +45,15 @@ void impose_direct(const std::vector<DirichletCondition<dim>>& conditions, const
           value[d] = g[k];
         }
     }
+}
+
+// Symmetric elimination: f −= K(:, c) g_c, rows and columns of fixed dofs zeroed, K_dd = s,
+// f_d = s g_d with s the mean |diagonal| (keeps K SPD and well scaled).
+void eliminate(const std::vector<char>& fixed, const std::vector<double>& value, LinearSystem& sys) {
   double scale = 0.0;
   for (Index j = 0; j < sys.K.rows(); ++j) scale += std::abs(sys.K.coeff(j, j));
   scale /= static_cast<double>(std::max<Index>(1, sys.K.rows()));
-  // f -= K(:, c) g_c for the free rows, then zero rows and columns of the fixed dofs.
-  Vector g = Eigen::Map<const Vector>(value.data(), static_cast<Index>(value.size()));
+  const Vector g = Eigen::Map<const Vector>(value.data(), static_cast<Index>(value.size()));
   sys.f -= sys.K * g;
   for (Index j = 0; j < sys.K.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(sys.K, j); it; ++it)
@@ -63,6 +61,92 @@ void impose_direct(const std::vector<DirichletCondition<dim>>& conditions, const
         it.valueRef() = (it.row() == j) ? scale : 0.0;
   for (std::size_t d = 0; d < fixed.size(); ++d)
     if (fixed[d]) sys.f[static_cast<Index>(d)] = scale * value[d];
+}
+
+template <int dim>
+void impose_direct(const std::vector<DirichletCondition<dim>>& conditions, const Mesh<dim>& mesh,
+                   const Assembler<dim>& assembler, LinearSystem& sys) {
+  const Approximation<dim>& approx = assembler.approximation();
+  if (!approx.is_interpolating())
+    throw InputError("essential BC method 'direct' needs an interpolating basis, but '" + approx.name() +
+                     "' is not; use lagrange, penalty, nitsche or transformation");
+  if (approx.n_basis() != mesh.n_nodes())
+    throw InputError("essential BC method 'direct': the boundary mesh is not the approximation's mesh");
+  std::vector<double> value(static_cast<std::size_t>(sys.K.rows()), 0.0);
+  std::vector<char> fixed(static_cast<std::size_t>(sys.K.rows()), 0);
+  collect_nodal_constraints(conditions, mesh, assembler.dofs(), fixed, value);
+  eliminate(fixed, value, sys);
+}
+
+// Boundary transformation (LS-DYNA's IEBT = 1 restricted to the constrained nodes B; Chen &
+// Wang 2000): the unknowns of the nodes in B become nodal values û_J = u(x_J) =
+// Σ_I φ_I(x_J) u_I, i.e. u_B = Λ_BB⁻¹ (û_B − Λ_BO u_O). With u = T v, the system becomes
+// Tᵀ K T v = Tᵀ f and the conditions are imposed directly on û_J. Afterwards u = T v.
+template <int dim>
+void impose_transformation(const std::vector<DirichletCondition<dim>>& conditions, const Mesh<dim>& mesh,
+                           const Assembler<dim>& assembler, LinearSystem& sys) {
+  const Approximation<dim>& approx = assembler.approximation();
+  const DofMap& dofs = assembler.dofs();
+  if (approx.n_basis() != mesh.n_nodes())
+    throw InputError("essential BC method 'transformation' needs the approximation's nodes to be the mesh nodes");
+  std::vector<Index> B;
+  for (const auto& c : conditions) {
+    const auto nodes = mesh.boundary_nodes(c.boundary);
+    B.insert(B.end(), nodes.begin(), nodes.end());
+  }
+  std::sort(B.begin(), B.end());
+  B.erase(std::unique(B.begin(), B.end()), B.end());
+  const auto nb = static_cast<Index>(B.size());
+  std::vector<Index> pos(static_cast<std::size_t>(approx.n_basis()), -1);
+  for (Index j = 0; j < nb; ++j) pos[static_cast<std::size_t>(B[static_cast<std::size_t>(j)])] = j;
+  Matrix lbb = Matrix::Zero(nb, nb);
+  std::vector<std::pair<Index, std::pair<Index, double>>> lbo;  // (j, (K ∉ B, φ_K(x_J)))
+  ShapeSet<dim> s;
+  for (Index j = 0; j < nb; ++j) {
+    approx.evaluate(mesh.nodes[static_cast<std::size_t>(B[static_cast<std::size_t>(j)])], {}, s);
+    for (std::size_t k = 0; k < s.ids.size(); ++k) {
+      const Index p = pos[static_cast<std::size_t>(s.ids[k])];
+      if (p >= 0) {
+        lbb(j, p) = s.values[k];
+      } else {
+        lbo.push_back({j, {s.ids[k], s.values[k]}});
+      }
+    }
+  }
+  const Eigen::FullPivLU<Matrix> lu(lbb);
+  if (lu.rank() < nb || lu.rcond() < 1e-12)
+    throw NumericalError("essential BC method 'transformation': the boundary nodes' shape-function matrix is singular "
+                         "(rcond " + std::to_string(lu.rcond()) + "); increase the dilation or use lagrange/nitsche");
+  const Matrix M = lu.inverse();
+  // C = −M Λ_BO, column per distinct outside node.
+  std::map<Index, Vector> c_cols;
+  for (const auto& [j, kv] : lbo) {
+    auto [it, inserted] = c_cols.try_emplace(kv.first, Vector::Zero(nb));
+    it->second -= M.col(j) * kv.second;
+  }
+  std::vector<Eigen::Triplet<double, Index>> t;
+  const int nc = dofs.n_components();
+  for (Index I = 0; I < approx.n_basis(); ++I)
+    if (pos[static_cast<std::size_t>(I)] < 0)
+      for (int k = 0; k < nc; ++k) t.emplace_back(dofs.dof(I, k), dofs.dof(I, k), 1.0);
+  for (Index i = 0; i < nb; ++i)
+    for (int k = 0; k < nc; ++k) {
+      const Index row = dofs.dof(B[static_cast<std::size_t>(i)], k);
+      for (Index j = 0; j < nb; ++j)
+        if (M(i, j) != 0.0) t.emplace_back(row, dofs.dof(B[static_cast<std::size_t>(j)], k), M(i, j));
+      for (const auto& [K, col] : c_cols)
+        if (col[i] != 0.0) t.emplace_back(row, dofs.dof(K, k), col[i]);
+    }
+  SparseMatrix T(sys.K.rows(), sys.K.cols());
+  T.setFromTriplets(t.begin(), t.end());
+  SparseMatrix Kt = SparseMatrix(T.transpose()) * sys.K * T;
+  sys.K = std::move(Kt);
+  sys.f = T.transpose() * sys.f;
+  sys.transform = std::move(T);
+  std::vector<double> value(static_cast<std::size_t>(sys.K.rows()), 0.0);
+  std::vector<char> fixed(static_cast<std::size_t>(sys.K.rows()), 0);
+  collect_nodal_constraints(conditions, mesh, dofs, fixed, value);
+  eliminate(fixed, value, sys);
 }
 
 template <int dim>
@@ -157,6 +241,7 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
   system.n_field_dofs = assembler.dofs().n_field_dofs();
   switch (options.method) {
     case BcMethod::Direct: impose_direct(conditions, boundary_mesh, assembler, system); return;
+    case BcMethod::Transformation: impose_transformation(conditions, boundary_mesh, assembler, system); return;
     case BcMethod::Lagrange: impose_lagrange(conditions, options, model, boundary_mesh, assembler, system); return;
     case BcMethod::Penalty:
     case BcMethod::Nitsche: {

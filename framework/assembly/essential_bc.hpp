@@ -6,6 +6,8 @@
 //   nitsche   symmetric Nitsche (boundary_terms.hpp)
 //   lagrange  multipliers λ on the boundary facets' own Lagrange basis (the trace space of
 //             the facet mesh): [K Gᵀ; G 0] [u; λ] = [f; q], G_kb = ∫ ψ_k φ_b, q_k = ∫ ψ_k g
+//   transformation  (meshfree) the constrained nodes' unknowns become nodal values, then
+//             direct; LinearSystem::transform maps the solved unknowns back (u = T v)
 // Symmetry planes are the special case g = 0 on the normal component.
 #pragma once
 
@@ -19,7 +21,7 @@
 
 namespace xefg {
 
-enum class BcMethod { Direct, Penalty, Nitsche, Lagrange };
+enum class BcMethod { Direct, Penalty, Nitsche, Lagrange, Transformation };
 BcMethod parse_bc_method(const std::string& name);
 std::string to_string(BcMethod method);
 
@@ -42,6 +44,7 @@ struct LinearSystem {
   SparseMatrix K;
   Vector f;
   bool positive_definite = true;  ///< false once multipliers are appended
+  SparseMatrix transform;         ///< non-empty: field unknowns u = transform · v (solved v)
   Index n_field_dofs = 0;
 };
 

@@ -65,6 +65,7 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   out.n_dofs = sys.K.rows();
   out.nnz = sys.K.nonZeros();
   out.u = x.head(dofs.n_field_dofs());
+  if (sys.transform.rows() > 0) out.u = sys.transform * out.u;
   if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
   out.external_work = loads.dot(out.u);
   return out;

@@ -37,7 +37,7 @@ TEST(CantileverEfg, EnergyRateBetween20x8And40x16) {
 }
 
 TEST(CantileverEfg, EveryWeakBcMethodIsAccurateAt20x8) {
-  for (const BcMethod m : {BcMethod::Lagrange, BcMethod::Penalty, BcMethod::Nitsche})
+  for (const BcMethod m : {BcMethod::Lagrange, BcMethod::Penalty, BcMethod::Nitsche, BcMethod::Transformation})
     EXPECT_LT(std::abs(1.0 - run_efg(20, 8, m).tip_deflection_ratio), 1e-2) << to_string(m);
 }
 
