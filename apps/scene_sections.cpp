@@ -31,6 +31,12 @@ Schema output_schema() {
   return s;
 }
 
+void add_run_sections(Schema& s, const Registries& r) {
+  s.add_section("bc", bc_schema(r), "essential boundary conditions");
+  s.add_section("solver", solver_schema(r), "linear solver");
+  s.add_section("output", output_schema(), "output");
+}
+
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method) {
   s.add_selector_section("method", "type", r.methods.alternatives(), "discretisation method")
       .default_selection(default_method);

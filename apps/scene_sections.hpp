@@ -11,6 +11,8 @@ Schema material_schema(double default_E, double default_nu);
 Schema bc_schema(const Registries& r);
 Schema solver_schema(const Registries& r);
 Schema output_schema();
+/// Adds the [bc], [solver] and [output] sections every elasticity app shares.
+void add_run_sections(Schema& s, const Registries& r);
 /// Adds the method selector section ([method] type = "fem-q4", ...).
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method);
 

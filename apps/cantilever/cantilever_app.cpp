@@ -33,9 +33,7 @@ Schema cantilever_schema(const Registries& r) {
   mesh.add_int("seed", 1, "random seed of the perturbation").at_least(0);
   mesh.add_int("error_gauss_points", 5, "Gauss points per direction for the error norms").range(1, 12);
   s.add_section("mesh", mesh, "discretisation");
-  s.add_section("bc", bc_schema(r), "essential boundary conditions");
-  s.add_section("solver", solver_schema(r), "linear solver");
-  s.add_section("output", output_schema(), "output");
+  add_run_sections(s, r);
   return s;
 }
 

@@ -26,9 +26,7 @@ void register_plate_hole(Registries& r) {
   mesh.add_double("hole_size_ratio", 0.25, "edge length at the hole / size", "1").range_exclusive_min(0.0, 1.0);
   mesh.add_int("error_degree", 8, "Gauss degree of the error norms on triangles").range(1, 20);
   s.add_section("mesh", mesh, "discretisation");
-  s.add_section("bc", bc_schema(r), "essential boundary conditions (symmetry)");
-  s.add_section("solver", solver_schema(r), "linear solver");
-  s.add_section("output", output_schema(), "output");
+  add_run_sections(s, r);
   r.apps.add("plate-hole", "Kirsch plate with a circular hole (exact solution)", std::move(s),
              [&r](const Parameters& p, const RunContext& c) {
                PlateHoleOptions o;

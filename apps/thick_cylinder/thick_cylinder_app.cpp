@@ -22,9 +22,7 @@ void register_thick_cylinder(Registries& r) {
   mesh.add_int("nr", 16, "cells across the wall").range(1, 100000);
   mesh.add_int("nz", 4, "cells along the axis").range(1, 100000);
   s.add_section("mesh", mesh, "discretisation");
-  s.add_section("bc", bc_schema(r), "essential boundary conditions");
-  s.add_section("solver", solver_schema(r), "linear solver");
-  s.add_section("output", output_schema(), "output");
+  add_run_sections(s, r);
   r.apps.add("thick-cylinder", "Lame thick cylinder under internal pressure (axisymmetric)", std::move(s),
              [](const Parameters& p, const RunContext& c) {
                ThickCylinderOptions o;

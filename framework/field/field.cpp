@@ -25,22 +25,25 @@ void Field<dim>::evaluate(const ShapeSet<dim>& s, Vec<dim>& u, Mat<dim>& grad) c
 }
 
 template <int dim>
-Vec<dim> Field<dim>::value(const Vec<dim>& x, const PointHint<dim>& hint) const {
+void Field<dim>::evaluate_at(const Vec<dim>& x, const PointHint<dim>& hint, Vec<dim>& u, Mat<dim>& grad) const {
   thread_local ShapeSet<dim> s;
   approximation_.evaluate(x, hint, s);
+  evaluate(s, u, grad);
+}
+
+template <int dim>
+Vec<dim> Field<dim>::value(const Vec<dim>& x, const PointHint<dim>& hint) const {
   Vec<dim> u;
   Mat<dim> g;
-  evaluate(s, u, g);
+  evaluate_at(x, hint, u, g);
   return u;
 }
 
 template <int dim>
 Mat<dim> Field<dim>::gradient(const Vec<dim>& x, const PointHint<dim>& hint) const {
-  thread_local ShapeSet<dim> s;
-  approximation_.evaluate(x, hint, s);
   Vec<dim> u;
   Mat<dim> g;
-  evaluate(s, u, g);
+  evaluate_at(x, hint, u, g);
   return g;
 }
 

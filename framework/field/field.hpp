@@ -19,6 +19,8 @@ class Field {
   [[nodiscard]] Mat<dim> gradient(const Vec<dim>& x, const PointHint<dim>& hint = {}) const;
   /// Value and gradient from already evaluated shape data at a point.
   void evaluate(const ShapeSet<dim>& shapes, Vec<dim>& u, Mat<dim>& grad) const;
+  /// Value and gradient at a point.
+  void evaluate_at(const Vec<dim>& x, const PointHint<dim>& hint, Vec<dim>& u, Mat<dim>& grad) const;
 
   [[nodiscard]] const Approximation<dim>& approximation() const { return approximation_; }
   [[nodiscard]] const DofMap& dofs() const { return dofs_; }

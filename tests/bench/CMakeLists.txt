@@ -22,7 +22,7 @@ target_link_libraries(xefg_bench_mls_efg PRIVATE xefg_meshfree benchmark::benchm
 # Smoke test: the 2D MLS evaluation and the n = 50, 1-thread assembly pair, minimal run time;
 # fails only if the program errors (including the MLS reproduction check).
 add_test(NAME bench.mls_efg_smoke
-         COMMAND xefg_bench_mls_efg "--benchmark_filter=BM_MlsEvaluate2D/|cells:50/asm_threads:1$"
+         COMMAND xefg_bench_mls_efg "--benchmark_filter=BM_MlsEvaluate2D/|cells:50/asm_threads:1/(gauss:4/)?manual_time"
                  --benchmark_min_time=0.01)
 set_tests_properties(bench.mls_efg_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")

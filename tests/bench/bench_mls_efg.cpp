@@ -7,9 +7,10 @@
 //                                              [0,1]², at the 4 × 4 Gauss points of every cell
 //   BM_MlsEvaluate3D/cells:20/ppd:{2,3}        the same in 3D, 20³ H8 cells, 2³ or 3³ points/cell
 //   BM_MlsEvaluate2DQuadratic/cells:100/ppd:4  quadratic basis, dilation 3 (reference)
-//   BM_EfgAssembly/cells:n/asm_threads:t       Assembler<2>::add of LinearElasticity<2> (plane
-//                                              stress): MLS on the nodes of an n × n Q4 grid,
-//                                              4 × 4 Gauss on its cells, t assembly threads
+//   BM_EfgAssembly/cells:n/asm_threads:t/gauss:g   Assembler<2>::add of LinearElasticity<2>
+//                                              (plane stress): MLS on the nodes of an n × n Q4
+//                                              grid, g × g Gauss on its cells (g = 4; g = 2 as a
+//                                              reference), t assembly threads
 //   BM_Q4AssemblySameNodes/cells:n/asm_threads:t   Q4 FEM, 2 × 2 Gauss, same grid
 //
 // MLS evaluation runs on one thread; points are precomputed (MeshGauss::cell_points) and
@@ -29,7 +30,7 @@
 // Note: Assembler::add runs serially when the scheme has < 4000 cells, so n = 50 (2500 cells)
 // runs on one thread whatever asm_threads says.
 //
-// Smoke filter (CTest): --benchmark_filter='BM_MlsEvaluate2D/|cells:50/asm_threads:1$'
+// Smoke filter (CTest): --benchmark_filter='BM_MlsEvaluate2D/|cells:50/asm_threads:1/(gauss:4/)?manual_time'
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -160,13 +161,15 @@ void BM_MlsEvaluate2DQuadratic(benchmark::State& state) { mls_evaluate<2>(state,
 // Assembly: EFG (MLS, 4 × 4 Gauss) vs Q4 FEM (2 × 2 Gauss) on the same n × n grid
 
 struct EfgProblem {
-  explicit EfgProblem(int n_cells)
+  EfgProblem(int n_cells, int gauss)
       : n(n_cells),
+        ppd(gauss),
         mesh(box_mesh<2>(n_cells)),
         mls(Mls<2>::on_mesh_nodes(mesh, mls_options(1, 2.0))),
         dofs(mls->n_basis(), 2),
-        domain(MeshGauss<2>::with_points_per_direction(mesh, 4)) {}
+        domain(MeshGauss<2>::with_points_per_direction(mesh, gauss)) {}
   int n;
+  int ppd;
   Mesh<2> mesh;
   std::unique_ptr<Mls<2>> mls;
   DofMap dofs;
@@ -175,26 +178,28 @@ struct EfgProblem {
 };
 
 struct Q4Problem {
-  explicit Q4Problem(int n_cells)
+  Q4Problem(int n_cells, int gauss)
       : n(n_cells),
+        ppd(gauss),
         mesh(box_mesh<2>(n_cells)),
         fe(mesh),
         dofs(fe.n_basis(), 2),
-        domain(MeshGauss<2>::with_points_per_direction(mesh, 2)) {}
+        domain(MeshGauss<2>::with_points_per_direction(mesh, gauss)) {}
   int n;
+  int ppd;
   Mesh<2> mesh;
   LagrangeFE<2> fe;
   DofMap dofs;
   MeshGauss<2> domain;
 };
 
-/// One problem per kind in memory; a new size releases the previous one first.
+/// One problem per kind in memory; a new size or rule releases the previous one first.
 template <class P>
-P& problem_for(int n) {
+P& problem_for(int n, int ppd) {
   static std::unique_ptr<P> current;
-  if (!current || current->n != n) {
+  if (!current || current->n != n || current->ppd != ppd) {
     current.reset();
-    current = std::make_unique<P>(n);
+    current = std::make_unique<P>(n, ppd);
   }
   return *current;
 }
@@ -237,19 +242,20 @@ void assembly_counters(benchmark::State& state, const Assembly& a, const DofMap&
 void BM_EfgAssembly(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
+  const int gauss = static_cast<int>(state.range(2));
   const LinearElasticity<2> elasticity(kModel, material());
 
   // Q4 reference on the same grid and thread count, before the timed loop.
   double q4_s = 0.0;
   {
-    Q4Problem& q = problem_for<Q4Problem>(n);
+    Q4Problem& q = problem_for<Q4Problem>(n, 2);
     Assembly qa(q.fe, q.dofs, q.domain, threads);
     qa.run(elasticity);  // warm-up
     for (int r = 0; r < kQ4Reps; ++r) q4_s += qa.run(elasticity);
     q4_s /= kQ4Reps;
   }
 
-  EfgProblem& p = problem_for<EfgProblem>(n);
+  EfgProblem& p = problem_for<EfgProblem>(n, gauss);
   if (p.mls_eval_s < 0.0) {
     const std::vector<Vec<2>> xs = scheme_points(p.domain);
     ShapeSet<2> shapes;
@@ -268,7 +274,8 @@ void BM_EfgAssembly(benchmark::State& state) {
     total += s;
   }
   const double efg_s = total / static_cast<double>(state.iterations());
-  assembly_counters(state, a, p.dofs, n, threads, "EFG (MLS linear, dilation 2, 4x4 Gauss)");
+  const std::string rule = std::to_string(gauss) + "x" + std::to_string(gauss) + " Gauss";
+  assembly_counters(state, a, p.dofs, n, threads, ("EFG (MLS linear, dilation 2, " + rule + ")").c_str());
   state.counters["efg_ms"] = 1e3 * efg_s;
   state.counters["q4_ms"] = 1e3 * q4_s;
   state.counters["efg_over_q4"] = efg_s / q4_s;
@@ -289,7 +296,7 @@ void BM_Q4AssemblySameNodes(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   const LinearElasticity<2> elasticity(kModel, material());
-  Q4Problem& q = problem_for<Q4Problem>(n);
+  Q4Problem& q = problem_for<Q4Problem>(n, 2);
   Assembly a(q.fe, q.dofs, q.domain, threads);
   double total = 0.0;
   for (auto _ : state) {
@@ -316,12 +323,13 @@ void register_all() {
       ->Args({100, 4})
       ->Unit(benchmark::kMillisecond);
   // Size-major so that one EFG and one Q4 problem are in memory at a time. The large size uses
-  // fixed iteration counts (an EFG add at n = 200 takes seconds).
+  // fixed iteration counts (an EFG add at n = 200 takes about a second). gauss:4 is the case
+  // asked for; gauss:2 (1 thread) is a reference showing what the quadrature density costs.
   for (const int n : {50, 200}) {
-    for (const int t : {1, 2}) {
+    for (const auto& [t, g] : {std::pair{1, 4}, std::pair{2, 4}, std::pair{1, 2}}) {
       auto* b = benchmark::RegisterBenchmark("BM_EfgAssembly", BM_EfgAssembly)
-                    ->ArgNames({"cells", "asm_threads"})
-                    ->Args({n, t})
+                    ->ArgNames({"cells", "asm_threads", "gauss"})
+                    ->Args({n, t, g})
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
       if (n >= 200) b->Iterations(3);
