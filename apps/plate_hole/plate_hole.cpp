@@ -36,7 +36,10 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
   const Mesh<2> mesh = mesh_polygon(d, mo);
   const auto approximation = o.method.make_2d(mesh);
   const DofMap dofs(approximation->n_basis(), 2);
-  const auto domain = MeshGauss<2>::with_points_per_direction(mesh, o.method.gauss_points);
+  const std::unique_ptr<QuadratureScheme<2>> domain_scheme =
+      o.method.make_scheme_2d ? o.method.make_scheme_2d(mesh)
+                              : std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, o.method.gauss_points));
+  const QuadratureScheme<2>& domain = *domain_scheme;
   const KirschExact exact(a, o.remote_stress, o.material, o.model);
 
   ElasticityProblem<2> p;
@@ -70,6 +73,8 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
           {"method_options", o.method.options},
           {"model", to_string(o.model)},
           {"bc_method", to_string(o.bc.method)},
+          {"integration", domain.name()},
+          {"integration_cells", domain.n_cells()},
           {"nodes", mesh.n_nodes()},
           {"cells", mesh.n_cells()},
           {"h", h},

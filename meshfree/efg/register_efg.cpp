@@ -1,11 +1,12 @@
 #include "meshfree/register_meshfree.hpp"
 
 #include "framework/core/error.hpp"
+#include "meshfree/efg/background_grid.hpp"
 #include "meshfree/efg/nodal_integration.hpp"
 
 namespace xefg {
 
-MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& integration) {
+MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& integration, double background_size) {
   MethodInfo m;
   m.name = "efg";
   m.cell_type = CellType::Q4;
@@ -18,12 +19,28 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
     m.make_scheme_2d = [smoothed](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {
       return std::make_unique<NodalIntegration>(mesh.nodes, NodalIntegration::convex_domain_of(mesh), smoothed);
     };
+  } else if (integration == "background") {
+    m.make_scheme_2d = [gauss_points, background_size](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {
+      double h = background_size;
+      if (!(h > 0.0)) {  // default: the mean cell size of the mesh
+        double area = 0.0;
+        for (Index c = 0; c < mesh.n_cells(); ++c) {
+          const auto n = mesh.cell_nodes(c);
+          const Vec<2> a = mesh.nodes[static_cast<std::size_t>(n[0])], b = mesh.nodes[static_cast<std::size_t>(n[1])],
+                       d = mesh.nodes[static_cast<std::size_t>(n[2])];
+          area += std::abs((b - a)[0] * (d - a)[1] - (b - a)[1] * (d - a)[0]);
+        }
+        h = std::sqrt(area / static_cast<double>(mesh.n_cells()));
+      }
+      return std::make_unique<BackgroundGridIntegration>(mesh, h, 2 * gauss_points - 1);
+    };
   } else if (integration != "gauss") {
-    throw InputError("unknown EFG integration '" + integration + "'; known: gauss, nodal, scni");
+    throw InputError("unknown EFG integration '" + integration + "'; known: background, gauss, nodal, scni");
   }
   m.options = {{"basis_order", o.basis_order}, {"dilation", o.dilation}, {"kernel", to_string(o.kernel)},
                {"support", o.rectangular ? "rectangular" : "circular"}, {"gauss_points", gauss_points},
                {"integration", integration}};
+  if (integration == "background") m.options["background_size"] = background_size;
   return m;
 }
 
@@ -34,16 +51,20 @@ void register_meshfree(Registries& r) {
   s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
   s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});
   s.add_int("gauss_points", 4, "Gauss points per direction per background cell").range(1, 12);
-  s.add_string("integration", "gauss", "domain integration: Gauss on the node cells, stabilised conforming nodal "
+  s.add_string("integration", "gauss", "domain integration: Gauss on the node cells, Gauss on a background grid "
+               "(outside cells culled, cut cells clipped), stabilised conforming nodal "
                "integration (Chen et al. 2001), or direct nodal (unstable; kept to show the failure)")
-      .choices({"gauss", "scni", "nodal"});
+      .choices({"gauss", "background", "scni", "nodal"});
+  s.add_double("background_size", 0.0, "background-grid cell size (integration = background); 0: mean node-cell size", "m")
+      .non_negative();
   r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s), [](const Parameters& p) {
     MlsOptions o;
     o.basis_order = static_cast<int>(p.get_int("basis_order"));
     o.dilation = p.get_double("dilation");
     o.kernel = parse_kernel(p.get_string("kernel"));
     o.rectangular = p.get_string("support") == "rectangular";
-    return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"));
+    return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"),
+                      p.get_double("background_size"));
   });
 }
 

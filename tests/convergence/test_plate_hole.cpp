@@ -46,3 +46,18 @@ TEST(PlateHole, T6EnergyRateAndStressConcentration) {
 
 }  // namespace
 }  // namespace xefg::apps
+
+namespace xefg::apps {
+namespace {
+
+TEST(PlateHole, EfgOnACulledAndClippedBackgroundGrid) {
+  MlsOptions m;
+  MethodInfo method = efg_method(m, 4, "background", 0.2);
+  const auto r = run(method, 0.25, BcMethod::Nitsche);
+  EXPECT_EQ(r["integration"].get<std::string>(), "background-grid");
+  EXPECT_NEAR(r["stress_concentration_ratio"].get<double>(), 1.0, 0.02);
+  EXPECT_LT(r["errors"]["energy_rel"].get<double>(), 1e-2);
+}
+
+}  // namespace
+}  // namespace xefg::apps
