@@ -11,7 +11,6 @@ namespace {
 
 constexpr int max_basis = 10;
 using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_basis, 1>;
-using MomentMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_basis, max_basis>;
 
 int n_basis_terms(int dim, int order) {
   if (order == 1) return dim + 1;
@@ -53,6 +52,8 @@ Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const Ml
     if (!(r.minCoeff() > 0.0)) throw InputError("MLS: support radii must be > 0");
     max_radius = std::max(max_radius, r.maxCoeff());
   }
+  inv_radii_.reserve(radii_.size());
+  for (const auto& r : radii_) inv_radii_.push_back(r.cwiseInverse());
   search_ = std::make_unique<CellList<dim>>(nodes_, max_radius);
 }
 
@@ -74,15 +75,15 @@ std::unique_ptr<Mls<dim>> Mls<dim>::on_mesh_nodes(const Mesh<dim>& mesh, const M
 template <int dim>
 bool Mls<dim>::weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const {
   const Vec<dim> d = x - nodes_[static_cast<std::size_t>(I)];
-  const Vec<dim>& rho = radii_[static_cast<std::size_t>(I)];
+  const Vec<dim>& inv_rho = inv_radii_[static_cast<std::size_t>(I)];
   if (options_.rectangular) {
     double wk[dim], dwk[dim];
     for (int k = 0; k < dim; ++k) {
-      const double q = std::abs(d[k]) / rho[k];
+      const double q = std::abs(d[k]) * inv_rho[k];
       if (q >= 1.0) return false;
       const KernelValue v = kernel_value(options_.kernel, q);
       wk[k] = v.w;
-      dwk[k] = v.dw_dq * (d[k] >= 0.0 ? 1.0 : -1.0) / rho[k];
+      dwk[k] = v.dw_dq * (d[k] >= 0.0 ? 1.0 : -1.0) * inv_rho[k];
     }
     w = 1.0;
     for (int k = 0; k < dim; ++k) w *= wk[k];
@@ -94,7 +95,7 @@ bool Mls<dim>::weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const
     }
     return w > 0.0;
   }
-  const double r = rho.maxCoeff();
+  const double r = radii_[static_cast<std::size_t>(I)].maxCoeff();
   const double dist = d.norm();
   const double q = dist / r;
   if (q >= 1.0) return false;
@@ -115,72 +116,97 @@ void Mls<dim>::support(const Vec<dim>& x, const PointHint<dim>&, std::vector<Ind
 }
 
 template <int dim>
-void Mls<dim>::evaluate(const Vec<dim>& x, const PointHint<dim>&, ShapeSet<dim>& out) const {
+void Mls<dim>::fail(const Vec<dim>& x, const ShapeSet<dim>& out, const std::string& why) const {
+  double rmin = 1e300, rmax = 0.0;
+  for (const Index I : out.ids) {
+    rmin = std::min(rmin, radii_[static_cast<std::size_t>(I)].minCoeff());
+    rmax = std::max(rmax, radii_[static_cast<std::size_t>(I)].maxCoeff());
+  }
+  std::ostringstream os;
+  os << "MLS moment matrix is " << why << " at x = " << point_text<dim>(x) << ": " << out.size()
+     << " neighbour(s) for a " << (options_.basis_order == 1 ? "linear" : "quadratic") << " basis of " << basis_size_
+     << " terms";
+  if (out.size() > 0) os << ", support radii in [" << rmin << ", " << rmax << "]";
+  os << ". Increase the dilation (now " << options_.dilation << ") or add nodes near this point.";
+  throw NumericalError(os.str());
+}
+
+template <int dim>
+template <int M>
+void Mls<dim>::evaluate_fixed(const Vec<dim>& x, ShapeSet<dim>& out) const {
+  using P = Eigen::Matrix<double, M, 1>;
+  using A = Eigen::Matrix<double, M, M>;
+  struct Scratch {
+    std::vector<double> w;
+    std::vector<Vec<dim>> dw;
+    std::vector<P> p;
+  };
+  thread_local Scratch tls;
+  Scratch& sc = tls;  // one TLS look-up per call (the library is PIC)
   out.clear();
-  thread_local std::vector<double> w_list;
-  thread_local std::vector<Vec<dim>> dw_list;
-  thread_local std::vector<BasisVector> p_list;
-  w_list.clear();
-  dw_list.clear();
+  sc.w.clear();
+  sc.dw.clear();
   double w;
   Vec<dim> dw;
   double scale = 0.0;
   search_->for_each_candidate(x, [&](Index I) {
     if (!weight(I, x, w, dw)) return;
     out.ids.push_back(I);
-    w_list.push_back(w);
-    dw_list.push_back(dw);
+    sc.w.push_back(w);
+    sc.dw.push_back(dw);
     scale = std::max(scale, radii_[static_cast<std::size_t>(I)].maxCoeff());
   });
   const int n = out.size();
-  const int m = basis_size_;
-  auto fail = [&](const std::string& why) {
-    double rmin = 1e300, rmax = 0.0;
-    for (const Index I : out.ids) rmin = std::min(rmin, radii_[static_cast<std::size_t>(I)].minCoeff()), rmax = std::max(rmax, radii_[static_cast<std::size_t>(I)].maxCoeff());
-    std::ostringstream os;
-    os << "MLS moment matrix is " << why << " at x = " << point_text<dim>(x) << ": " << n << " neighbour(s) for a "
-       << (options_.basis_order == 1 ? "linear" : "quadratic") << " basis of " << m << " terms";
-    if (n > 0) os << ", support radii in [" << rmin << ", " << rmax << "]";
-    os << ". Increase the dilation (now " << options_.dilation << ") or add nodes near this point.";
-    throw NumericalError(os.str());
-  };
-  if (n < m) fail("singular");
-  // Basis shifted to x and scaled by the largest support radius there.
+  if (n < M) fail(x, out, "singular");
+  // Basis shifted to x and scaled by the largest support radius there; only the upper
+  // triangles of A and ∂A are accumulated (symmetric), then mirrored.
   const double inv_s = 1.0 / scale;
-  if (static_cast<int>(p_list.size()) < n) p_list.resize(static_cast<std::size_t>(n));
-  MomentMatrix A = MomentMatrix::Zero(m, m);
-  std::array<MomentMatrix, dim> dA;
-  for (auto& a : dA) a = MomentMatrix::Zero(m, m);
+  if (static_cast<int>(sc.p.size()) < n) sc.p.resize(static_cast<std::size_t>(n));
+  A a = A::Zero();
+  std::array<A, dim> da;
+  for (auto& m : da) m.setZero();
+  BasisVector tmp;
   for (int i = 0; i < n; ++i) {
-    BasisVector& p = p_list[static_cast<std::size_t>(i)];
-    basis<dim>((nodes_[static_cast<std::size_t>(out.ids[static_cast<std::size_t>(i)])] - x) * inv_s, options_.basis_order, p);
-    const MomentMatrix ppt = p * p.transpose();
-    A.noalias() += w_list[static_cast<std::size_t>(i)] * ppt;
-    for (int k = 0; k < dim; ++k) dA[k].noalias() += dw_list[static_cast<std::size_t>(i)][k] * ppt;
+    basis<dim>((nodes_[static_cast<std::size_t>(out.ids[static_cast<std::size_t>(i)])] - x) * inv_s, options_.basis_order, tmp);
+    P& p = sc.p[static_cast<std::size_t>(i)];
+    p = tmp;
+    const double wi = sc.w[static_cast<std::size_t>(i)];
+    const Vec<dim>& dwi = sc.dw[static_cast<std::size_t>(i)];
+    for (int c = 0; c < M; ++c)
+      for (int r = 0; r <= c; ++r) {
+        const double pp = p[r] * p[c];
+        a(r, c) += wi * pp;
+        for (int k = 0; k < dim; ++k) da[k](r, c) += dwi[k] * pp;
+      }
   }
-  const Eigen::LDLT<MomentMatrix> ldlt(A);
+  a.template triangularView<Eigen::StrictlyLower>() = a.transpose();
+  for (auto& m : da) m.template triangularView<Eigen::StrictlyLower>() = m.transpose();
+  const Eigen::LDLT<A> ldlt(a);
   const auto& d = ldlt.vectorD();
   const double dmax = d.cwiseAbs().maxCoeff(), dmin = d.minCoeff();
-  if (ldlt.info() != Eigen::Success || !(dmin > options_.min_rcond * dmax)) fail("singular or ill-conditioned");
+  if (ldlt.info() != Eigen::Success || !(dmin > options_.min_rcond * dmax)) fail(x, out, "singular or ill-conditioned");
   // p(x) in shifted coordinates is p(0) = e_0; ∂p/∂x_k = e_{1+k} / s.
-  BasisVector p0 = BasisVector::Zero(m);
-  p0[0] = 1.0;
-  const BasisVector gamma = ldlt.solve(p0);
-  std::array<BasisVector, dim> dgamma;
-  for (int k = 0; k < dim; ++k) {
-    BasisVector dp = BasisVector::Zero(m);
-    dp[1 + k] = inv_s;
-    dgamma[k] = ldlt.solve(dp - dA[k] * gamma);
-  }
+  const P gamma = ldlt.solve(P::Unit(0));
+  std::array<P, dim> dgamma;
+  for (int k = 0; k < dim; ++k) dgamma[k] = ldlt.solve(P::Unit(1 + k) * inv_s - da[k] * gamma);
   out.values.resize(static_cast<std::size_t>(n));
   out.grads.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const BasisVector& p = p_list[static_cast<std::size_t>(i)];
+    const P& p = sc.p[static_cast<std::size_t>(i)];
+    const double wi = sc.w[static_cast<std::size_t>(i)];
     const double gp = gamma.dot(p);
-    out.values[static_cast<std::size_t>(i)] = gp * w_list[static_cast<std::size_t>(i)];
+    out.values[static_cast<std::size_t>(i)] = gp * wi;
     for (int k = 0; k < dim; ++k)
-      out.grads[static_cast<std::size_t>(i)][k] =
-          dgamma[k].dot(p) * w_list[static_cast<std::size_t>(i)] + gp * dw_list[static_cast<std::size_t>(i)][k];
+      out.grads[static_cast<std::size_t>(i)][k] = dgamma[k].dot(p) * wi + gp * sc.dw[static_cast<std::size_t>(i)][k];
+  }
+}
+
+template <int dim>
+void Mls<dim>::evaluate(const Vec<dim>& x, const PointHint<dim>&, ShapeSet<dim>& out) const {
+  if (options_.basis_order == 1) {
+    evaluate_fixed<dim + 1>(x, out);
+  } else {
+    evaluate_fixed<dim == 2 ? 6 : 10>(x, out);
   }
 }
 

@@ -48,8 +48,13 @@ class Mls final : public Approximation<dim> {
 
  private:
   [[nodiscard]] bool weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const;
+  /// The evaluation with a fixed basis size M (fixed-size Eigen types, no allocation).
+  template <int M>
+  void evaluate_fixed(const Vec<dim>& x, ShapeSet<dim>& out) const;
+  [[noreturn]] void fail(const Vec<dim>& x, const ShapeSet<dim>& out, const std::string& why) const;
   std::vector<Vec<dim>> nodes_;
   std::vector<Vec<dim>> radii_;
+  std::vector<Vec<dim>> inv_radii_;
   MlsOptions options_;
   int basis_size_;
   int max_support_ = 64;
