@@ -11,6 +11,7 @@
 
 #include "apps/register_apps.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
 #include "framework/io/scene.hpp"
 #include "framework/plugin/plugin_loader.hpp"
 #include "framework/study/run_scene.hpp"
@@ -29,7 +30,9 @@ template <class R>
 bool describe_in(const R& registry, const std::string& name) {
   if (!registry.contains(name)) return false;
   const auto& e = registry.get(name);
-  std::cout << registry.kind() << " '" << name << "': " << e.description << "\n" << e.schema.describe(2);
+  const std::string text = e.schema.describe(2);
+  std::cout << registry.kind() << " '" << name << "': " << e.description << "\n" << text;
+  if (!text.empty() && text.back() != '\n') std::cout << "\n";
   return true;
 }
 
@@ -88,12 +91,25 @@ int main(int argc, char** argv) {
       if (describe_in(registries.apps, describe_name) || describe_in(registries.methods, describe_name) ||
           describe_in(registries.solvers, describe_name) || describe_in(registries.bc_methods, describe_name))
         return 0;
-      std::cerr << "error: nothing registered as '" << describe_name << "'; try `xefg list`\n";
+      std::vector<std::string> all;
+      for (const auto& n : registries.apps.names()) all.push_back(n);
+      for (const auto& n : registries.methods.names()) all.push_back(n);
+      for (const auto& n : registries.solvers.names()) all.push_back(n);
+      for (const auto& n : registries.bc_methods.names()) all.push_back(n);
+      std::cerr << "error: nothing registered as '" << describe_name << "'" << xefg::did_you_mean_suffix(describe_name, all)
+                << " (see `xefg list`)\n";
       return 2;
     }
     if (*run) {
       xefg::SceneSource scene = xefg::parse_scene_file(scene_file);
       for (const auto& o : overrides) xefg::apply_override(scene, o);
+      // plugins = ["lib.so", ...] in the scene, relative to the scene file, load before validation.
+      if (const auto* libs = scene.table["plugins"].as_array())
+        for (const auto& lib : *libs)
+          if (const auto path = lib.value<std::string>()) {
+            const std::filesystem::path p(*path);
+            xefg::load_plugin(p.is_absolute() ? p : std::filesystem::path(scene_file).parent_path() / p, registries);
+          }
       const auto summary = xefg::run_scene(registries, scene, out_dir, tty);
       print_summary(summary);
       std::cout << "wrote " << (std::filesystem::path(out_dir) / "summary.json").string() << "\n";

@@ -31,6 +31,7 @@ namespace {
 Schema scene_schema(const Registry<AppRunner>::Entry& app) {
   Schema s(app.schema.description());
   s.add_string("app", app.name, "experiment app");
+  s.add_string_list("plugins", {}, "plugin libraries the scene needs (loaded by `xefg run`, relative to the scene)");
   s.extend(app.schema);
   return s;
 }

@@ -3,6 +3,7 @@
 # then the loader's three failure cases (missing file, no entry point, wrong ABI).
 set(prefix ${CMAKE_BINARY_DIR}/plugin-prefix)
 set(pbuild ${CMAKE_BINARY_DIR}/plugin-build)
+set(PLUGIN_PATH ${pbuild}/libxefg_plugin_bar.so)
 add_test(NAME plugin.install COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
 add_test(NAME plugin.configure COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/example -B ${pbuild}
   -G ${CMAKE_GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
@@ -26,3 +27,10 @@ set_tests_properties(plugin.no_entry_point PROPERTIES FIXTURES_REQUIRED plugin_b
 add_test(NAME plugin.wrong_abi COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libwrong_abi_plugin.so list)
 set_tests_properties(plugin.wrong_abi PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "built for xefg plugin ABI 99, this xefg has ABI 1")
+
+# A scene that names its plugin (plugins = [...]) runs without --plugin.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/bar_with_plugin_key.toml ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml @ONLY)
+add_test(NAME plugin.scene_key COMMAND $<TARGET_FILE:xefg> run ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml
+  --out ${CMAKE_BINARY_DIR}/plugin-out-scene)
+set_tests_properties(plugin.scene_key PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "status ok  method fem-q4")
