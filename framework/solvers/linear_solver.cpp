@@ -53,61 +53,42 @@ struct KluLU : Eigen::KLU<SparseMatrix> {
   }
 };
 
-class CholmodSolver final : public LinearSolver {
+// One SuiteSparse direct solver: factorise (timed), diagnose a failure, estimate the
+// condition, solve (timed). Factorisation is one of the Eigen wrappers above.
+template <class Factorisation>
+class DirectSolver final : public LinearSolver {
  public:
+  DirectSolver(std::string name, std::string failure) : name_(std::move(name)), failure_(std::move(failure)) {}
   Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
     check_unused_dofs(K);
     auto t0 = std::chrono::steady_clock::now();
-    CholmodLLT llt;
-    llt.compute(K);
+    Factorisation factor;
+    factor.compute(K);
     report.factor_seconds = seconds_since(t0);
-    if (llt.info() != Eigen::Success)
-      throw NumericalError("CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint() +
-                           " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".");
-    report.rcond_estimate = llt.rcond();
+    if (factor.info() != Eigen::Success) throw NumericalError(failure_);
+    report.rcond_estimate = factor.rcond();
     t0 = std::chrono::steady_clock::now();
-    Vector u = llt.solve(f);
+    Vector u = factor.solve(f);
     report.solve_seconds = seconds_since(t0);
     return u;
   }
-  [[nodiscard]] std::string name() const override { return "cholmod"; }
+  [[nodiscard]] std::string name() const override { return name_; }
+
+ private:
+  std::string name_, failure_;
 };
 
-class UmfpackSolver final : public LinearSolver {
- public:
-  Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
-    check_unused_dofs(K);
-    auto t0 = std::chrono::steady_clock::now();
-    UmfpackLU lu;
-    lu.compute(K);
-    report.factor_seconds = seconds_since(t0);
-    if (lu.info() != Eigen::Success) throw NumericalError("UMFPACK: the matrix is singular (LU failed)." + singular_hint());
-    report.rcond_estimate = lu.rcond();
-    t0 = std::chrono::steady_clock::now();
-    Vector u = lu.solve(f);
-    report.solve_seconds = seconds_since(t0);
-    return u;
-  }
-  [[nodiscard]] std::string name() const override { return "umfpack"; }
-};
-
-class KluSolver final : public LinearSolver {
- public:
-  Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
-    check_unused_dofs(K);
-    auto t0 = std::chrono::steady_clock::now();
-    KluLU klu;
-    klu.compute(K);
-    report.factor_seconds = seconds_since(t0);
-    if (klu.info() != Eigen::Success) throw NumericalError("KLU: the matrix is singular (LU failed)." + singular_hint());
-    report.rcond_estimate = klu.rcond();
-    t0 = std::chrono::steady_clock::now();
-    Vector u = klu.solve(f);
-    report.solve_seconds = seconds_since(t0);
-    return u;
-  }
-  [[nodiscard]] std::string name() const override { return "klu"; }
-};
+std::unique_ptr<LinearSolver> make_cholmod() {
+  return std::make_unique<DirectSolver<CholmodLLT>>(
+      "cholmod", "CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint() +
+                     " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".");
+}
+std::unique_ptr<LinearSolver> make_umfpack() {
+  return std::make_unique<DirectSolver<UmfpackLU>>("umfpack", "UMFPACK: the matrix is singular (LU failed)." + singular_hint());
+}
+std::unique_ptr<LinearSolver> make_klu() {
+  return std::make_unique<DirectSolver<KluLU>>("klu", "KLU: the matrix is singular (LU failed)." + singular_hint());
+}
 
 }  // namespace
 
@@ -119,13 +100,13 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const 
       throw InputError("solver 'cholmod' needs a symmetric positive definite system, but this one is " +
                        std::string(traits.symmetric ? "indefinite (Lagrange multipliers)" : "unsymmetric") +
                        "; use 'umfpack', 'klu' or 'auto'");
-    return std::make_unique<CholmodSolver>();
+    return make_cholmod();
   }
-  if (name == "umfpack") return std::make_unique<UmfpackSolver>();
-  if (name == "klu") return std::make_unique<KluSolver>();
+  if (name == "umfpack") return make_umfpack();
+  if (name == "klu") return make_klu();
   if (name == "auto") {
-    if (traits.symmetric && traits.positive_definite) return std::make_unique<CholmodSolver>();
-    return std::make_unique<UmfpackSolver>();
+    if (traits.symmetric && traits.positive_definite) return make_cholmod();
+    return make_umfpack();
   }
   throw InputError("unknown solver '" + name + "'; known: auto, cholmod, klu, umfpack");
 }
