@@ -9,6 +9,7 @@
 namespace xefg {
 namespace {
 
+constexpr int search_reach = 2;  // bins of half the largest support radius
 constexpr int max_basis = 10;
 using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_basis, 1>;
 
@@ -54,7 +55,8 @@ Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const Ml
   }
   inv_radii_.reserve(radii_.size());
   for (const auto& r : radii_) inv_radii_.push_back(r.cwiseInverse());
-  search_ = std::make_unique<CellList<dim>>(nodes_, max_radius);
+  // Bins of half the largest radius, searched two bins deep: fewer candidates per query.
+  search_ = std::make_unique<CellList<dim>>(nodes_, 0.5 * max_radius);
 }
 
 template <int dim>
@@ -112,7 +114,7 @@ void Mls<dim>::support(const Vec<dim>& x, const PointHint<dim>&, std::vector<Ind
   Vec<dim> dw;
   search_->for_each_candidate(x, [&](Index I) {
     if (weight(I, x, w, dw)) ids.push_back(I);
-  });
+  }, search_reach);
 }
 
 template <int dim>
@@ -155,7 +157,7 @@ void Mls<dim>::evaluate_fixed(const Vec<dim>& x, ShapeSet<dim>& out) const {
     sc.w.push_back(w);
     sc.dw.push_back(dw);
     scale = std::max(scale, radii_[static_cast<std::size_t>(I)].maxCoeff());
-  });
+  }, search_reach);
   const int n = out.size();
   if (n < M) fail(x, out, "singular");
   // Basis shifted to x and scaled by the largest support radius there; only the upper

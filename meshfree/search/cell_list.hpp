@@ -17,13 +17,14 @@ class CellList {
  public:
   CellList(const std::vector<Vec<dim>>& points, double bin_size);
 
-  /// Calls f(i) for every point i in the bins within one bin of x (a superset of the points
-  /// within bin_size of x); f filters by its own distance test.
+  /// Calls f(i) for every point i in the bins within `reach` bins of x (a superset of the
+  /// points within reach · bin_size of x); f filters by its own distance test. A finer grid
+  /// with reach 2 tests fewer candidates than reach 1 (about 2× fewer in 3D).
   template <class F>
-  void for_each_candidate(const Vec<dim>& x, F&& f) const {
+  void for_each_candidate(const Vec<dim>& x, F&& f, int reach = 1) const {
     std::array<int, dim> c = bin_of(x);
     std::array<int, dim> lo, hi;
-    for (int k = 0; k < dim; ++k) lo[k] = std::max(0, c[k] - 1), hi[k] = std::min(n_[k] - 1, c[k] + 1);
+    for (int k = 0; k < dim; ++k) lo[k] = std::max(0, c[k] - reach), hi[k] = std::min(n_[k] - 1, c[k] + reach);
     if constexpr (dim == 2) {
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int i = lo[0]; i <= hi[0]; ++i) visit(i + n_[0] * j, f);
