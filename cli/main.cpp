@@ -81,21 +81,17 @@ int main(int argc, char** argv) {
     xefg::apps::register_builtin(registries);
     for (const auto& p : plugins) xefg::load_plugin(p, registries);
     if (*list) {
-      list_registry(registries.apps);
-      list_registry(registries.methods);
-      list_registry(registries.solvers);
-      list_registry(registries.bc_methods);
+      xefg::for_each_registry(registries, [](const auto& r) { list_registry(r); });
       return 0;
     }
     if (*describe) {
-      if (describe_in(registries.apps, describe_name) || describe_in(registries.methods, describe_name) ||
-          describe_in(registries.solvers, describe_name) || describe_in(registries.bc_methods, describe_name))
-        return 0;
+      bool found = false;
       std::vector<std::string> all;
-      for (const auto& n : registries.apps.names()) all.push_back(n);
-      for (const auto& n : registries.methods.names()) all.push_back(n);
-      for (const auto& n : registries.solvers.names()) all.push_back(n);
-      for (const auto& n : registries.bc_methods.names()) all.push_back(n);
+      xefg::for_each_registry(registries, [&](const auto& r) {
+        if (!found) found = describe_in(r, describe_name);
+        for (const auto& n : r.names()) all.push_back(n);
+      });
+      if (found) return 0;
       std::cerr << "error: nothing registered as '" << describe_name << "'" << xefg::did_you_mean_suffix(describe_name, all)
                 << " (see `xefg list`)\n";
       return 2;

@@ -11,8 +11,6 @@
 
 namespace xefg::apps {
 
-CellType fe_cell_type(const std::string& method) { return fem_method(method).cell_type; }
-
 CantileverResult run_cantilever(const CantileverOptions& o, const std::filesystem::path& out_dir) {
   Stopwatch total, phase;
   const MethodInfo method = o.method_info ? *o.method_info : fem_method(o.method);

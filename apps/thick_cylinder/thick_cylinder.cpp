@@ -5,10 +5,9 @@
 #include "framework/core/timer.hpp"
 #include "framework/io/field_output.hpp"
 #include "framework/mesh/structured_mesh.hpp"
+#include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
-
-CellType fe_cell_type(const std::string& method);  // apps/cantilever/cantilever.cpp
 
 double lame_radial_displacement(const ThickCylinderOptions& o, double r) {
   const double a = o.inner_radius, b = o.outer_radius, E = o.material.youngs_modulus, nu = o.material.poisson_ratio;
@@ -21,7 +20,7 @@ nlohmann::json run_thick_cylinder(const ThickCylinderOptions& o, const std::file
   box.origin = Vec<2>(o.inner_radius, 0.0);
   box.size = Vec<2>(o.outer_radius - o.inner_radius, o.height);
   box.divisions = {o.nr, o.nz};
-  box.cell_type = fe_cell_type(o.method);
+  box.cell_type = fem_method(o.method).cell_type;
   const Mesh<2> mesh = structured_mesh(box);
   const LagrangeFE<2> fe(mesh);
   const DofMap dofs(fe.n_basis(), 2);

@@ -1,6 +1,7 @@
 #include "framework/assembly/assembler.hpp"
 
 #include <algorithm>
+#include <span>
 #include <bit>
 #include <cstdint>
 #include <thread>
@@ -22,28 +23,42 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
   const auto n = static_cast<std::size_t>(approximation_.n_basis());
   // Two passes over the cells' supports: count (with repeats), then fill; then sort/unique
   // each row in place. Memory is Σ_cells |support|², reserved exactly.
+  // One pass over the cells' supports (each search done once, kept in CSR per scheme and
+  // cell), then counting, filling and sort/unique per row. Memory is Σ_cells |support|².
+  std::vector<std::vector<Index>> support_offsets(schemes.size()), support_ids(schemes.size());
   std::vector<Index> count(n + 1, 0);
   std::vector<Index> ids;
-  for (const auto* s : schemes)
+  for (std::size_t si = 0; si < schemes.size(); ++si) {
+    const auto* s = schemes[si];
+    auto& offsets = support_offsets[si];
+    auto& all_ids = support_ids[si];
+    offsets.assign(1, 0);
     for (Index c = 0; c < s->n_cells(); ++c) {
       s->cell_support(c, approximation_, ids);
       for (const Index i : ids) count[static_cast<std::size_t>(i) + 1] += static_cast<Index>(ids.size());
+      all_ids.insert(all_ids.end(), ids.begin(), ids.end());
+      offsets.push_back(static_cast<Index>(all_ids.size()));
     }
+  }
   std::vector<std::size_t> start(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::size_t>(count[i + 1]);
   std::vector<Index> cols(start[n]);
   std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   colorings_.clear();
   std::vector<std::uint64_t> used(n);  // per basis function: colours of the cells touching it
-  for (const auto* s : schemes) {
+  for (std::size_t si = 0; si < schemes.size(); ++si) {
+    const auto* s = schemes[si];
     std::fill(used.begin(), used.end(), 0);
     std::vector<int> color(static_cast<std::size_t>(s->n_cells()), -1);
     bool colorable = true;
     for (Index c = 0; c < s->n_cells(); ++c) {
-      s->cell_support(c, approximation_, ids);
+      const auto& off = support_offsets[si];
+      const auto b = static_cast<std::size_t>(off[static_cast<std::size_t>(c)]);
+      const auto e = static_cast<std::size_t>(off[static_cast<std::size_t>(c) + 1]);
+      const std::span<const Index> cell_ids(support_ids[si].data() + b, e - b);
       std::uint64_t taken = 0;
-      for (const Index i : ids) {
-        for (const Index j : ids) cols[fill[static_cast<std::size_t>(i)]++] = j;
+      for (const Index i : cell_ids) {
+        for (const Index j : cell_ids) cols[fill[static_cast<std::size_t>(i)]++] = j;
         taken |= used[static_cast<std::size_t>(i)];
       }
       if (!colorable || taken == ~std::uint64_t{0}) {
@@ -52,7 +67,7 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
       }
       const int k = std::countr_one(taken);
       color[static_cast<std::size_t>(c)] = k;
-      for (const Index i : ids) used[static_cast<std::size_t>(i)] |= std::uint64_t{1} << k;
+      for (const Index i : cell_ids) used[static_cast<std::size_t>(i)] |= std::uint64_t{1} << k;
     }
     if (!colorable) continue;  // > 64 colours: this scheme is assembled on one thread
     Coloring& col = colorings_[s];

@@ -27,8 +27,14 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
   const int ns = n_strains(model);
   VtkDataArray disp{"displacement", 3, {}};
   disp.values.reserve(3 * mesh.nodes.size());
-  for (const auto& p : mesh.nodes) {
-    const Vec<dim> u = field.value(p);
+  // An interpolating basis on these very nodes: the nodal values are the coefficients (no
+  // point location per node); otherwise evaluate the field at the nodes.
+  const auto& approx = field.approximation();
+  bool nodal = approx.is_interpolating() && approx.n_basis() == mesh.n_nodes();
+  for (Index i = 0; nodal && i < mesh.n_nodes(); ++i) nodal = approx.basis_node(i) == mesh.nodes[static_cast<std::size_t>(i)];
+  for (Index i = 0; i < mesh.n_nodes(); ++i) {
+    const Vec<dim>& p = mesh.nodes[static_cast<std::size_t>(i)];
+    const Vec<dim> u = nodal ? Vec<dim>(field.coefficients().template segment<dim>(field.dofs().dof(i, 0))) : field.value(p);
     disp.values.insert(disp.values.end(), {u[0], u[1], dim == 3 ? u[dim - 1] : 0.0});
   }
   g.point_data.push_back(std::move(disp));

@@ -64,6 +64,15 @@ struct Registries {
   Registry<NamedOption> bc_methods{"essential-BC method"};
 };
 
+/// Calls f(registry) for every registry, in listing order (one place to add a new kind).
+template <class F>
+void for_each_registry(const Registries& r, F&& f) {
+  f(r.apps);
+  f(r.methods);
+  f(r.solvers);
+  f(r.bc_methods);
+}
+
 /// Registers the framework's own components (methods, solvers, BC methods).
 void register_framework(Registries& registries);
 

@@ -197,34 +197,51 @@ void NodalIntegration::reinit(Index c, const Approximation<2>& approximation, Po
     pv.evaluate(approximation);
     return;
   }
-  thread_local ShapeSet<2> s;
-  thread_local std::vector<Index> ids;
-  thread_local std::vector<double> values;
-  thread_local std::vector<Vec<2>> grads;
-  // Smoothed gradients on the union of the supports at the node and on the cell boundary.
-  cell_support(c, approximation, ids);
-  values.assign(ids.size(), 0.0);
-  grads.assign(ids.size(), Vec<2>::Zero());
-  auto local = [&](Index id) {
-    return static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
+  // Shape data at the node (values) and at the edge Gauss points (smoothed gradients), each
+  // point evaluated once; the cell's functions are the union of their supports.
+  struct Scratch {
+    std::vector<ShapeSet<2>> sets;  // [0]: the node, then edge points
+    std::vector<double> weights;    // edge points: w / A_L
+    std::vector<Vec<2>> normals;    // edge points: n × edge length
+    std::vector<Index> ids;
+    std::vector<double> values;
+    std::vector<Vec<2>> grads;
   };
-  approximation.evaluate(nodes_[static_cast<std::size_t>(c)], {}, s);
-  for (std::size_t k = 0; k < s.ids.size(); ++k) values[local(s.ids[k])] = s.values[k];
+  thread_local Scratch tls;
+  Scratch& sc = tls;
   const auto& poly = cells_[static_cast<std::size_t>(c)];
+  const std::size_t n_sets = 1 + poly.size() * static_cast<std::size_t>(edge_rule_.n_points());
+  if (sc.sets.size() < n_sets) sc.sets.resize(n_sets);
+  sc.weights.clear();
+  sc.normals.clear();
+  approximation.evaluate(nodes_[static_cast<std::size_t>(c)], {}, sc.sets[0]);
   const double inv_area = 1.0 / areas_[static_cast<std::size_t>(c)];
+  std::size_t k = 1;
   for (std::size_t e = 0; e < poly.size(); ++e) {
     const Vec<2>& a = poly[e];
-    const Vec<2>& b = poly[(e + 1) % poly.size()];
-    const Vec<2> t = b - a;
-    const Vec<2> n_times_length(t[1], -t[0]);  // outward for a counter-clockwise polygon
-    for (int q = 0; q < edge_rule_.n_points(); ++q) {
-      const Vec<2> x = a + 0.5 * (1.0 + edge_rule_.points[static_cast<std::size_t>(q)]) * t;
-      const double w = 0.5 * edge_rule_.weights[static_cast<std::size_t>(q)] * inv_area;
-      approximation.evaluate(x, {}, s);
-      for (std::size_t k = 0; k < s.ids.size(); ++k) grads[local(s.ids[k])] += (w * s.values[k]) * n_times_length;
+    const Vec<2> t = poly[(e + 1) % poly.size()] - a;
+    for (int q = 0; q < edge_rule_.n_points(); ++q, ++k) {
+      approximation.evaluate(a + 0.5 * (1.0 + edge_rule_.points[static_cast<std::size_t>(q)]) * t, {}, sc.sets[k]);
+      sc.weights.push_back(0.5 * edge_rule_.weights[static_cast<std::size_t>(q)] * inv_area);
+      sc.normals.emplace_back(t[1], -t[0]);  // outward for a counter-clockwise polygon
     }
   }
-  pv.assign_single_point(ids, values, grads);
+  sc.ids.clear();
+  for (std::size_t i = 0; i < n_sets; ++i) sc.ids.insert(sc.ids.end(), sc.sets[i].ids.begin(), sc.sets[i].ids.end());
+  std::sort(sc.ids.begin(), sc.ids.end());
+  sc.ids.erase(std::unique(sc.ids.begin(), sc.ids.end()), sc.ids.end());
+  sc.values.assign(sc.ids.size(), 0.0);
+  sc.grads.assign(sc.ids.size(), Vec<2>::Zero());
+  auto local = [&](Index id) {
+    return static_cast<std::size_t>(std::lower_bound(sc.ids.begin(), sc.ids.end(), id) - sc.ids.begin());
+  };
+  for (std::size_t j = 0; j < sc.sets[0].ids.size(); ++j) sc.values[local(sc.sets[0].ids[j])] = sc.sets[0].values[j];
+  for (std::size_t i = 1; i < n_sets; ++i) {
+    const ShapeSet<2>& s = sc.sets[i];
+    for (std::size_t j = 0; j < s.ids.size(); ++j)
+      sc.grads[local(s.ids[j])] += (sc.weights[i - 1] * s.values[j]) * sc.normals[i - 1];
+  }
+  pv.assign_single_point(sc.ids, sc.values, sc.grads);
 }
 
 }  // namespace xefg
