@@ -42,7 +42,9 @@ void add_method_section(Schema& s, const Registries& r, const std::string& defau
       .default_selection(default_method);
 }
 
-IsotropicElastic read_material(const Parameters& p) { return {p.get_double("E"), p.get_double("nu")}; }
+IsotropicElastic read_material(const Parameters& p) {
+  return {p.get_double("E"), p.get_double("nu")};
+}
 
 BcOptions read_bc(const Parameters& p) {
   BcOptions bc;

@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
         for (const auto& n : r.names()) all.push_back(n);
       });
       if (found) return 0;
-      std::cerr << "error: nothing registered as '" << describe_name << "'" << xefg::did_you_mean_suffix(describe_name, all)
-                << " (see `xefg list`)\n";
+      std::cerr << "error: nothing registered as '" << describe_name << "'"
+                << xefg::did_you_mean_suffix(describe_name, all) << " (see `xefg list`)\n";
       return 2;
     }
     if (*run) {
@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
       for (const auto& [label, t] : r.time_to_target)
         std::cout << "  time to target  " << std::left << std::setw(20) << label << " "
                   << (std::isnan(t) ? std::string("not reached") : std::to_string(t) + " s") << "\n";
-      std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, "
-                << r.n_failed << " failed)\n";
+      std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, " << r.n_failed
+                << " failed)\n";
       return r.n_failed == 0 ? 0 : 1;
     }
   } catch (const xefg::InputError& e) {

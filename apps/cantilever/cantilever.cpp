@@ -36,7 +36,8 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
   ElasticityProblem<2> problem;
   problem.model = o.model;
   problem.material = o.material;
-  problem.dirichlet.push_back({"xmin", ComponentMask<2>::all(), [&exact](const Vec<2>& x) { return exact.displacement(x); }});
+  problem.dirichlet.push_back(
+      {"xmin", ComponentMask<2>::all(), [&exact](const Vec<2>& x) { return exact.displacement(x); }});
   problem.tractions.emplace_back("xmax", [&exact](const Vec<2>& x, const Vec<2>& n) { return exact.traction(x, n); });
   SolverOptions solver;
   solver.solver = o.solver;
@@ -78,7 +79,11 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
       {"perturbation", o.perturbation},
       {"dofs", sol.n_dofs},
       {"nnz", sol.nnz},
-      {"errors", {{"l2_rel", err.l2_rel}, {"energy_rel", err.energy_rel}, {"l2_abs", err.l2_abs}, {"energy_abs", err.energy_abs}}},
+      {"errors",
+       {{"l2_rel", err.l2_rel},
+        {"energy_rel", err.energy_rel},
+        {"l2_abs", err.l2_abs},
+        {"energy_abs", err.energy_abs}}},
       {"strain_energy", err.strain_energy},
       {"external_work_half", 0.5 * sol.external_work},
       {"integration", domain.name()},
@@ -88,10 +93,16 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
       {"tip_deflection_ratio", r.tip_deflection_ratio},
       {"tip_deflection_error", std::abs(r.tip_deflection_ratio - 1.0)},
       {"ux_top_tip", field.value(Vec<2>(o.geometry.length, o.geometry.depth / 2.0))[0]},
-      {"solve_report", {{"relative_residual", sol.report.relative_residual}, {"rcond_estimate", sol.report.rcond_estimate},
-                        {"factor_s", sol.report.factor_seconds}}},
-      {"timings", {{"setup_s", setup_s}, {"assembly_s", sol.assembly_seconds}, {"solve_s", sol.solve_seconds},
-                   {"post_s", post_s}, {"total_s", total_s}}},
+      {"solve_report",
+       {{"relative_residual", sol.report.relative_residual},
+        {"rcond_estimate", sol.report.rcond_estimate},
+        {"factor_s", sol.report.factor_seconds}}},
+      {"timings",
+       {{"setup_s", setup_s},
+        {"assembly_s", sol.assembly_seconds},
+        {"solve_s", sol.solve_seconds},
+        {"post_s", post_s},
+        {"total_s", total_s}}},
       {"peak_rss_mb", peak_rss_mb()},
   };
   return r;

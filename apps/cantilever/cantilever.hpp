@@ -19,12 +19,12 @@ struct CantileverOptions {
   CantileverGeometry geometry;
   IsotropicElastic material{3.0e7, 0.3};
   ElasticModel model = ElasticModel::PlaneStress;
-  std::string method = "fem-q4";  ///< fem-t3, fem-t6, fem-q4, fem-q9 (used when method_info is empty)
+  std::string method = "fem-q4";          ///< fem-t3, fem-t6, fem-q4, fem-q9 (used when method_info is empty)
   std::optional<MethodInfo> method_info;  ///< any registered method (EFG, plugins)
-  int nx = 16, ny = 4;            ///< cells along the length and the depth
-  double perturbation = 0.0;      ///< interior node perturbation / spacing, [0, 0.5)
+  int nx = 16, ny = 4;                    ///< cells along the length and the depth
+  double perturbation = 0.0;              ///< interior node perturbation / spacing, [0, 0.5)
   unsigned seed = 1;
-  int error_gauss_points = 5;     ///< rule for the error norms
+  int error_gauss_points = 5;  ///< rule for the error norms
   BcOptions bc;
   std::string solver = "auto";
   int n_threads = 2;

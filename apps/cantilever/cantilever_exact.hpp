@@ -10,9 +10,9 @@
 namespace xefg::apps {
 
 struct CantileverGeometry {
-  double length = 48.0;     ///< L [m]
-  double depth = 12.0;      ///< D [m]
-  double load = 1000.0;     ///< P [N] (resultant of the end shear)
+  double length = 48.0;  ///< L [m]
+  double depth = 12.0;   ///< D [m]
+  double load = 1000.0;  ///< P [N] (resultant of the end shear)
 };
 
 class CantileverExact {

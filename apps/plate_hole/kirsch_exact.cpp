@@ -5,7 +5,9 @@
 namespace xefg::apps {
 
 KirschExact::KirschExact(double radius, double remote_stress, const IsotropicElastic& m, ElasticModel model)
-    : a_(radius), s0_(remote_stress), mu_(m.shear_modulus()),
+    : a_(radius),
+      s0_(remote_stress),
+      mu_(m.shear_modulus()),
       kappa_(model == ElasticModel::PlaneStrain ? 3.0 - 4.0 * m.poisson_ratio
                                                 : (3.0 - m.poisson_ratio) / (1.0 + m.poisson_ratio)),
       compliance_(m.stiffness(model).inverse()) {}

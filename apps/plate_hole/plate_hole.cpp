@@ -30,15 +30,19 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
   PolygonMeshOptions mo;
   mo.max_edge_length = h;
   mo.quadratic = !o.method.mesh_free && o.method.cell_type == CellType::T6;
-  mo.size_field = [a, w, h, h_hole](const Vec<2>& x) { return h_hole + (h - h_hole) * std::clamp((x.norm() - a) / (w - a), 0.0, 1.0); };
+  mo.size_field = [a, w, h, h_hole](const Vec<2>& x) {
+    return h_hole + (h - h_hole) * std::clamp((x.norm() - a) / (w - a), 0.0, 1.0);
+  };
   if (!o.method.mesh_free && o.method.cell_type != CellType::T3 && o.method.cell_type != CellType::T6)
-    throw InputError("plate_hole: method '" + o.method.name + "' needs a quadrilateral mesh; use fem-t3, fem-t6 or efg");
+    throw InputError("plate_hole: method '" + o.method.name +
+                     "' needs a quadrilateral mesh; use fem-t3, fem-t6 or efg");
   const Mesh<2> mesh = mesh_polygon(d, mo);
   const auto approximation = o.method.make_2d(mesh);
   const DofMap dofs(approximation->n_basis(), 2);
   const std::unique_ptr<QuadratureScheme<2>> domain_scheme =
-      o.method.make_scheme_2d ? o.method.make_scheme_2d(mesh)
-                              : std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, o.method.gauss_points));
+      o.method.make_scheme_2d
+          ? o.method.make_scheme_2d(mesh)
+          : std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, o.method.gauss_points));
   const QuadratureScheme<2>& domain = *domain_scheme;
   const KirschExact exact(a, o.remote_stress, o.material, o.model);
 
@@ -61,8 +65,8 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
   const MeshGauss<2> error_scheme(mesh, o.error_degree);
   const ErrorNorms err = elasticity_errors<2>(field, error_scheme, p.model, p.material, exact.as_exact_solution());
   const Vec<2> top(0.0, a);
-  const VoigtVector sigma_top = p.material.stiffness(p.model) *
-                                voigt_strain<2>(p.model, field.value(top), field.gradient(top), top);
+  const VoigtVector sigma_top =
+      p.material.stiffness(p.model) * voigt_strain<2>(p.model, field.value(top), field.gradient(top), top);
   if (!out_dir.empty()) {
     const auto ex = exact.as_exact_solution();
     write_elasticity_vtu<2>(out_dir / "plate_hole.vtu", mesh, field, p.model, p.material, error_scheme, ex);
@@ -84,8 +88,12 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
           {"stress_concentration_ratio", sigma_top[0] / (3.0 * o.remote_stress)},
           {"errors", {{"l2_rel", err.l2_rel}, {"energy_rel", err.energy_rel}}},
           {"strain_energy", err.strain_energy},
-          {"timings", {{"setup_s", setup_s}, {"assembly_s", s.assembly_seconds}, {"solve_s", s.solve_seconds},
-                       {"post_s", post_s}, {"total_s", total.elapsed()}}},
+          {"timings",
+           {{"setup_s", setup_s},
+            {"assembly_s", s.assembly_seconds},
+            {"solve_s", s.solve_seconds},
+            {"post_s", post_s},
+            {"total_s", total.elapsed()}}},
           {"peak_rss_mb", peak_rss_mb()}};
 }
 

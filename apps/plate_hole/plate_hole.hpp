@@ -16,9 +16,9 @@
 namespace xefg::apps {
 
 struct PlateHoleOptions {
-  double radius = 1.0;            ///< a [m]
-  double half_width = 5.0;        ///< w [m]
-  double remote_stress = 1.0;     ///< σ₀ [Pa]
+  double radius = 1.0;         ///< a [m]
+  double half_width = 5.0;     ///< w [m]
+  double remote_stress = 1.0;  ///< σ₀ [Pa]
   IsotropicElastic material{1.0e5, 0.3};
   ElasticModel model = ElasticModel::PlaneStress;
   MethodInfo method;              ///< fem-t3, fem-t6 or a meshfree method

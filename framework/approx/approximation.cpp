@@ -3,8 +3,7 @@
 namespace xefg {
 
 template <int dim>
-void Approximation<dim>::support(const Vec<dim>& x, const PointHint<dim>& hint,
-                                 std::vector<Index>& ids) const {
+void Approximation<dim>::support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const {
   thread_local ShapeSet<dim> scratch;
   evaluate(x, hint, scratch);
   ids.assign(scratch.ids.begin(), scratch.ids.end());

@@ -9,8 +9,7 @@
 namespace xefg {
 
 template <int dim>
-void cell_map(const Mesh<dim>& mesh, Index c, const Vec<dim>& xi, Vec<dim>& x, Mat<dim>& J,
-              double* N, double* dN) {
+void cell_map(const Mesh<dim>& mesh, Index c, const Vec<dim>& xi, Vec<dim>& x, Mat<dim>& J, double* N, double* dN) {
   reference_shape(mesh.cell_type, xi.data(), N, dN);
   const auto nodes = mesh.cell_nodes(c);
   x.setZero();
@@ -39,7 +38,9 @@ class CellLocator {
     bins_.resize(total);
     for (Index c = 0; c < mesh.n_cells(); ++c) {
       Vec<dim> a = mesh.nodes[static_cast<std::size_t>(mesh.cell_nodes(c)[0])], b = a;
-      for (const Index n : mesh.cell_nodes(c)) a = a.cwiseMin(mesh.nodes[static_cast<std::size_t>(n)]), b = b.cwiseMax(mesh.nodes[static_cast<std::size_t>(n)]);
+      for (const Index n : mesh.cell_nodes(c))
+        a = a.cwiseMin(mesh.nodes[static_cast<std::size_t>(n)]),
+        b = b.cwiseMax(mesh.nodes[static_cast<std::size_t>(n)]);
       std::array<int, dim> i0, i1;
       for (int k = 0; k < dim; ++k) i0[k] = clamp_bin(a[k], k), i1[k] = clamp_bin(b[k], k);
       if constexpr (dim == 2) {
@@ -48,7 +49,8 @@ class CellLocator {
       } else {
         for (int l = i0[2]; l <= i1[2]; ++l)
           for (int j = i0[1]; j <= i1[1]; ++j)
-            for (int i = i0[0]; i <= i1[0]; ++i) bins_[static_cast<std::size_t>((l * n_[1] + j) * n_[0] + i)].push_back(c);
+            for (int i = i0[0]; i <= i1[0]; ++i)
+              bins_[static_cast<std::size_t>((l * n_[1] + j) * n_[0] + i)].push_back(c);
       }
     }
   }
@@ -56,7 +58,8 @@ class CellLocator {
   std::optional<PointHint<dim>> locate(const Vec<dim>& x) const {
     std::size_t bin = 0, stride = 1;
     for (int k = 0; k < dim; ++k) {
-      if (x[k] < lo_[k] - 1e-12 * (hi_[k] - lo_[k] + 1.0) || x[k] > hi_[k] + 1e-12 * (hi_[k] - lo_[k] + 1.0)) return std::nullopt;
+      if (x[k] < lo_[k] - 1e-12 * (hi_[k] - lo_[k] + 1.0) || x[k] > hi_[k] + 1e-12 * (hi_[k] - lo_[k] + 1.0))
+        return std::nullopt;
       bin += static_cast<std::size_t>(clamp_bin(x[k], k)) * stride;
       stride *= static_cast<std::size_t>(n_[k]);
     }
@@ -102,7 +105,8 @@ class CellLocator {
 template <int dim>
 LagrangeFE<dim>::LagrangeFE(const Mesh<dim>& mesh) : mesh_(mesh) {
   if (cell_info(mesh.cell_type).ref_dim != dim)
-    throw InputError("LagrangeFE: cell type " + std::string(cell_info(mesh.cell_type).name) + " is not a " + std::to_string(dim) + "D cell");
+    throw InputError("LagrangeFE: cell type " + std::string(cell_info(mesh.cell_type).name) + " is not a " +
+                     std::to_string(dim) + "D cell");
 }
 
 template <int dim>
@@ -126,7 +130,8 @@ void LagrangeFE<dim>::evaluate(const Vec<dim>& x, const PointHint<dim>& hint, Sh
   PointHint<dim> h = hint;
   if (h.cell < 0) {
     const auto found = locate(x);
-    if (!found) throw Error(name() + ": point (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ") is outside the mesh");
+    if (!found)
+      throw Error(name() + ": point (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ") is outside the mesh");
     h = *found;
   }
   double N[max_nodes_per_cell], dN[max_nodes_per_cell * 3];
@@ -135,8 +140,8 @@ void LagrangeFE<dim>::evaluate(const Vec<dim>& x, const PointHint<dim>& hint, Sh
   cell_map(mesh_, h.cell, h.xi, xc, J, N, dN);
   const double det = J.determinant();
   if (!(det > 0.0))
-    throw NumericalError(name() + ": cell " + std::to_string(h.cell) + " has non-positive Jacobian " + std::to_string(det) +
-                         " (inverted or degenerate element; reduce the mesh perturbation)");
+    throw NumericalError(name() + ": cell " + std::to_string(h.cell) + " has non-positive Jacobian " +
+                         std::to_string(det) + " (inverted or degenerate element; reduce the mesh perturbation)");
   const Mat<dim> Jinv_t = J.inverse().transpose();
   const auto nodes = mesh_.cell_nodes(h.cell);
   const auto n = nodes.size();

@@ -41,8 +41,7 @@ class LagrangeFE final : public Approximation<dim> {
 /// Isoparametric map of cell c at reference point xi: physical point and Jacobian
 /// J_kl = ∂x_k/∂ξ_l. Shape values/gradients are written to N and dN (reference).
 template <int dim>
-void cell_map(const Mesh<dim>& mesh, Index c, const Vec<dim>& xi, Vec<dim>& x, Mat<dim>& J,
-              double* N, double* dN);
+void cell_map(const Mesh<dim>& mesh, Index c, const Vec<dim>& xi, Vec<dim>& x, Mat<dim>& J, double* N, double* dN);
 
 extern template class LagrangeFE<2>;
 extern template class LagrangeFE<3>;

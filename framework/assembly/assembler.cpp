@@ -1,9 +1,9 @@
 #include "framework/assembly/assembler.hpp"
 
 #include <algorithm>
-#include <span>
 #include <bit>
 #include <cstdint>
+#include <span>
 #include <thread>
 
 #include "framework/core/error.hpp"
@@ -74,10 +74,12 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
     const int n_colors = 1 + *std::max_element(color.begin(), color.end());
     col.offsets.assign(static_cast<std::size_t>(n_colors) + 1, 0);
     for (const int k : color) ++col.offsets[static_cast<std::size_t>(k) + 1];
-    for (int k = 0; k < n_colors; ++k) col.offsets[static_cast<std::size_t>(k) + 1] += col.offsets[static_cast<std::size_t>(k)];
+    for (int k = 0; k < n_colors; ++k)
+      col.offsets[static_cast<std::size_t>(k) + 1] += col.offsets[static_cast<std::size_t>(k)];
     col.cells.resize(color.size());
     std::vector<Index> next(col.offsets.begin(), col.offsets.end() - 1);
-    for (std::size_t c = 0; c < color.size(); ++c) col.cells[static_cast<std::size_t>(next[static_cast<std::size_t>(color[c])]++)] = static_cast<Index>(c);
+    for (std::size_t c = 0; c < color.size(); ++c)
+      col.cells[static_cast<std::size_t>(next[static_cast<std::size_t>(color[c])]++)] = static_cast<Index>(c);
   }
   graph_offsets_.assign(n + 1, 0);
   graph_cols_.clear();
@@ -120,8 +122,8 @@ SparseMatrix Assembler<dim>::make_matrix() const {
 }
 
 template <int dim>
-void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand,
-                               const Index* cells, Index n_cells, double* values, double* rhs) const {
+void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
+                               Index n_cells, double* values, double* rhs) const {
   const int nc = dofs_.n_components();
   PointValues<dim> pv(approximation_.n_basis());
   Matrix ke;
@@ -161,7 +163,8 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
         for (int l = 0; l < nc; ++l) {
           double* col = values + base + static_cast<std::size_t>(l) * static_cast<std::size_t>(row_len * nc);
           for (int a = 0; a < n; ++a) {
-            double* dst = col + static_cast<std::size_t>(position[static_cast<std::size_t>(b * n + a)]) * static_cast<std::size_t>(nc);
+            double* dst = col + static_cast<std::size_t>(position[static_cast<std::size_t>(b * n + a)]) *
+                                    static_cast<std::size_t>(nc);
             for (int k = 0; k < nc; ++k) dst[k] += kv(a * nc + k, b * nc + l);
           }
         }

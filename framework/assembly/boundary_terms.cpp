@@ -41,8 +41,11 @@ void PenaltyTerm<dim>::add_cell_vector(const PointValues<dim>& pv, VectorRef fe)
 template <int dim>
 NitscheTerm<dim>::NitscheTerm(ElasticModel model, const IsotropicElastic& material, double factor,
                               ComponentMask<dim> mask, VectorFunction<dim> g)
-    : model_(model), D_(material.stiffness(model)), beta_h_(factor * material.youngs_modulus),
-      mask_(mask.as_vector()), g_(std::move(g)) {}
+    : model_(model),
+      D_(material.stiffness(model)),
+      beta_h_(factor * material.youngs_modulus),
+      mask_(mask.as_vector()),
+      g_(std::move(g)) {}
 
 template <int dim>
 void NitscheTerm<dim>::add_cell_matrix(const PointValues<dim>& pv, MatrixRef ke) const {
@@ -64,8 +67,8 @@ void NitscheTerm<dim>::add_cell_matrix(const PointValues<dim>& pv, MatrixRef ke)
         for (int b = 0; b < pv.n_shapes(); ++b) {
           const double na = pv.shape(a, q), nb = pv.shape(b, q);
           ke.template block<dim, dim>(a * dim, b * dim) +=
-              w * (-na * traction_ops[static_cast<std::size_t>(b)] - nb * traction_ops[static_cast<std::size_t>(a)].transpose() +
-                   (beta * na * nb) * P);
+              w * (-na * traction_ops[static_cast<std::size_t>(b)] -
+                   nb * traction_ops[static_cast<std::size_t>(a)].transpose() + (beta * na * nb) * P);
         }
     }
   });

@@ -15,16 +15,22 @@ BcMethod parse_bc_method(const std::string& name) {
   if (name == "nitsche") return BcMethod::Nitsche;
   if (name == "lagrange") return BcMethod::Lagrange;
   if (name == "transformation") return BcMethod::Transformation;
-  throw InputError("unknown essential-BC method '" + name + "'; known: direct, lagrange, nitsche, penalty, transformation");
+  throw InputError("unknown essential-BC method '" + name +
+                   "'; known: direct, lagrange, nitsche, penalty, transformation");
 }
 
 std::string to_string(BcMethod method) {
   switch (method) {
-    case BcMethod::Direct: return "direct";
-    case BcMethod::Penalty: return "penalty";
-    case BcMethod::Nitsche: return "nitsche";
-    case BcMethod::Lagrange: return "lagrange";
-    case BcMethod::Transformation: return "transformation";
+    case BcMethod::Direct:
+      return "direct";
+    case BcMethod::Penalty:
+      return "penalty";
+    case BcMethod::Nitsche:
+      return "nitsche";
+    case BcMethod::Lagrange:
+      return "lagrange";
+    case BcMethod::Transformation:
+      return "transformation";
   }
   return "?";
 }
@@ -115,8 +121,10 @@ void impose_transformation(const std::vector<DirichletCondition<dim>>& condition
   }
   const Eigen::FullPivLU<Matrix> lu(lbb);
   if (lu.rank() < nb || lu.rcond() < 1e-12)
-    throw NumericalError("essential BC method 'transformation': the boundary nodes' shape-function matrix is singular "
-                         "(rcond " + std::to_string(lu.rcond()) + "); increase the dilation or use lagrange/nitsche");
+    throw NumericalError(
+        "essential BC method 'transformation': the boundary nodes' shape-function matrix is singular "
+        "(rcond " +
+        std::to_string(lu.rcond()) + "); increase the dilation or use lagrange/nitsche");
   const Matrix M = lu.inverse();
   // C = −M Λ_BO, column per distinct outside node.
   std::map<Index, Vector> c_cols;
@@ -197,7 +205,8 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
             q[static_cast<std::size_t>(row)] += w * psi[m] * g[k];
             for (int b = 0; b < pv.n_shapes(); ++b) {
               const double v = w * psi[m] * pv.shape(b, qp);
-              if (v != 0.0) g_triplets.emplace_back(n_field + row, dofs.dof(pv.basis_ids()[static_cast<std::size_t>(b)], k), v);
+              if (v != 0.0)
+                g_triplets.emplace_back(n_field + row, dofs.dof(pv.basis_ids()[static_cast<std::size_t>(b)], k), v);
             }
           }
         }
@@ -229,7 +238,8 @@ template <int dim>
 std::vector<FacetGauss<dim>> essential_bc_schemes(const std::vector<DirichletCondition<dim>>& conditions,
                                                   const BcOptions& options, const Mesh<dim>& boundary_mesh) {
   std::vector<FacetGauss<dim>> schemes;
-  if (options.method == BcMethod::Penalty || options.method == BcMethod::Nitsche || options.method == BcMethod::Lagrange)
+  if (options.method == BcMethod::Penalty || options.method == BcMethod::Nitsche ||
+      options.method == BcMethod::Lagrange)
     for (const auto& c : conditions) schemes.emplace_back(boundary_mesh, c.boundary, options.quadrature_degree);
   return schemes;
 }
@@ -240,9 +250,15 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
                           const Assembler<dim>& assembler, LinearSystem& system) {
   system.n_field_dofs = assembler.dofs().n_field_dofs();
   switch (options.method) {
-    case BcMethod::Direct: impose_direct(conditions, boundary_mesh, assembler, system); return;
-    case BcMethod::Transformation: impose_transformation(conditions, boundary_mesh, assembler, system); return;
-    case BcMethod::Lagrange: impose_lagrange(conditions, options, model, boundary_mesh, assembler, system); return;
+    case BcMethod::Direct:
+      impose_direct(conditions, boundary_mesh, assembler, system);
+      return;
+    case BcMethod::Transformation:
+      impose_transformation(conditions, boundary_mesh, assembler, system);
+      return;
+    case BcMethod::Lagrange:
+      impose_lagrange(conditions, options, model, boundary_mesh, assembler, system);
+      return;
     case BcMethod::Penalty:
     case BcMethod::Nitsche: {
       for (const auto& c : conditions) {
@@ -260,8 +276,10 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
   }
 }
 
-template std::vector<FacetGauss<2>> essential_bc_schemes<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&, const Mesh<2>&);
-template std::vector<FacetGauss<3>> essential_bc_schemes<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&, const Mesh<3>&);
+template std::vector<FacetGauss<2>> essential_bc_schemes<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&,
+                                                            const Mesh<2>&);
+template std::vector<FacetGauss<3>> essential_bc_schemes<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&,
+                                                            const Mesh<3>&);
 template void impose_essential_bcs<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&, ElasticModel,
                                       const IsotropicElastic&, const Mesh<2>&, const Assembler<2>&, LinearSystem&);
 template void impose_essential_bcs<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&, ElasticModel,

@@ -34,9 +34,9 @@ struct DirichletCondition {
 
 struct BcOptions {
   BcMethod method = BcMethod::Direct;
-  double penalty_factor = 1e7;   ///< β h / E for penalty
-  double nitsche_factor = 100.0; ///< β h / E for Nitsche
-  int quadrature_degree = 4;     ///< boundary rule degree for the weak methods
+  double penalty_factor = 1e7;    ///< β h / E for penalty
+  double nitsche_factor = 100.0;  ///< β h / E for Nitsche
+  int quadrature_degree = 4;      ///< boundary rule degree for the weak methods
 };
 
 /// The assembled linear system, possibly augmented by multipliers.

@@ -60,9 +60,12 @@ decltype(auto) with_kinematics(ElasticModel model, F&& f) {
     return f(Kinematics<ElasticModel::Solid3D>{});
   } else {
     switch (model) {
-      case ElasticModel::PlaneStress: return f(Kinematics<ElasticModel::PlaneStress>{});
-      case ElasticModel::PlaneStrain: return f(Kinematics<ElasticModel::PlaneStrain>{});
-      default: return f(Kinematics<ElasticModel::Axisymmetric>{});
+      case ElasticModel::PlaneStress:
+        return f(Kinematics<ElasticModel::PlaneStress>{});
+      case ElasticModel::PlaneStrain:
+        return f(Kinematics<ElasticModel::PlaneStrain>{});
+      default:
+        return f(Kinematics<ElasticModel::Axisymmetric>{});
     }
   }
 }

@@ -10,7 +10,8 @@ namespace xefg {
 template <int dim>
 LinearElasticity<dim>::LinearElasticity(ElasticModel model, const IsotropicElastic& material)
     : model_(model), D_(material.stiffness(model)) {
-  if (model_dim(model) != dim) throw InputError("elastic model " + to_string(model) + " needs a " + std::to_string(model_dim(model)) + "D scene");
+  if (model_dim(model) != dim)
+    throw InputError("elastic model " + to_string(model) + " needs a " + std::to_string(model_dim(model)) + "D scene");
 }
 
 template <int dim>
@@ -33,7 +34,8 @@ void LinearElasticity<dim>::add_cell_matrix(const PointValues<dim>& pv, MatrixRe
       cf.resize(ns, n * dim);
       for (int q = 0; q < pv.n_points(); ++q) {
         const double w = pv.JxW(q) * measure_factor(model_, pv.x(q)[0]);
-        for (int a = 0; a < n; ++a) bf.template block<ns, dim>(0, a * dim) = K::strain_operator(pv.shape(a, q), pv.grad(a, q), pv.x(q));
+        for (int a = 0; a < n; ++a)
+          bf.template block<ns, dim>(0, a * dim) = K::strain_operator(pv.shape(a, q), pv.grad(a, q), pv.x(q));
         cf.noalias() = (std::sqrt(w) * U) * bf;
         ke.template selfadjointView<Eigen::Upper>().rankUpdate(cf.transpose());
       }

@@ -8,7 +8,8 @@ VectorSource<dim>::VectorSource(ElasticModel model, SurfaceFunction<dim> source,
 
 template <int dim>
 VectorSource<dim> VectorSource<dim>::body_force(ElasticModel model, VectorFunction<dim> b) {
-  return VectorSource(model, [b = std::move(b)](const Vec<dim>& x, const Vec<dim>&) { return b(x); }, "body-force");
+  return VectorSource(
+      model, [b = std::move(b)](const Vec<dim>& x, const Vec<dim>&) { return b(x); }, "body-force");
 }
 
 template <int dim>

@@ -28,16 +28,17 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
       std::string where = "(" + std::to_string(x[0]);
       for (int k = 1; k < dim; ++k) where += ", " + std::to_string(x[k]);
       throw NumericalError("integration scheme '" + domain.name() + "' violates the integration constraint of '" +
-                           approximation.name() + "': relative residual " + std::to_string(report.max_relative_residual) +
-                           " at the basis function of node " + where + ") exceeds " +
-                           std::to_string(options.max_integration_residual) +
+                           approximation.name() + "': relative residual " +
+                           std::to_string(report.max_relative_residual) + " at the basis function of node " + where +
+                           ") exceeds " + std::to_string(options.max_integration_residual) +
                            ". The linear patch test fails and zero-energy (spurious) modes are likely; use stabilised "
                            "conforming nodal integration (scni) or Gauss integration with more points.");
     }
   }
   Assembler<dim> assembler(approximation, dofs, options.n_threads);
   std::vector<FacetGauss<dim>> traction_schemes;
-  for (const auto& [name, t] : problem.tractions) traction_schemes.emplace_back(boundary_mesh, name, options.boundary_degree);
+  for (const auto& [name, t] : problem.tractions)
+    traction_schemes.emplace_back(boundary_mesh, name, options.boundary_degree);
   const auto bc_schemes = essential_bc_schemes(problem.dirichlet, bc, boundary_mesh);
   std::vector<const QuadratureScheme<dim>*> all{&domain};
   for (const auto& s : bc_schemes) all.push_back(&s);
@@ -47,9 +48,11 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   sys.K = assembler.make_matrix();
   sys.f = Vector::Zero(dofs.n_field_dofs());
   assembler.add(domain, LinearElasticity<dim>(problem.model, problem.material), &sys.K, nullptr);
-  if (problem.body_force) assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
+  if (problem.body_force)
+    assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
   for (std::size_t i = 0; i < traction_schemes.size(); ++i)
-    assembler.add(traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second), nullptr, &sys.f);
+    assembler.add(traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second), nullptr,
+                  &sys.f);
   const Vector loads = sys.f;
   impose_essential_bcs(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh, assembler, sys);
   const auto t1 = clock::now();
@@ -72,8 +75,10 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
 }
 
 template ElasticitySolution solve_elasticity<2>(const Approximation<2>&, const Mesh<2>&, const QuadratureScheme<2>&,
-                                                const DofMap&, const ElasticityProblem<2>&, const BcOptions&, const SolverOptions&);
+                                                const DofMap&, const ElasticityProblem<2>&, const BcOptions&,
+                                                const SolverOptions&);
 template ElasticitySolution solve_elasticity<3>(const Approximation<3>&, const Mesh<3>&, const QuadratureScheme<3>&,
-                                                const DofMap&, const ElasticityProblem<3>&, const BcOptions&, const SolverOptions&);
+                                                const DofMap&, const ElasticityProblem<3>&, const BcOptions&,
+                                                const SolverOptions&);
 
 }  // namespace xefg

@@ -20,7 +20,7 @@ struct ElasticityProblem {
   IsotropicElastic material;
   std::vector<DirichletCondition<dim>> dirichlet;
   std::vector<std::pair<std::string, SurfaceFunction<dim>>> tractions;  ///< boundary → t(x, n)
-  VectorFunction<dim> body_force;                                          ///< empty: none
+  VectorFunction<dim> body_force;                                       ///< empty: none
 };
 
 struct SolverOptions {
@@ -35,13 +35,13 @@ struct SolverOptions {
 };
 
 struct ElasticitySolution {
-  Vector u;  ///< field dofs
-  Vector lambda;  ///< multipliers (empty unless lagrange BCs)
+  Vector u;          ///< field dofs
+  Vector lambda;     ///< multipliers (empty unless lagrange BCs)
   Index n_dofs = 0;  ///< unknowns of the solved system (field + multipliers)
   Index nnz = 0;
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
-  double external_work = 0.0;  ///< fᵀu of the loads (before BC modification)
+  double external_work = 0.0;          ///< fᵀu of the loads (before BC modification)
   double integration_residual = -1.0;  ///< integration-constraint residual (−1: not checked)
   SolveReport report;
 };

@@ -25,9 +25,9 @@ class NumericalError : public Error {
 };
 
 /// Checks a precondition that must hold in every build; throws Error with the message.
-#define XEFG_REQUIRE(condition, message)                                                   \
-  do {                                                                                     \
-    if (!(condition)) throw ::xefg::Error(std::string(__func__) + ": " + (message));       \
+#define XEFG_REQUIRE(condition, message)                                             \
+  do {                                                                               \
+    if (!(condition)) throw ::xefg::Error(std::string(__func__) + ": " + (message)); \
   } while (false)
 
 }  // namespace xefg

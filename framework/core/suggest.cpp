@@ -7,7 +7,9 @@ namespace xefg {
 
 namespace {
 
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
 
 }  // namespace
 
@@ -22,8 +24,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
       std::size_t d = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
-          lower(a[i - 2]) == lower(b[j - 1]))
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
         d = std::min(d, two_back[j - 2] + 1);
       current[j] = d;
     }
@@ -78,8 +79,7 @@ std::string join_names(const std::vector<std::string>& names, std::string_view s
   return out;
 }
 
-std::string unknown_name_message(std::string_view kind, std::string_view name,
-                                 const std::vector<std::string>& known) {
+std::string unknown_name_message(std::string_view kind, std::string_view name, const std::vector<std::string>& known) {
   std::string message = "unknown " + std::string(kind) + " '" + std::string(name) + "'";
   if (known.empty()) return message + "; none are registered";
   return message + "; known: " + join_names(known) + did_you_mean_suffix(name, known);

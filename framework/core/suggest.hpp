@@ -26,7 +26,6 @@ std::string join_names(const std::vector<std::string>& names, std::string_view s
 
 /// "unknown <kind> '<name>'; known: a, b, c; did you mean 'a'?" (OpenFOAM's unknown-name
 /// message), or "unknown <kind> '<name>'; none are registered" when known is empty.
-std::string unknown_name_message(std::string_view kind, std::string_view name,
-                                 const std::vector<std::string>& known);
+std::string unknown_name_message(std::string_view kind, std::string_view name, const std::vector<std::string>& known);
 
 }  // namespace xefg

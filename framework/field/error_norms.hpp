@@ -37,7 +37,8 @@ ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim
 /// Integrates f(x, u, ∇u, JxW·measure) over the scheme: a generic reduction for derived
 /// quantities (energy density, error density per cell).
 template <int dim>
-void for_each_point(const Field<dim>& field, const QuadratureScheme<dim>& scheme,
-                    const std::function<void(Index cell, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW)>& f);
+void for_each_point(
+    const Field<dim>& field, const QuadratureScheme<dim>& scheme,
+    const std::function<void(Index cell, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW)>& f);
 
 }  // namespace xefg

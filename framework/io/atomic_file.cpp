@@ -52,13 +52,11 @@ void create_parent_directories(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec) {
-    throw Error("cannot create directory " + quoted(parent) + " for " + quoted(path) + ": " +
-                ec.message());
+    throw Error("cannot create directory " + quoted(parent) + " for " + quoted(path) + ": " + ec.message());
   }
 }
 
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   create_parent_directories(path);
   const std::filesystem::path tmp = temporary_sibling(path);
   try {
@@ -66,8 +64,7 @@ void write_file_atomically(const std::filesystem::path& path,
     errno = 0;
     out.open(tmp, std::ios::out | std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw Error("cannot write " + quoted(path) + " (temporary " + quoted(tmp) +
-                  "): " + errno_text(errno));
+      throw Error("cannot write " + quoted(path) + " (temporary " + quoted(tmp) + "): " + errno_text(errno));
     }
     write(out);
     errno = 0;
@@ -83,8 +80,7 @@ void write_file_atomically(const std::filesystem::path& path,
   rename_atomically_from(tmp, path);
 }
 
-void rename_atomically_from(const std::filesystem::path& tmp,
-                            const std::filesystem::path& final_path) {
+void rename_atomically_from(const std::filesystem::path& tmp, const std::filesystem::path& final_path) {
   std::error_code ec;
   std::filesystem::rename(tmp, final_path, ec);
   if (ec) {

@@ -21,13 +21,11 @@ void create_parent_directories(const std::filesystem::path& path);
 /// flushed, checked and renamed onto path. On any failure, including an exception from write,
 /// the temporary is removed, path is left untouched and the exception propagates (I/O failures
 /// as Error naming the path and the system's reason).
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 /// Moves a complete temporary file onto final_path (an atomic rename within one directory).
 /// For libraries that write files themselves (VTK). On failure removes tmp and throws Error.
-void rename_atomically_from(const std::filesystem::path& tmp,
-                            const std::filesystem::path& final_path);
+void rename_atomically_from(const std::filesystem::path& tmp, const std::filesystem::path& final_path);
 
 /// Lets a third-party writer fill a temporary sibling of path by name, then renames it onto
 /// path. write(tmp) must create the file or throw; on an exception the temporary is removed.

@@ -30,9 +30,9 @@ std::string format_number(double value) {
 }
 
 std::string csv_escape(std::string_view cell) {
-  const bool needs_quotes = cell.find_first_of(",\"\r\n") != std::string_view::npos ||
-                            (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t' ||
-                                               cell.back() == ' ' || cell.back() == '\t'));
+  const bool needs_quotes =
+      cell.find_first_of(",\"\r\n") != std::string_view::npos ||
+      (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t' || cell.back() == ' ' || cell.back() == '\t'));
   if (!needs_quotes) return std::string(cell);
   std::string out;
   out.reserve(cell.size() + 2);
@@ -51,10 +51,9 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(column
 
 void CsvTable::add_row(std::vector<std::string> cells) {
   if (cells.size() != columns_.size()) {
-    throw Error("CsvTable::add_row: row " + std::to_string(rows_.size() + 1) + " has " +
-                std::to_string(cells.size()) + " cells but the table has " +
-                std::to_string(columns_.size()) + " columns (first column '" + columns_.front() +
-                "')");
+    throw Error("CsvTable::add_row: row " + std::to_string(rows_.size() + 1) + " has " + std::to_string(cells.size()) +
+                " cells but the table has " + std::to_string(columns_.size()) + " columns (first column '" +
+                columns_.front() + "')");
   }
   rows_.push_back(std::move(cells));
 }

@@ -13,7 +13,8 @@ VtkGrid mesh_grid(const Mesh<dim>& mesh) {
   const auto n = static_cast<std::size_t>(mesh.nodes_per_cell());
   g.cell_types.assign(static_cast<std::size_t>(mesh.n_cells()), vtk_type);
   g.offsets.resize(static_cast<std::size_t>(mesh.n_cells()) + 1);
-  for (std::size_t c = 0; c <= static_cast<std::size_t>(mesh.n_cells()); ++c) g.offsets[c] = static_cast<std::int64_t>(c * n);
+  for (std::size_t c = 0; c <= static_cast<std::size_t>(mesh.n_cells()); ++c)
+    g.offsets[c] = static_cast<std::int64_t>(c * n);
   g.connectivity.assign(mesh.connectivity.begin(), mesh.connectivity.end());
   return g;
 }
@@ -31,10 +32,12 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
   // point location per node); otherwise evaluate the field at the nodes.
   const auto& approx = field.approximation();
   bool nodal = approx.is_interpolating() && approx.n_basis() == mesh.n_nodes();
-  for (Index i = 0; nodal && i < mesh.n_nodes(); ++i) nodal = approx.basis_node(i) == mesh.nodes[static_cast<std::size_t>(i)];
+  for (Index i = 0; nodal && i < mesh.n_nodes(); ++i)
+    nodal = approx.basis_node(i) == mesh.nodes[static_cast<std::size_t>(i)];
   for (Index i = 0; i < mesh.n_nodes(); ++i) {
     const Vec<dim>& p = mesh.nodes[static_cast<std::size_t>(i)];
-    const Vec<dim> u = nodal ? Vec<dim>(field.coefficients().template segment<dim>(field.dofs().dof(i, 0))) : field.value(p);
+    const Vec<dim> u =
+        nodal ? Vec<dim>(field.coefficients().template segment<dim>(field.dofs().dof(i, 0))) : field.value(p);
     disp.values.insert(disp.values.end(), {u[0], u[1], dim == 3 ? u[dim - 1] : 0.0});
   }
   g.point_data.push_back(std::move(disp));
@@ -64,12 +67,13 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
   if (error_scheme && exact && error_scheme->n_cells() == mesh.n_cells()) {
     VtkDataArray density{"error_density", 1, std::vector<double>(static_cast<std::size_t>(mesh.n_cells()), 0.0)};
     std::vector<double> volume(static_cast<std::size_t>(mesh.n_cells()), 0.0);
-    for_each_point<dim>(field, *error_scheme, [&](Index c, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW) {
-      const VoigtVector d = voigt_strain<dim>(model, u, grad, x) -
-                            voigt_strain<dim>(model, exact->displacement(x), exact->gradient(x), x);
-      density.values[static_cast<std::size_t>(c)] += JxW * d.dot(D * d);
-      volume[static_cast<std::size_t>(c)] += JxW;
-    });
+    for_each_point<dim>(field, *error_scheme,
+                        [&](Index c, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW) {
+                          const VoigtVector d = voigt_strain<dim>(model, u, grad, x) -
+                                                voigt_strain<dim>(model, exact->displacement(x), exact->gradient(x), x);
+                          density.values[static_cast<std::size_t>(c)] += JxW * d.dot(D * d);
+                          volume[static_cast<std::size_t>(c)] += JxW;
+                        });
     for (std::size_t c = 0; c < volume.size(); ++c) density.values[c] /= volume[c];
     g.cell_data.push_back(std::move(density));
   }

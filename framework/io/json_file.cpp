@@ -15,8 +15,7 @@ namespace xefg {
 void write_json(const std::filesystem::path& path, const nlohmann::json& value) {
   // Serialise first: a failure then cannot even start the file (nlohmann already prints
   // non-finite numbers as null).
-  const std::string text =
-      value.dump(2, ' ', /*ensure_ascii=*/false, nlohmann::json::error_handler_t::replace);
+  const std::string text = value.dump(2, ' ', /*ensure_ascii=*/false, nlohmann::json::error_handler_t::replace);
   write_file_atomically(path, [&](std::ostream& out) { out << text << '\n'; });
 }
 

@@ -16,9 +16,9 @@ std::string table_label(const std::string& path) {
 const Parameters::Entry& Parameters::entry(std::string_view name, const char* accessor) const {
   for (const auto& e : entries_)
     if (e.name == name) return e;
-  throw Error(std::string("Parameters::") + accessor + ": '" + std::string(name) +
-              "' is not a parameter of " + table_label(path_) + " (its schema has: " +
-              join_names(names()) + ")" + did_you_mean_suffix(name, names()));
+  throw Error(std::string("Parameters::") + accessor + ": '" + std::string(name) + "' is not a parameter of " +
+              table_label(path_) + " (its schema has: " + join_names(names()) + ")" +
+              did_you_mean_suffix(name, names()));
 }
 
 template <class T>
@@ -52,8 +52,12 @@ const std::vector<std::string>& Parameters::get_string_list(std::string_view nam
   return value<std::vector<std::string>>(name, ParamType::StringList, "get_string_list");
 }
 
-bool Parameters::has(std::string_view name) const { return entry(name, "has").present; }
-bool Parameters::given(std::string_view name) const { return entry(name, "given").given; }
+bool Parameters::has(std::string_view name) const {
+  return entry(name, "has").present;
+}
+bool Parameters::given(std::string_view name) const {
+  return entry(name, "given").given;
+}
 
 const Parameters& Parameters::section(std::string_view name) const {
   const Entry& e = entry(name, "section");
@@ -61,8 +65,7 @@ const Parameters& Parameters::section(std::string_view name) const {
     throw Error("Parameters::section: '" + key_path(name) + "' is not a section" +
                 (e.is_array ? " (it is an array of tables: use table_array)" : ""));
   if (e.tables.empty())
-    throw Error("Parameters::section: optional section [" + key_path(name) +
-                "] was not given; check has() first");
+    throw Error("Parameters::section: optional section [" + key_path(name) + "] was not given; check has() first");
   return e.tables.front();
 }
 
@@ -73,7 +76,9 @@ const std::vector<Parameters>& Parameters::table_array(std::string_view name) co
   return e.tables;
 }
 
-std::string Parameters::where(std::string_view name) const { return entry(name, "where").where; }
+std::string Parameters::where(std::string_view name) const {
+  return entry(name, "where").where;
+}
 
 std::string Parameters::key_path(std::string_view name) const {
   return path_.empty() ? std::string(name) : path_ + "." + std::string(name);
@@ -114,8 +119,8 @@ ParametersBuilder::ParametersBuilder(std::string path, std::string where) {
   parameters_.where_ = std::move(where);
 }
 
-void ParametersBuilder::add_value(std::string name, ParamType type, std::optional<ParamValue> value,
-                                  std::string where, bool given) {
+void ParametersBuilder::add_value(std::string name, ParamType type, std::optional<ParamValue> value, std::string where,
+                                  bool given) {
   Parameters::Entry e;
   e.name = std::move(name);
   e.type = type;
@@ -126,8 +131,7 @@ void ParametersBuilder::add_value(std::string name, ParamType type, std::optiona
   parameters_.entries_.push_back(std::move(e));
 }
 
-void ParametersBuilder::add_section(std::string name, std::optional<Parameters> table,
-                                    std::string where, bool given) {
+void ParametersBuilder::add_section(std::string name, std::optional<Parameters> table, std::string where, bool given) {
   Parameters::Entry e;
   e.name = std::move(name);
   e.type = ParamType::Table;
@@ -138,8 +142,8 @@ void ParametersBuilder::add_section(std::string name, std::optional<Parameters> 
   parameters_.entries_.push_back(std::move(e));
 }
 
-void ParametersBuilder::add_table_array(std::string name, std::vector<Parameters> tables,
-                                        std::string where, bool given) {
+void ParametersBuilder::add_table_array(std::string name, std::vector<Parameters> tables, std::string where,
+                                        bool given) {
   Parameters::Entry e;
   e.name = std::move(name);
   e.type = ParamType::Table;

@@ -95,12 +95,9 @@ class ParametersBuilder {
  public:
   ParametersBuilder(std::string path, std::string where);
   void set_selected(std::string name) { parameters_.selected_ = std::move(name); }
-  void add_value(std::string name, ParamType type, std::optional<ParamValue> value,
-                 std::string where, bool given);
-  void add_section(std::string name, std::optional<Parameters> table, std::string where,
-                   bool given);
-  void add_table_array(std::string name, std::vector<Parameters> tables, std::string where,
-                       bool given);
+  void add_value(std::string name, ParamType type, std::optional<ParamValue> value, std::string where, bool given);
+  void add_section(std::string name, std::optional<Parameters> table, std::string where, bool given);
+  void add_table_array(std::string name, std::vector<Parameters> tables, std::string where, bool given);
   Parameters build() && { return std::move(parameters_); }
 
  private:

@@ -42,8 +42,7 @@ std::string node_type_name(const toml::node& node) {
 
 // "an integer", "a table": for sentences.
 std::string with_article(const std::string& noun) {
-  return (std::string_view("aeiou").find(noun.front()) != std::string_view::npos ? "an " : "a ") +
-         noun;
+  return (std::string_view("aeiou").find(noun.front()) != std::string_view::npos ? "an " : "a ") + noun;
 }
 
 std::string join_path(const std::string& path, std::string_view name) {
@@ -56,7 +55,9 @@ bool starts_with_path(const std::string& path, const std::string& prefix) {
 }
 
 // Units in messages; "1" (dimensionless) is left out.
-bool has_units(const ParamSpec& spec) { return !spec.units.empty() && spec.units != "1"; }
+bool has_units(const ParamSpec& spec) {
+  return !spec.units.empty() && spec.units != "1";
+}
 
 std::string parenthesis(const ParamSpec& spec) {
   std::string inside = spec.description;
@@ -74,16 +75,14 @@ toml::table parse_toml(std::string_view text, const std::string& name) {
     return toml::parse(text, std::string_view(name));
   } catch (const toml::parse_error& e) {
     throw InputError(name + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) +
-                     ": malformed TOML: " + std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
   }
 #else
   toml::parse_result result = toml::parse(text, std::string_view(name));
   if (!result) {
     const auto& e = result.error();
     throw InputError(name + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) +
-                     ": malformed TOML: " + std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": malformed TOML: " + std::string(e.description()));
   }
   return std::move(result).table();
 #endif
@@ -144,9 +143,8 @@ class Validator {
   Location locate(const toml::source_region& source, const std::string& path) const {
     if (const auto* o = override_for(path, false)) return {"--set " + o->assignment, 1, 0, 0};
     if (source.begin.line > 0)
-      return {file_ + ":" + std::to_string(source.begin.line) + ":" +
-                  std::to_string(source.begin.column),
-              0, source.begin.line, source.begin.column};
+      return {file_ + ":" + std::to_string(source.begin.line) + ":" + std::to_string(source.begin.column), 0,
+              source.begin.line, source.begin.column};
     // A table created by an override of one of its keys.
     if (const auto* o = override_for(path, true)) return {"--set " + o->assignment, 1, 0, 0};
     return {file_, 2, 0, 0};
@@ -155,18 +153,15 @@ class Validator {
   void report(const Location& where, const std::string& message) {
     issues_.push_back({where.rank, where.line, where.column, where.text + ": " + message});
   }
-  void report_missing(const std::string& what) {
-    issues_.push_back({3, 0, 0, file_ + ": missing required " + what});
-  }
-  void type_error(const toml::node& node, const std::string& key_path,
-                  const std::string& expected) {
+  void report_missing(const std::string& what) { issues_.push_back({3, 0, 0, file_ + ": missing required " + what}); }
+  void type_error(const toml::node& node, const std::string& key_path, const std::string& expected) {
     report(locate(node.source(), key_path),
            "key '" + key_path + "' must be " + expected + ", got " + node_type_name(node));
   }
 
   // One table: unknown keys, then every parameter of the schema in declaration order.
-  Parameters table(const Schema& schema, const toml::table* tbl, const std::string& path,
-                   std::string where, const Selection* selection) {
+  Parameters table(const Schema& schema, const toml::table* tbl, const std::string& path, std::string where,
+                   const Selection* selection) {
     detail::ParametersBuilder builder(path, std::move(where));
     if (selection != nullptr) {
       builder.set_selected(selection->name);
@@ -178,17 +173,15 @@ class Validator {
     if (tbl != nullptr) {
       for (auto&& [key, node] : *tbl) {
         const std::string name(key.str());
-        if ((selection != nullptr && name == selection->key) || schema.find(name) != nullptr)
-          continue;
+        if ((selection != nullptr && name == selection->key) || schema.find(name) != nullptr) continue;
         std::vector<std::string> known;
         if (selection != nullptr) known.push_back(selection->key);
         for (auto& n : schema.names()) known.push_back(std::move(n));
         const std::string label = path.empty() ? "at top level" : "in [" + path + "]";
         const std::string known_text =
             known.empty() ? " (this table takes no keys)" : " (known: " + join_names(known) + ")";
-        report(
-            locate(key.source(), join_path(path, name)),
-            "unknown key '" + name + "' " + label + did_you_mean_suffix(name, known) + known_text);
+        report(locate(key.source(), join_path(path, name)),
+               "unknown key '" + name + "' " + label + did_you_mean_suffix(name, known) + known_text);
       }
     }
     for (const ParamSpec& spec : schema.params()) {
@@ -210,13 +203,10 @@ class Validator {
       return;
     }
     std::optional<ParamValue> value = convert(spec, *node, key_path);
-    if (value)
-      builder.add_value(spec.name, spec.type, std::move(value),
-                        locate(node->source(), key_path).text, true);
+    if (value) builder.add_value(spec.name, spec.type, std::move(value), locate(node->source(), key_path).text, true);
   }
 
-  std::optional<double> number(const ParamSpec& spec, const toml::node& node,
-                               const std::string& key_path) {
+  std::optional<double> number(const ParamSpec& spec, const toml::node& node, const std::string& key_path) {
     double x = 0.0;
     if (const auto* f = node.as_floating_point())
       x = f->get();
@@ -227,54 +217,46 @@ class Validator {
       return std::nullopt;
     }
     if (std::isnan(x)) {
-      report(locate(node.source(), key_path),
-             "key '" + key_path + "' must be a number (double), got nan");
+      report(locate(node.source(), key_path), "key '" + key_path + "' must be a number (double), got nan");
       return std::nullopt;
     }
     if (!check_range(spec, node, key_path, x, format_value(x))) return std::nullopt;
     return x;
   }
 
-  bool check_range(const ParamSpec& spec, const toml::node& node, const std::string& key_path,
-                   double x, const std::string& shown) {
+  bool check_range(const ParamSpec& spec, const toml::node& node, const std::string& key_path, double x,
+                   const std::string& shown) {
     if (in_range(spec, x)) return true;
-    report(locate(node.source(), key_path), "key '" + key_path + "' = " + shown +
-                                                " is out of range " + format_range(spec) +
-                                                units_suffix(spec));
+    report(locate(node.source(), key_path),
+           "key '" + key_path + "' = " + shown + " is out of range " + format_range(spec) + units_suffix(spec));
     return false;
   }
 
-  std::optional<std::string> string(const ParamSpec& spec, const toml::node& node,
-                                    const std::string& key_path) {
+  std::optional<std::string> string(const ParamSpec& spec, const toml::node& node, const std::string& key_path) {
     const auto* s = node.as_string();
     if (s == nullptr) {
       type_error(node, key_path, "a string");
       return std::nullopt;
     }
     const std::string& value = s->get();
-    if (!spec.choices.empty() &&
-        std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
-      report(locate(node.source(), key_path), "key '" + key_path + "' = '" + value +
-                                                  "' is not one of " + join_names(spec.choices) +
-                                                  did_you_mean_suffix(value, spec.choices));
+    if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
+      report(locate(node.source(), key_path), "key '" + key_path + "' = '" + value + "' is not one of " +
+                                                  join_names(spec.choices) + did_you_mean_suffix(value, spec.choices));
       return std::nullopt;
     }
     return value;
   }
 
-  bool check_length(const ParamSpec& spec, const toml::node& node, const std::string& key_path,
-                    std::size_t n) {
+  bool check_length(const ParamSpec& spec, const toml::node& node, const std::string& key_path, std::size_t n) {
     if ((spec.min_length && n < *spec.min_length) || (spec.max_length && n > *spec.max_length)) {
-      report(
-          locate(node.source(), key_path),
-          "key '" + key_path + "' must have " + format_length(spec) + ", got " + std::to_string(n));
+      report(locate(node.source(), key_path),
+             "key '" + key_path + "' must have " + format_length(spec) + ", got " + std::to_string(n));
       return false;
     }
     return true;
   }
 
-  std::optional<ParamValue> convert(const ParamSpec& spec, const toml::node& node,
-                                    const std::string& key_path) {
+  std::optional<ParamValue> convert(const ParamSpec& spec, const toml::node& node, const std::string& key_path) {
     switch (spec.type) {
       case ParamType::Bool: {
         if (const auto* b = node.as_boolean()) return ParamValue(b->get());
@@ -288,8 +270,7 @@ class Validator {
           return std::nullopt;
         }
         const std::int64_t value = i->get();
-        if (!check_range(spec, node, key_path, static_cast<double>(value), std::to_string(value)))
-          return std::nullopt;
+        if (!check_range(spec, node, key_path, static_cast<double>(value), std::to_string(value))) return std::nullopt;
         return ParamValue(value);
       }
       case ParamType::Double: {
@@ -344,8 +325,7 @@ class Validator {
     const std::string key_path = join_path(path, spec.name);
     if (spec.is_array) {
       if (node == nullptr) {
-        if (spec.required)
-          report_missing("array of tables [[" + key_path + "]]" + parenthesis(spec));
+        if (spec.required) report_missing("array of tables [[" + key_path + "]]" + parenthesis(spec));
         builder.add_table_array(spec.name, {}, file_, false);
         return;
       }
@@ -363,12 +343,10 @@ class Validator {
           type_error((*array)[k], element_path, "a table");
           continue;
         }
-        auto parameters =
-            one_table(spec, element, element_path, locate(element->source(), element_path).text);
+        auto parameters = one_table(spec, element, element_path, locate(element->source(), element_path).text);
         if (parameters) tables.push_back(std::move(*parameters));
       }
-      builder.add_table_array(spec.name, std::move(tables), locate(node->source(), key_path).text,
-                              true);
+      builder.add_table_array(spec.name, std::move(tables), locate(node->source(), key_path).text, true);
       return;
     }
     if (node == nullptr) {
@@ -397,24 +375,23 @@ class Validator {
   }
 
   // A section or one entry of a table array: its fixed schema, or the selected alternative.
-  std::optional<Parameters> one_table(const ParamSpec& spec, const toml::table* tbl,
-                                      const std::string& path, const std::string& where) {
+  std::optional<Parameters> one_table(const ParamSpec& spec, const toml::table* tbl, const std::string& path,
+                                      const std::string& where) {
     if (spec.section) return table(*spec.section, tbl, path, where, nullptr);
     const std::string selector_path = join_path(path, spec.selector_key);
     const toml::node* selector = tbl != nullptr ? tbl->get(spec.selector_key) : nullptr;
     std::string name;
     if (selector == nullptr) {
       if (!spec.default_selection) {
-        report_missing("key '" + selector_path + "' (selects the " + alternatives_kind(spec) +
-                       ": one of " + join_names(spec.alternatives->names()) + ")");
+        report_missing("key '" + selector_path + "' (selects the " + alternatives_kind(spec) + ": one of " +
+                       join_names(spec.alternatives->names()) + ")");
         return std::nullopt;
       }
       name = *spec.default_selection;
     } else if (const auto* s = selector->as_string()) {
       name = s->get();
     } else {
-      type_error(*selector, selector_path,
-                 "a string (one of " + join_names(spec.alternatives->names()) + ")");
+      type_error(*selector, selector_path, "a string (one of " + join_names(spec.alternatives->names()) + ")");
       return std::nullopt;
     }
     const Location location =
@@ -427,13 +404,12 @@ class Validator {
       return std::nullopt;
     }
     if (alternative == nullptr) {
-      report(location,
-             unknown_name_message(alternatives_kind(spec), name, spec.alternatives->names()));
+      report(location, unknown_name_message(alternatives_kind(spec), name, spec.alternatives->names()));
       return std::nullopt;
     }
     if (alternative->find(spec.selector_key) != nullptr)
-      throw Error("schema: alternative '" + name + "' of [" + path +
-                  "] declares the selector key '" + spec.selector_key + "' itself");
+      throw Error("schema: alternative '" + name + "' of [" + path + "] declares the selector key '" +
+                  spec.selector_key + "' itself");
     const Selection selection{spec.selector_key, name, selector};
     return table(*alternative, tbl, path, where, &selection);
   }
@@ -473,8 +449,7 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
-SceneSource::SceneSource(const SceneSource& other)
-    : file(other.file), text(other.text), overrides(other.overrides) {
+SceneSource::SceneSource(const SceneSource& other) : file(other.file), text(other.text), overrides(other.overrides) {
   // toml++ does not copy source locations: rebuild the table from the text when that gives
   // the same contents, otherwise (the table was edited directly) copy it without locations.
   try {
@@ -497,13 +472,11 @@ SceneSource& SceneSource::operator=(const SceneSource& other) {
 SceneSource parse_scene_file(const std::filesystem::path& file) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
-  if (!std::filesystem::exists(status))
-    throw InputError("scene file '" + file.string() + "': no such file");
+  if (!std::filesystem::exists(status)) throw InputError("scene file '" + file.string() + "': no such file");
   if (std::filesystem::is_directory(status))
     throw InputError("scene file '" + file.string() + "' is a directory, not a TOML file");
   std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError("scene file '" + file.string() + "' cannot be read: " + std::strerror(errno));
+  if (!in) throw InputError("scene file '" + file.string() + "' cannot be read: " + std::strerror(errno));
   std::ostringstream contents;
   contents << in.rdbuf();
   return parse_scene_string(contents.str(), file.string());
@@ -518,9 +491,7 @@ SceneSource parse_scene_string(std::string_view text, std::string name) {
 }
 
 void apply_override(SceneSource& scene, std::string_view assignment) {
-  const auto fail = [&](const std::string& why) {
-    throw InputError("--set " + std::string(assignment) + ": " + why);
-  };
+  const auto fail = [&](const std::string& why) { throw InputError("--set " + std::string(assignment) + ": " + why); };
   const auto equals = assignment.find('=');
   if (equals == std::string_view::npos) fail("expected key.path=value");
   const std::string_view key = trim(assignment.substr(0, equals));
@@ -538,8 +509,7 @@ void apply_override(SceneSource& scene, std::string_view assignment) {
     if (const auto bracket = segment.find('['); bracket != std::string_view::npos) {
       const std::string_view index = segment.substr(bracket + 1);
       if (index.size() < 2 || index.back() != ']' ||
-          index.substr(0, index.size() - 1).find_first_not_of("0123456789") !=
-              std::string_view::npos)
+          index.substr(0, index.size() - 1).find_first_not_of("0123456789") != std::string_view::npos)
         fail("invalid index in key '" + std::string(key) + "' (write name[0].key)");
       parsed.index = std::stoul(std::string(index.substr(0, index.size() - 1)));
       segment = segment.substr(0, bracket);
@@ -592,11 +562,9 @@ void apply_override(SceneSource& scene, std::string_view assignment) {
       toml::node* child = current->get(segment.name);
       if (segment.index) {
         const std::string where = segment_path(segments, k) + (k ? "." : "") + segment.name;
-        if (child == nullptr)
-          fail("'" + where + "' is not in the scene (an index needs an existing array)");
+        if (child == nullptr) fail("'" + where + "' is not in the scene (an index needs an existing array)");
         toml::array* array = child->as_array();
-        if (array == nullptr)
-          fail("'" + where + "' is " + with_article(node_type_name(*child)) + ", not an array");
+        if (array == nullptr) fail("'" + where + "' is " + with_article(node_type_name(*child)) + ", not an array");
         if (*segment.index >= array->size())
           fail("'" + where + "' has " + std::to_string(array->size()) + " entries; there is no [" +
                std::to_string(*segment.index) + "]");
@@ -612,8 +580,7 @@ void apply_override(SceneSource& scene, std::string_view assignment) {
         continue;
       }
       if (last) {
-        if (apply)
-          value->visit([&](auto& v) { current->insert_or_assign(segment.name, std::move(v)); });
+        if (apply) value->visit([&](auto& v) { current->insert_or_assign(segment.name, std::move(v)); });
         break;
       }
       if (child == nullptr) {
@@ -629,8 +596,7 @@ void apply_override(SceneSource& scene, std::string_view assignment) {
       } else if (auto* t = child->as_table()) {
         current = t;
       } else {
-        fail("'" + segment_path(segments, k + 1) + "' is " + with_article(node_type_name(*child)) +
-             ", not a table");
+        fail("'" + segment_path(segments, k + 1) + "' is " + with_article(node_type_name(*child)) + ", not a table");
       }
     }
   }

@@ -85,10 +85,8 @@ std::string format_value(const ParamValue& value) {
 }
 
 std::string format_range(const ParamSpec& spec) {
-  return std::string(spec.min_exclusive || !spec.min ? "(" : "[") +
-         (spec.min ? format_number(*spec.min) : "-inf") + ", " +
-         (spec.max ? format_number(*spec.max) : "inf") +
-         (spec.max_exclusive || !spec.max ? ")" : "]");
+  return std::string(spec.min_exclusive || !spec.min ? "(" : "[") + (spec.min ? format_number(*spec.min) : "-inf") +
+         ", " + (spec.max ? format_number(*spec.max) : "inf") + (spec.max_exclusive || !spec.max ? ")" : "]");
 }
 
 bool in_range(const ParamSpec& spec, double x) {
@@ -110,11 +108,15 @@ std::string format_length(const ParamSpec& spec) {
 
 // --- ParamBuilder ---------------------------------------------------------------------------
 
-const ParamSpec& ParamBuilder::spec() const { return schema_->params_[index_]; }
-ParamSpec& ParamBuilder::mutable_spec() { return schema_->params_[index_]; }
+const ParamSpec& ParamBuilder::spec() const {
+  return schema_->params_[index_];
+}
+ParamSpec& ParamBuilder::mutable_spec() {
+  return schema_->params_[index_];
+}
 
-ParamBuilder& ParamBuilder::set_bounds(std::optional<double> lo, bool lo_exclusive,
-                                       std::optional<double> hi, bool hi_exclusive) {
+ParamBuilder& ParamBuilder::set_bounds(std::optional<double> lo, bool lo_exclusive, std::optional<double> hi,
+                                       bool hi_exclusive) {
   ParamSpec& s = mutable_spec();
   if (!is_numeric(s.type))
     throw Error("schema: a range on " + std::string(to_string(s.type)) + " parameter '" + s.name +
@@ -128,7 +130,9 @@ ParamBuilder& ParamBuilder::set_bounds(std::optional<double> lo, bool lo_exclusi
   return *this;
 }
 
-ParamBuilder& ParamBuilder::range(double lo, double hi) { return set_bounds(lo, false, hi, false); }
+ParamBuilder& ParamBuilder::range(double lo, double hi) {
+  return set_bounds(lo, false, hi, false);
+}
 ParamBuilder& ParamBuilder::range_exclusive_max(double lo, double hi) {
   return set_bounds(lo, false, hi, true);
 }
@@ -154,21 +158,21 @@ ParamBuilder& ParamBuilder::less_than(double hi) {
 ParamBuilder& ParamBuilder::choices(std::vector<std::string> allowed) {
   ParamSpec& s = mutable_spec();
   if (s.type != ParamType::String && s.type != ParamType::StringList)
-    throw Error("schema: choices on " + std::string(to_string(s.type)) + " parameter '" + s.name +
-                "'");
+    throw Error("schema: choices on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
   if (allowed.empty()) throw Error("schema: empty choices for parameter '" + s.name + "'");
   s.choices = std::move(allowed);
   check_default();
   return *this;
 }
 
-ParamBuilder& ParamBuilder::length(std::size_t n) { return length_range(n, n); }
+ParamBuilder& ParamBuilder::length(std::size_t n) {
+  return length_range(n, n);
+}
 
 ParamBuilder& ParamBuilder::length_range(std::size_t lo, std::size_t hi) {
   ParamSpec& s = mutable_spec();
   if (!is_list(s.type) && !(s.type == ParamType::Table && s.is_array))
-    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name +
-                "'");
+    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
   if (lo > hi) throw Error("schema: empty length range for parameter '" + s.name + "'");
   s.min_length = lo;
   s.max_length = hi;
@@ -179,8 +183,7 @@ ParamBuilder& ParamBuilder::length_range(std::size_t lo, std::size_t hi) {
 ParamBuilder& ParamBuilder::min_length(std::size_t lo) {
   ParamSpec& s = mutable_spec();
   if (!is_list(s.type) && !(s.type == ParamType::Table && s.is_array))
-    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name +
-                "'");
+    throw Error("schema: a length on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
   s.min_length = lo;
   s.max_length.reset();
   check_default();
@@ -218,8 +221,7 @@ void ParamBuilder::check_default() const {
   const ParamSpec& s = spec();
   if (!s.default_value) return;
   const auto bad = [&](const std::string& why) {
-    throw Error("schema: default " + format_value(*s.default_value) + " of parameter '" + s.name +
-                "' " + why);
+    throw Error("schema: default " + format_value(*s.default_value) + " of parameter '" + s.name + "' " + why);
   };
   const auto check_number = [&](double x) {
     if (!in_range(s, x)) bad("is out of its range " + format_range(s));
@@ -251,10 +253,8 @@ ParamBuilder Schema::add(ParamSpec spec) {
   if (spec.name.empty()) throw Error("schema: a parameter without a name");
   for (const char c : spec.name)
     if (c == '.' || c == '[' || c == ']' || c == '=' || c == ' ' || c == '"')
-      throw Error("schema: parameter name '" + spec.name + "' contains '" + std::string(1, c) +
-                  "'");
-  if (find(spec.name) != nullptr)
-    throw Error("schema: parameter '" + spec.name + "' declared twice");
+      throw Error("schema: parameter name '" + spec.name + "' contains '" + std::string(1, c) + "'");
+  if (find(spec.name) != nullptr) throw Error("schema: parameter '" + spec.name + "' declared twice");
   if (spec.type == ParamType::Table) {
     const bool selector = !spec.selector_key.empty();
     if (selector != (spec.alternatives != nullptr) || selector == (spec.section != nullptr))
@@ -271,8 +271,7 @@ ParamBuilder Schema::add(ParamSpec spec) {
   return builder;
 }
 
-ParamBuilder Schema::add_value(std::string name, ParamType type,
-                               std::optional<ParamValue> default_value, bool required,
+ParamBuilder Schema::add_value(std::string name, ParamType type, std::optional<ParamValue> default_value, bool required,
                                std::string description, std::string units) {
   ParamSpec spec;
   spec.name = std::move(name);
@@ -285,83 +284,65 @@ ParamBuilder Schema::add_value(std::string name, ParamType type,
 }
 
 ParamBuilder Schema::add_bool(std::string name, bool default_value, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, default_value, false, std::move(description),
-                   "");
+  return add_value(std::move(name), ParamType::Bool, default_value, false, std::move(description), "");
 }
-ParamBuilder Schema::add_int(std::string name, std::int64_t default_value, std::string description,
-                             std::string units) {
-  return add_value(std::move(name), ParamType::Int, default_value, false, std::move(description),
+ParamBuilder Schema::add_int(std::string name, std::int64_t default_value, std::string description, std::string units) {
+  return add_value(std::move(name), ParamType::Int, default_value, false, std::move(description), std::move(units));
+}
+ParamBuilder Schema::add_double(std::string name, double default_value, std::string description, std::string units) {
+  return add_value(std::move(name), ParamType::Double, default_value, false, std::move(description), std::move(units));
+}
+ParamBuilder Schema::add_string(std::string name, std::string default_value, std::string description) {
+  return add_value(std::move(name), ParamType::String, std::move(default_value), false, std::move(description), "");
+}
+ParamBuilder Schema::add_list(std::string name, std::vector<double> default_value, std::string description,
+                              std::string units) {
+  return add_value(std::move(name), ParamType::DoubleList, std::move(default_value), false, std::move(description),
                    std::move(units));
-}
-ParamBuilder Schema::add_double(std::string name, double default_value, std::string description,
-                                std::string units) {
-  return add_value(std::move(name), ParamType::Double, default_value, false, std::move(description),
-                   std::move(units));
-}
-ParamBuilder Schema::add_string(std::string name, std::string default_value,
-                                std::string description) {
-  return add_value(std::move(name), ParamType::String, std::move(default_value), false,
-                   std::move(description), "");
-}
-ParamBuilder Schema::add_list(std::string name, std::vector<double> default_value,
-                              std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::DoubleList, std::move(default_value), false,
-                   std::move(description), std::move(units));
 }
 ParamBuilder Schema::add_string_list(std::string name, std::vector<std::string> default_value,
                                      std::string description) {
-  return add_value(std::move(name), ParamType::StringList, std::move(default_value), false,
-                   std::move(description), "");
+  return add_value(std::move(name), ParamType::StringList, std::move(default_value), false, std::move(description), "");
 }
 
 ParamBuilder Schema::required_bool(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, std::nullopt, true, std::move(description),
-                   "");
+  return add_value(std::move(name), ParamType::Bool, std::nullopt, true, std::move(description), "");
 }
 ParamBuilder Schema::required_int(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::Int, std::nullopt, true, std::move(description),
-                   std::move(units));
+  return add_value(std::move(name), ParamType::Int, std::nullopt, true, std::move(description), std::move(units));
 }
 ParamBuilder Schema::required_double(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::Double, std::nullopt, true, std::move(description),
-                   std::move(units));
+  return add_value(std::move(name), ParamType::Double, std::nullopt, true, std::move(description), std::move(units));
 }
 ParamBuilder Schema::required_string(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::String, std::nullopt, true, std::move(description),
-                   "");
+  return add_value(std::move(name), ParamType::String, std::nullopt, true, std::move(description), "");
 }
 ParamBuilder Schema::required_list(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::DoubleList, std::nullopt, true,
-                   std::move(description), std::move(units));
+  return add_value(std::move(name), ParamType::DoubleList, std::nullopt, true, std::move(description),
+                   std::move(units));
 }
 ParamBuilder Schema::required_string_list(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::StringList, std::nullopt, true,
-                   std::move(description), "");
+  return add_value(std::move(name), ParamType::StringList, std::nullopt, true, std::move(description), "");
 }
 
 ParamBuilder Schema::optional_bool(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::Bool, std::nullopt, false, std::move(description),
-                   "");
+  return add_value(std::move(name), ParamType::Bool, std::nullopt, false, std::move(description), "");
 }
 ParamBuilder Schema::optional_int(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::Int, std::nullopt, false, std::move(description),
-                   std::move(units));
+  return add_value(std::move(name), ParamType::Int, std::nullopt, false, std::move(description), std::move(units));
 }
 ParamBuilder Schema::optional_double(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::Double, std::nullopt, false, std::move(description),
-                   std::move(units));
+  return add_value(std::move(name), ParamType::Double, std::nullopt, false, std::move(description), std::move(units));
 }
 ParamBuilder Schema::optional_string(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::String, std::nullopt, false, std::move(description),
-                   "");
+  return add_value(std::move(name), ParamType::String, std::nullopt, false, std::move(description), "");
 }
 ParamBuilder Schema::optional_list(std::string name, std::string description, std::string units) {
-  return add_value(std::move(name), ParamType::DoubleList, std::nullopt, false,
-                   std::move(description), std::move(units));
+  return add_value(std::move(name), ParamType::DoubleList, std::nullopt, false, std::move(description),
+                   std::move(units));
 }
 ParamBuilder Schema::optional_string_list(std::string name, std::string description) {
-  return add_value(std::move(name), ParamType::StringList, std::nullopt, false,
-                   std::move(description), "");
+  return add_value(std::move(name), ParamType::StringList, std::nullopt, false, std::move(description), "");
 }
 
 ParamBuilder Schema::add_section(std::string name, Schema schema, std::string description) {
@@ -374,8 +355,7 @@ ParamBuilder Schema::add_section(std::string name, Schema schema, std::string de
   return add(std::move(spec));
 }
 
-ParamBuilder Schema::add_selector_section(std::string name, std::string selector_key,
-                                          SchemaAlternatives alternatives,
+ParamBuilder Schema::add_selector_section(std::string name, std::string selector_key, SchemaAlternatives alternatives,
                                           std::string description) {
   ParamSpec spec;
   spec.name = std::move(name);
@@ -398,8 +378,7 @@ ParamBuilder Schema::add_table_array(std::string name, Schema schema, std::strin
 }
 
 ParamBuilder Schema::add_selector_table_array(std::string name, std::string selector_key,
-                                              SchemaAlternatives alternatives,
-                                              std::string description) {
+                                              SchemaAlternatives alternatives, std::string description) {
   ParamSpec spec;
   spec.name = std::move(name);
   spec.description = std::move(description);
@@ -456,8 +435,7 @@ std::string Schema::describe(int indent) const {
       out << "optional section";
     if (s.min_length || s.max_length) out << ", " << format_length(s);
     if (s.alternatives) {
-      out << ", selected by " << s.selector_key << " = "
-          << join_names(s.alternatives->names(), " | ");
+      out << ", selected by " << s.selector_key << " = " << join_names(s.alternatives->names(), " | ");
       if (s.default_selection) out << ", default '" << *s.default_selection << "'";
     }
     out << "): " << s.description << '\n';
@@ -466,8 +444,7 @@ std::string Schema::describe(int indent) const {
       for (const auto& name : s.alternatives->names()) {
         const Schema* alternative = s.alternatives->find(name);
         out << p << "  " << s.selector_key << " = \"" << name << "\"";
-        if (alternative != nullptr && !alternative->description().empty())
-          out << ": " << alternative->description();
+        if (alternative != nullptr && !alternative->description().empty()) out << ": " << alternative->description();
         out << '\n';
         if (alternative != nullptr) out << alternative->describe(indent + 4);
       }
@@ -536,8 +513,7 @@ SchemaAlternatives::SchemaAlternatives(std::map<std::string, Schema> alternative
   };
 }
 
-SchemaAlternatives::SchemaAlternatives(
-    std::initializer_list<std::pair<const std::string, Schema>> alternatives)
+SchemaAlternatives::SchemaAlternatives(std::initializer_list<std::pair<const std::string, Schema>> alternatives)
     : SchemaAlternatives(std::map<std::string, Schema>(alternatives)) {}
 
 SchemaAlternatives::SchemaAlternatives(std::string kind, NamesFunction names, FindFunction find)

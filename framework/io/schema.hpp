@@ -28,8 +28,7 @@ enum class ParamType { Bool, Int, Double, String, DoubleList, StringList, Table 
 std::string_view to_string(ParamType type);
 
 /// A parameter value; the alternative held matches the ParamType (Int holds std::int64_t).
-using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                                std::vector<std::string>>;
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::string>>;
 
 /// A value as written in messages and describe(): 2, 0.25, 'plane_stress', [0, 1].
 std::string format_value(const ParamValue& value);
@@ -59,7 +58,7 @@ struct ParamSpec {
   bool is_array = false;                  // [[name]]: a list of tables, each validated alike
   bool fill_defaults = false;             // an absent section is validated as an empty table
   std::shared_ptr<const Schema> section;  // the fixed schema of the table(s), or null with:
-  std::string selector_key;  // the table's key whose value names one of the alternatives
+  std::string selector_key;               // the table's key whose value names one of the alternatives
   std::shared_ptr<const SchemaAlternatives> alternatives;
   std::optional<std::string> default_selection;  // used when the selector key is absent
 };
@@ -102,8 +101,7 @@ class ParamBuilder {
   friend class Schema;
   ParamBuilder(Schema& schema, std::size_t index) : schema_(&schema), index_(index) {}
   ParamSpec& mutable_spec();
-  ParamBuilder& set_bounds(std::optional<double> lo, bool lo_exclusive, std::optional<double> hi,
-                           bool hi_exclusive);
+  ParamBuilder& set_bounds(std::optional<double> lo, bool lo_exclusive, std::optional<double> hi, bool hi_exclusive);
   void check_default() const;
 
   Schema* schema_;
@@ -121,15 +119,12 @@ class Schema {
 
   // Keys with a default.
   ParamBuilder add_bool(std::string name, bool default_value, std::string description);
-  ParamBuilder add_int(std::string name, std::int64_t default_value, std::string description,
-                       std::string units = "");
-  ParamBuilder add_double(std::string name, double default_value, std::string description,
-                          std::string units = "");
+  ParamBuilder add_int(std::string name, std::int64_t default_value, std::string description, std::string units = "");
+  ParamBuilder add_double(std::string name, double default_value, std::string description, std::string units = "");
   ParamBuilder add_string(std::string name, std::string default_value, std::string description);
-  ParamBuilder add_list(std::string name, std::vector<double> default_value,
-                        std::string description, std::string units = "");
-  ParamBuilder add_string_list(std::string name, std::vector<std::string> default_value,
-                               std::string description);
+  ParamBuilder add_list(std::string name, std::vector<double> default_value, std::string description,
+                        std::string units = "");
+  ParamBuilder add_string_list(std::string name, std::vector<std::string> default_value, std::string description);
 
   // Keys the scene must give.
   ParamBuilder required_bool(std::string name, std::string description);
@@ -152,13 +147,13 @@ class Schema {
   ParamBuilder add_section(std::string name, Schema schema, std::string description);
   /// [name] whose key `selector_key` names the alternative that validates the other keys.
   /// Required unless `.default_selection(...)` or `.optional()`.
-  ParamBuilder add_selector_section(std::string name, std::string selector_key,
-                                    SchemaAlternatives alternatives, std::string description);
+  ParamBuilder add_selector_section(std::string name, std::string selector_key, SchemaAlternatives alternatives,
+                                    std::string description);
   /// [[name]]: a list of tables, each validated by schema. Absent → empty list.
   ParamBuilder add_table_array(std::string name, Schema schema, std::string description);
   /// [[name]]: a list of tables, each selected by its own `selector_key`.
-  ParamBuilder add_selector_table_array(std::string name, std::string selector_key,
-                                        SchemaAlternatives alternatives, std::string description);
+  ParamBuilder add_selector_table_array(std::string name, std::string selector_key, SchemaAlternatives alternatives,
+                                        std::string description);
   /// The general form; the spec must be consistent (checked, Error otherwise).
   ParamBuilder add(ParamSpec spec);
 
@@ -177,8 +172,8 @@ class Schema {
 
  private:
   friend class ParamBuilder;
-  ParamBuilder add_value(std::string name, ParamType type, std::optional<ParamValue> default_value,
-                         bool required, std::string description, std::string units);
+  ParamBuilder add_value(std::string name, ParamType type, std::optional<ParamValue> default_value, bool required,
+                         std::string description, std::string units);
 
   std::string description_;
   std::vector<ParamSpec> params_;

@@ -43,30 +43,50 @@ static_assert(vtk_cell_type::vertex == VTK_VERTEX && vtk_cell_type::line == VTK_
 
 namespace {
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+std::string quoted(const std::filesystem::path& path) {
+  return "'" + path.string() + "'";
+}
 
 // Node count of a fixed-size VTK cell type; nullopt for variable-size and higher-order
 // Lagrange/Bezier types, which only need at least one node.
 std::optional<std::int64_t> fixed_node_count(int type) {
   switch (type) {
-    case VTK_VERTEX: return 1;
-    case VTK_LINE: return 2;
-    case VTK_TRIANGLE: return 3;
-    case VTK_PIXEL: return 4;
-    case VTK_QUAD: return 4;
-    case VTK_TETRA: return 4;
-    case VTK_VOXEL: return 8;
-    case VTK_HEXAHEDRON: return 8;
-    case VTK_WEDGE: return 6;
-    case VTK_PYRAMID: return 5;
-    case VTK_QUADRATIC_EDGE: return 3;
-    case VTK_QUADRATIC_TRIANGLE: return 6;
-    case VTK_QUADRATIC_QUAD: return 8;
-    case VTK_QUADRATIC_TETRA: return 10;
-    case VTK_QUADRATIC_HEXAHEDRON: return 20;
-    case VTK_BIQUADRATIC_QUAD: return 9;
-    case VTK_TRIQUADRATIC_HEXAHEDRON: return 27;
-    default: return std::nullopt;
+    case VTK_VERTEX:
+      return 1;
+    case VTK_LINE:
+      return 2;
+    case VTK_TRIANGLE:
+      return 3;
+    case VTK_PIXEL:
+      return 4;
+    case VTK_QUAD:
+      return 4;
+    case VTK_TETRA:
+      return 4;
+    case VTK_VOXEL:
+      return 8;
+    case VTK_HEXAHEDRON:
+      return 8;
+    case VTK_WEDGE:
+      return 6;
+    case VTK_PYRAMID:
+      return 5;
+    case VTK_QUADRATIC_EDGE:
+      return 3;
+    case VTK_QUADRATIC_TRIANGLE:
+      return 6;
+    case VTK_QUADRATIC_QUAD:
+      return 8;
+    case VTK_QUADRATIC_TETRA:
+      return 10;
+    case VTK_QUADRATIC_HEXAHEDRON:
+      return 20;
+    case VTK_BIQUADRATIC_QUAD:
+      return 9;
+    case VTK_TRIQUADRATIC_HEXAHEDRON:
+      return 27;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -78,14 +98,13 @@ void check_arrays(const std::vector<VtkDataArray>& arrays, std::size_t n_tuples,
       throw Error(std::string(kind) + " array '" + a.name + "' appears twice");
     }
     if (a.n_components < 1) {
-      throw Error(std::string(kind) + " array '" + a.name + "' has " +
-                  std::to_string(a.n_components) + " components (need at least 1)");
+      throw Error(std::string(kind) + " array '" + a.name + "' has " + std::to_string(a.n_components) +
+                  " components (need at least 1)");
     }
     const std::size_t expected = n_tuples * static_cast<std::size_t>(a.n_components);
     if (a.values.size() != expected) {
-      throw Error(std::string(kind) + " array '" + a.name + "' has " +
-                  std::to_string(a.values.size()) + " values, expected " +
-                  std::to_string(expected) + " (" + std::to_string(n_tuples) + " tuples × " +
+      throw Error(std::string(kind) + " array '" + a.name + "' has " + std::to_string(a.values.size()) +
+                  " values, expected " + std::to_string(expected) + " (" + std::to_string(n_tuples) + " tuples × " +
                   std::to_string(a.n_components) + " components)");
     }
   }
@@ -130,14 +149,22 @@ std::string error_code_text(unsigned long error_code) {
     return std::strerror(static_cast<int>(error_code));
   }
   switch (error_code) {
-    case vtkErrorCode::FileNotFoundError: return "file not found";
-    case vtkErrorCode::CannotOpenFileError: return "cannot open file";
-    case vtkErrorCode::UnrecognizedFileTypeError: return "unrecognized file type";
-    case vtkErrorCode::PrematureEndOfFileError: return "premature end of file";
-    case vtkErrorCode::FileFormatError: return "file format error";
-    case vtkErrorCode::NoFileNameError: return "no file name";
-    case vtkErrorCode::OutOfDiskSpaceError: return "out of disk space";
-    default: return "VTK error code " + std::to_string(error_code);
+    case vtkErrorCode::FileNotFoundError:
+      return "file not found";
+    case vtkErrorCode::CannotOpenFileError:
+      return "cannot open file";
+    case vtkErrorCode::UnrecognizedFileTypeError:
+      return "unrecognized file type";
+    case vtkErrorCode::PrematureEndOfFileError:
+      return "premature end of file";
+    case vtkErrorCode::FileFormatError:
+      return "file format error";
+    case vtkErrorCode::NoFileNameError:
+      return "no file name";
+    case vtkErrorCode::OutOfDiskSpaceError:
+      return "out of disk space";
+    default:
+      return "VTK error code " + std::to_string(error_code);
   }
 }
 
@@ -218,11 +245,20 @@ std::string xml_escape(const std::string& text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -242,25 +278,23 @@ void check_vtk_grid(const VtkGrid& grid) {
   const auto n_points = static_cast<std::int64_t>(grid.n_points());
   const auto n_connectivity = static_cast<std::int64_t>(grid.connectivity.size());
   if (!(grid.offsets.empty() && n_cells == 0) && grid.offsets.size() != n_cells + 1) {
-    throw Error("offsets has " + std::to_string(grid.offsets.size()) + " entries for " +
-                std::to_string(n_cells) + " cells (need n_cells + 1)");
+    throw Error("offsets has " + std::to_string(grid.offsets.size()) + " entries for " + std::to_string(n_cells) +
+                " cells (need n_cells + 1)");
   }
   if (!grid.offsets.empty()) {
     if (grid.offsets.front() != 0) {
       throw Error("offsets must start at 0, not " + std::to_string(grid.offsets.front()));
     }
     if (grid.offsets.back() != n_connectivity) {
-      throw Error("offsets end at " + std::to_string(grid.offsets.back()) +
-                  " but connectivity has " + std::to_string(n_connectivity) + " entries");
+      throw Error("offsets end at " + std::to_string(grid.offsets.back()) + " but connectivity has " +
+                  std::to_string(n_connectivity) + " entries");
     }
   } else if (n_connectivity != 0) {
-    throw Error("connectivity has " + std::to_string(n_connectivity) +
-                " entries but there are no cells");
+    throw Error("connectivity has " + std::to_string(n_connectivity) + " entries but there are no cells");
   }
   for (std::size_t c = 0; c < n_cells; ++c) {
     const int type = grid.cell_types[c];
-    const std::string cell =
-        "cell " + std::to_string(c) + " (VTK type " + std::to_string(type) + ")";
+    const std::string cell = "cell " + std::to_string(c) + " (VTK type " + std::to_string(type) + ")";
     if (type <= VTK_EMPTY_CELL || type >= VTK_NUMBER_OF_CELL_TYPES) {
       throw Error(cell + ": not a VTK cell type id");
     }
@@ -269,8 +303,7 @@ void check_vtk_grid(const VtkGrid& grid) {
     const std::int64_t end = grid.offsets[c + 1];
     if (end < begin || end > n_connectivity) {
       throw Error(cell + ": offsets " + std::to_string(begin) + " to " + std::to_string(end) +
-                  " are not an increasing range within connectivity (" +
-                  std::to_string(n_connectivity) + " entries)");
+                  " are not an increasing range within connectivity (" + std::to_string(n_connectivity) + " entries)");
     }
     const std::int64_t n_nodes = end - begin;
     const auto expected = fixed_node_count(type);
@@ -281,8 +314,8 @@ void check_vtk_grid(const VtkGrid& grid) {
     for (std::int64_t k = begin; k < end; ++k) {
       const std::int64_t node = grid.connectivity[static_cast<std::size_t>(k)];
       if (node < 0 || node >= n_points) {
-        throw Error(cell + ": node " + std::to_string(k - begin) + " is point " +
-                    std::to_string(node) + ", out of range [0, " + std::to_string(n_points) + ")");
+        throw Error(cell + ": node " + std::to_string(k - begin) + " is point " + std::to_string(node) +
+                    ", out of range [0, " + std::to_string(n_points) + ")");
       }
     }
   }
@@ -312,8 +345,7 @@ void write_vtu(const std::filesystem::path& path, const VtkGrid& grid) {
     const int ok = writer->Write();
     if (ok != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || !errors->message().empty() ||
         !pipeline_errors->message().empty()) {
-      throw Error("write_vtu " + quoted(path) + ": " +
-                  vtk_failure(writer->GetErrorCode(), *errors, *pipeline_errors));
+      throw Error("write_vtu " + quoted(path) + ": " + vtk_failure(writer->GetErrorCode(), *errors, *pipeline_errors));
     }
   });
 }
@@ -335,8 +367,7 @@ VtkGrid read_vtu(const std::filesystem::path& path) {
   reader->Update();
   if (reader->GetErrorCode() != vtkErrorCode::NoError || !errors->message().empty() ||
       !pipeline_errors->message().empty()) {
-    throw Error("read_vtu " + quoted(path) + ": " +
-                vtk_failure(reader->GetErrorCode(), *errors, *pipeline_errors));
+    throw Error("read_vtu " + quoted(path) + ": " + vtk_failure(reader->GetErrorCode(), *errors, *pipeline_errors));
   }
   vtkUnstructuredGrid* in = reader->GetOutput();
   VtkGrid grid;
@@ -369,8 +400,7 @@ PvdSeries::PvdSeries(std::filesystem::path pvd_path) : pvd_path_(std::move(pvd_p
 
 void PvdSeries::add(double time, const std::filesystem::path& vtu_file) {
   if (!std::isfinite(time)) {
-    throw Error("PvdSeries " + quoted(pvd_path_) + ": time of " + quoted(vtu_file) +
-                " is not finite");
+    throw Error("PvdSeries " + quoted(pvd_path_) + ": time of " + quoted(vtu_file) + " is not finite");
   }
   const std::filesystem::path absolute = std::filesystem::absolute(vtu_file).lexically_normal();
   std::filesystem::path relative = absolute.lexically_relative(pvd_dir_);
@@ -384,8 +414,8 @@ void PvdSeries::write() const {
        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
        << "  <Collection>\n";
   for (const auto& e : entries_) {
-    text << "    <DataSet timestep=\"" << format_number(e.time)
-         << "\" group=\"\" part=\"0\" file=\"" << xml_escape(e.file) << "\"/>\n";
+    text << "    <DataSet timestep=\"" << format_number(e.time) << "\" group=\"\" part=\"0\" file=\""
+         << xml_escape(e.file) << "\"/>\n";
   }
   text << "  </Collection>\n</VTKFile>\n";
   const std::string contents = text.str();

@@ -16,10 +16,14 @@ ElasticModel parse_elastic_model(const std::string& name) {
 
 std::string to_string(ElasticModel model) {
   switch (model) {
-    case ElasticModel::PlaneStress: return "plane_stress";
-    case ElasticModel::PlaneStrain: return "plane_strain";
-    case ElasticModel::Axisymmetric: return "axisymmetric";
-    case ElasticModel::Solid3D: return "3d";
+    case ElasticModel::PlaneStress:
+      return "plane_stress";
+    case ElasticModel::PlaneStrain:
+      return "plane_strain";
+    case ElasticModel::Axisymmetric:
+      return "axisymmetric";
+    case ElasticModel::Solid3D:
+      return "3d";
   }
   return "?";
 }

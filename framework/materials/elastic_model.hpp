@@ -16,7 +16,9 @@ enum class ElasticModel { PlaneStress, PlaneStrain, Axisymmetric, Solid3D };
 ElasticModel parse_elastic_model(const std::string& name);
 std::string to_string(ElasticModel model);
 /// Spatial dimension a model lives in.
-constexpr int model_dim(ElasticModel m) { return m == ElasticModel::Solid3D ? 3 : 2; }
+constexpr int model_dim(ElasticModel m) {
+  return m == ElasticModel::Solid3D ? 3 : 2;
+}
 /// Number of Voigt strain components of a model (3, 4 or 6).
 constexpr int n_strains(ElasticModel m) {
   return m == ElasticModel::Solid3D ? 6 : (m == ElasticModel::Axisymmetric ? 4 : 3);

@@ -11,24 +11,32 @@ enum class CellType { L2, L3, T3, T6, Q4, Q9, Q4Face, H8 };
 
 struct CellTypeInfo {
   std::string_view name;
-  int ref_dim;      ///< dimension of the reference cell
-  int n_nodes;      ///< nodes per cell
-  int n_vertices;   ///< corner nodes (the nodes of the geometric simplex/box)
-  int n_faces;      ///< facets of dimension ref_dim - 1 (0 for lines)
-  int vtk_type;     ///< VTK cell type id
-  int order;        ///< polynomial order of the Lagrange basis
+  int ref_dim;     ///< dimension of the reference cell
+  int n_nodes;     ///< nodes per cell
+  int n_vertices;  ///< corner nodes (the nodes of the geometric simplex/box)
+  int n_faces;     ///< facets of dimension ref_dim - 1 (0 for lines)
+  int vtk_type;    ///< VTK cell type id
+  int order;       ///< polynomial order of the Lagrange basis
 };
 
 constexpr CellTypeInfo cell_info(CellType t) {
   switch (t) {
-    case CellType::L2: return {"L2", 1, 2, 2, 2, 3, 1};
-    case CellType::L3: return {"L3", 1, 3, 2, 2, 21, 2};
-    case CellType::T3: return {"T3", 2, 3, 3, 3, 5, 1};
-    case CellType::T6: return {"T6", 2, 6, 3, 3, 22, 2};
-    case CellType::Q4: return {"Q4", 2, 4, 4, 4, 9, 1};
-    case CellType::Q4Face: return {"Q4", 2, 4, 4, 4, 9, 1};
-    case CellType::Q9: return {"Q9", 2, 9, 4, 4, 28, 2};
-    case CellType::H8: return {"H8", 3, 8, 8, 6, 12, 1};
+    case CellType::L2:
+      return {"L2", 1, 2, 2, 2, 3, 1};
+    case CellType::L3:
+      return {"L3", 1, 3, 2, 2, 21, 2};
+    case CellType::T3:
+      return {"T3", 2, 3, 3, 3, 5, 1};
+    case CellType::T6:
+      return {"T6", 2, 6, 3, 3, 22, 2};
+    case CellType::Q4:
+      return {"Q4", 2, 4, 4, 4, 9, 1};
+    case CellType::Q4Face:
+      return {"Q4", 2, 4, 4, 4, 9, 1};
+    case CellType::Q9:
+      return {"Q9", 2, 9, 4, 4, 28, 2};
+    case CellType::H8:
+      return {"H8", 3, 8, 8, 6, 12, 1};
   }
   return {"?", 0, 0, 0, 0, 0, 0};
 }

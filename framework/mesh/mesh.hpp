@@ -30,9 +30,7 @@ struct Mesh {
 
   [[nodiscard]] int nodes_per_cell() const { return cell_info(cell_type).n_nodes; }
   [[nodiscard]] Index n_nodes() const { return static_cast<Index>(nodes.size()); }
-  [[nodiscard]] Index n_cells() const {
-    return static_cast<Index>(connectivity.size()) / nodes_per_cell();
-  }
+  [[nodiscard]] Index n_cells() const { return static_cast<Index>(connectivity.size()) / nodes_per_cell(); }
   [[nodiscard]] std::span<const Index> cell_nodes(Index c) const {
     const auto n = static_cast<std::size_t>(nodes_per_cell());
     return {connectivity.data() + static_cast<std::size_t>(c) * n, n};

@@ -45,7 +45,9 @@ std::string fmt(double x) {
   s << x;
   return s.str();
 }
-std::string fmt(const Point& p) { return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")"; }
+std::string fmt(const Point& p) {
+  return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")";
+}
 
 // Meshing criteria (a model of CGAL's MeshingCriteria_2). It mirrors
 // CGAL::Delaunay_mesh_size_criteria_2 (Delaunay_mesh_size_criteria_2.h, CGAL 5.5): a face is
@@ -70,8 +72,7 @@ class SizeFieldCriteria {
     }
   };
 
-  SizeFieldCriteria(double sine2_bound, double h, const SizeField* field, const CDT* cdt,
-                    std::size_t max_vertices)
+  SizeFieldCriteria(double sine2_bound, double h, const SizeField* field, const CDT* cdt, std::size_t max_vertices)
       : b_(sine2_bound), h_(h), field_(field), cdt_(cdt), max_vertices_(max_vertices) {}
 
   class Is_bad {
@@ -86,8 +87,8 @@ class SizeFieldCriteria {
     CGAL::Mesh_2::Face_badness operator()(const FH& fh, Quality& q) const {
       if (c_->cdt_->number_of_vertices() > c_->max_vertices_)
         throw InputError("mesh_polygon: refinement exceeded PolygonMeshOptions::max_vertices = " +
-                         std::to_string(c_->max_vertices_) + " (max_edge_length = " +
-                         fmt(c_->h_) + (c_->field_ ? ", with a size_field" : "") +
+                         std::to_string(c_->max_vertices_) + " (max_edge_length = " + fmt(c_->h_) +
+                         (c_->field_ ? ", with a size_field" : "") +
                          "); the size is probably too small for the domain. Increase the size "
                          "or raise max_vertices.");
       const Point& pa = fh->vertex(0)->point();
@@ -103,8 +104,8 @@ class SizeFieldCriteria {
         const Vec<2> x((pa.x() + pb.x() + pc.x()) / 3.0, (pa.y() + pb.y() + pc.y()) / 3.0);
         const double hf = (*c_->field_)(x);
         if (!(hf > 0.0) || !std::isfinite(hf))
-          throw InputError("mesh_polygon: size_field returned " + fmt(hf) + " at (" + fmt(x[0]) +
-                           ", " + fmt(x[1]) + "); it must be positive and finite");
+          throw InputError("mesh_polygon: size_field returned " + fmt(hf) + " at (" + fmt(x[0]) + ", " + fmt(x[1]) +
+                           "); it must be positive and finite");
         h = std::min(h, hf);
       }
       q.second = l2[2] / (h * h);
@@ -137,8 +138,7 @@ struct Loop {
   std::vector<std::string> edge_names;
 };
 
-Loop prepare_loop(const PolygonLoop& in, const std::string& default_name,
-                  const std::string& kind) {
+Loop prepare_loop(const PolygonLoop& in, const std::string& default_name, const std::string& kind) {
   Loop loop;
   const std::string name = in.name.empty() ? default_name : in.name;
   loop.what = kind + " '" + name + "'";
@@ -147,8 +147,8 @@ Loop prepare_loop(const PolygonLoop& in, const std::string& default_name,
     throw InputError("mesh_polygon: " + loop.what + " has " + std::to_string(n) +
                      " vertices; a polygon needs at least 3");
   if (!in.edge_names.empty() && in.edge_names.size() != n)
-    throw InputError("mesh_polygon: " + loop.what + " has " + std::to_string(n) +
-                     " edges but edge_names has " + std::to_string(in.edge_names.size()) +
+    throw InputError("mesh_polygon: " + loop.what + " has " + std::to_string(n) + " edges but edge_names has " +
+                     std::to_string(in.edge_names.size()) +
                      " entries; give one name per edge (edge i runs from vertex i to i+1) or "
                      "none");
   for (std::size_t i = 0; i < n; ++i) {
@@ -162,9 +162,8 @@ Loop prepare_loop(const PolygonLoop& in, const std::string& default_name,
   }
   for (std::size_t i = 0; i < n; ++i)
     if (loop.pts[i] == loop.pts[(i + 1) % n])
-      throw InputError("mesh_polygon: " + loop.what + " repeats vertex " + std::to_string(i) +
-                       " " + fmt(loop.pts[i]) + " as vertex " + std::to_string((i + 1) % n) +
-                       "; remove the duplicate");
+      throw InputError("mesh_polygon: " + loop.what + " repeats vertex " + std::to_string(i) + " " + fmt(loop.pts[i]) +
+                       " as vertex " + std::to_string((i + 1) % n) + "; remove the duplicate");
   return loop;
 }
 
@@ -181,8 +180,8 @@ void check_intersections(const std::vector<Loop>& loops) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Point& a = p[i];
       const Point& b = p[(i + 1) % p.size()];
-      edges.push_back({l, static_cast<int>(i), std::min(a.x(), b.x()), std::max(a.x(), b.x()),
-                       std::min(a.y(), b.y()), std::max(a.y(), b.y())});
+      edges.push_back({l, static_cast<int>(i), std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
+                       std::max(a.y(), b.y())});
     }
   }
   std::sort(edges.begin(), edges.end(), [](const E& a, const E& b) { return a.xmin < b.xmin; });
@@ -215,19 +214,17 @@ void check_intersections(const std::vector<Loop>& loops) {
           const Point& q = e2_follows ? b1 : b2;
           const Point& r = e2_follows ? b2 : b1;
           if (CGAL::collinear(p, q, r) && !CGAL::collinear_are_ordered_along_line(p, q, r))
-            throw InputError("mesh_polygon: " + loop.what + " is self-intersecting: it folds " +
-                             "back on itself at " + fmt(q) + " (" + describe(e1) + " overlaps " +
-                             describe(e2) + ")");
+            throw InputError("mesh_polygon: " + loop.what + " is self-intersecting: it folds " + "back on itself at " +
+                             fmt(q) + " (" + describe(e1) + " overlaps " + describe(e2) + ")");
           continue;
         }
         if (CGAL::do_intersect(Segment(a1, b1), Segment(a2, b2)))
-          throw InputError("mesh_polygon: " + loop.what + " is self-intersecting: " +
-                           describe(e1) + " meets " + describe(e2));
+          throw InputError("mesh_polygon: " + loop.what + " is self-intersecting: " + describe(e1) + " meets " +
+                           describe(e2));
       } else if (CGAL::do_intersect(Segment(a1, b1), Segment(a2, b2))) {
-        throw InputError("mesh_polygon: " + loops[static_cast<std::size_t>(e1.loop)].what +
-                         " and " + loops[static_cast<std::size_t>(e2.loop)].what +
-                         " intersect or touch: " + describe(e1) + " of the first meets " +
-                         describe(e2) + " of the second; loops must be disjoint");
+        throw InputError("mesh_polygon: " + loops[static_cast<std::size_t>(e1.loop)].what + " and " +
+                         loops[static_cast<std::size_t>(e2.loop)].what + " intersect or touch: " + describe(e1) +
+                         " of the first meets " + describe(e2) + " of the second; loops must be disjoint");
       }
     }
   }
@@ -248,16 +245,14 @@ Point interior_point(const Loop& loop) {
   std::sort(ys.begin(), ys.end());
   ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
   std::vector<std::pair<double, double>> strips;  // (gap, y0), widest first
-  for (std::size_t i = 0; i + 1 < ys.size(); ++i)
-    strips.emplace_back(ys[i + 1] - ys[i], 0.5 * (ys[i] + ys[i + 1]));
+  for (std::size_t i = 0; i + 1 < ys.size(); ++i) strips.emplace_back(ys[i + 1] - ys[i], 0.5 * (ys[i] + ys[i + 1]));
   std::sort(strips.begin(), strips.end(), std::greater<>());
   for (const auto& [gap, y0] : strips) {
     std::vector<double> xs;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Point& a = p[i];
       const Point& b = p[(i + 1) % p.size()];
-      if ((a.y() < y0) != (b.y() < y0))
-        xs.push_back(a.x() + (y0 - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+      if ((a.y() < y0) != (b.y() < y0)) xs.push_back(a.x() + (y0 - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
     }
     std::sort(xs.begin(), xs.end());
     double best = -1.0, xm = 0.0;
@@ -265,8 +260,7 @@ Point interior_point(const Loop& loop) {
       if (xs[i + 1] - xs[i] > best) best = xs[i + 1] - xs[i], xm = 0.5 * (xs[i] + xs[i + 1]);
     if (best > 0.0 && strictly_inside(Point(xm, y0), p)) return {xm, y0};
   }
-  throw Error("mesh_polygon: could not find a point strictly inside " + loop.what +
-              " (degenerate polygon?)");
+  throw Error("mesh_polygon: could not find a point strictly inside " + loop.what + " (degenerate polygon?)");
 }
 
 double polygon_area(const std::vector<Point>& p) {
@@ -279,26 +273,23 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
   // ---- options and loops ----
   const double h = options.max_edge_length;
   if (!(h > 0.0) || !std::isfinite(h))
-    throw InputError("mesh_polygon: max_edge_length must be positive and finite (got " + fmt(h) +
-                     ")");
+    throw InputError("mesh_polygon: max_edge_length must be positive and finite (got " + fmt(h) + ")");
   const double angle = options.min_angle_deg;
   if (!(angle >= 0.0 && angle <= 34.0))
-    throw InputError("mesh_polygon: min_angle_deg must be in [0, 34] degrees (got " +
-                     fmt(angle) + "); Delaunay refinement may not terminate for larger bounds");
+    throw InputError("mesh_polygon: min_angle_deg must be in [0, 34] degrees (got " + fmt(angle) +
+                     "); Delaunay refinement may not terminate for larger bounds");
   std::vector<Loop> loops;
   loops.push_back(prepare_loop(domain.outer, "outer", "outer loop"));
   for (std::size_t k = 0; k < domain.holes.size(); ++k)
-    loops.push_back(prepare_loop(domain.holes[k], "hole" + std::to_string(k),
-                                 "hole " + std::to_string(k)));
+    loops.push_back(prepare_loop(domain.holes[k], "hole" + std::to_string(k), "hole " + std::to_string(k)));
   check_intersections(loops);
   const Loop& outer = loops[0];
   std::vector<Point> seeds;
   for (std::size_t k = 1; k < loops.size(); ++k) {
     // Loops are disjoint, so one vertex decides the relative position of two loops.
     if (!strictly_inside(loops[k].pts[0], outer.pts))
-      throw InputError("mesh_polygon: " + loops[k].what + " is not inside " + outer.what +
-                       " (its vertex 0 " + fmt(loops[k].pts[0]) +
-                       " lies outside); holes must lie strictly inside the outer loop");
+      throw InputError("mesh_polygon: " + loops[k].what + " is not inside " + outer.what + " (its vertex 0 " +
+                       fmt(loops[k].pts[0]) + " lies outside); holes must lie strictly inside the outer loop");
     for (std::size_t j = 1; j < loops.size(); ++j)
       if (j != k && strictly_inside(loops[k].pts[0], loops[j].pts))
         throw InputError("mesh_polygon: " + loops[k].what + " lies inside " + loops[j].what +
@@ -311,14 +302,11 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
   // for a triangulated region with k holes, F = 2V - V_boundary - 2 + 2k, gives V > F/2 - k.
   double area = polygon_area(outer.pts);
   for (std::size_t k = 1; k < loops.size(); ++k) area -= polygon_area(loops[k].pts);
-  const double min_vertices =
-      area / (std::sqrt(3.0) / 2.0 * h * h) - static_cast<double>(domain.holes.size());
+  const double min_vertices = area / (std::sqrt(3.0) / 2.0 * h * h) - static_cast<double>(domain.holes.size());
   if (min_vertices > static_cast<double>(options.max_vertices))
-    throw InputError("mesh_polygon: max_edge_length = " + fmt(h) + " needs at least " +
-                     fmt(min_vertices) + " vertices for a domain of area " + fmt(area) +
-                     ", more than PolygonMeshOptions::max_vertices = " +
-                     std::to_string(options.max_vertices) +
-                     "; increase the size or raise max_vertices");
+    throw InputError("mesh_polygon: max_edge_length = " + fmt(h) + " needs at least " + fmt(min_vertices) +
+                     " vertices for a domain of area " + fmt(area) + ", more than PolygonMeshOptions::max_vertices = " +
+                     std::to_string(options.max_vertices) + "; increase the size or raise max_vertices");
 
   // ---- constrained Delaunay triangulation and refinement ----
   CDT cdt;
@@ -326,14 +314,13 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
   for (std::size_t l = 0; l < loops.size(); ++l)
     for (const Point& p : loops[l].pts) loop_vertices[l].push_back(cdt.insert(p));
   for (const auto& vs : loop_vertices)
-    for (std::size_t i = 0; i < vs.size(); ++i)
-      cdt.insert_constraint(vs[i], vs[(i + 1) % vs.size()]);
+    for (std::size_t i = 0; i < vs.size(); ++i) cdt.insert_constraint(vs[i], vs[(i + 1) % vs.size()]);
 
   // CGAL's shape bound is b = sin^2(alpha_min) = 1 / (4 B^2), B the circumradius-to-shortest-edge
   // bound (CGAL Mesh_2 manual, Delaunay_mesh_criteria_2).
   const double s = std::sin(angle * std::numbers::pi / 180.0);
-  const SizeFieldCriteria criteria(s * s, h, options.size_field ? &options.size_field : nullptr,
-                                   &cdt, options.max_vertices);
+  const SizeFieldCriteria criteria(s * s, h, options.size_field ? &options.size_field : nullptr, &cdt,
+                                   options.max_vertices);
   CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), criteria, false);
 
   // ---- cells and corner nodes ----
@@ -365,8 +352,7 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
         const Index a = cn[e], b = cn[(e + 1) % 3];
         auto [it, inserted] = midpoint_of.try_emplace(std::minmax(a, b), mesh.n_nodes());
         if (inserted) {
-          const Vec<2> m = 0.5 * (mesh.nodes[static_cast<std::size_t>(a)] +
-                                  mesh.nodes[static_cast<std::size_t>(b)]);
+          const Vec<2> m = 0.5 * (mesh.nodes[static_cast<std::size_t>(a)] + mesh.nodes[static_cast<std::size_t>(b)]);
           mesh.nodes.push_back(m);
         }
         cn[3 + e] = it->second;
@@ -406,8 +392,8 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
           if (cosine > best) best = cosine, next = w;
         } while (++ec != done);
         if (best < 1.0 - 1e-8 || ++steps > cdt.number_of_vertices())
-          throw Error("mesh_polygon: lost the constrained edge chain of edge " +
-                      std::to_string(k) + " of " + loops[l].what + " at " + fmt(v->point()));
+          throw Error("mesh_polygon: lost the constrained edge chain of edge " + std::to_string(k) + " of " +
+                      loops[l].what + " at " + fmt(v->point()));
         FH f;
         int i = 0;
         if (!cdt.is_edge(v, next, f, i))
@@ -418,8 +404,7 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
           f = g;
         }
         const FH other = f->neighbor(i);
-        if (cdt.is_infinite(f) || !f->is_in_domain() ||
-            (!cdt.is_infinite(other) && other->is_in_domain()))
+        if (cdt.is_infinite(f) || !f->is_in_domain() || (!cdt.is_infinite(other) && other->is_in_domain()))
           throw Error("mesh_polygon: boundary sub-edge at " + fmt(v->point()) +
                       " does not separate the domain from the outside");
         const Index cell = cell_of.at(f);

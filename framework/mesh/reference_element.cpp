@@ -21,10 +21,8 @@ constexpr std::array<int, 2> l_edge[1] = {{0, 1}};
 constexpr int tri_faces[3][3] = {{0, 1, 3}, {1, 2, 4}, {2, 0, 5}};
 constexpr int quad_faces[4][3] = {{0, 1, 4}, {1, 2, 5}, {2, 3, 6}, {3, 0, 7}};
 // VTK hexahedron: bottom 0-1-2-3 (z=-1), top 4-5-6-7; outward counter-clockwise.
-constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-constexpr double quad_xi[9][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, -1},
-                                  {1, 0},   {0, 1},  {-1, 0}, {0, 0}};
+constexpr int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+constexpr double quad_xi[9][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, -1}, {1, 0}, {0, 1}, {-1, 0}, {0, 0}};
 constexpr double tri_xi[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
 constexpr double hex_xi[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
                                  {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
@@ -44,7 +42,9 @@ void reference_shape(CellType type, const double* xi, double* N, double* dN) {
       dN[1] = 0.5;
       return;
     }
-    case CellType::L3: lagrange3(xi[0], N, dN); return;
+    case CellType::L3:
+      lagrange3(xi[0], N, dN);
+      return;
     case CellType::T3: {
       N[0] = 1.0 - xi[0] - xi[1];
       N[1] = xi[0];
@@ -107,36 +107,56 @@ void reference_shape(CellType type, const double* xi, double* N, double* dN) {
 
 void reference_node(CellType type, int a, double* xi) {
   switch (type) {
-    case CellType::L2: xi[0] = a == 0 ? -1.0 : 1.0; return;
-    case CellType::L3: xi[0] = a == 0 ? -1.0 : (a == 1 ? 1.0 : 0.0); return;
+    case CellType::L2:
+      xi[0] = a == 0 ? -1.0 : 1.0;
+      return;
+    case CellType::L3:
+      xi[0] = a == 0 ? -1.0 : (a == 1 ? 1.0 : 0.0);
+      return;
     case CellType::T3:
-    case CellType::T6: xi[0] = tri_xi[a][0], xi[1] = tri_xi[a][1]; return;
+    case CellType::T6:
+      xi[0] = tri_xi[a][0], xi[1] = tri_xi[a][1];
+      return;
     case CellType::Q4:
     case CellType::Q4Face:
-    case CellType::Q9: xi[0] = quad_xi[a][0], xi[1] = quad_xi[a][1]; return;
-    case CellType::H8: xi[0] = hex_xi[a][0], xi[1] = hex_xi[a][1], xi[2] = hex_xi[a][2]; return;
+    case CellType::Q9:
+      xi[0] = quad_xi[a][0], xi[1] = quad_xi[a][1];
+      return;
+    case CellType::H8:
+      xi[0] = hex_xi[a][0], xi[1] = hex_xi[a][1], xi[2] = hex_xi[a][2];
+      return;
   }
 }
 
 CellType face_type(CellType type) {
   switch (type) {
     case CellType::T3:
-    case CellType::Q4: return CellType::L2;
+    case CellType::Q4:
+      return CellType::L2;
     case CellType::T6:
-    case CellType::Q9: return CellType::L3;
-    case CellType::H8: return CellType::Q4Face;
-    default: throw Error("face_type: cell type " + std::string(cell_info(type).name) + " has no faces");
+    case CellType::Q9:
+      return CellType::L3;
+    case CellType::H8:
+      return CellType::Q4Face;
+    default:
+      throw Error("face_type: cell type " + std::string(cell_info(type).name) + " has no faces");
   }
 }
 
 std::span<const int> face_nodes(CellType type, int face) {
   switch (type) {
-    case CellType::T3: return {tri_faces[face], 2};
-    case CellType::T6: return {tri_faces[face], 3};
-    case CellType::Q4: return {quad_faces[face], 2};
-    case CellType::Q9: return {quad_faces[face], 3};
-    case CellType::H8: return {hex_faces[face], 4};
-    default: return {l_edge[0].data(), 2};
+    case CellType::T3:
+      return {tri_faces[face], 2};
+    case CellType::T6:
+      return {tri_faces[face], 3};
+    case CellType::Q4:
+      return {quad_faces[face], 2};
+    case CellType::Q9:
+      return {quad_faces[face], 3};
+    case CellType::H8:
+      return {hex_faces[face], 4};
+    default:
+      return {l_edge[0].data(), 2};
   }
 }
 

@@ -60,12 +60,15 @@ void perturb(Mesh<dim>& m, const BoxSpec<dim>& spec, const std::array<int, dim>&
 
 void validate(int dim, const int* divisions, const double* size, double perturbation, CellType t) {
   for (int k = 0; k < dim; ++k) {
-    if (divisions[k] < 1) throw InputError("structured mesh: divisions must be >= 1, got " + std::to_string(divisions[k]));
+    if (divisions[k] < 1)
+      throw InputError("structured mesh: divisions must be >= 1, got " + std::to_string(divisions[k]));
     if (!(size[k] > 0.0)) throw InputError("structured mesh: size must be > 0");
   }
   if (!(perturbation >= 0.0 && perturbation < 0.5))
     throw InputError("structured mesh: perturbation must be in [0, 0.5), got " + std::to_string(perturbation));
-  if (cell_info(t).ref_dim != dim) throw InputError("structured mesh: cell type " + std::string(cell_info(t).name) + " does not fit dimension " + std::to_string(dim));
+  if (cell_info(t).ref_dim != dim)
+    throw InputError("structured mesh: cell type " + std::string(cell_info(t).name) + " does not fit dimension " +
+                     std::to_string(dim));
 }
 
 Mesh<2> rectangle(const BoxSpec<2>& spec) {
@@ -90,7 +93,8 @@ Mesh<2> rectangle(const BoxSpec<2>& spec) {
         const Index v[4] = {id(i0, j0), id(i0 + s, j0), id(i0 + s, j0 + s), id(i0, j0 + s)};
         m.connectivity.insert(m.connectivity.end(), v, v + 4);
         if (quadratic) {
-          const Index e[5] = {id(i0 + 1, j0), id(i0 + 2, j0 + 1), id(i0 + 1, j0 + 2), id(i0, j0 + 1), id(i0 + 1, j0 + 1)};
+          const Index e[5] = {id(i0 + 1, j0), id(i0 + 2, j0 + 1), id(i0 + 1, j0 + 2), id(i0, j0 + 1),
+                              id(i0 + 1, j0 + 1)};
           m.connectivity.insert(m.connectivity.end(), e, e + 5);
         }
         if (j == 0) m.boundaries["ymin"].push_back({cell, 0});
@@ -140,9 +144,8 @@ Mesh<3> box(const BoxSpec<3>& spec) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const Index cell = m.n_cells();
-        const Index v[8] = {id(i, j, k),         id(i + 1, j, k),         id(i + 1, j + 1, k),
-                            id(i, j + 1, k),     id(i, j, k + 1),         id(i + 1, j, k + 1),
-                            id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        const Index v[8] = {id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+                            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
         m.connectivity.insert(m.connectivity.end(), v, v + 8);
         // hex faces (reference_element.cpp): 0 z-, 1 z+, 2 y-, 3 x+, 4 y+, 5 x-
         if (k == 0) m.boundaries["zmin"].push_back({cell, 0});

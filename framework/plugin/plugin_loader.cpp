@@ -45,8 +45,7 @@ void load_plugin(const std::filesystem::path& lib, Registries& registries) {
   std::error_code ec;
   const auto status = std::filesystem::status(lib, ec);
   if (!std::filesystem::exists(status)) throw InputError(name + ": no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(name + " is a directory, not a shared library");
+  if (std::filesystem::is_directory(status)) throw InputError(name + " is a directory, not a shared library");
 
   // An absolute path, so that dlopen opens this file and does not search the library path.
   const std::filesystem::path absolute = std::filesystem::absolute(lib, ec);
@@ -63,19 +62,16 @@ void load_plugin(const std::filesystem::path& lib, Registries& registries) {
     dlclose(handle);
     throw InputError(name + " has no entry point '" + plugin_abi_symbol + "' " + entry_points_hint);
   }
-  auto register_function =
-      reinterpret_cast<RegisterFunction>(dlsym(handle, plugin_register_symbol));
+  auto register_function = reinterpret_cast<RegisterFunction>(dlsym(handle, plugin_register_symbol));
   if (register_function == nullptr) {
     dlclose(handle);
-    throw InputError(name + " has no entry point '" + plugin_register_symbol + "' " +
-                     entry_points_hint);
+    throw InputError(name + " has no entry point '" + plugin_register_symbol + "' " + entry_points_hint);
   }
   const int version = abi();
   if (version != plugin_abi_version) {
     dlclose(handle);
-    throw InputError(name + " was built for xefg plugin ABI " + std::to_string(version) +
-                     ", this xefg has ABI " + std::to_string(plugin_abi_version) +
-                     "; rebuild the plugin against this xefg");
+    throw InputError(name + " was built for xefg plugin ABI " + std::to_string(version) + ", this xefg has ABI " +
+                     std::to_string(plugin_abi_version) + "; rebuild the plugin against this xefg");
   }
 
   // From here on the library stays loaded, even if registering fails half-way: the registries

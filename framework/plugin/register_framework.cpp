@@ -59,11 +59,15 @@ void register_framework(Registries& r) {
   r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, name_only("cholmod"));
   r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, name_only("umfpack"));
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, name_only("klu"));
-  r.bc_methods.add("direct", "nodal values fixed by elimination (interpolating bases only)", Schema{}, name_only("direct"));
-  r.bc_methods.add("penalty", "penalty term beta * int v.(u-g), beta = penalty_factor * E / h", Schema{}, name_only("penalty"));
+  r.bc_methods.add("direct", "nodal values fixed by elimination (interpolating bases only)", Schema{},
+                   name_only("direct"));
+  r.bc_methods.add("penalty", "penalty term beta * int v.(u-g), beta = penalty_factor * E / h", Schema{},
+                   name_only("penalty"));
   r.bc_methods.add("nitsche", "symmetric Nitsche, beta = nitsche_factor * E / h", Schema{}, name_only("nitsche"));
-  r.bc_methods.add("transformation", "meshfree: boundary unknowns transformed to nodal values, then direct (LS-DYNA IEBT=1 on the constrained nodes)",
-                   Schema{}, name_only("transformation"));
+  r.bc_methods.add(
+      "transformation",
+      "meshfree: boundary unknowns transformed to nodal values, then direct (LS-DYNA IEBT=1 on the constrained nodes)",
+      Schema{}, name_only("transformation"));
   r.bc_methods.add("lagrange", "Lagrange multipliers on the boundary facets' trace basis (indefinite)", Schema{},
                    name_only("lagrange"));
 }

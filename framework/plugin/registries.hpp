@@ -11,10 +11,10 @@
 
 #include "framework/approx/approximation.hpp"
 #include "framework/io/parameters.hpp"
-#include "framework/mesh/mesh.hpp"
-#include "framework/quadrature/quadrature_scheme.hpp"
 #include "framework/mesh/cell_type.hpp"
+#include "framework/mesh/mesh.hpp"
 #include "framework/plugin/registry.hpp"
+#include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
 

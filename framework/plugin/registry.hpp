@@ -42,8 +42,7 @@ class Registry {
   void add(std::string name, std::string description, Schema schema, Factory factory) {
     if (name.empty()) throw Error("registry of " + kind_ + "s: an entry without a name");
     if (entries_->find(name) != entries_->end())
-      throw Error("duplicate " + kind_ + " '" + name +
-                  "': already registered (by another module or plugin)");
+      throw Error("duplicate " + kind_ + " '" + name + "': already registered (by another module or plugin)");
     if (schema.description().empty()) schema.set_description(description);
     Entry entry{name, std::move(description), std::move(schema), std::move(factory)};
     entries_->emplace(std::move(name), std::move(entry));

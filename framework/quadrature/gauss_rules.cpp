@@ -51,8 +51,10 @@ ReferenceRule tensor_gauss(int ref_dim, int n) {
       for (int i = 0; i < n; ++i) {
         r.points.push_back(g.points[static_cast<std::size_t>(i)]);
         double w = g.weights[static_cast<std::size_t>(i)];
-        if (ref_dim >= 2) r.points.push_back(g.points[static_cast<std::size_t>(j)]), w *= g.weights[static_cast<std::size_t>(j)];
-        if (ref_dim == 3) r.points.push_back(g.points[static_cast<std::size_t>(k)]), w *= g.weights[static_cast<std::size_t>(k)];
+        if (ref_dim >= 2)
+          r.points.push_back(g.points[static_cast<std::size_t>(j)]), w *= g.weights[static_cast<std::size_t>(j)];
+        if (ref_dim == 3)
+          r.points.push_back(g.points[static_cast<std::size_t>(k)]), w *= g.weights[static_cast<std::size_t>(k)];
         r.weights.push_back(w);
       }
   return r;
@@ -104,7 +106,8 @@ ReferenceRule triangle_rule(int degree) {
         const double v = 0.5 * (1.0 + g.points[static_cast<std::size_t>(j)]);
         r.points.push_back(u * (1.0 - v));
         r.points.push_back(v);
-        r.weights.push_back(0.25 * g.weights[static_cast<std::size_t>(i)] * g.weights[static_cast<std::size_t>(j)] * (1.0 - v));
+        r.weights.push_back(0.25 * g.weights[static_cast<std::size_t>(i)] * g.weights[static_cast<std::size_t>(j)] *
+                            (1.0 - v));
       }
   }
   return r;
@@ -116,13 +119,17 @@ ReferenceRule reference_rule(CellType type, int degree) {
   const int n = std::max(1, (degree + 2) / 2);  // Gauss n points: exact to degree 2n-1
   switch (type) {
     case CellType::L2:
-    case CellType::L3: return tensor_gauss(1, n);
+    case CellType::L3:
+      return tensor_gauss(1, n);
     case CellType::Q4:
     case CellType::Q4Face:
-    case CellType::Q9: return tensor_gauss(2, n);
-    case CellType::H8: return tensor_gauss(3, n);
+    case CellType::Q9:
+      return tensor_gauss(2, n);
+    case CellType::H8:
+      return tensor_gauss(3, n);
     case CellType::T3:
-    case CellType::T6: return triangle_rule(degree);
+    case CellType::T6:
+      return triangle_rule(degree);
   }
   throw Error("reference_rule: unknown cell type");
 }

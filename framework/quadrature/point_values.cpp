@@ -36,7 +36,7 @@ void PointValues<dim>::evaluate(const Approximation<dim>& approximation) {
 
 template <int dim>
 void PointValues<dim>::assign_single_point(const std::vector<Index>& ids, const std::vector<double>& values,
-                                          const std::vector<Vec<dim>>& grads) {
+                                           const std::vector<Vec<dim>>& grads) {
   points_.resize(1);
   ids_.assign(ids.begin(), ids.end());
   values_.assign(values.begin(), values.end());

@@ -69,7 +69,9 @@ void MeshGauss<dim>::cell_support(Index c, const Approximation<dim>& approximati
 
 template <int dim>
 FacetGauss<dim>::FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, int degree)
-    : mesh_(mesh), boundary_(boundary), facets_(mesh.boundary(boundary)),
+    : mesh_(mesh),
+      boundary_(boundary),
+      facets_(mesh.boundary(boundary)),
       rule_(reference_rule(face_type(mesh.cell_type), degree)) {}
 
 template <int dim>

@@ -34,8 +34,8 @@ void check_unused_dofs(const SparseMatrix& K) {
     }
   }
   if (count > 0)
-    throw NumericalError("singular system: " + std::to_string(count) + " dof(s) have an all-zero column (dofs " + unused +
-                         (count > 5 ? ", ..." : "") + "); no integration point touches their basis function.");
+    throw NumericalError("singular system: " + std::to_string(count) + " dof(s) have an all-zero column (dofs " +
+                         unused + (count > 5 ? ", ..." : "") + "); no integration point touches their basis function.");
 }
 
 // Thin subclasses that expose the factor data Eigen keeps protected, for condition estimates.
@@ -84,7 +84,8 @@ std::unique_ptr<LinearSolver> make_cholmod() {
                      " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".");
 }
 std::unique_ptr<LinearSolver> make_umfpack() {
-  return std::make_unique<DirectSolver<UmfpackLU>>("umfpack", "UMFPACK: the matrix is singular (LU failed)." + singular_hint());
+  return std::make_unique<DirectSolver<UmfpackLU>>("umfpack",
+                                                   "UMFPACK: the matrix is singular (LU failed)." + singular_hint());
 }
 std::unique_ptr<LinearSolver> make_klu() {
   return std::make_unique<DirectSolver<KluLU>>("klu", "KLU: the matrix is singular (LU failed)." + singular_hint());
@@ -92,7 +93,9 @@ std::unique_ptr<LinearSolver> make_klu() {
 
 }  // namespace
 
-std::vector<std::string> linear_solver_names() { return {"auto", "cholmod", "klu", "umfpack"}; }
+std::vector<std::string> linear_solver_names() {
+  return {"auto", "cholmod", "klu", "umfpack"};
+}
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits) {
   if (name == "cholmod") {

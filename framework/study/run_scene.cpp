@@ -9,11 +9,12 @@ namespace xefg {
 const Registry<AppRunner>::Entry& scene_app(const Registries& registries, const SceneSource& scene) {
   const auto* node = scene.table.get("app");
   const std::string where = scene.file.string();
-  if (!node) throw InputError(where + ": missing required key 'app' (the experiment to run; known: " + [&] {
-    std::string s;
-    for (const auto& n : registries.apps.names()) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  }() + ")");
+  if (!node)
+    throw InputError(where + ": missing required key 'app' (the experiment to run; known: " + [&] {
+      std::string s;
+      for (const auto& n : registries.apps.names()) s += (s.empty() ? "" : ", ") + n;
+      return s;
+    }() + ")");
   const auto& src = node->source();
   const std::string at = where + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) + ": ";
   const auto name = node->value<std::string>();

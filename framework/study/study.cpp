@@ -23,7 +23,8 @@ namespace xefg {
 namespace {
 
 std::string at(const std::filesystem::path& file, const toml::node& n) {
-  return file.string() + ":" + std::to_string(n.source().begin.line) + ":" + std::to_string(n.source().begin.column) + ": ";
+  return file.string() + ":" + std::to_string(n.source().begin.line) + ":" + std::to_string(n.source().begin.column) +
+         ": ";
 }
 
 std::string toml_text(const toml::node& n) {
@@ -87,10 +88,13 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   for (const auto& [key, node] : t) {
     bool ok = false;
     for (const char* k : known) ok = ok || key.str() == k;
-    if (!ok) throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in a study; known: scene, title, y, x_extra, levels, variant, target");
+    if (!ok)
+      throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) +
+                       "' in a study; known: scene, title, y, x_extra, levels, variant, target");
   }
   const auto scene_name = t["scene"].value<std::string>();
-  if (!scene_name) throw InputError(study_file.string() + ": missing required key 'scene' (base scene, relative to the study file)");
+  if (!scene_name)
+    throw InputError(study_file.string() + ": missing required key 'scene' (base scene, relative to the study file)");
   const std::filesystem::path base_scene = study_file.parent_path() / *scene_name;
   const std::string title = t["title"].value_or(std::string(study_file.stem().string()));
   std::vector<std::string> y_keys;
@@ -112,8 +116,8 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       const std::string name = prefix + std::string(key.str());
       if (!arr || arr->empty()) throw InputError(at(study_file, node) + name + " must be a non-empty array");
       if (n && arr->size() != n)
-        throw InputError(at(study_file, node) + name + " has " + std::to_string(arr->size()) + " values, the other level keys " +
-                         std::to_string(n) + " (levels are zipped)");
+        throw InputError(at(study_file, node) + name + " has " + std::to_string(arr->size()) +
+                         " values, the other level keys " + std::to_string(n) + " (levels are zipped)");
       n = arr->size();
       std::vector<std::string> values;
       for (const auto& v : *arr) values.push_back(toml_text(v));

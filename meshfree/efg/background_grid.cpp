@@ -35,7 +35,8 @@ BackgroundGridIntegration::BackgroundGridIntegration(const Mesh<2>& domain, doub
   const int ny = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) / cell_size - 1e-9)));
   if (static_cast<double>(nx) * ny > 2e7) throw InputError("background grid: too many cells for this cell size");
   const ReferenceRule rule = reference_rule(CellType::T3, degree);
-  std::vector<std::vector<std::pair<Vec<2>, double>>> per_cell(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+  std::vector<std::vector<std::pair<Vec<2>, double>>> per_cell(static_cast<std::size_t>(nx) *
+                                                               static_cast<std::size_t>(ny));
   std::vector<Vec<2>> poly, scratch;
   const int nv = cell_info(domain.cell_type).n_vertices;
   for (Index c = 0; c < domain.n_cells(); ++c) {
@@ -52,7 +53,8 @@ BackgroundGridIntegration::BackgroundGridIntegration(const Mesh<2>& domain, doub
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         poly.clear();
-        for (int v = 0; v < nv; ++v) poly.push_back(domain.nodes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(v)])]);
+        for (int v = 0; v < nv; ++v)
+          poly.push_back(domain.nodes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(v)])]);
         const Vec<2> blo = lo + cell_size * Vec<2>(i, j);
         clip_to_box(poly, blo, blo + Vec<2>::Constant(cell_size), scratch);
         if (poly.size() < 3) continue;
@@ -63,7 +65,8 @@ BackgroundGridIntegration::BackgroundGridIntegration(const Mesh<2>& domain, doub
           const double twice_area = e1[0] * e2[1] - e1[1] * e2[0];
           if (!(twice_area > 0.0)) continue;
           for (int q = 0; q < rule.n_points(); ++q)
-            pts.emplace_back(a + rule.point(q)[0] * e1 + rule.point(q)[1] * e2, rule.weights[static_cast<std::size_t>(q)] * twice_area);
+            pts.emplace_back(a + rule.point(q)[0] * e1 + rule.point(q)[1] * e2,
+                             rule.weights[static_cast<std::size_t>(q)] * twice_area);
         }
       }
   }

@@ -44,7 +44,9 @@ std::string point_text(const Vec<dim>& x) {
 
 template <int dim>
 Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const MlsOptions& options)
-    : nodes_(std::move(nodes)), radii_(std::move(radii)), options_(options),
+    : nodes_(std::move(nodes)),
+      radii_(std::move(radii)),
+      options_(options),
       basis_size_(n_basis_terms(dim, options.basis_order)) {
   if (options.basis_order < 1 || options.basis_order > 2) throw InputError("MLS: basis_order must be 1 or 2");
   if (nodes_.empty() || nodes_.size() != radii_.size()) throw Error("MLS: need one support radius per node");
@@ -65,10 +67,13 @@ std::unique_ptr<Mls<dim>> Mls<dim>::on_mesh_nodes(const Mesh<dim>& mesh, const M
   for (Index c = 0; c < mesh.n_cells(); ++c) {
     const auto nodes = mesh.cell_nodes(c);
     Vec<dim> lo = mesh.nodes[static_cast<std::size_t>(nodes[0])], hi = lo;
-    for (const Index n : nodes) lo = lo.cwiseMin(mesh.nodes[static_cast<std::size_t>(n)]), hi = hi.cwiseMax(mesh.nodes[static_cast<std::size_t>(n)]);
+    for (const Index n : nodes)
+      lo = lo.cwiseMin(mesh.nodes[static_cast<std::size_t>(n)]),
+      hi = hi.cwiseMax(mesh.nodes[static_cast<std::size_t>(n)]);
     // Quadratic cells carry mid-nodes: the nodal spacing is half the cell extent.
     const Vec<dim> extent = (hi - lo) / static_cast<double>(cell_info(mesh.cell_type).order);
-    for (const Index n : nodes) spacing[static_cast<std::size_t>(n)] = spacing[static_cast<std::size_t>(n)].cwiseMax(extent);
+    for (const Index n : nodes)
+      spacing[static_cast<std::size_t>(n)] = spacing[static_cast<std::size_t>(n)].cwiseMax(extent);
   }
   for (auto& s : spacing) s *= options.dilation;
   return std::make_unique<Mls<dim>>(mesh.nodes, std::move(spacing), options);
@@ -112,9 +117,12 @@ void Mls<dim>::support(const Vec<dim>& x, const PointHint<dim>&, std::vector<Ind
   ids.clear();
   double w;
   Vec<dim> dw;
-  search_->for_each_candidate(x, [&](Index I) {
-    if (weight(I, x, w, dw)) ids.push_back(I);
-  }, search_reach);
+  search_->for_each_candidate(
+      x,
+      [&](Index I) {
+        if (weight(I, x, w, dw)) ids.push_back(I);
+      },
+      search_reach);
 }
 
 template <int dim>
@@ -151,13 +159,16 @@ void Mls<dim>::evaluate_fixed(const Vec<dim>& x, ShapeSet<dim>& out) const {
   double w;
   Vec<dim> dw;
   double scale = 0.0;
-  search_->for_each_candidate(x, [&](Index I) {
-    if (!weight(I, x, w, dw)) return;
-    out.ids.push_back(I);
-    sc.w.push_back(w);
-    sc.dw.push_back(dw);
-    scale = std::max(scale, radii_[static_cast<std::size_t>(I)].maxCoeff());
-  }, search_reach);
+  search_->for_each_candidate(
+      x,
+      [&](Index I) {
+        if (!weight(I, x, w, dw)) return;
+        out.ids.push_back(I);
+        sc.w.push_back(w);
+        sc.dw.push_back(dw);
+        scale = std::max(scale, radii_[static_cast<std::size_t>(I)].maxCoeff());
+      },
+      search_reach);
   const int n = out.size();
   if (n < M) fail(x, out, "singular");
   // Basis shifted to x and scaled by the largest support radius there; only the upper
@@ -169,7 +180,8 @@ void Mls<dim>::evaluate_fixed(const Vec<dim>& x, ShapeSet<dim>& out) const {
   for (auto& m : da) m.setZero();
   BasisVector tmp;
   for (int i = 0; i < n; ++i) {
-    basis<dim>((nodes_[static_cast<std::size_t>(out.ids[static_cast<std::size_t>(i)])] - x) * inv_s, options_.basis_order, tmp);
+    basis<dim>((nodes_[static_cast<std::size_t>(out.ids[static_cast<std::size_t>(i)])] - x) * inv_s,
+               options_.basis_order, tmp);
     P& p = sc.p[static_cast<std::size_t>(i)];
     p = tmp;
     const double wi = sc.w[static_cast<std::size_t>(i)];

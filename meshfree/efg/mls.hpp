@@ -20,8 +20,8 @@
 namespace xefg {
 
 struct MlsOptions {
-  int basis_order = 1;       ///< 1 linear, 2 quadratic
-  double dilation = 2.0;     ///< support radius / nodal spacing
+  int basis_order = 1;    ///< 1 linear, 2 quadratic
+  double dilation = 2.0;  ///< support radius / nodal spacing
   KernelType kernel = KernelType::CubicSpline;
   bool rectangular = true;   ///< tensor-product support (else circular/spherical)
   double min_rcond = 1e-12;  ///< smallest accepted reciprocal condition of A (scaled basis)

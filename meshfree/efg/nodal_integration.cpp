@@ -38,7 +38,8 @@ void clip(std::vector<Vec<2>>& poly, const Vec<2>& m, const Vec<2>& d, std::vect
 std::vector<Vec<2>> NodalIntegration::convex_domain_of(const Mesh<2>& mesh) {
   // Andrew's monotone chain.
   std::vector<Vec<2>> p = mesh.nodes;
-  std::sort(p.begin(), p.end(), [](const Vec<2>& a, const Vec<2>& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
+  std::sort(p.begin(), p.end(),
+            [](const Vec<2>& a, const Vec<2>& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
   auto cross = [](const Vec<2>& o, const Vec<2>& a, const Vec<2>& b) {
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
   };
@@ -59,7 +60,8 @@ std::vector<Vec<2>> NodalIntegration::convex_domain_of(const Mesh<2>& mesh) {
   for (Index c = 0; c < mesh.n_cells(); ++c) {
     std::vector<Vec<2>> poly;
     const auto nodes = mesh.cell_nodes(c);
-    for (int v = 0; v < cell_info(mesh.cell_type).n_vertices; ++v) poly.push_back(mesh.nodes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(v)])]);
+    for (int v = 0; v < cell_info(mesh.cell_type).n_vertices; ++v)
+      poly.push_back(mesh.nodes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(v)])]);
     mesh_area += polygon_area(poly);
   }
   const double hull_area = polygon_area(hull);
@@ -73,7 +75,8 @@ std::vector<Vec<2>> NodalIntegration::convex_domain_of(const Mesh<2>& mesh) {
 NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::vector<Vec<2>>& domain, bool smoothed,
                                    int edge_gauss_points)
     : nodes_(nodes), domain_(domain), smoothed_(smoothed), edge_rule_(gauss_legendre(edge_gauss_points)) {
-  if (domain.size() < 3 || polygon_area(domain) <= 0.0) throw InputError("nodal integration: the domain must be a counter-clockwise polygon");
+  if (domain.size() < 3 || polygon_area(domain) <= 0.0)
+    throw InputError("nodal integration: the domain must be a counter-clockwise polygon");
   // Search radius: a multiple of the largest nearest-neighbour distance covers every Voronoi
   // neighbour of a quasi-uniform node set; the area check below catches the rest.
   CellList<2> coarse(nodes_, std::sqrt(polygon_area(domain) / static_cast<double>(nodes_.size())));
@@ -81,7 +84,8 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     double nearest = 1e300;
     coarse.for_each_candidate(nodes_[i], [&](Index j) {
-      if (static_cast<std::size_t>(j) != i) nearest = std::min(nearest, (nodes_[static_cast<std::size_t>(j)] - nodes_[i]).norm());
+      if (static_cast<std::size_t>(j) != i)
+        nearest = std::min(nearest, (nodes_[static_cast<std::size_t>(j)] - nodes_[i]).norm());
     });
     if (nearest < 1e300) spacing = std::max(spacing, nearest);
   }
@@ -102,7 +106,9 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
       clip(poly, 0.5 * (nodes_[i] + nodes_[static_cast<std::size_t>(j)]), d, scratch);
     });
     areas_[i] = polygon_area(poly);
-    if (!(areas_[i] > 0.0)) throw NumericalError("nodal integration: node " + std::to_string(i) + " has an empty Voronoi cell (duplicate node or node outside the domain)");
+    if (!(areas_[i] > 0.0))
+      throw NumericalError("nodal integration: node " + std::to_string(i) +
+                           " has an empty Voronoi cell (duplicate node or node outside the domain)");
     total += areas_[i];
   }
   const double domain_area = polygon_area(domain);

@@ -37,9 +37,9 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
   } else if (integration != "gauss") {
     throw InputError("unknown EFG integration '" + integration + "'; known: background, gauss, nodal, scni");
   }
-  m.options = {{"basis_order", o.basis_order}, {"dilation", o.dilation}, {"kernel", to_string(o.kernel)},
-               {"support", o.rectangular ? "rectangular" : "circular"}, {"gauss_points", gauss_points},
-               {"integration", integration}};
+  m.options = {{"basis_order", o.basis_order},  {"dilation", o.dilation},
+               {"kernel", to_string(o.kernel)}, {"support", o.rectangular ? "rectangular" : "circular"},
+               {"gauss_points", gauss_points},  {"integration", integration}};
   if (integration == "background") m.options["background_size"] = background_size;
   return m;
 }
@@ -51,11 +51,13 @@ void register_meshfree(Registries& r) {
   s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
   s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});
   s.add_int("gauss_points", 4, "Gauss points per direction per background cell").range(1, 12);
-  s.add_string("integration", "gauss", "domain integration: Gauss on the node cells, Gauss on a background grid "
+  s.add_string("integration", "gauss",
+               "domain integration: Gauss on the node cells, Gauss on a background grid "
                "(outside cells culled, cut cells clipped), stabilised conforming nodal "
                "integration (Chen et al. 2001), or direct nodal (unstable; kept to show the failure)")
       .choices({"gauss", "background", "scni", "nodal"});
-  s.add_double("background_size", 0.0, "background-grid cell size (integration = background); 0: mean node-cell size", "m")
+  s.add_double("background_size", 0.0, "background-grid cell size (integration = background); 0: mean node-cell size",
+               "m")
       .non_negative();
   r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s), [](const Parameters& p) {
     MlsOptions o;

@@ -13,13 +13,18 @@ KernelType parse_kernel(const std::string& name) {
 
 std::string to_string(KernelType type) {
   switch (type) {
-    case KernelType::CubicSpline: return "cubic_spline";
-    case KernelType::QuarticSpline: return "quartic_spline";
-    case KernelType::WendlandC2: return "wendland_c2";
+    case KernelType::CubicSpline:
+      return "cubic_spline";
+    case KernelType::QuarticSpline:
+      return "quartic_spline";
+    case KernelType::WendlandC2:
+      return "wendland_c2";
   }
   return "?";
 }
 
-std::vector<std::string> kernel_names() { return {"cubic_spline", "quartic_spline", "wendland_c2"}; }
+std::vector<std::string> kernel_names() {
+  return {"cubic_spline", "quartic_spline", "wendland_c2"};
+}
 
 }  // namespace xefg

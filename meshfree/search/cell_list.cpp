@@ -19,7 +19,8 @@ CellList<dim>::CellList(const std::vector<Vec<dim>>& points, double bin_size) : 
     n_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo_[k]) / h_)) + 1);
     total *= static_cast<std::size_t>(n_[k]);
   }
-  if (total > 50'000'000) throw Error("CellList: " + std::to_string(total) + " bins; the bin size is far too small for the domain");
+  if (total > 50'000'000)
+    throw Error("CellList: " + std::to_string(total) + " bins; the bin size is far too small for the domain");
   std::vector<Index> bin(points.size());
   start_.assign(total + 1, 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -32,7 +33,8 @@ CellList<dim>::CellList(const std::vector<Vec<dim>>& points, double bin_size) : 
   for (std::size_t b = 0; b < total; ++b) start_[b + 1] += start_[b];
   items_.resize(points.size());
   std::vector<Index> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < points.size(); ++i) items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(bin[i])]++)] = static_cast<Index>(i);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(bin[i])]++)] = static_cast<Index>(i);
 }
 
 template <int dim>

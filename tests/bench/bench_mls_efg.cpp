@@ -16,8 +16,8 @@
 // MLS evaluation runs on one thread; points are precomputed (MeshGauss::cell_points) and
 // evaluated with no cell hint (PointHint<dim>{}), so the timing includes the neighbour search.
 // items_per_second = evaluation points per second. Counters: avg_neighbours (mean number of
-// non-zero shape functions per point), min/max_neighbours, points, s_per_point (printed with SI prefix, e.g. 800n = 800 ns),
-// max_err (worst |Σφ − 1|, |Σφ x_I − x|, |Σ∇φ| over the points; > 1e-8 marks an error).
+// non-zero shape functions per point), min/max_neighbours, points, s_per_point (printed with SI prefix, e.g. 800n = 800
+// ns), max_err (worst |Σφ − 1|, |Σφ x_I − x|, |Σ∇φ| over the points; > 1e-8 marks an error).
 //
 // Assembly: build_pattern and make_matrix are outside the timing; the matrix values are
 // re-zeroed between iterations outside the timing (manual timing: the reported time is the
@@ -143,9 +143,8 @@ void mls_evaluate(benchmark::State& state, int order, double dilation) {
   state.counters["avg_neighbours"] = total / n_points;
   state.counters["min_neighbours"] = min_n;
   state.counters["max_neighbours"] = max_n;
-  state.counters["s_per_point"] =
-      benchmark::Counter(n_points * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_point"] = benchmark::Counter(n_points * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["basis_size"] = mls->basis_size();
   state.counters["max_err"] = worst;
   state.SetLabel(std::string(dim == 2 ? "Q4 " : "H8 ") + std::to_string(n_cells) + "^" + std::to_string(dim) +
@@ -153,9 +152,15 @@ void mls_evaluate(benchmark::State& state, int order, double dilation) {
                  std::to_string(dilation).substr(0, 3) + ", 1 thread");
 }
 
-void BM_MlsEvaluate2D(benchmark::State& state) { mls_evaluate<2>(state, 1, 2.0); }
-void BM_MlsEvaluate3D(benchmark::State& state) { mls_evaluate<3>(state, 1, 2.0); }
-void BM_MlsEvaluate2DQuadratic(benchmark::State& state) { mls_evaluate<2>(state, 2, 3.0); }
+void BM_MlsEvaluate2D(benchmark::State& state) {
+  mls_evaluate<2>(state, 1, 2.0);
+}
+void BM_MlsEvaluate3D(benchmark::State& state) {
+  mls_evaluate<3>(state, 1, 2.0);
+}
+void BM_MlsEvaluate2DQuadratic(benchmark::State& state) {
+  mls_evaluate<2>(state, 2, 3.0);
+}
 
 // ---------------------------------------------------------------------------------------
 // Assembly: EFG (MLS, 4 × 4 Gauss) vs Q4 FEM (2 × 2 Gauss) on the same n × n grid

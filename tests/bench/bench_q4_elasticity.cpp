@@ -88,8 +88,8 @@ struct Problem {
     t0 = clock_type::now();
     assembler.add(domain, LinearElasticity<2>(kModel, material()), &raw.K, nullptr);
     assembly_s = seconds_since(t0);
-    assembler.add(domain, VectorSource<2>::body_force(kModel, [](const Vec<2>&) { return Vec<2>(0.0, -1.0); }),
-                  nullptr, &raw.f);
+    assembler.add(domain, VectorSource<2>::body_force(kModel, [](const Vec<2>&) { return Vec<2>(0.0, -1.0); }), nullptr,
+                  &raw.f);
     constrained = raw;
     const std::vector<DirichletCondition<2>> bcs{DirichletCondition<2>{"xmin"}};
     impose_essential_bcs(bcs, BcOptions{}, kModel, material(), mesh, assembler, constrained);
@@ -131,7 +131,8 @@ void common_counters(benchmark::State& state, const Problem& p) {
   state.counters["dofs"] = p.n_dofs();
   state.counters["nnz"] = static_cast<double>(p.raw.K.nonZeros());
   state.counters["peak_rss_MB"] = peak_rss_mb();
-  state.SetLabel(std::to_string(p.n) + "x" + std::to_string(p.n) + " Q4, " + std::to_string(assembly_threads()) + " threads");
+  state.SetLabel(std::to_string(p.n) + "x" + std::to_string(p.n) + " Q4, " + std::to_string(assembly_threads()) +
+                 " threads");
 }
 
 void BM_Q4Pattern(benchmark::State& state) {

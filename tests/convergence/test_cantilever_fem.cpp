@@ -21,7 +21,9 @@ std::vector<double> energy_errors(const std::string& method, const std::vector<i
   return errors;
 }
 
-double rate(double e_coarse, double e_fine) { return std::log(e_coarse / e_fine) / std::log(2.0); }
+double rate(double e_coarse, double e_fine) {
+  return std::log(e_coarse / e_fine) / std::log(2.0);
+}
 
 TEST(CantileverFem, Q4EnergyRateIsOne) {
   const auto e = energy_errors("fem-q4", {16, 32, 64});

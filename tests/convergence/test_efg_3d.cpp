@@ -27,7 +27,7 @@ Mat<3> bar_gradient(const Vec<3>& p) {
   const double x = p[0], y = p[1], z = p[2];
   Mat<3> g;
   g << b / E * (L - x), -nu * b * y / E, -nu * b * z / E,  //
-      nu * b * y / E, -nu * b * (L - x) / E, 0.0,           //
+      nu * b * y / E, -nu * b * (L - x) / E, 0.0,          //
       nu * b * z / E, 0.0, -nu * b * (L - x) / E;
   return g;
 }
@@ -77,11 +77,13 @@ TEST(Efg3D, LinearPatchTest) {
   };
   ElasticityProblem<3> p;
   p.material = {200e3, 0.3};
-  for (const char* f : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) p.dirichlet.push_back({f, ComponentMask<3>::all(), linear});
+  for (const char* f : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
+    p.dirichlet.push_back({f, ComponentMask<3>::all(), linear});
   BcOptions bc;
   bc.method = BcMethod::Nitsche;
   bc.quadrature_degree = 7;
-  const auto s = solve_elasticity<3>(*mls, mesh, MeshGauss<3>::with_points_per_direction(mesh, 4), dofs, p, bc, SolverOptions{});
+  const auto s =
+      solve_elasticity<3>(*mls, mesh, MeshGauss<3>::with_points_per_direction(mesh, 4), dofs, p, bc, SolverOptions{});
   const Field<3> u(*mls, dofs, s.u);
   double err = 0.0, scale = 0.0;
   for (const auto& x : mesh.nodes) {

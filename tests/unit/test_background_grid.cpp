@@ -14,7 +14,8 @@ TEST(BackgroundGrid, WeightsCoverExactlyThePlateWithAHole) {
   PolygonDomain d;
   d.outer.vertices = {Vec<2>(0, 0), Vec<2>(3, 0), Vec<2>(3, 2), Vec<2>(0, 2)};
   PolygonLoop hole;
-  for (int k = 0; k < 16; ++k) hole.vertices.emplace_back(1.5 + 0.5 * std::cos(2 * M_PI * k / 16), 1.0 + 0.5 * std::sin(2 * M_PI * k / 16));
+  for (int k = 0; k < 16; ++k)
+    hole.vertices.emplace_back(1.5 + 0.5 * std::cos(2 * M_PI * k / 16), 1.0 + 0.5 * std::sin(2 * M_PI * k / 16));
   d.holes.push_back(hole);
   PolygonMeshOptions o;
   o.max_edge_length = 0.3;

@@ -40,7 +40,8 @@ double gravity_bar_error(CellType type, int nx, double perturbation = 0.15) {
   const auto s = solve_elasticity<2>(fe, mesh, MeshGauss<2>(mesh, 6), dofs, p, BcOptions{}, SolverOptions{});
   double err = 0.0;
   for (Index i = 0; i < mesh.n_nodes(); ++i)
-    err = std::max(err, (s.u.segment<2>(dofs.dof(i, 0)) - gravity_bar_exact(mesh.nodes[static_cast<std::size_t>(i)])).norm());
+    err = std::max(
+        err, (s.u.segment<2>(dofs.dof(i, 0)) - gravity_bar_exact(mesh.nodes[static_cast<std::size_t>(i)])).norm());
   return err / gravity_bar_exact(Vec<2>(L, 0.5)).norm();
 }
 
@@ -83,7 +84,9 @@ TEST(UnstructuredMesh, LinearPatchOnACgalPlateWithAHole) {
     const LagrangeFE<2> fe(mesh);
     const DofMap dofs(fe.n_basis(), 2);
     const Mat<2> grad = (Mat<2>() << 2e-3, -1e-3, 0.5e-3, 3e-3).finished();
-    const auto linear = [grad](const Vec<2>& x) { return Vec<2>(1e-3 + grad.row(0).dot(x), -2e-3 + grad.row(1).dot(x)); };
+    const auto linear = [grad](const Vec<2>& x) {
+      return Vec<2>(1e-3 + grad.row(0).dot(x), -2e-3 + grad.row(1).dot(x));
+    };
     ElasticityProblem<2> p;
     p.material = {E, nu};
     const VoigtMatrix D = p.material.stiffness(p.model);

@@ -43,8 +43,8 @@ class IoTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("xefg_test_io_" + std::to_string(::getpid()) + "_" +
-                                        info->test_suite_name() + "_" + info->name());
+    dir_ = fs::temp_directory_path() /
+           ("xefg_test_io_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -74,9 +74,7 @@ TEST_F(AtomicFileTest, TemporarySiblingIsHiddenInTheSameDirectoryAndUnique) {
   const fs::path a = temporary_sibling(target);
   const fs::path b = temporary_sibling(target);
   EXPECT_EQ(a.parent_path(), dir_);
-  EXPECT_EQ(a.filename().string().rfind(".result.csv.tmp." + std::to_string(::getpid()) + ".", 0),
-            0u)
-      << a;
+  EXPECT_EQ(a.filename().string().rfind(".result.csv.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << a;
   EXPECT_NE(a, b);
   EXPECT_FALSE(fs::exists(a));
   EXPECT_THROW(temporary_sibling(dir_ / ".."), Error);
@@ -158,9 +156,8 @@ TEST(FormatNumber, IsShortestAndRoundTrips) {
   EXPECT_EQ(format_number(-2.5e-12), "-2.5e-12");
   EXPECT_EQ(format_number(std::numeric_limits<double>::quiet_NaN()), "nan");
   EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");
-  for (const double x :
-       {1.0 / 3.0, std::numbers::pi, 6.02214076e23, std::numeric_limits<double>::min(),
-        std::numeric_limits<double>::max(), std::nextafter(1.0, 2.0)}) {
+  for (const double x : {1.0 / 3.0, std::numbers::pi, 6.02214076e23, std::numeric_limits<double>::min(),
+                         std::numeric_limits<double>::max(), std::nextafter(1.0, 2.0)}) {
     EXPECT_EQ(std::stod(format_number(x)), x) << format_number(x);
   }
 }
@@ -361,20 +358,13 @@ TEST_F(VtkOutputTest, PvdSeriesListsFilesWithTimesRelativeToItsDirectory) {
   const std::string text = read_text(out / "solution.pvd");
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
   EXPECT_NE(text.find("<VTKFile type=\"Collection\""), std::string::npos);
-  EXPECT_NE(text.find("timestep=\"0\" group=\"\" part=\"0\" file=\"steps/u_0.vtu\""),
-            std::string::npos)
-      << text;
-  EXPECT_NE(text.find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"steps/u_1.vtu\""),
-            std::string::npos)
-      << text;
-  EXPECT_NE(text.find("timestep=\"0.001\" group=\"\" part=\"0\" file=\"steps/u_2.vtu\""),
-            std::string::npos)
-      << text;
+  EXPECT_NE(text.find("timestep=\"0\" group=\"\" part=\"0\" file=\"steps/u_0.vtu\""), std::string::npos) << text;
+  EXPECT_NE(text.find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"steps/u_1.vtu\""), std::string::npos) << text;
+  EXPECT_NE(text.find("timestep=\"0.001\" group=\"\" part=\"0\" file=\"steps/u_2.vtu\""), std::string::npos) << text;
   EXPECT_LT(text.find("u_0.vtu"), text.find("u_1.vtu"));
   EXPECT_NE(text.find("</Collection>\n</VTKFile>\n"), std::string::npos);
   // Every listed file exists relative to the .pvd directory.
-  for (int k = 0; k < 3; ++k)
-    EXPECT_TRUE(fs::exists(out / "steps" / ("u_" + std::to_string(k) + ".vtu")));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(fs::exists(out / "steps" / ("u_" + std::to_string(k) + ".vtu")));
   EXPECT_THROW(series.add(std::nan(""), out / "x.vtu"), Error);
   EXPECT_EQ(file_names(out), (std::vector<std::string>{"solution.pvd", "steps"}));
 }

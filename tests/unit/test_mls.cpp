@@ -5,8 +5,8 @@
 
 #include "framework/assembly/static_elasticity.hpp"
 #include "framework/core/error.hpp"
-#include "framework/mesh/structured_mesh.hpp"
 #include "framework/field/field.hpp"
+#include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 
 namespace xefg {
@@ -103,7 +103,8 @@ TEST(Mls, GradientsMatchFiniteDifferences) {
     ASSERT_EQ(sp.ids, s.ids);
     ASSERT_EQ(sm.ids, s.ids);
     for (int i = 0; i < s.size(); ++i)
-      EXPECT_NEAR(s.grads[static_cast<std::size_t>(i)][k], (sp.values[static_cast<std::size_t>(i)] - sm.values[static_cast<std::size_t>(i)]) / (2 * h), 1e-7);
+      EXPECT_NEAR(s.grads[static_cast<std::size_t>(i)][k],
+                  (sp.values[static_cast<std::size_t>(i)] - sm.values[static_cast<std::size_t>(i)]) / (2 * h), 1e-7);
   }
 }
 
@@ -133,7 +134,9 @@ double efg_patch_error(int gauss_points) {
   MlsOptions o;
   const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
   const DofMap dofs(mls->n_basis(), 2);
-  const auto linear = [](const Vec<2>& x) { return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]); };
+  const auto linear = [](const Vec<2>& x) {
+    return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]);
+  };
   ElasticityProblem<2> p;
   p.material = {200e3, 0.3};
   for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) p.dirichlet.push_back({b, ComponentMask<2>::all(), linear});

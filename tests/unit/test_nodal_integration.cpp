@@ -58,7 +58,9 @@ TEST(NodalIntegration, ScniPassesThePureTractionPatchTest) {
   const auto boundary = scni.boundary_scheme();
   const DofMap dofs(mls->n_basis(), 2);
   const IsotropicElastic material{200e3, 0.3};
-  const auto linear = [](const Vec<2>& x) { return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]); };
+  const auto linear = [](const Vec<2>& x) {
+    return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]);
+  };
   const VoigtMatrix D = material.stiffness(ElasticModel::PlaneStress);
   const Vec<3> s = D * Vec<3>(2e-3, 3e-3, -0.5e-3);
   Assembler<2> assembler(*mls, dofs, 1);
@@ -66,11 +68,15 @@ TEST(NodalIntegration, ScniPassesThePureTractionPatchTest) {
   SparseMatrix K = assembler.make_matrix();
   Vector f = Vector::Zero(dofs.n_field_dofs());
   assembler.add(scni, LinearElasticity<2>(ElasticModel::PlaneStress, material), &K, nullptr);
-  assembler.add(*boundary, VectorSource<2>::traction(ElasticModel::PlaneStress, [s](const Vec<2>&, const Vec<2>& n) {
-                  return Vec<2>(s[0] * n[0] + s[2] * n[1], s[2] * n[0] + s[1] * n[1]);
-                }), nullptr, &f);
+  assembler.add(*boundary,
+                VectorSource<2>::traction(ElasticModel::PlaneStress,
+                                          [s](const Vec<2>&, const Vec<2>& n) {
+                                            return Vec<2>(s[0] * n[0] + s[2] * n[1], s[2] * n[0] + s[1] * n[1]);
+                                          }),
+                nullptr, &f);
   Vector exact(dofs.n_field_dofs());
-  for (Index i = 0; i < mls->n_basis(); ++i) exact.segment<2>(dofs.dof(i, 0)) = linear(mesh.nodes[static_cast<std::size_t>(i)]);
+  for (Index i = 0; i < mls->n_basis(); ++i)
+    exact.segment<2>(dofs.dof(i, 0)) = linear(mesh.nodes[static_cast<std::size_t>(i)]);
   // The exact coefficients satisfy K u = f (consistency), before any constraint:
   EXPECT_LT((K * exact - f).norm() / f.norm(), 1e-12);
   // Remove rigid modes: fix u_x, u_y of node 0 and u_y of node 4 (symmetric elimination).

@@ -134,7 +134,8 @@ TEST(PatchTest3D, H8DirichletAndMixedPatchesAreExact) {
 }
 
 TEST(ReferenceElements, PartitionOfUnityAndNodality) {
-  for (const CellType t : {CellType::L2, CellType::L3, CellType::T3, CellType::T6, CellType::Q4, CellType::Q9, CellType::H8}) {
+  for (const CellType t :
+       {CellType::L2, CellType::L3, CellType::T3, CellType::T6, CellType::Q4, CellType::Q9, CellType::H8}) {
     const auto info = cell_info(t);
     double N[9], dN[27];
     const double xi[3] = {0.21, 0.17, -0.3};
@@ -180,7 +181,8 @@ TEST(LagrangeFE, LocatesPointsAndInterpolatesLinearFields) {
   const LagrangeFE<2> fe(mesh);
   const DofMap dofs(fe.n_basis(), 2);
   Vector c(dofs.n_field_dofs());
-  for (Index i = 0; i < mesh.n_nodes(); ++i) c.segment<2>(2 * i) = linear_field<2>(mesh.nodes[static_cast<std::size_t>(i)]);
+  for (Index i = 0; i < mesh.n_nodes(); ++i)
+    c.segment<2>(2 * i) = linear_field<2>(mesh.nodes[static_cast<std::size_t>(i)]);
   const Field<2> u(fe, dofs, c);
   for (const Vec<2>& x : {Vec<2>(0.31, 0.77), Vec<2>(0.999, 0.001), Vec<2>(0.5, 0.5)}) {
     EXPECT_LT((u.value(x) - linear_field<2>(x)).norm(), 1e-13);

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <utility>
@@ -41,7 +41,9 @@ PolygonLoop ngon(int n, V2 centre, double r, const std::string& name, bool rever
   return p;
 }
 
-double cross(const V2& a, const V2& b) { return a[0] * b[1] - a[1] * b[0]; }
+double cross(const V2& a, const V2& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
 
 V2 node(const Mesh<2>& m, Index c, int a) {
   return m.nodes[static_cast<std::size_t>(m.cell_nodes(c)[static_cast<std::size_t>(a)])];
@@ -249,8 +251,7 @@ TEST(PolygonMesher, BoundaryGroupsAndNodeSets) {
     EXPECT_EQ(std::set<Index>(ns.begin(), ns.end()), facet_nodes);
     std::set<Index> on_edge;
     for (Index n = 0; n < m.n_nodes(); ++n)
-      if (distance_to_segment(m.nodes[static_cast<std::size_t>(n)], a, b) < 1e-12)
-        on_edge.insert(n);
+      if (distance_to_segment(m.nodes[static_cast<std::size_t>(n)], a, b) < 1e-12) on_edge.insert(n);
     EXPECT_EQ(on_edge, facet_nodes) << name;
     EXPECT_EQ(ns.size(), m.boundaries.at(name).size() + 1);
   }
@@ -352,8 +353,7 @@ TEST(PolygonMesher, SmallInputAngleTerminates) {
   EXPECT_NEAR(total_area(m), shoelace(w.vertices), 1e-12);
 }
 
-void expect_input_error(const PolygonDomain& d, const PolygonMeshOptions& o,
-                        const std::string& words) {
+void expect_input_error(const PolygonDomain& d, const PolygonMeshOptions& o, const std::string& words) {
   try {
     (void)mesh_polygon(d, o);
     ADD_FAILURE() << "expected InputError containing '" << words << "'";
@@ -388,11 +388,9 @@ TEST(PolygonMesher, BadInputThrowsInputError) {
   expect_input_error({repeated, {}}, o, "repeats vertex");
 
   expect_input_error({unit_square(), {ngon(8, V2(2, 2), 0.2, "far")}}, o, "not inside");
-  expect_input_error({unit_square(), {ngon(8, V2(1, 0.5), 0.2, "crossing")}}, o,
-                     "intersect or touch");
-  expect_input_error({unit_square(), {ngon(8, V2(0.5, 0.5), 0.3, "big"),
-                                      ngon(8, V2(0.5, 0.5), 0.1, "small")}},
-                     o, "nested");
+  expect_input_error({unit_square(), {ngon(8, V2(1, 0.5), 0.2, "crossing")}}, o, "intersect or touch");
+  expect_input_error({unit_square(), {ngon(8, V2(0.5, 0.5), 0.3, "big"), ngon(8, V2(0.5, 0.5), 0.1, "small")}}, o,
+                     "nested");
 
   PolygonLoop names = unit_square();
   names.edge_names.pop_back();

@@ -31,7 +31,8 @@ TEST(GaussRules, TriangleRulesAreExactToTheirDegree) {
     for (int p = 0; p <= degree; ++p)
       for (int q = 0; p + q <= degree; ++q) {
         double s = 0;
-        for (int k = 0; k < r.n_points(); ++k) s += r.weights[k] * std::pow(r.point(k)[0], p) * std::pow(r.point(k)[1], q);
+        for (int k = 0; k < r.n_points(); ++k)
+          s += r.weights[k] * std::pow(r.point(k)[0], p) * std::pow(r.point(k)[1], q);
         EXPECT_NEAR(s, triangle_monomial(p, q), 1e-13) << "degree " << degree << " monomial " << p << "," << q;
       }
   }

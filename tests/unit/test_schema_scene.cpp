@@ -133,8 +133,7 @@ TEST(Scene, DefaultsAreFilledAndLocationsKept) {
 
 TEST(Scene, IntegersAreAcceptedAsDoublesButNotTheReverse) {
   const Parameters p =
-      validate(scene_schema(),
-               parse_scene_string("[material]\nE = 210\n[method]\ntype = \"efg\"\n", "scene.toml"));
+      validate(scene_schema(), parse_scene_string("[material]\nE = 210\n[method]\ntype = \"efg\"\n", "scene.toml"));
   EXPECT_DOUBLE_EQ(p.section("material").get_double("E"), 210.0);
   EXPECT_EQ(validation_error(std::string("dimension = 2.0\n") + minimal_scene),
             "scene.toml:1:13: key 'dimension' must be an integer, got floating-point number");
@@ -178,10 +177,9 @@ TEST(SceneErrors, OutOfRangeHonoursOpenBoundsAndUnits) {
 }
 
 TEST(SceneErrors, BadChoiceSuggestsTheNearest) {
-  EXPECT_EQ(
-      validation_error("[material]\nE = 1\nmodel = 'plane_stres'\n[method]\ntype = \"efg\"\n"),
-      "scene.toml:3:9: key 'material.model' = 'plane_stres' is not one of plane_stress, "
-      "plane_strain; did you mean 'plane_stress'?");
+  EXPECT_EQ(validation_error("[material]\nE = 1\nmodel = 'plane_stres'\n[method]\ntype = \"efg\"\n"),
+            "scene.toml:3:9: key 'material.model' = 'plane_stres' is not one of plane_stress, "
+            "plane_strain; did you mean 'plane_stress'?");
 }
 
 TEST(SceneErrors, MissingRequiredKey) {
@@ -213,12 +211,11 @@ TEST(SceneErrors, MalformedToml) {
 }
 
 TEST(SceneErrors, SeveralProblemsAreAllReportedInSourceOrder) {
-  EXPECT_EQ(
-      validation_error("dimension = 7\n[material]\nE = 'x'\n[method]\ntype = \"efg\"\nordr = 1\n"),
-      "scene.toml:1:13: key 'dimension' = 7 is out of range [2, 3]\n"
-      "scene.toml:3:5: key 'material.E' must be a number (double), got string\n"
-      "scene.toml:6:1: unknown key 'ordr' in [method]; did you mean 'order'? (known: type, "
-      "dilation, order)");
+  EXPECT_EQ(validation_error("dimension = 7\n[material]\nE = 'x'\n[method]\ntype = \"efg\"\nordr = 1\n"),
+            "scene.toml:1:13: key 'dimension' = 7 is out of range [2, 3]\n"
+            "scene.toml:3:5: key 'material.E' must be a number (double), got string\n"
+            "scene.toml:6:1: unknown key 'ordr' in [method]; did you mean 'order'? (known: type, "
+            "dilation, order)");
 }
 
 // --- bad scenes on disk -----------------------------------------------------------------------
@@ -242,24 +239,20 @@ TEST(SceneFiles, BadScenesFailWithFileLineAndKey) {
                 ":7:1: unknown key 'dilatoin' in [method]; did you mean 'dilation'? (known: type, "
                 "dilation, order)");
   EXPECT_EQ(file_error("wrong_type.toml"),
-            bad_scene("wrong_type.toml") +
-                ":3:5: key 'material.E' must be a number (double), got string");
-  EXPECT_EQ(
-      file_error("out_of_range.toml"),
-      bad_scene("out_of_range.toml") + ":4:6: key 'material.nu' = 0.7 is out of range [0, 0.5)");
+            bad_scene("wrong_type.toml") + ":3:5: key 'material.E' must be a number (double), got string");
+  EXPECT_EQ(file_error("out_of_range.toml"),
+            bad_scene("out_of_range.toml") + ":4:6: key 'material.nu' = 0.7 is out of range [0, 0.5)");
   EXPECT_EQ(file_error("unknown_component.toml"),
             bad_scene("unknown_component.toml") +
                 ":6:8: unknown method 'fem-q5'; known: efg, fem-q4, fem-q9, fem-t3; did you mean "
                 "'fem-q4'?");
   const std::string malformed = file_error("malformed.toml");
   EXPECT_EQ(malformed.rfind(bad_scene("malformed.toml") + ":4:", 0), 0u) << malformed;
-  EXPECT_NE(malformed.find(": malformed TOML: Error while parsing array"), std::string::npos)
-      << malformed;
+  EXPECT_NE(malformed.find(": malformed TOML: Error while parsing array"), std::string::npos) << malformed;
 }
 
 TEST(SceneFiles, MissingFileIsNamed) {
-  EXPECT_EQ(file_error("no_such_scene.toml"),
-            "scene file '" + bad_scene("no_such_scene.toml") + "': no such file");
+  EXPECT_EQ(file_error("no_such_scene.toml"), "scene file '" + bad_scene("no_such_scene.toml") + "': no such file");
 }
 
 // --- --set overrides --------------------------------------------------------------------------
@@ -294,8 +287,7 @@ TEST(Overrides, SelectorCanBeSwitched) {
 TEST(Overrides, ErrorsInOverriddenValuesNameTheOverride) {
   SceneSource scene = parse_scene_string(minimal_scene, "scene.toml");
   apply_override(scene, "method.dilation=0.5");
-  EXPECT_EQ(validation_error(scene),
-            "--set method.dilation=0.5: key 'method.dilation' = 0.5 is out of range [1, 6]");
+  EXPECT_EQ(validation_error(scene), "--set method.dilation=0.5: key 'method.dilation' = 0.5 is out of range [1, 6]");
   SceneSource typo = parse_scene_string(minimal_scene, "scene.toml");
   apply_override(typo, "method.dilatoin=3");
   EXPECT_EQ(validation_error(typo),
@@ -303,8 +295,7 @@ TEST(Overrides, ErrorsInOverriddenValuesNameTheOverride) {
             "'dilation'? (known: type, dilation, order)");
   SceneSource text = parse_scene_string(minimal_scene, "scene.toml");
   apply_override(text, "material.E=1e");  // not TOML: a string, which the schema rejects
-  EXPECT_EQ(validation_error(text),
-            "--set material.E=1e: key 'material.E' must be a number (double), got string");
+  EXPECT_EQ(validation_error(text), "--set material.E=1e: key 'material.E' must be a number (double), got string");
 }
 
 TEST(Overrides, MalformedAssignmentsAreRejected) {
@@ -321,10 +312,8 @@ TEST(Overrides, MalformedAssignmentsAreRejected) {
   EXPECT_EQ(message("=3"), "--set =3: missing key before '='");
   EXPECT_EQ(message("method.dilation="),
             "--set method.dilation=: missing value after '=' (write key=\"\" for an empty string)");
-  EXPECT_EQ(message("method..dilation=2"),
-            "--set method..dilation=2: invalid key path 'method..dilation'");
-  EXPECT_EQ(message("material.E.x=2"),
-            "--set material.E.x=2: 'material.E' is a floating-point number, not a table");
+  EXPECT_EQ(message("method..dilation=2"), "--set method..dilation=2: invalid key path 'method..dilation'");
+  EXPECT_EQ(message("material.E.x=2"), "--set material.E.x=2: 'material.E' is a floating-point number, not a table");
   const std::string array = message("method.dilation=[1, 2");
   EXPECT_EQ(array.rfind("--set method.dilation=[1, 2: malformed value: ", 0), 0u) << array;
   EXPECT_EQ(message("material.model=\"plane"),
@@ -362,8 +351,7 @@ value = [1.0, 0.0]
   EXPECT_EQ(message("bc[0].value[0]=1"),
             "--set bc[0].value[0]=1: 'bc[0].value' is not in the scene (an index needs an "
             "existing array)");
-  EXPECT_EQ(message("material[0].E=1"),
-            "--set material[0].E=1: 'material' is a table, not an array");
+  EXPECT_EQ(message("material[0].E=1"), "--set material[0].E=1: 'material' is a table, not an array");
   // A failed override changes nothing.
   EXPECT_EQ(message("extra.list[0]=1"),
             "--set extra.list[0]=1: 'extra.list' is not in the scene (an index needs an existing "
@@ -423,10 +411,9 @@ value = [1, 2, 3]
             "boundary, value)\n"
             "scene.toml:16:9: key 'bc[1].value' must have 2 entries, got 3\n"
             "scene.toml: missing required key 'bc[0].value' (traction, Pa)");
-  EXPECT_EQ(
-      validation_error(std::string(minimal_scene) + "[[bc]]\ntype = \"dirichlet\"\nboundary = 'l'\n"
-                                                    "value = [0, 'x']\n"),
-      "scene.toml:10:13: key 'bc[0].value[1]' must be a number (double), got string");
+  EXPECT_EQ(validation_error(std::string(minimal_scene) + "[[bc]]\ntype = \"dirichlet\"\nboundary = 'l'\n"
+                                                          "value = [0, 'x']\n"),
+            "scene.toml:10:13: key 'bc[0].value[1]' must be a number (double), got string");
   EXPECT_EQ(validation_error(std::string("bc = 3\n") + minimal_scene),
             "scene.toml:1:6: key 'bc' must be an array of tables ([[bc]]), got integer");
 }
@@ -458,8 +445,7 @@ TEST(Parameters, ProgrammingErrorsThrowError) {
   } catch (const InputError&) {
     FAIL() << "a programming error must not look like an input error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'dilation'?"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'dilation'?"), std::string::npos) << e.what();
   }
   EXPECT_THROW(p.section("bc"), Error);
   EXPECT_THROW(p.table_array("material"), Error);
@@ -472,8 +458,7 @@ TEST(Parameters, ProgrammingErrorsThrowError) {
 }
 
 TEST(Parameters, JsonEchoesGivenAndDefaultedValues) {
-  const nlohmann::json j =
-      validate(scene_schema(), parse_scene_string(minimal_scene, "scene.toml")).to_json();
+  const nlohmann::json j = validate(scene_schema(), parse_scene_string(minimal_scene, "scene.toml")).to_json();
   EXPECT_EQ(j["dimension"], 2);
   EXPECT_EQ(j["material"]["E"], 210e9);
   EXPECT_EQ(j["material"]["model"], "plane_stress");
@@ -487,29 +472,19 @@ TEST(Parameters, JsonEchoesGivenAndDefaultedValues) {
 
 TEST(Schema, DescribeListsNamesDefaultsRangesAndUnits) {
   const std::string text = scene_schema().describe();
-  EXPECT_NE(text.find("dimension (int, default 2, range [2, 3]): spatial dimension"),
+  EXPECT_NE(text.find("dimension (int, default 2, range [2, 3]): spatial dimension"), std::string::npos) << text;
+  EXPECT_NE(text.find("  E (double, required, range (0, inf), units Pa): Young's modulus"), std::string::npos) << text;
+  EXPECT_NE(text.find("nu (double, default 0.3, range [0, 0.5), units 1): Poisson's ratio"), std::string::npos);
+  EXPECT_NE(text.find("model (string, default 'plane_stress', one of plane_stress, plane_strain)"), std::string::npos);
+  EXPECT_NE(text.find("[method] (required section, selected by type = efg | fem-q4 | fem-q9 | fem-t3)"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("  E (double, required, range (0, inf), units Pa): Young's modulus"),
-            std::string::npos)
-      << text;
-  EXPECT_NE(text.find("nu (double, default 0.3, range [0, 0.5), units 1): Poisson's ratio"),
-            std::string::npos);
-  EXPECT_NE(text.find("model (string, default 'plane_stress', one of plane_stress, plane_strain)"),
-            std::string::npos);
-  EXPECT_NE(
-      text.find("[method] (required section, selected by type = efg | fem-q4 | fem-q9 | fem-t3)"),
-      std::string::npos)
-      << text;
-  EXPECT_NE(text.find("  type = \"efg\": element-free Galerkin (moving least squares)"),
-            std::string::npos);
+  EXPECT_NE(text.find("  type = \"efg\": element-free Galerkin (moving least squares)"), std::string::npos);
   EXPECT_NE(text.find("    dilation (double, default 2, range [1, 6], units 1): support radius / "
                       "nodal spacing"),
             std::string::npos);
   EXPECT_NE(text.find("[[bc]] (array of tables, optional, selected by type"), std::string::npos);
-  EXPECT_NE(text.find("value (list of double, default [0, 0], 2 entries, units m)"),
-            std::string::npos)
-      << text;
+  EXPECT_NE(text.find("value (list of double, default [0, 0], 2 entries, units m)"), std::string::npos) << text;
   EXPECT_NE(text.find("[output] (optional section): what to write"), std::string::npos);
 }
 
@@ -544,8 +519,7 @@ TEST(Registry, UnknownNamesListTheKnownOnes) {
   Registry<TestFactory> approximations("approximation");
   Schema efg;
   efg.add_double("dilation", 2.0, "support radius / nodal spacing", "1").range(1.0, 6.0);
-  approximations.add("fem-q4", "bilinear quadrilaterals", Schema(),
-                     [](const Parameters&) { return 4; });
+  approximations.add("fem-q4", "bilinear quadrilaterals", Schema(), [](const Parameters&) { return 4; });
   approximations.add("efg", "moving least squares (EFG)", efg, [](const Parameters&) { return 1; });
   EXPECT_EQ(approximations.names(), (std::vector<std::string>{"efg", "fem-q4"}));
   EXPECT_TRUE(approximations.contains("efg"));
@@ -557,25 +531,20 @@ TEST(Registry, UnknownNamesListTheKnownOnes) {
     approximations.get("efgg");
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "unknown approximation 'efgg'; known: efg, fem-q4; did you mean 'efg'?");
+    EXPECT_EQ(std::string(e.what()), "unknown approximation 'efgg'; known: efg, fem-q4; did you mean 'efg'?");
   }
   EXPECT_THROW(approximations.add("efg", "again", Schema(), nullptr), Error);
 
   // The registry as the alternatives of a scene section, including entries added later.
   Schema scene;
   scene.add_selector_section("method", "type", approximations.alternatives(), "method");
-  approximations.add("sph", "smoothed particle hydrodynamics", Schema(),
-                     [](const Parameters&) { return 7; });
-  EXPECT_EQ(
-      validation_error("[method]\ntype = 'efgg'\n", scene),
-      "scene.toml:2:8: unknown approximation 'efgg'; known: efg, fem-q4, sph; did you mean 'efg'?");
-  const Parameters p =
-      validate(scene, parse_scene_string("[method]\ntype = 'sph'\n", "scene.toml"));
+  approximations.add("sph", "smoothed particle hydrodynamics", Schema(), [](const Parameters&) { return 7; });
+  EXPECT_EQ(validation_error("[method]\ntype = 'efgg'\n", scene),
+            "scene.toml:2:8: unknown approximation 'efgg'; known: efg, fem-q4, sph; did you mean 'efg'?");
+  const Parameters p = validate(scene, parse_scene_string("[method]\ntype = 'sph'\n", "scene.toml"));
   const Parameters& method = p.section("method");
   EXPECT_EQ(approximations.get(method.selected()).factory(method), 7);
-  const Parameters q =
-      validate(scene, parse_scene_string("[method]\ntype = 'efg'\ndilation = 3\n", "s.toml"));
+  const Parameters q = validate(scene, parse_scene_string("[method]\ntype = 'efg'\ndilation = 3\n", "s.toml"));
   EXPECT_DOUBLE_EQ(q.section("method").get_double("dilation"), 3.0);
 
   Registry<TestFactory> empty("quadrature");
@@ -611,8 +580,7 @@ std::string plugin_error(const std::filesystem::path& lib) {
 }
 
 TEST(PluginLoader, MissingFile) {
-  EXPECT_EQ(plugin_error("/no/such/dir/libmissing.so"),
-            "plugin '/no/such/dir/libmissing.so': no such file");
+  EXPECT_EQ(plugin_error("/no/such/dir/libmissing.so"), "plugin '/no/such/dir/libmissing.so': no such file");
 }
 
 TEST(PluginLoader, NotASharedLibrary) {
@@ -637,11 +605,10 @@ TEST(PluginLoader, SharedLibraryWithoutEntryPoints) {
       std::string(info.dli_fname).find("libm") == std::string::npos)
     GTEST_SKIP() << "cannot locate libm";
   const std::string lib = info.dli_fname;
-  EXPECT_EQ(plugin_error(lib),
-            "plugin '" + lib +
-                "' has no entry point 'xefg_plugin_abi_version' (is it an xefg plugin? it must "
-                "export extern \"C\" int xefg_plugin_abi_version() and extern \"C\" void "
-                "xefg_plugin_register(xefg::Registries*))");
+  EXPECT_EQ(plugin_error(lib), "plugin '" + lib +
+                                   "' has no entry point 'xefg_plugin_abi_version' (is it an xefg plugin? it must "
+                                   "export extern \"C\" int xefg_plugin_abi_version() and extern \"C\" void "
+                                   "xefg_plugin_register(xefg::Registries*))");
   EXPECT_TRUE(loaded_plugins().empty());
 }
 

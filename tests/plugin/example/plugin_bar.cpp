@@ -30,16 +30,22 @@ nlohmann::json run_bar(const xefg::Parameters& p, const xefg::RunContext&) {
   problem.dirichlet.push_back({"xmin", x_only});
   problem.dirichlet.push_back({"ymin", y_only});
   problem.tractions.emplace_back("xmax", [stress](const Vec<2>&, const Vec<2>&) { return Vec<2>(stress, 0.0); });
-  const auto solution = solve_elasticity<2>(fe, mesh, MeshGauss<2>(mesh, 2), dofs, problem, BcOptions{}, SolverOptions{});
+  const auto solution =
+      solve_elasticity<2>(fe, mesh, MeshGauss<2>(mesh, 2), dofs, problem, BcOptions{}, SolverOptions{});
   const double tip = Field<2>(fe, dofs, solution.u).value(Vec<2>(length, 0.5))[0];
   const double exact = stress * length / material.youngs_modulus;
-  return {{"method", "fem-q4"}, {"dofs", solution.n_dofs}, {"tip_displacement", tip}, {"tip_exact", exact},
+  return {{"method", "fem-q4"},
+          {"dofs", solution.n_dofs},
+          {"tip_displacement", tip},
+          {"tip_exact", exact},
           {"errors", {{"tip_rel", std::abs(tip - exact) / exact}}}};
 }
 
 }  // namespace
 
-extern "C" int xefg_plugin_abi_version() { return xefg::plugin_abi_version; }
+extern "C" int xefg_plugin_abi_version() {
+  return xefg::plugin_abi_version;
+}
 
 extern "C" void xefg_plugin_register(xefg::Registries* registries) {
   xefg::Schema s("bar under axial tension (plugin example)");

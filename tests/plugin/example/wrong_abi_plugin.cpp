@@ -2,5 +2,7 @@
 namespace xefg {
 struct Registries;
 }
-extern "C" int xefg_plugin_abi_version() { return 99; }
+extern "C" int xefg_plugin_abi_version() {
+  return 99;
+}
 extern "C" void xefg_plugin_register(xefg::Registries*) {}
