@@ -69,6 +69,60 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
     graph_cols_.insert(graph_cols_.end(), b, e);
     graph_offsets_[i + 1] = static_cast<Index>(graph_cols_.size());
   }
+  // Scatter offsets per cell, 16 bits each, within the memory bound (Σ n_c² ≤ 4 nnz(K)).
+  offsets_.clear();
+  const auto nnz = static_cast<std::size_t>(graph_offsets_.back()) *
+                   static_cast<std::size_t>(dofs_.n_components() * dofs_.n_components());
+  std::vector<Index> slot;
+  for (std::size_t si = 0; si < schemes.size() && keep_offsets_; ++si) {
+    const auto& off = support_offsets[si];
+    std::size_t n_positions = 0;
+    for (std::size_t c = 0; c + 1 < off.size(); ++c) {
+      const auto nc = static_cast<std::size_t>(off[c + 1] - off[c]);
+      n_positions += nc * nc;
+    }
+    Index longest_row = 0;
+    for (std::size_t i = 0; i < n; ++i) longest_row = std::max(longest_row, graph_offsets_[i + 1] - graph_offsets_[i]);
+    if (n_positions > 4 * nnz || longest_row > 65535 || offsets_.contains(schemes[si])) continue;
+    CellOffsets kept;
+    kept.cell_start = off;
+    kept.ids = support_ids[si];
+    kept.positions.resize(n_positions);
+    kept.position_start.assign(1, 0);
+    for (std::size_t c = 0; c + 1 < off.size(); ++c) {
+      const std::span<const Index> cell_ids(kept.ids.data() + off[c], static_cast<std::size_t>(off[c + 1] - off[c]));
+      find_offsets(cell_ids, slot,
+                   kept.positions.data() + kept.position_start.back());  // in the pattern by construction
+      kept.position_start.push_back(kept.position_start.back() + cell_ids.size() * cell_ids.size());
+    }
+    offsets_[schemes[si]] = std::move(kept);
+  }
+}
+
+template <int dim>
+template <class Offset>
+bool Assembler<dim>::find_offsets(std::span<const Index> ids, std::vector<Index>& slot, Offset* out) const {
+  // The row's entries are spread into the map (basis id → offset in the row), then read at the
+  // cell's ids: no search, no sort; an entry left from an earlier row is caught by the check
+  // row[offset] == id (branch-free; the clamp keeps a stale offset inside the row).
+  if (slot.size() < static_cast<std::size_t>(dofs_.n_basis()))
+    slot.assign(static_cast<std::size_t>(dofs_.n_basis()), 0);
+  const auto n = static_cast<std::size_t>(ids.size());
+  bool inside = true;
+  for (std::size_t b = 0; b < n; ++b) {
+    const auto row_b = static_cast<std::size_t>(ids[b]);
+    const Index* row = graph_cols_.data() + graph_offsets_[row_b];
+    const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
+#pragma GCC unroll 4
+    for (Index j = 0; j < row_len; ++j) slot[static_cast<std::size_t>(row[j])] = j;
+    for (std::size_t a = 0; a < n; ++a) {
+      const Index id = ids[a];
+      const Index at = slot[static_cast<std::size_t>(id)];
+      inside &= (at < row_len) & (row[std::min(at, row_len - 1)] == id);
+      out[b * n + a] = static_cast<Offset>(at);
+    }
+  }
+  return inside;
 }
 
 namespace {
@@ -178,13 +232,13 @@ SparseMatrix Assembler<dim>::make_matrix() const {
 
 template <int dim>
 void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
-                               Index n_cells, double* values, double* rhs) const {
+                               Index n_cells, const CellOffsets* kept, double* values, double* rhs) const {
   const int nc = dofs_.n_components();
   PointValues<dim> pv;
   Matrix ke;
   Vector fe;
   std::vector<Index> position;           // per (a, b) pair: offset of a within graph row b
-  thread_local std::vector<Index> slot;  // basis id → offset in the graph row being matched (stale entries allowed)
+  thread_local std::vector<Index> slot;  // for find_offsets (n_basis entries, kept per thread)
   for (Index e = 0; e < n_cells; ++e) {
     const Index c = cells ? cells[e] : e;
     scheme.reinit(c, approximation_, pv);
@@ -197,32 +251,24 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
       auto kv = ke.topLeftCorner(nd, nd);
       kv.setZero();
       integrand.add_cell_matrix(pv, kv);
-      // Offsets of the cell's shapes in each graph row b: the row's entries are spread into a
-      // per-thread map (basis id → offset in the row), then read at the cell's ids. No search,
-      // no sort; an entry left from an earlier row is caught by the check row[offset] == id.
-      if (slot.size() < static_cast<std::size_t>(dofs_.n_basis()))
-        slot.assign(static_cast<std::size_t>(dofs_.n_basis()), 0);
-      position.resize(static_cast<std::size_t>(n * n));
-      for (int b = 0; b < n; ++b) {
-        const auto row_b = static_cast<std::size_t>(ids[static_cast<std::size_t>(b)]);
-        const Index* row = graph_cols_.data() + graph_offsets_[row_b];
-        const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
-#pragma GCC unroll 4
-        for (Index j = 0; j < row_len; ++j) slot[static_cast<std::size_t>(row[j])] = j;
-        bool inside = true;  // branch-free check (the clamp keeps a stale offset inside the row)
-        for (int a = 0; a < n; ++a) {
-          const Index id = ids[static_cast<std::size_t>(a)];
-          const Index at = slot[static_cast<std::size_t>(id)];
-          inside &= (at < row_len) & (row[std::min(at, row_len - 1)] == id);
-          position[static_cast<std::size_t>(b * n + a)] = at;
-        }
-        if (!inside)
+      // Offsets of the cell's shapes in each graph row b: kept from build_pattern when the
+      // cell's ids are those seen there, else found now.
+      const std::uint16_t* kept_positions = nullptr;
+      if (kept) {
+        const auto cu = static_cast<std::size_t>(c);
+        const Index* kept_ids = kept->ids.data() + kept->cell_start[cu];
+        if (kept->cell_start[cu + 1] - kept->cell_start[cu] == n && std::equal(ids.begin(), ids.end(), kept_ids))
+          kept_positions = kept->positions.data() + kept->position_start[cu];
+      }
+      if (!kept_positions) {
+        position.resize(static_cast<std::size_t>(n * n));
+        if (!find_offsets(ids, slot, position.data()))
           throw Error("Assembler: integration cell couples basis functions outside the pattern (scheme '" +
                       scheme.name() + "' was not passed to build_pattern)");
       }
       // Column dof(b, l) starts at graph_offsets_[b]·nc² + l · (row length · nc). The component
       // count is a compile-time constant for 2 and 3 (unrolled inner loops).
-      auto scatter = [&](auto components) {
+      auto scatter = [&](auto components, const auto* positions) {
         constexpr int NC = decltype(components)::value;
         const int ncv = NC > 0 ? NC : nc;
         const Index ld = kv.outerStride();
@@ -231,7 +277,7 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
           const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
           const std::size_t base =
               static_cast<std::size_t>(graph_offsets_[row_b]) * static_cast<std::size_t>(ncv * ncv);
-          const Index* pos = position.data() + static_cast<std::size_t>(b) * static_cast<std::size_t>(n);
+          const auto* pos = positions + static_cast<std::size_t>(b) * static_cast<std::size_t>(n);
           for (int l = 0; l < ncv; ++l) {
             double* __restrict col =
                 values + base + static_cast<std::size_t>(l) * static_cast<std::size_t>(row_len * ncv);
@@ -247,12 +293,18 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
           }
         }
       };
-      if (nc == 2)
-        scatter(std::integral_constant<int, 2>{});
-      else if (nc == 3)
-        scatter(std::integral_constant<int, 3>{});
+      auto scatter_with = [&](const auto* positions) {
+        if (nc == 2)
+          scatter(std::integral_constant<int, 2>{}, positions);
+        else if (nc == 3)
+          scatter(std::integral_constant<int, 3>{}, positions);
+        else
+          scatter(std::integral_constant<int, 0>{}, positions);
+      };
+      if (kept_positions)
+        scatter_with(kept_positions);
       else
-        scatter(std::integral_constant<int, 0>{});
+        scatter_with(position.data());
     }
     if (rhs) {
       if (fe.size() < nd) fe.resize(nd);
@@ -281,14 +333,16 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
   }
   if (!values && !rhs) return;
   const Index n_cells = scheme.n_cells();
+  const auto found_offsets = offsets_.find(&scheme);
+  const CellOffsets* kept = found_offsets == offsets_.end() ? nullptr : &found_offsets->second;
   const auto found = schedules_.find(&scheme);
   if (found == schedules_.end()) {
-    add_cells(scheme, integrand, nullptr, n_cells, values, rhs);
+    add_cells(scheme, integrand, nullptr, n_cells, kept, values, rhs);
     return;
   }
   const Schedule& sc = found->second;
   if (n_threads_ == 1 || n_cells < 4000) {  // one thread: plain Z-order, the best locality
-    add_cells(scheme, integrand, sc.z_order.data(), static_cast<Index>(sc.z_order.size()), values, rhs);
+    add_cells(scheme, integrand, sc.z_order.data(), static_cast<Index>(sc.z_order.size()), kept, values, rhs);
     return;
   }
   // Colour by colour; within a colour no two tiles share a basis function, so the threads
@@ -302,7 +356,7 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
       const Index tb = first_tile + n_tiles * t / n_threads, te = first_tile + n_tiles * (t + 1) / n_threads;
       const Index b = sc.tile_offsets[static_cast<std::size_t>(tb)], e = sc.tile_offsets[static_cast<std::size_t>(te)];
       try {
-        add_cells(scheme, integrand, sc.cells.data() + b, e - b, values, rhs);
+        add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs);
       } catch (...) {
         errors[static_cast<std::size_t>(t)] = std::current_exception();
       }

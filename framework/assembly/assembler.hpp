@@ -8,10 +8,16 @@
 // coloured greedily so that no two tiles of one colour share a basis function (≤ 64 colours).
 // add() runs colour after colour, the tiles of a colour split over the threads, all writing
 // straight into K — no private copies, and the same sums in the same order for any thread
-// count.
+// count. Scatter offsets: where each (a, b) pair of a cell's shapes sits in K is found once, in
+// build_pattern, and kept per scheme and cell (16 bits each) when that takes at most the
+// memory of K's values (Σ_cells n_c² ≤ 4 nnz(K); they take about 1/10 of it for FE and 1/3–1/2
+// for MLS at dilation 2); add() uses them when the cell's ids are the ones seen then, and
+// finds the offsets on the fly otherwise.
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <span>
 #include <vector>
 
 #include "framework/assembly/integrand.hpp"
@@ -34,6 +40,11 @@ class Assembler {
   void add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f) const;
 
   [[nodiscard]] Index n_graph_edges() const { return graph_offsets_.empty() ? 0 : graph_offsets_.back(); }
+  /// Whether the scatter offsets of this scheme's cells are kept (see the header comment).
+  [[nodiscard]] bool keeps_offsets(const QuadratureScheme<dim>& scheme) const { return offsets_.contains(&scheme); }
+  /// Keep (default) or never keep scatter offsets in later build_pattern calls (the memory
+  /// bound above still applies); for memory-tight runs and for tests of both paths.
+  void set_keep_offsets(bool keep) { keep_offsets_ = keep; }
   [[nodiscard]] const Approximation<dim>& approximation() const { return approximation_; }
   [[nodiscard]] const DofMap& dofs() const { return dofs_; }
 
@@ -46,15 +57,30 @@ class Assembler {
     std::vector<Index> tile_offsets;
     std::vector<Index> color_offsets;
   };
+  /// Per cell c of a scheme: its basis ids (as in cell_support) ids[cell_start[c] ..
+  /// cell_start[c+1]) and, for n = that count, the n × n offsets of shape a within graph row
+  /// b at positions[position_start[c] + b · n + a].
+  struct CellOffsets {
+    std::vector<Index> cell_start;
+    std::vector<Index> ids;
+    std::vector<std::size_t> position_start;
+    std::vector<std::uint16_t> positions;
+  };
   static constexpr std::size_t tile_cells = 256;
   /// From the cells' supports (CSR); empty when more than 64 colours would be needed.
   [[nodiscard]] Schedule make_schedule(const std::vector<Index>& offsets, const std::vector<Index>& ids) const;
   void add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
-                 Index n_cells, double* values, double* rhs) const;
+                 Index n_cells, const CellOffsets* kept, double* values, double* rhs) const;
+  /// Offsets of ids[a] within graph row ids[b] into out[b · n + a]; false when a pair is not
+  /// in the pattern. slot: a map basis id → offset of n_basis entries (stale entries allowed).
+  template <class Offset>
+  bool find_offsets(std::span<const Index> ids, std::vector<Index>& slot, Offset* out) const;
   const Approximation<dim>& approximation_;
   const DofMap& dofs_;
   int n_threads_;
   std::map<const QuadratureScheme<dim>*, Schedule> schedules_;
+  std::map<const QuadratureScheme<dim>*, CellOffsets> offsets_;
+  bool keep_offsets_ = true;
   std::vector<Index> graph_offsets_;  ///< CSR of the basis graph: neighbours of basis I, sorted
   std::vector<Index> graph_cols_;
 };

@@ -256,6 +256,9 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     const Vec<dim>& r = radii_[static_cast<std::size_t>(I)];
     if (options_.rectangular ? (gap.array() < r.array()).all() : gap.norm() < r.maxCoeff()) ids.push_back(I);
   });
+  // Ascending ids: the canonical order (the assembler's kept scatter offsets are per sorted
+  // cell support). The cell list yields them sorted on lexicographically numbered nodes.
+  if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
   // Weights at every (point, candidate) pair, then the candidates no point sees are dropped
   // (in-place compaction: row q moves from stride nc to stride ns ≤ nc, forwards).
   const std::size_t nc = ids.size();

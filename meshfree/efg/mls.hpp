@@ -48,6 +48,8 @@ class Mls final : public Approximation<dim> {
   [[nodiscard]] int max_support_size() const override { return max_support_; }
   [[nodiscard]] std::string name() const override { return "efg"; }
   [[nodiscard]] int basis_size() const { return basis_size_; }
+  /// Support half-widths of node I per direction (circular: the radius is the largest).
+  [[nodiscard]] const Vec<dim>& support_radius(Index i) const { return radii_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] const MlsOptions& options() const { return options_; }
 
  private:

@@ -110,10 +110,13 @@ TEST(Assembler, MlsPerCellEqualsMlsPerPoint) {
   check_group_evaluation<3>(MlsOptions{}, 0.0);
 }
 
-SparseMatrix assemble(const Approximation<2>& approximation, const QuadratureScheme<2>& scheme, int threads) {
+SparseMatrix assemble(const Approximation<2>& approximation, const QuadratureScheme<2>& scheme, int threads,
+                      bool keep_offsets = true) {
   const DofMap dofs(approximation.n_basis(), 2);
   Assembler<2> assembler(approximation, dofs, threads);
+  assembler.set_keep_offsets(keep_offsets);
   assembler.build_pattern({&scheme});
+  EXPECT_EQ(assembler.keeps_offsets(scheme), keep_offsets) << approximation.name();
   SparseMatrix K = assembler.make_matrix();
   const LinearElasticity<2> elasticity(ElasticModel::PlaneStress, IsotropicElastic{1.0, 0.3});
   assembler.add(scheme, elasticity, &K, nullptr);
@@ -139,6 +142,30 @@ TEST(Assembler, CellsOutsideThePatternAreRefused) {
     matching.build_pattern({&gauss});
     SparseMatrix K2 = matching.make_matrix();
     EXPECT_NO_THROW(matching.add(gauss, elasticity, &K2, nullptr)) << approximation->name();
+  }
+}
+
+// Scatter offsets kept from build_pattern and offsets found during add give the same matrix
+// (FE, MLS on lexicographic nodes, MLS on nodes in reverse order, whose neighbour lists the
+// cell list returns unsorted), and the offsets are kept where the memory bound allows it.
+TEST(Assembler, KeptScatterOffsetsGiveTheSameMatrixAsFoundOnes) {
+  const Mesh<2> mesh = perturbed_grid<2>(8);
+  const LagrangeFE<2> fe(mesh);
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, MlsOptions{});
+  std::vector<Vec<2>> nodes(mesh.nodes.rbegin(), mesh.nodes.rend());
+  std::vector<Vec<2>> radii;
+  for (Index i = mls->n_basis() - 1; i >= 0; --i) radii.push_back(mls->support_radius(i));
+  const Mls<2> reversed(nodes, radii, MlsOptions{});
+  const auto gauss = MeshGauss<2>::with_points_per_direction(mesh, 3);
+  for (const Approximation<2>* approximation :
+       {static_cast<const Approximation<2>*>(&fe), static_cast<const Approximation<2>*>(mls.get()),
+        static_cast<const Approximation<2>*>(&reversed)}) {
+    const SparseMatrix kept = assemble(*approximation, gauss, 1, true);
+    const SparseMatrix found = assemble(*approximation, gauss, 1, false);
+    ASSERT_EQ(kept.nonZeros(), found.nonZeros());
+    const Eigen::Map<const Vector> vk(kept.valuePtr(), kept.nonZeros()), vf(found.valuePtr(), found.nonZeros());
+    EXPECT_EQ((vk - vf).cwiseAbs().maxCoeff(), 0.0) << approximation->name();
+    EXPECT_GT(vk.cwiseAbs().maxCoeff(), 0.0);
   }
 }
 
