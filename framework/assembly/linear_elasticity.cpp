@@ -2,7 +2,9 @@
 
 #include "framework/assembly/kinematics.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/simd.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -21,84 +23,133 @@ namespace {
 // constant E_k, so
 //   K_ab = Σ_q w_q B_aᵀ D B_b = Σ_{k,l} G_kl(a, b) E_kᵀ D E_l,
 //   G_kl(a, b) = Σ_q w_q ∂_kφ_a(x_q) ∂_lφ_b(x_q)
-// (the gradient moments of the cell). For each pair of shapes b, b + 1 and each pair a, a + 1
-// ≤ b + 1 the dim² moments of the four (a, b) combinations are summed over the points in SIMD
-// registers (lanes: the two a) and turned into dim × dim blocks; the blocks a > b are mirrored
-// (K_ba = K_abᵀ). Both operands are interleaved so that one base pointer each serves all
-// components (few general registers in the point loop).
-template <class K, int dim = K::dim>
-void add_by_gradient_moments(const PointValues<dim>& pv, const Eigen::Matrix<double, K::ns, K::ns>& D, MatrixRef ke) {
-  using Lanes = Eigen::Array2d;
+// (the gradient moments of the cell). For each pair of shapes b, b + 1 and each block of L
+// shapes a, a + 1, ... (the SIMD lanes, L = 2 or 4; blocks that start at a ≤ b) the dim²
+// moments of the 2 L (a, b) combinations are summed over the points in registers and turned
+// into the dim × dim blocks K_ab, stored whole (the lanes a > b included); then every block
+// below the diagonal is set from the one above (K_ba = K_abᵀ, exactly). Both operands are interleaved so that one base
+// pointer each serves all components (few general registers in the point loop); the b operand is stored L times when L
+// = 2 (an SSE2 broadcast from memory costs two instructions), once when L = 4 (vbroadcastsd).
+template <class K, int L, int dim = K::dim>
+[[gnu::always_inline]] inline void add_by_gradient_moments(const PointValues<dim>& pv,
+                                                           const Eigen::Matrix<double, K::ns, K::ns>& D, MatrixRef ke) {
+  using Lanes = simd::Pack<L>;
+  constexpr int copies = L == 2 ? 2 : 1;  // of each b operand
   const int n = pv.n_shapes();
   const int nq = pv.n_points();
-  const int n_pad = n + (n & 1);  // even: every pair is complete (the pad is zero)
+  const int n_pad = (n + L - 1) / L * L;  // whole lane blocks and b pairs (the pad is zero)
   struct Scratch {
     std::vector<double> grad;      // ∂_kφ_a(x_q) at [(q · dim + k) · n_pad + a]
-    std::vector<double> weighted;  // w_q ∂_lφ_b(x_q) at [2 (((b / 2) · nq + q) · 2 dim + 2 l + b % 2)] + {0, 1}
+    std::vector<double> weighted;  // w_q ∂_lφ_b(x_q) at [copies (((b / 2) · nq + q) · 2 dim + dim (b % 2) + l)] + 0..
   };
   thread_local Scratch tls;
   Scratch& sc = tls;
   const auto grads = pv.gradients();
   sc.grad.resize(static_cast<std::size_t>(n_pad * nq * dim));
-  sc.weighted.resize(static_cast<std::size_t>(2 * n_pad * nq * dim));
+  sc.weighted.resize(static_cast<std::size_t>(copies * n_pad * nq * dim));
   for (int q = 0; q < nq; ++q) {
-    const Vec<dim>* gq = grads.data() + static_cast<std::size_t>(q) * static_cast<std::size_t>(n);
-    for (int k = 0; k < dim; ++k) {
-      double* g = sc.grad.data() + static_cast<std::size_t>((q * dim + k) * n_pad);
-      for (int a = 0; a < n; ++a) g[a] = gq[a][k];
-      for (int a = n; a < n_pad; ++a) g[a] = 0.0;
+    const double* gq = grads.data()[static_cast<std::size_t>(q) * static_cast<std::size_t>(n)].data();
+    double* g = sc.grad.data() + static_cast<std::size_t>(q * dim * n_pad);
+    int a = 0;
+    if constexpr (dim == 2) {  // de-interleave L gradients at a time
+      for (; a + L <= n; a += L) {
+        Lanes lo, hi;
+        simd::load<L>(lo, gq + 2 * a);
+        simd::load<L>(hi, gq + 2 * a + L);
+        Lanes x, y;
+        if constexpr (L == 4) {
+          x = __builtin_shufflevector(lo, hi, 0, 2, 4, 6);
+          y = __builtin_shufflevector(lo, hi, 1, 3, 5, 7);
+        } else {
+          x = __builtin_shufflevector(lo, hi, 0, 2);
+          y = __builtin_shufflevector(lo, hi, 1, 3);
+        }
+        simd::store<L>(g + a, x);
+        simd::store<L>(g + n_pad + a, y);
+      }
     }
+    for (; a < n; ++a)
+      for (int k = 0; k < dim; ++k) g[k * n_pad + a] = gq[dim * a + k];
+    for (; a < n_pad; ++a)
+      for (int k = 0; k < dim; ++k) g[k * n_pad + a] = 0.0;
   }
   double* c = sc.weighted.data();  // written in storage order
   for (int b0 = 0; b0 < n_pad; b0 += 2)
     for (int q = 0; q < nq; ++q) {
       const double w = pv.JxW(q);
-      const Vec<dim>* gq = grads.data() + static_cast<std::size_t>(q) * static_cast<std::size_t>(n);
-      for (int l = 0; l < dim; ++l)
-        for (int h = 0; h < 2; ++h, c += 2) c[0] = c[1] = b0 + h < n ? w * gq[b0 + h][l] : 0.0;
+      const double* gq = grads.data()[static_cast<std::size_t>(q) * static_cast<std::size_t>(n)].data();
+      const int valid = dim * std::clamp(n - b0, 0, 2);  // gradient components of b0, b0 + 1 present
+      for (int e = 0; e < 2 * dim; ++e, c += copies) {
+        const double v = e < valid ? w * gq[dim * b0 + e] : 0.0;
+        for (int t = 0; t < copies; ++t) c[t] = v;
+      }
     }
   std::array<std::array<Eigen::Matrix<double, dim, dim>, dim>, dim> M;  // E_kᵀ D E_l
   std::array<typename K::B, dim> E;
   for (int k = 0; k < dim; ++k) E[k] = K::strain_operator(0.0, Vec<dim>::Unit(k), Vec<dim>::Zero());
   for (int k = 0; k < dim; ++k)
     for (int l = 0; l < dim; ++l) M[k][l] = E[k].transpose() * D * E[l];
+  const Index ld = ke.outerStride();
   for (int b0 = 0; b0 < n_pad; b0 += 2) {
-    const double* cb = sc.weighted.data() + static_cast<std::size_t>(2 * (b0 / 2) * nq * 2 * dim);
-    for (int a0 = 0; a0 <= b0; a0 += 2) {
-      std::array<std::array<std::array<Lanes, dim>, dim>, 2> G;  // [h][k][l]: G_kl(a0 + {0, 1}, b0 + h)
+    const double* cb = sc.weighted.data() + static_cast<std::size_t>(copies * (b0 / 2) * nq * 2 * dim);
+    for (int a0 = 0; a0 <= b0; a0 += L) {
+      std::array<std::array<std::array<Lanes, dim>, dim>, 2> G;  // [h][k][l]: G_kl(a0 + lane, b0 + h)
       for (auto& gh : G)
         for (auto& row : gh)
-          for (auto& v : row) v.setZero();
+          for (auto& v : row) v = Lanes{};
       const double* ga_q = sc.grad.data() + a0;
       const double* c_q = cb;
 #pragma GCC unroll 3
-      for (int q = 0; q < nq; ++q, ga_q += dim * n_pad, c_q += 4 * dim) {
+      for (int q = 0; q < nq; ++q, ga_q += dim * n_pad, c_q += copies * 2 * dim) {
         std::array<Lanes, dim> ga;
-        for (int k = 0; k < dim; ++k) ga[k] = Lanes::Map(ga_q + k * n_pad);
-        for (int l = 0; l < dim; ++l)
-          for (int h = 0; h < 2; ++h) {
-            const Lanes c = Lanes::Map(c_q + 2 * (2 * l + h));
-            for (int k = 0; k < dim; ++k) G[h][k][l] += ga[k] * c;
+        for (int k = 0; k < dim; ++k) simd::load<L>(ga[k], ga_q + k * n_pad);
+        for (int h = 0; h < 2; ++h)
+          for (int l = 0; l < dim; ++l) {
+            const double* cp = c_q + copies * (dim * h + l);
+            Lanes cv;
+            if constexpr (copies == L)
+              simd::load<L>(cv, cp);
+            else
+              simd::splat<L>(cv, *cp);
+            for (int k = 0; k < dim; ++k) G[h][k][l] += ga[k] * cv;
           }
       }
-      // Block (i, j) of K_ab for a = a0, a0 + 1 ≤ b: Σ_kl M_kl(i, j) G_kl(a, b).
+      // Column (b, j) of the blocks K_ab, a = a0 + lane: rows (a, i) get Σ_kl M_kl(i, j) G_kl(a, b).
       for (int h = 0; h < 2; ++h) {
         const int b = b0 + h;
         if (b >= n) break;
-        for (int j = 0; j < dim; ++j)
+        for (int j = 0; j < dim; ++j) {
+          std::array<Lanes, dim> kj;  // [i], lanes a
           for (int i = 0; i < dim; ++i) {
-            Lanes kij = Lanes::Zero();
+            kj[i] = Lanes{};
             for (int k = 0; k < dim; ++k)
-              for (int l = 0; l < dim; ++l) kij += M[k][l](i, j) * G[h][k][l];
-            ke(a0 * dim + i, b * dim + j) += kij[0];
-            if (a0 + 1 <= b) ke((a0 + 1) * dim + i, b * dim + j) += kij[1];
+              for (int l = 0; l < dim; ++l) kj[i] += M[k][l](i, j) * G[h][k][l];
           }
+          double* col = ke.data() + static_cast<std::ptrdiff_t>(b * dim + j) * ld + a0 * dim;
+          if (dim == 2 && a0 + L <= n) {  // rows (a0, 0), (a0, 1), (a0 + 1, 0), ... contiguous
+            Lanes first, second, v;
+            if constexpr (L == 4) {
+              first = __builtin_shufflevector(kj[0], kj[dim - 1], 0, 4, 1, 5);
+              second = __builtin_shufflevector(kj[0], kj[dim - 1], 2, 6, 3, 7);
+            } else {
+              first = __builtin_shufflevector(kj[0], kj[dim - 1], 0, 2);
+              second = __builtin_shufflevector(kj[0], kj[dim - 1], 1, 3);
+            }
+            simd::load<L>(v, col);
+            simd::store<L>(col, v + first);
+            simd::load<L>(v, col + L);
+            simd::store<L>(col + L, v + second);
+          } else {
+            for (int t = 0; t < L && a0 + t < n; ++t)
+              for (int i = 0; i < dim; ++i) col[t * dim + i] += kj[i][t];
+          }
+        }
       }
     }
   }
   for (int b = 0; b < n; ++b)
     for (int a = 0; a < b; ++a)
-      ke.template block<dim, dim>(b * dim, a * dim) += ke.template block<dim, dim>(a * dim, b * dim).transpose();
+      ke.template block<dim, dim>(b * dim, a * dim) = ke.template block<dim, dim>(a * dim, b * dim).transpose();
 }
 
 }  // namespace
@@ -113,7 +164,10 @@ void LinearElasticity<dim>::add_cell_matrix(const PointValues<dim>& pv, MatrixRe
     const int n = pv.n_shapes();
     if constexpr (K::elastic_model != ElasticModel::Axisymmetric) {
       if (n > 9) {
-        add_by_gradient_moments<K>(pv, D, ke);
+        if (simd::wide())
+          simd::run_wide([&] { add_by_gradient_moments<K, 4>(pv, D, ke); });
+        else
+          add_by_gradient_moments<K, 2>(pv, D, ke);
         return;
       }
     }

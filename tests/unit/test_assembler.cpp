@@ -9,6 +9,7 @@
 #include "framework/assembly/kinematics.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/simd.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 
@@ -39,8 +40,20 @@ void check_gradient_moments() {
     gauss.reinit(c, *mls, pv);
     const int n = pv.n_shapes();
     ASSERT_GT(n, 9) << "the moment path needs more than 9 shapes";
-    Matrix ke = Matrix::Zero(n * dim, n * dim), reference = Matrix::Zero(n * dim, n * dim);
-    elasticity.add_cell_matrix(pv, ke);
+    // Written into the corner of a larger buffer, as the assembler does: nothing outside it
+    // changes, and the blocks off the diagonal are exactly symmetric.
+    const int nd = n * dim;
+    Matrix buffer = Matrix::Zero(nd + 3, nd + 3);
+    elasticity.add_cell_matrix(pv, buffer.topLeftCorner(nd, nd));
+    const Matrix ke = buffer.topLeftCorner(nd, nd);
+    EXPECT_EQ(buffer.bottomRows(3).cwiseAbs().maxCoeff(), 0.0) << "cell " << c;
+    EXPECT_EQ(buffer.rightCols(3).cwiseAbs().maxCoeff(), 0.0) << "cell " << c;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < a; ++b)
+        ASSERT_TRUE((ke.template block<dim, dim>(a * dim, b * dim) ==
+                     ke.template block<dim, dim>(b * dim, a * dim).transpose()))
+            << "cell " << c << " blocks " << a << ", " << b;
+    Matrix reference = Matrix::Zero(nd, nd);
     for (int q = 0; q < pv.n_points(); ++q)
       for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b)
@@ -51,10 +64,17 @@ void check_gradient_moments() {
   }
 }
 
+// Both SIMD widths (the wide one where the CPU has AVX2 + FMA).
 TEST(Assembler, GradientMomentStiffnessEqualsDirectSum) {
-  check_gradient_moments<2, ElasticModel::PlaneStress>();
-  check_gradient_moments<2, ElasticModel::PlaneStrain>();
-  check_gradient_moments<3, ElasticModel::Solid3D>();
+  const bool initial = simd::wide();
+  for (const bool wide : {false, true}) {
+    if (simd::use_wide(wide), simd::wide() != wide) continue;
+    SCOPED_TRACE(wide ? "4 lanes" : "2 lanes");
+    check_gradient_moments<2, ElasticModel::PlaneStress>();
+    check_gradient_moments<2, ElasticModel::PlaneStrain>();
+    check_gradient_moments<3, ElasticModel::Solid3D>();
+  }
+  simd::use_wide(initial);
 }
 
 // perturbation 0: axis-aligned cells, whose Gauss points share coordinates (the group path
