@@ -9,9 +9,9 @@
 #include "framework/assembly/kinematics.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
 #include "framework/core/error.hpp"
-#include "framework/core/simd.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
+#include "tests/unit/simd_widths.hpp"
 
 namespace xefg {
 namespace {
@@ -66,15 +66,11 @@ void check_gradient_moments() {
 
 // Both SIMD widths (the wide one where the CPU has AVX2 + FMA).
 TEST(Assembler, GradientMomentStiffnessEqualsDirectSum) {
-  const bool initial = simd::wide();
-  for (const bool wide : {false, true}) {
-    if (simd::use_wide(wide), simd::wide() != wide) continue;
-    SCOPED_TRACE(wide ? "4 lanes" : "2 lanes");
+  for_each_simd_width([] {
     check_gradient_moments<2, ElasticModel::PlaneStress>();
     check_gradient_moments<2, ElasticModel::PlaneStrain>();
     check_gradient_moments<3, ElasticModel::Solid3D>();
-  }
-  simd::use_wide(initial);
+  });
 }
 
 // perturbation 0: axis-aligned cells, whose Gauss points share coordinates (the group path
@@ -113,21 +109,23 @@ void check_group_evaluation(const MlsOptions& o, double perturbation) {
 }
 
 TEST(Assembler, MlsPerCellEqualsMlsPerPoint) {
-  for (const bool rectangular : {true, false})
-    for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
-      MlsOptions o;
-      o.rectangular = rectangular;
-      o.kernel = kernel;
-      for (const double perturbation : {0.2, 0.0}) {
-        MlsOptions linear = o, quadratic = o;
-        quadratic.basis_order = 2;
-        quadratic.dilation = 3.0;
-        check_group_evaluation<2>(linear, perturbation);
-        check_group_evaluation<2>(quadratic, perturbation);
+  for_each_simd_width([] {
+    for (const bool rectangular : {true, false})
+      for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+        MlsOptions o;
+        o.rectangular = rectangular;
+        o.kernel = kernel;
+        for (const double perturbation : {0.2, 0.0}) {
+          MlsOptions linear = o, quadratic = o;
+          quadratic.basis_order = 2;
+          quadratic.dilation = 3.0;
+          check_group_evaluation<2>(linear, perturbation);
+          check_group_evaluation<2>(quadratic, perturbation);
+        }
       }
-    }
-  check_group_evaluation<3>(MlsOptions{}, 0.2);
-  check_group_evaluation<3>(MlsOptions{}, 0.0);
+    check_group_evaluation<3>(MlsOptions{}, 0.2);
+    check_group_evaluation<3>(MlsOptions{}, 0.0);
+  });
 }
 
 SparseMatrix assemble(const Approximation<2>& approximation, const QuadratureScheme<2>& scheme, int threads,
