@@ -1,5 +1,5 @@
-// SIMD width chosen at run time for the few hand-vectorised kernels (the MLS group kernel, the
-// gradient-moment stiffness): packs of 4 doubles with AVX2 + FMA where the CPU has them, else
+// SIMD width chosen at run time for hand-vectorised kernels (now the gradient-moment stiffness
+// of meshfree cells): packs of 4 doubles with AVX2 + FMA where the CPU has them, else
 // packs of 2 (SSE2, the x86-64 baseline the library is built for). A kernel is a template on
 // the pack width L; run_wide() compiles its L = 4 instance for AVX2 by inlining it completely
 // (gnu::flatten), so no AVX2 code leaks into shared symbols and no pack crosses a function
@@ -14,10 +14,6 @@ namespace xefg::simd {
 template <int L>
 struct PackOf;
 template <>
-struct PackOf<1> {
-  using type = double;  // one lane: a plain double (remainder loops)
-};
-template <>
 struct PackOf<2> {
   typedef double type __attribute__((vector_size(16)));  // NOLINT(modernize-use-using): attribute
 };
@@ -25,7 +21,7 @@ template <>
 struct PackOf<4> {
   typedef double type __attribute__((vector_size(32)));  // NOLINT(modernize-use-using): attribute
 };
-/// L doubles in one register (GCC/Clang vector extension); L = 1 (a double), 2 or 4.
+/// L doubles in one register (GCC/Clang vector extension); L = 2 or 4.
 template <int L>
 using Pack = typename PackOf<L>::type;
 
@@ -43,27 +39,7 @@ template <int L>
 
 template <int L>
 [[gnu::always_inline]] inline void splat(Pack<L>& v, double x) {
-  if constexpr (L == 1)
-    v = x;
-  else
-    for (int i = 0; i < L; ++i) v[i] = x;
-}
-
-/// Lane i of v.
-template <int L>
-[[gnu::always_inline]] inline double lane(const Pack<L>& v, int i) {
-  if constexpr (L == 1)
-    return (void)i, v;
-  else
-    return v[i];
-}
-
-/// The sum of the lanes.
-template <int L>
-[[gnu::always_inline]] inline double sum(const Pack<L>& v) {
-  double s = lane<L>(v, 0);
-  for (int i = 1; i < L; ++i) s += lane<L>(v, i);
-  return s;
+  for (int i = 0; i < L; ++i) v[i] = x;
 }
 
 /// True when the wide (AVX2 + FMA) kernels run: the CPU has both and neither XEFG_SIMD=sse2

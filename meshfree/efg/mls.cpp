@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "framework/core/error.hpp"
-#include "framework/core/simd.hpp"
 
 namespace xefg {
 namespace {
@@ -43,11 +42,10 @@ inline void tensor_factor(double d, double inv_rho, double& w, double& dw) {
 }
 
 // The tensor-product weight from its factors: w = Π_k w_k, ∂w/∂x_k = dw_k Π_{l≠k} w_l.
-// V: double, or a SIMD pack of lanes (several neighbours at once; passed by reference).
+// V: double, or an Eigen array of lanes (several neighbours at once).
 template <int dim, class V = double>
-[[gnu::always_inline]] inline void tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& dwk, V& w,
-                                                  std::array<V, dim>& dw) {
-  w = wk[0];
+inline V tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& dwk, std::array<V, dim>& dw) {
+  V w = wk[0];
   for (int k = 1; k < dim; ++k) w *= wk[k];
   for (int k = 0; k < dim; ++k) {
     V g = dwk[k];
@@ -55,6 +53,7 @@ template <int dim, class V = double>
       if (l != k) g *= wk[l];
     dw[k] = g;
   }
+  return w;
 }
 
 // ∂p/∂x = (∂p/∂ξ) s⁻¹ of the basis in the scaled coordinates ξ = (x − c) s⁻¹.
@@ -175,7 +174,7 @@ bool Mls<dim>::weight_of(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) co
   if (options_.rectangular) {
     std::array<double, dim> wk, dwk, g;
     for (int k = 0; k < dim; ++k) tensor_factor<T>(d[k], inv_radii_[static_cast<std::size_t>(I)][k], wk[k], dwk[k]);
-    tensor_product<dim>(wk, dwk, w, g);
+    w = tensor_product<dim>(wk, dwk, g);
     for (int k = 0; k < dim; ++k) dw[k] = g[k];
     return w > 0.0;
   }
@@ -222,12 +221,12 @@ void Mls<dim>::fail(const Vec<dim>& x, std::span<const Index> ids, const std::st
 }
 
 template <int dim>
-template <int M, KernelType T, int L>
+template <int M, KernelType T>
 void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                               std::vector<Vec<dim>>& grads) const {
   using P = Eigen::Matrix<double, M, 1>;
   using A = Eigen::Matrix<double, M, M>;
-  using Lanes = simd::Pack<L>;                 // L neighbours per step of the sums (SIMD)
+  using Lanes = Eigen::Array2d;                // two neighbours per step of the moment sums (SIMD)
   constexpr int n_products = M * (M + 1) / 2;  // p_r p_c, r ≤ c
   // Structure of arrays over the neighbours, so that the sums over them run in registers.
   struct Scratch {
@@ -308,21 +307,19 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
         df[k] = sc.dfactor[k].data() + row;
         dwq[k] = sc.dw[k].data() + q * nc;
       }
-      // W neighbours at once (SIMD lanes; W = 1 for the last ones).
-      auto weigh = [&]<int W>(std::integral_constant<int, W>, std::size_t i) {
-        using V = simd::Pack<W>;
+      // L neighbours at once (SIMD lanes; L = 1 for an odd last one).
+      auto weigh = [&]<int L>(std::integral_constant<int, L>, std::size_t i) {
+        using V = Eigen::Array<double, L, 1>;
         std::array<V, dim> wk, dwk, g;
-        for (int k = 0; k < dim; ++k) simd::load<W>(wk[k], f[k] + i), simd::load<W>(dwk[k], df[k] + i);
-        V w, sum;
-        tensor_product<dim, V>(wk, dwk, w, g);
-        simd::store<W>(wq + i, w);
-        for (int k = 0; k < dim; ++k) simd::store<W>(dwq[k] + i, g[k]);
-        simd::load<W>(sum, sc.weight_sum.data() + i);
-        simd::store<W>(sc.weight_sum.data() + i, sum + w);
+        for (int k = 0; k < dim; ++k) wk[k] = Eigen::Map<const V>(f[k] + i), dwk[k] = Eigen::Map<const V>(df[k] + i);
+        const V w = tensor_product<dim, V>(wk, dwk, g);
+        Eigen::Map<V>(wq + i) = w;
+        for (int k = 0; k < dim; ++k) Eigen::Map<V>(dwq[k] + i) = g[k];
+        Eigen::Map<V>(sc.weight_sum.data() + i) += w;
       };
       std::size_t i = 0;
-      for (; i + L <= nc; i += L) weigh(std::integral_constant<int, L>{}, i);
-      for (; i < nc; ++i) weigh(std::integral_constant<int, 1>{}, i);
+      for (; i + 2 <= nc; i += 2) weigh(std::integral_constant<int, 2>{}, i);
+      if (i < nc) weigh(std::integral_constant<int, 1>{}, i);
     }
     for (std::size_t i = 0; i < nc; ++i) sc.used[i] = static_cast<char>(sc.weight_sum[i] > 0.0);
   } else {
@@ -382,29 +379,28 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
       return std::span<const Index>(sc.at_point);
     };
     // A = Σ w p pᵀ and ∂A/∂x_k = Σ ∂w/∂x_k p pᵀ (the nodes' basis p does not move with x):
-    // the n_products × (1 + dim) sums, a block of products per pass over the neighbours, L
+    // the n_products × (1 + dim) sums, a block of products per pass over the neighbours, two
     // neighbours per step; unsupported nodes add zero.
     std::array<std::array<double, n_products>, dim + 1> moment;
     auto sum_block = [&]<int B>(std::integral_constant<int, B>, int rc0) {
       std::array<std::array<Lanes, dim + 1>, B> acc;
       for (auto& row : acc)
-        for (auto& v : row) v = Lanes{};
+        for (auto& v : row) v.setZero();
       std::size_t i = 0;
-      for (; i + L <= ns; i += L) {
+      for (; i + 2 <= ns; i += 2) {
         std::array<Lanes, dim + 1> weight;
-        simd::load<L>(weight[0], wq + i);
-        for (int k = 0; k < dim; ++k) simd::load<L>(weight[1 + k], dwq[k] + i);
+        weight[0] = Lanes::Map(wq + i);
+        for (int k = 0; k < dim; ++k) weight[1 + k] = Lanes::Map(dwq[k] + i);
         for (int b = 0; b < B; ++b) {
-          Lanes v;
-          simd::load<L>(v, sc.pp[static_cast<std::size_t>(rc0 + b)].data() + i);
+          const Lanes v = Lanes::Map(sc.pp[static_cast<std::size_t>(rc0 + b)].data() + i);
           for (int k = 0; k <= dim; ++k) acc[b][k] += weight[k] * v;
         }
       }
       for (int b = 0; b < B; ++b) {
         const double* pp = sc.pp[static_cast<std::size_t>(rc0 + b)].data();
-        double t0 = simd::sum<L>(acc[b][0]);
+        double t0 = acc[b][0].sum();
         std::array<double, dim> tk;
-        for (int k = 0; k < dim; ++k) tk[k] = simd::sum<L>(acc[b][1 + k]);
+        for (int k = 0; k < dim; ++k) tk[k] = acc[b][1 + k].sum();
         for (std::size_t j = i; j < ns; ++j) {
           t0 += wq[j] * pp[j];
           for (int k = 0; k < dim; ++k) tk[k] += dwq[k][j] * pp[j];
@@ -459,32 +455,27 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
     double* vq = values.data() + q * ns;
     Vec<dim>* gq = grads.data() + q * ns;
-    auto shapes = [&]<int W>(std::integral_constant<int, W>, std::size_t i) {  // W neighbours at once
-      using V = simd::Pack<W>;
-      V p0;
-      simd::load<W>(p0, sc.p[0].data() + i);
+    auto shapes = [&]<int L>(std::integral_constant<int, L>, std::size_t i) {  // L neighbours at once
+      using V = Eigen::Array<double, L, 1>;
+      const V p0 = Eigen::Map<const V>(sc.p[0].data() + i);
       V gp = gamma[0] * p0;
       std::array<V, dim> dgp;
       for (int k = 0; k < dim; ++k) dgp[k] = dgamma(k, 0) * p0;
       for (int r = 1; r < M; ++r) {
-        V pr;
-        simd::load<W>(pr, sc.p[r].data() + i);
+        const V pr = Eigen::Map<const V>(sc.p[r].data() + i);
         gp += gamma[r] * pr;
         for (int k = 0; k < dim; ++k) dgp[k] += dgamma(k, r) * pr;
       }
-      V w;
-      simd::load<W>(w, wq + i);
-      simd::store<W>(vq + i, gp * w);
+      const V w = Eigen::Map<const V>(wq + i);
+      Eigen::Map<V>(vq + i) = gp * w;
       for (int k = 0; k < dim; ++k) {
-        V dw;
-        simd::load<W>(dw, dwq[k] + i);
-        const V g = dgp[k] * w + gp * dw;
-        for (int j = 0; j < W; ++j) gq[i + static_cast<std::size_t>(j)][k] = simd::lane<W>(g, j);
+        const V g = dgp[k] * w + gp * Eigen::Map<const V>(dwq[k] + i);
+        for (int j = 0; j < L; ++j) gq[i + static_cast<std::size_t>(j)][k] = g[j];
       }
     };
     std::size_t i = 0;
-    for (; i + L <= ns; i += L) shapes(std::integral_constant<int, L>{}, i);
-    for (; i < ns; ++i) shapes(std::integral_constant<int, 1>{}, i);
+    for (; i + 2 <= ns; i += 2) shapes(std::integral_constant<int, 2>{}, i);
+    if (i < ns) shapes(std::integral_constant<int, 1>{}, i);
   }
 }
 
@@ -493,17 +484,10 @@ void Mls<dim>::evaluate_any(std::span<const Vec<dim>> x, std::vector<Index>& ids
                             std::vector<Vec<dim>>& grads) const {
   with_kernel(options_.kernel, [&](auto t) {
     constexpr KernelType T = decltype(t)::value;
-    constexpr int M = dim + 1;  // linear basis
-    constexpr int quadratic = dim == 2 ? 6 : 10;
-    if (simd::wide()) {
-      if (options_.basis_order == 1)
-        simd::run_wide([&] { evaluate_fixed<M, T, 4>(x, ids, values, grads); });
-      else
-        simd::run_wide([&] { evaluate_fixed<quadratic, T, 4>(x, ids, values, grads); });
-    } else if (options_.basis_order == 1) {
-      evaluate_fixed<M, T, 2>(x, ids, values, grads);
+    if (options_.basis_order == 1) {
+      evaluate_fixed<dim + 1, T>(x, ids, values, grads);
     } else {
-      evaluate_fixed<quadratic, T, 2>(x, ids, values, grads);
+      evaluate_fixed<dim == 2 ? 6 : 10, T>(x, ids, values, grads);
     }
   });
 }

@@ -58,8 +58,8 @@ class Mls final : public Approximation<dim> {
   [[nodiscard]] bool weight_of(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const;
   /// The evaluation at a group of points with a fixed basis size M and kernel T (fixed-size
   /// types, inlined kernel, no allocation): ids = union of the supports, values/grads
-  /// point-major (ShapeTable layout). L: SIMD lanes (2, or 4 inside simd::run_wide).
-  template <int M, KernelType T, int L>
+  /// point-major (ShapeTable layout).
+  template <int M, KernelType T>
   void evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                       std::vector<Vec<dim>>& grads) const;
   void evaluate_any(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,

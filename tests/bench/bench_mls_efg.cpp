@@ -31,7 +31,9 @@
 //   under the same load; the figure to quote on a shared machine), mls_eval_ms (one pass of
 //   Mls<2>::evaluate_group over the cells, one thread, no assembly; Gauss only), mls_share
 //   (mls_eval_ms / efg_ms for 1 thread; an estimate of the fraction of the assembly spent in MLS
-//   evaluation), pattern_s, nnz, dofs, avg_cell_support (basis functions per integration cell).
+//   evaluation), pattern_s, nnz, dofs, avg_cell_support (basis functions per integration cell),
+//   simd_lanes (4: the AVX2 + FMA stiffness kernel ran; 2: SSE2, e.g. with XEFG_SIMD=sse2; see
+//   framework/core/simd.hpp).
 // Note: Assembler::add runs serially when the scheme has < 4000 cells, so n = 50 (2500 cells)
 // runs on one thread whatever asm_threads says.
 //
@@ -48,6 +50,7 @@
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
+#include "framework/core/simd.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/field/dof_map.hpp"
 #include "framework/mesh/structured_mesh.hpp"
@@ -295,6 +298,7 @@ void assembly_counters(benchmark::State& state, const Assembly& a, const DofMap&
   state.counters["nnz"] = static_cast<double>(a.K.nonZeros());
   state.counters["pattern_s"] = a.pattern_s;
   state.counters["peak_rss_MB"] = peak_rss_mb();
+  state.counters["simd_lanes"] = simd::wide() ? 4 : 2;
   state.SetLabel(std::to_string(n) + "x" + std::to_string(n) + " " + what + ", " + std::to_string(threads) +
                  " asm thread(s)" + (n * n < 4000 && threads > 1 ? " (serial: < 4000 cells)" : ""));
 }

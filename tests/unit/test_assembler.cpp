@@ -109,23 +109,21 @@ void check_group_evaluation(const MlsOptions& o, double perturbation) {
 }
 
 TEST(Assembler, MlsPerCellEqualsMlsPerPoint) {
-  for_each_simd_width([] {
-    for (const bool rectangular : {true, false})
-      for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
-        MlsOptions o;
-        o.rectangular = rectangular;
-        o.kernel = kernel;
-        for (const double perturbation : {0.2, 0.0}) {
-          MlsOptions linear = o, quadratic = o;
-          quadratic.basis_order = 2;
-          quadratic.dilation = 3.0;
-          check_group_evaluation<2>(linear, perturbation);
-          check_group_evaluation<2>(quadratic, perturbation);
-        }
+  for (const bool rectangular : {true, false})
+    for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+      MlsOptions o;
+      o.rectangular = rectangular;
+      o.kernel = kernel;
+      for (const double perturbation : {0.2, 0.0}) {
+        MlsOptions linear = o, quadratic = o;
+        quadratic.basis_order = 2;
+        quadratic.dilation = 3.0;
+        check_group_evaluation<2>(linear, perturbation);
+        check_group_evaluation<2>(quadratic, perturbation);
       }
-    check_group_evaluation<3>(MlsOptions{}, 0.2);
-    check_group_evaluation<3>(MlsOptions{}, 0.0);
-  });
+    }
+  check_group_evaluation<3>(MlsOptions{}, 0.2);
+  check_group_evaluation<3>(MlsOptions{}, 0.0);
 }
 
 SparseMatrix assemble(const Approximation<2>& approximation, const QuadratureScheme<2>& scheme, int threads,

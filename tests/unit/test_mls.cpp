@@ -8,7 +8,6 @@
 #include "framework/field/field.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
-#include "tests/unit/simd_widths.hpp"
 
 namespace xefg {
 namespace {
@@ -66,62 +65,24 @@ void check_reproduction(const MlsOptions& o) {
 }
 
 TEST(Mls, ReproducesLinearAndQuadraticBasesIn2D) {
-  for_each_simd_width([] {
-    for (const int order : {1, 2})
-      for (const bool rectangular : {true, false})
-        for (const KernelType k : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
-          MlsOptions o;
-          o.basis_order = order;
-          o.rectangular = rectangular;
-          o.kernel = k;
-          o.dilation = order == 1 ? 2.0 : 3.0;
-          check_reproduction<2>(o);
-        }
-  });
+  for (const int order : {1, 2})
+    for (const bool rectangular : {true, false})
+      for (const KernelType k : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+        MlsOptions o;
+        o.basis_order = order;
+        o.rectangular = rectangular;
+        o.kernel = k;
+        o.dilation = order == 1 ? 2.0 : 3.0;
+        check_reproduction<2>(o);
+      }
 }
 
 TEST(Mls, ReproducesLinearAndQuadraticBasesIn3D) {
-  for_each_simd_width([] {
-    for (const int order : {1, 2}) {
-      MlsOptions o;
-      o.basis_order = order;
-      o.dilation = order == 1 ? 2.0 : 3.0;
-      check_reproduction<3>(o);
-    }
-  });
-}
-
-// The 4-lane (AVX2 + FMA) and 2-lane kernels give the same shape functions up to rounding.
-template <int dim>
-void check_widths_agree(const MlsOptions& o) {
-  const Mesh<dim> mesh = perturbed_nodes<dim>(dim == 2 ? 6 : 4, 0.2);
-  const auto mls = Mls<dim>::on_mesh_nodes(mesh, o);
-  const std::vector<Vec<dim>> x = {Vec<dim>::Constant(0.37), Vec<dim>::Constant(0.41), Vec<dim>::Constant(0.52)};
-  const std::vector<PointHint<dim>> hints(x.size());
-  ShapeTable<dim> narrow, wide;
-  const bool initial = simd::use_wide(false);
-  mls->evaluate_group(x, hints, narrow);
-  simd::use_wide(true);
-  mls->evaluate_group(x, hints, wide);
-  simd::use_wide(initial);
-  ASSERT_EQ(narrow.ids, wide.ids);
-  for (std::size_t i = 0; i < narrow.values.size(); ++i) {
-    EXPECT_NEAR(narrow.values[i], wide.values[i], 1e-14);
-    EXPECT_LT((narrow.grads[i] - wide.grads[i]).norm(), 1e-12);
-  }
-}
-
-TEST(Mls, WideAndBaselineKernelsAgree) {
-  const bool initial = simd::use_wide(true);
-  const bool available = simd::wide();
-  simd::use_wide(initial);
-  if (!available) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
   for (const int order : {1, 2}) {
     MlsOptions o;
     o.basis_order = order;
     o.dilation = order == 1 ? 2.0 : 3.0;
-    check_widths_agree<2>(o);
-    check_widths_agree<3>(o);
+    check_reproduction<3>(o);
   }
 }
 
