@@ -271,18 +271,25 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     sc.slot.resize(nq);
     sc.weight_sum.assign(nc, 0.0);  // w ≥ 0: a candidate is used iff its sum is > 0
     for (int k = 0; k < dim; ++k) {
-      auto& u = sc.coord[k];
-      u.resize(nq);
-      for (std::size_t q = 0; q < nq; ++q) u[q] = x[q][k];
       // Coordinates within a few ulps are one coordinate (a mapped Gauss rule on an axis-aligned
       // cell gives g values per direction up to the rounding of the map); the factor is taken
-      // at the smallest of them, a change of the order of that rounding.
-      std::sort(u.begin(), u.end());
-      const double tol =
-          8.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(u.front()), std::abs(u.back()));
-      u.erase(std::unique(u.begin(), u.end(), [tol](double p, double v) { return v - p <= tol; }), u.end());
-      for (std::size_t q = 0; q < nq; ++q)
-        sc.slot[q][k] = static_cast<int>(std::upper_bound(u.begin(), u.end(), x[q][k] + tol) - u.begin()) - 1;
+      // at the smallest of them, a change of the order of that rounding. One scan against the
+      // distinct values found so far (g of them on such a cell; no sort).
+      auto& u = sc.coord[k];
+      u.clear();
+      double scale = 0.0;
+      for (std::size_t q = 0; q < nq; ++q) scale = std::max(scale, std::abs(x[q][k]));
+      const double tol = 8.0 * std::numeric_limits<double>::epsilon() * scale;
+      for (std::size_t q = 0; q < nq; ++q) {
+        const double v = x[q][k];
+        std::size_t j = 0;
+        while (j < u.size() && std::abs(u[j] - v) > tol) ++j;
+        if (j == u.size())
+          u.push_back(v);
+        else
+          u[j] = std::min(u[j], v);
+        sc.slot[q][k] = static_cast<int>(j);
+      }
       auto& xn = sc.node_coords[k];
       auto& inv = sc.node_inv_radii[k];
       xn.resize(nc);
