@@ -26,7 +26,7 @@ set_target_properties(xefg_framework PROPERTIES OUTPUT_NAME xefg EXPORT_NAME fra
 target_include_directories(xefg_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/xefg>)
-target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=1)
+target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=${XEFG_PLUGIN_ABI_VERSION})
 target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}

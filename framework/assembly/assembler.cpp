@@ -74,19 +74,19 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
   const auto nnz = static_cast<std::size_t>(graph_offsets_.back()) *
                    static_cast<std::size_t>(dofs_.n_components() * dofs_.n_components());
   std::vector<Index> slot;
-  for (std::size_t si = 0; si < schemes.size() && keep_offsets_; ++si) {
-    const auto& off = support_offsets[si];
+  Index longest_row = 0;
+  for (std::size_t i = 0; i < n; ++i) longest_row = std::max(longest_row, graph_offsets_[i + 1] - graph_offsets_[i]);
+  for (std::size_t si = 0; si < schemes.size() && keep_offsets_ && longest_row <= 65535; ++si) {
     std::size_t n_positions = 0;
-    for (std::size_t c = 0; c + 1 < off.size(); ++c) {
-      const auto nc = static_cast<std::size_t>(off[c + 1] - off[c]);
+    for (std::size_t c = 0; c + 1 < support_offsets[si].size(); ++c) {
+      const auto nc = static_cast<std::size_t>(support_offsets[si][c + 1] - support_offsets[si][c]);
       n_positions += nc * nc;
     }
-    Index longest_row = 0;
-    for (std::size_t i = 0; i < n; ++i) longest_row = std::max(longest_row, graph_offsets_[i + 1] - graph_offsets_[i]);
-    if (n_positions > 4 * nnz || longest_row > 65535 || offsets_.contains(schemes[si])) continue;
-    CellOffsets kept;
-    kept.cell_start = off;
-    kept.ids = support_ids[si];
+    if (n_positions > 4 * nnz || offsets_.contains(schemes[si])) continue;
+    CellOffsets kept;  // the supports move in (not needed after this loop)
+    kept.cell_start = std::move(support_offsets[si]);
+    kept.ids = std::move(support_ids[si]);
+    const auto& off = kept.cell_start;
     kept.positions.resize(n_positions);
     kept.position_start.assign(1, 0);
     for (std::size_t c = 0; c + 1 < off.size(); ++c) {
@@ -256,8 +256,8 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
       const std::uint16_t* kept_positions = nullptr;
       if (kept) {
         const auto cu = static_cast<std::size_t>(c);
-        const Index* kept_ids = kept->ids.data() + kept->cell_start[cu];
-        if (kept->cell_start[cu + 1] - kept->cell_start[cu] == n && std::equal(ids.begin(), ids.end(), kept_ids))
+        if (cu + 1 < kept->cell_start.size() && kept->cell_start[cu + 1] - kept->cell_start[cu] == n &&
+            std::equal(ids.begin(), ids.end(), kept->ids.data() + kept->cell_start[cu]))
           kept_positions = kept->positions.data() + kept->position_start[cu];
       }
       if (!kept_positions) {

@@ -74,7 +74,7 @@ template <class K, int L, int dim = K::dim>
       for (int k = 0; k < dim; ++k) g[k * n_pad + a] = 0.0;
   }
   double* c = sc.weighted.data();  // written in storage order
-  for (int b0 = 0; b0 < n_pad; b0 += 2)
+  for (int b0 = 0; b0 < n; b0 += 2)
     for (int q = 0; q < nq; ++q) {
       const double w = pv.JxW(q);
       const double* gq = grads.data()[static_cast<std::size_t>(q) * static_cast<std::size_t>(n)].data();
@@ -90,7 +90,7 @@ template <class K, int L, int dim = K::dim>
   for (int k = 0; k < dim; ++k)
     for (int l = 0; l < dim; ++l) M[k][l] = E[k].transpose() * D * E[l];
   const Index ld = ke.outerStride();
-  for (int b0 = 0; b0 < n_pad; b0 += 2) {
+  for (int b0 = 0; b0 < n; b0 += 2) {  // b pairs (the pad rows beyond n are never needed as b)
     const double* cb = sc.weighted.data() + static_cast<std::size_t>(copies * (b0 / 2) * nq * 2 * dim);
     for (int a0 = 0; a0 <= b0; a0 += L) {
       std::array<std::array<std::array<Lanes, dim>, dim>, 2> G;  // [h][k][l]: G_kl(a0 + lane, b0 + h)

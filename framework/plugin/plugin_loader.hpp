@@ -8,14 +8,15 @@
 #include <vector>
 
 #ifndef XEFG_ABI_VERSION
-#define XEFG_ABI_VERSION 1
+#define XEFG_ABI_VERSION 2
 #endif
 
 namespace xefg {
 
 struct Registries;  // framework/plugin/registries.hpp
 
-/// Bumped whenever the Registries layout or an interface a plugin implements changes.
+/// Bumped whenever the Registries layout, an interface a plugin implements or the layout of a
+/// class a plugin uses changes (2: Assembler keeps scatter offsets).
 constexpr int plugin_abi_version = XEFG_ABI_VERSION;
 
 /// Names of the entry points a plugin exports.

@@ -26,7 +26,7 @@ set_tests_properties(plugin.no_entry_point PROPERTIES FIXTURES_REQUIRED plugin_b
   PASS_REGULAR_EXPRESSION "has no entry point 'xefg_plugin_[a-z_]+'")
 add_test(NAME plugin.wrong_abi COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libwrong_abi_plugin.so list)
 set_tests_properties(plugin.wrong_abi PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
-  PASS_REGULAR_EXPRESSION "built for xefg plugin ABI 99, this xefg has ABI 1")
+  PASS_REGULAR_EXPRESSION "built for xefg plugin ABI 99, this xefg has ABI ${XEFG_PLUGIN_ABI_VERSION}")
 
 # A scene that names its plugin (plugins = [...]) runs without --plugin.
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/bar_with_plugin_key.toml ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml @ONLY)

@@ -4,20 +4,27 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "framework/core/simd.hpp"
 
 namespace xefg {
 
 template <class F>
 void for_each_simd_width(F&& body) {
-  const bool initial = simd::wide();
+  struct Restore {  // the initial setting, also when the body throws
+    bool initial = simd::wide();
+    ~Restore() { simd::use_wide(initial); }
+  } restore;
   for (const bool wide : {false, true}) {
     simd::use_wide(wide);
-    if (simd::wide() != wide) continue;  // no AVX2 + FMA here
+    if (simd::wide() != wide) {
+      std::cout << "[ NOTE ] no AVX2 + FMA on this CPU: the 4-lane kernels are not tested here\n";
+      continue;
+    }
     SCOPED_TRACE(wide ? "SIMD: 4 lanes" : "SIMD: 2 lanes");
     body();
   }
-  simd::use_wide(initial);
 }
 
 }  // namespace xefg

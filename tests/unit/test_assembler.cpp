@@ -4,6 +4,8 @@
 // Z-order matrix up to round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/kinematics.hpp"
@@ -176,6 +178,15 @@ TEST(Assembler, KeptScatterOffsetsGiveTheSameMatrixAsFoundOnes) {
   for (const Approximation<2>* approximation :
        {static_cast<const Approximation<2>*>(&fe), static_cast<const Approximation<2>*>(mls.get()),
         static_cast<const Approximation<2>*>(&reversed)}) {
+    // The kept offsets need the cell's ids in the order cell_support gives (ascending).
+    PointValues<2> pv;
+    for (Index c = 0; c < mesh.n_cells(); ++c) {
+      gauss.reinit(c, *approximation, pv);
+      const auto ids = pv.basis_ids();
+      if (approximation != &fe) {
+        ASSERT_TRUE(std::is_sorted(ids.begin(), ids.end())) << "cell " << c;
+      }
+    }
     const SparseMatrix kept = assemble(*approximation, gauss, 1, true);
     const SparseMatrix found = assemble(*approximation, gauss, 1, false);
     ASSERT_EQ(kept.nonZeros(), found.nonZeros());
