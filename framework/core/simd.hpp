@@ -42,6 +42,28 @@ template <int L>
   for (int i = 0; i < L; ++i) v[i] = x;
 }
 
+/// Lane-wise min(x, c), |x| and |m| sign(d) of a pack, branch-free (compare + mask).
+template <int L>
+[[gnu::always_inline]] inline Pack<L> min_with(const Pack<L>& x, double c) {
+  Pack<L> cv;
+  splat<L>(cv, c);
+  return x < cv ? x : cv;
+}
+template <int L>
+[[gnu::always_inline]] inline Pack<L> abs(const Pack<L>& x) {
+  return x < 0.0 ? -x : x;
+}
+template <int L>
+[[gnu::always_inline]] inline Pack<L> with_sign_of(const Pack<L>& m, const Pack<L>& d) {
+  return d < 0.0 ? -m : m;
+}
+/// max(x, 0), lane-wise for a pack (V: double or a Pack).
+template <class V>
+[[gnu::always_inline]] inline V positive_part(const V& x) {
+  const V zero{};
+  return x > zero ? x : zero;
+}
+
 /// True when the wide (AVX2 + FMA) kernels run: the CPU has both and neither XEFG_SIMD=sse2
 /// nor use_wide(false) turned them off.
 bool wide();

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "framework/core/error.hpp"
+#include "framework/core/simd.hpp"
 
 namespace xefg {
 namespace {
@@ -34,11 +36,20 @@ Eigen::Matrix<double, M, 1> basis(const Vec<dim>& xi) {
 // One 1D factor of a tensor-product (rectangular-support) weight at the signed offset d:
 // w_k = w(min(|d| ρ⁻¹, 1)) and dw_k = ∂w_k/∂x. Branch-free: q clamped to 1 gives w = ∂w = 0
 // outside the support for all three kernels (each vanishes with its derivative at q = 1).
-template <KernelType T>
-inline void tensor_factor(double d, double inv_rho, double& w, double& dw) {
-  const KernelValue v = kernel_value_of<T>(std::min(std::abs(d) * inv_rho, 1.0));
-  w = v.w;
-  dw = v.dw_dq * (d >= 0.0 ? inv_rho : -inv_rho);
+// V = double, or simd::Pack<2> (two candidates at once; compare-and-mask, no branch: GCC
+// turned the scalar min and select into branches, which mispredict).
+template <KernelType T, class V = double>
+inline void tensor_factor(const V& d, const V& inv_rho, V& w, V& dw) {
+  if constexpr (std::is_same_v<V, double>) {
+    const KernelValue v = kernel_value_of<T>(std::min(std::abs(d) * inv_rho, 1.0));
+    w = v.w;
+    dw = v.dw_dq * std::copysign(inv_rho, d);
+  } else {
+    constexpr int L = sizeof(V) / sizeof(double);
+    const KernelValues<V> v = kernel_value_of<T, V>(simd::min_with<L>(simd::abs<L>(d) * inv_rho, 1.0));
+    w = v.w;
+    dw = v.dw_dq * simd::with_sign_of<L>(inv_rho, d);
+  }
 }
 
 // The tensor-product weight from its factors: w = Π_k w_k, ∂w/∂x_k = dw_k Π_{l≠k} w_l.
@@ -300,9 +311,21 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
       }
       sc.factor[k].resize(u.size() * nc);
       sc.dfactor[k].resize(u.size() * nc);
-      for (std::size_t j = 0; j < u.size(); ++j)
-        for (std::size_t i = 0; i < nc; ++i)
-          tensor_factor<T>(u[j] - xn[i], inv[i], sc.factor[k][j * nc + i], sc.dfactor[k][j * nc + i]);
+      for (std::size_t j = 0; j < u.size(); ++j) {
+        double* fj = sc.factor[k].data() + j * nc;
+        double* dfj = sc.dfactor[k].data() + j * nc;
+        std::size_t i = 0;
+        for (; i + 2 <= nc; i += 2) {  // two candidates per step
+          using V = simd::Pack<2>;
+          V x_node, inv_node, w, dw;
+          simd::load<2>(x_node, xn.data() + i);
+          simd::load<2>(inv_node, inv.data() + i);
+          tensor_factor<T, V>(u[j] - x_node, inv_node, w, dw);
+          simd::store<2>(fj + i, w);
+          simd::store<2>(dfj + i, dw);
+        }
+        for (; i < nc; ++i) tensor_factor<T>(u[j] - xn[i], inv[i], fj[i], dfj[i]);
+      }
     }
     for (std::size_t q = 0; q < nq; ++q) {
       double* wq = sc.w.data() + q * nc;

@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "framework/core/simd.hpp"
+
 namespace xefg {
 
 enum class KernelType { CubicSpline, QuarticSpline, WendlandC2 };
@@ -19,26 +21,29 @@ KernelType parse_kernel(const std::string& name);
 std::string to_string(KernelType type);
 std::vector<std::string> kernel_names();
 
-struct KernelValue {
-  double w;
-  double dw_dq;
+/// w and dw/dq; V = double, or a SIMD pack of lanes (simd::Pack<2>: two points at once).
+template <class V>
+struct KernelValues {
+  V w;
+  V dw_dq;
 };
+using KernelValue = KernelValues<double>;
 
 /// The kernel known at compile time (inlined in hot loops); q ∈ [0, 1) is the caller's check.
-template <KernelType type>
-inline KernelValue kernel_value_of(double q) {
+template <KernelType type, class V = double>
+inline KernelValues<V> kernel_value_of(const V& q) {
+  using simd::positive_part;
   if constexpr (type == KernelType::CubicSpline) {
-    // Both pieces, then a select (no branch: q is data, the branch would mispredict).
-    const double s = 1.0 - q;
-    const double inner_w = 1.0 - 6.0 * q * q + 6.0 * q * q * q, inner_dw = -12.0 * q + 18.0 * q * q;
-    const double outer_w = 2.0 * s * s * s, outer_dw = -6.0 * s * s;
-    const bool inner = q <= 0.5;
-    return {inner ? inner_w : outer_w, inner ? inner_dw : outer_dw};
+    // As truncated powers (de Boor, A Practical Guide to Splines, ch. IX): with s = 1 − q and
+    // t = max(½ − q, 0), w = 2 s³ − 8 t³ (= 1 − 6q² + 6q³ for q ≤ ½). No select: GCC turned the
+    // two-piece select into a branch, which mispredicts (q is data).
+    const V s = 1.0 - q, t = positive_part(V(0.5 - q));
+    return {2.0 * s * s * s - 8.0 * t * t * t, -6.0 * s * s + 24.0 * t * t};
   } else if constexpr (type == KernelType::QuarticSpline) {
     return {1.0 - 6.0 * q * q + 8.0 * q * q * q - 3.0 * q * q * q * q, -12.0 * q + 24.0 * q * q - 12.0 * q * q * q};
   } else {
-    const double s = 1.0 - q;
-    const double s3 = s * s * s;
+    const V s = 1.0 - q;
+    const V s3 = s * s * s;
     return {s3 * s * (1.0 + 4.0 * q), -20.0 * q * s3};
   }
 }

@@ -3,11 +3,15 @@
 // diagnostic; and the linear patch test with Gauss integration of increasing order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "framework/assembly/static_elasticity.hpp"
 #include "framework/core/error.hpp"
 #include "framework/field/field.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
+#include "meshfree/kernels/kernel.hpp"
 
 namespace xefg {
 namespace {
@@ -61,6 +65,46 @@ void check_reproduction(const MlsOptions& o) {
         EXPECT_LT((grad_xx[l] - expected).norm(), 1e-10);
       }
     }
+  }
+}
+
+// The kernels against their textbook piecewise forms (the cubic spline is evaluated as
+// truncated powers), the derivative against a central difference, and the 2-lane SIMD
+// evaluation against the scalar one.
+TEST(Kernels, MatchTheirDefinitionsInScalarAndSimdForm) {
+  auto textbook = [](KernelType type, double q) {
+    switch (type) {
+      case KernelType::CubicSpline:  // seed eq. 4, divided by 2/3
+        return 1.5 * (q <= 0.5 ? 2.0 / 3.0 - 4.0 * q * q + 4.0 * q * q * q
+                               : 4.0 / 3.0 - 4.0 * q + 4.0 * q * q - 4.0 / 3.0 * q * q * q);
+      case KernelType::QuarticSpline:
+        return 1.0 - 6.0 * q * q + 8.0 * q * q * q - 3.0 * q * q * q * q;
+      default:
+        return std::pow(1.0 - q, 4) * (1.0 + 4.0 * q);
+    }
+  };
+  for (const KernelType type : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+    with_kernel(type, [&](auto t) {
+      constexpr KernelType T = decltype(t)::value;
+      for (double q = 0.0; q < 1.0; q += 0.0371) {
+        const KernelValue v = kernel_value_of<T>(q);
+        EXPECT_NEAR(v.w, textbook(type, q), 1e-14) << to_string(type) << " q = " << q;
+        const double h = 1e-6;
+        // central difference; w is even in q (radial), so |q − h| serves at q < h
+        const double fd = (textbook(type, q + h) - textbook(type, std::abs(q - h))) / (2.0 * h);
+        EXPECT_NEAR(v.dw_dq, fd, 1e-6) << to_string(type) << " q = " << q;
+        simd::Pack<2> qs;
+        qs[0] = q;
+        qs[1] = 1.0 - q;
+        const KernelValues<simd::Pack<2>> pair = kernel_value_of<T, simd::Pack<2>>(qs);
+        EXPECT_NEAR(pair.w[0], v.w, 1e-15);
+        EXPECT_NEAR(pair.dw_dq[0], v.dw_dq, 1e-15);
+        EXPECT_NEAR(pair.w[1], kernel_value_of<T>(1.0 - q).w, 1e-15);
+        EXPECT_NEAR(pair.dw_dq[1], kernel_value_of<T>(1.0 - q).dw_dq, 1e-15);
+      }
+      EXPECT_NEAR(kernel_value_of<T>(1.0).w, 0.0, 1e-15);
+      EXPECT_NEAR(kernel_value_of<T>(1.0).dw_dq, 0.0, 1e-14);
+    });
   }
 }
 
