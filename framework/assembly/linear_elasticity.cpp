@@ -27,9 +27,10 @@ namespace {
 // shapes a, a + 1, ... (the SIMD lanes, L = 2 or 4; blocks that start at a ≤ b) the dim²
 // moments of the 2 L (a, b) combinations are summed over the points in registers and turned
 // into the dim × dim blocks K_ab, stored whole (the lanes a > b included); then every block
-// below the diagonal is set from the one above (K_ba = K_abᵀ, exactly). Both operands are interleaved so that one base
-// pointer each serves all components (few general registers in the point loop); the b operand is stored L times when L
-// = 2 (an SSE2 broadcast from memory costs two instructions), once when L = 4 (vbroadcastsd).
+// below the diagonal is set from the one above (K_ba = K_abᵀ, exactly). Both operands are
+// interleaved so that one base pointer each serves all components (few general registers in
+// the point loop); the b operand is stored L times when L = 2 (an SSE2 broadcast from memory
+// costs two instructions), once when L = 4 (vbroadcastsd).
 template <class K, int L, int dim = K::dim>
 [[gnu::always_inline]] inline void add_by_gradient_moments(const PointValues<dim>& pv,
                                                            const Eigen::Matrix<double, K::ns, K::ns>& D, MatrixRef ke) {
@@ -126,23 +127,27 @@ template <class K, int L, int dim = K::dim>
               for (int l = 0; l < dim; ++l) kj[i] += M[k][l](i, j) * G[h][k][l];
           }
           double* col = ke.data() + static_cast<std::ptrdiff_t>(b * dim + j) * ld + a0 * dim;
-          if (dim == 2 && a0 + L <= n) {  // rows (a0, 0), (a0, 1), (a0 + 1, 0), ... contiguous
-            Lanes first, second, v;
-            if constexpr (L == 4) {
-              first = __builtin_shufflevector(kj[0], kj[dim - 1], 0, 4, 1, 5);
-              second = __builtin_shufflevector(kj[0], kj[dim - 1], 2, 6, 3, 7);
-            } else {
-              first = __builtin_shufflevector(kj[0], kj[dim - 1], 0, 2);
-              second = __builtin_shufflevector(kj[0], kj[dim - 1], 1, 3);
+          bool stored = false;
+          if constexpr (dim == 2) {
+            if (a0 + L <= n) {  // rows (a0, 0), (a0, 1), (a0 + 1, 0), ... are contiguous
+              Lanes first, second, v;
+              if constexpr (L == 4) {
+                first = __builtin_shufflevector(kj[0], kj[1], 0, 4, 1, 5);
+                second = __builtin_shufflevector(kj[0], kj[1], 2, 6, 3, 7);
+              } else {
+                first = __builtin_shufflevector(kj[0], kj[1], 0, 2);
+                second = __builtin_shufflevector(kj[0], kj[1], 1, 3);
+              }
+              simd::load<L>(v, col);
+              simd::store<L>(col, v + first);
+              simd::load<L>(v, col + L);
+              simd::store<L>(col + L, v + second);
+              stored = true;
             }
-            simd::load<L>(v, col);
-            simd::store<L>(col, v + first);
-            simd::load<L>(v, col + L);
-            simd::store<L>(col + L, v + second);
-          } else {
+          }
+          if (!stored)
             for (int t = 0; t < L && a0 + t < n; ++t)
               for (int i = 0; i < dim; ++i) col[t * dim + i] += kj[i][t];
-          }
         }
       }
     }

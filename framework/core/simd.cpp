@@ -26,8 +26,12 @@ std::atomic<bool>& wide_setting() {
 
 }  // namespace
 
-bool wide() { return wide_setting().load(std::memory_order_relaxed); }
+bool wide() {
+  return wide_setting().load(std::memory_order_relaxed);
+}
 
-bool use_wide(bool on) { return wide_setting().exchange(on && cpu_has_wide()); }
+bool use_wide(bool on) {
+  return wide_setting().exchange(on && cpu_has_wide());
+}
 
 }  // namespace xefg::simd

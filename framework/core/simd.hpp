@@ -25,8 +25,9 @@ struct PackOf<4> {
 template <int L>
 using Pack = typename PackOf<L>::type;
 
-// Packs pass by reference only: a 32-byte pack by value would change the calling convention
-// between AVX2 and baseline code (-Wpsabi).
+// 4-lane packs pass by reference only: a 32-byte pack by value would change the calling
+// convention between AVX2 and baseline code (-Wpsabi). 2-lane packs travel in one SSE register
+// either way, so the lane-wise helpers below take and return them by value.
 template <int L>
 [[gnu::always_inline]] inline void load(Pack<L>& v, const double* p) {
   std::memcpy(&v, p, sizeof v);
@@ -42,22 +43,19 @@ template <int L>
   for (int i = 0; i < L; ++i) v[i] = x;
 }
 
-/// Lane-wise min(x, c), |x| and |m| sign(d) of a pack, branch-free (compare + mask).
-template <int L>
-[[gnu::always_inline]] inline Pack<L> min_with(const Pack<L>& x, double c) {
-  Pack<L> cv;
-  splat<L>(cv, c);
+/// Lane-wise min(x, c), |x| and |m| sign(d) of a 2-lane pack, branch-free (compare + mask).
+[[gnu::always_inline]] inline Pack<2> min_with(Pack<2> x, double c) {
+  Pack<2> cv;
+  splat<2>(cv, c);
   return x < cv ? x : cv;
 }
-template <int L>
-[[gnu::always_inline]] inline Pack<L> abs(const Pack<L>& x) {
+[[gnu::always_inline]] inline Pack<2> abs(Pack<2> x) {
   return x < 0.0 ? -x : x;
 }
-template <int L>
-[[gnu::always_inline]] inline Pack<L> with_sign_of(const Pack<L>& m, const Pack<L>& d) {
+[[gnu::always_inline]] inline Pack<2> with_sign_of(Pack<2> m, Pack<2> d) {
   return d < 0.0 ? -m : m;
 }
-/// max(x, 0), lane-wise for a pack (V: double or a Pack).
+/// max(x, 0); lane-wise for a pack (V: double or Pack<2>).
 template <class V>
 [[gnu::always_inline]] inline V positive_part(const V& x) {
   const V zero{};

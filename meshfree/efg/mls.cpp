@@ -45,10 +45,9 @@ inline void tensor_factor(const V& d, const V& inv_rho, V& w, V& dw) {
     w = v.w;
     dw = v.dw_dq * std::copysign(inv_rho, d);
   } else {
-    constexpr int L = sizeof(V) / sizeof(double);
-    const KernelValues<V> v = kernel_value_of<T, V>(simd::min_with<L>(simd::abs<L>(d) * inv_rho, 1.0));
+    const KernelValues<V> v = kernel_value_of<T, V>(simd::min_with(simd::abs(d) * inv_rho, 1.0));
     w = v.w;
-    dw = v.dw_dq * simd::with_sign_of<L>(inv_rho, d);
+    dw = v.dw_dq * simd::with_sign_of(inv_rho, d);
   }
 }
 
