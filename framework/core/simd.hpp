@@ -7,7 +7,9 @@
 // environment forces the baseline (bitwise-reproducible results across machines).
 #pragma once
 
-#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace xefg::simd {
 
@@ -15,11 +17,13 @@ template <int L>
 struct PackOf;
 template <>
 struct PackOf<2> {
-  typedef double type __attribute__((vector_size(16)));  // NOLINT(modernize-use-using): attribute
+  typedef double type __attribute__((vector_size(16)));                              // NOLINT(modernize-use-using)
+  typedef double unaligned __attribute__((vector_size(16), aligned(8), may_alias));  // NOLINT
 };
 template <>
 struct PackOf<4> {
-  typedef double type __attribute__((vector_size(32)));  // NOLINT(modernize-use-using): attribute
+  typedef double type __attribute__((vector_size(32)));                              // NOLINT(modernize-use-using)
+  typedef double unaligned __attribute__((vector_size(32), aligned(8), may_alias));  // NOLINT
 };
 /// L doubles in one register (GCC/Clang vector extension); L = 2 or 4.
 template <int L>
@@ -28,36 +32,71 @@ using Pack = typename PackOf<L>::type;
 // 4-lane packs pass by reference only: a 32-byte pack by value would change the calling
 // convention between AVX2 and baseline code (-Wpsabi). 2-lane packs travel in one SSE register
 // either way, so the lane-wise helpers below take and return them by value.
+// Loads and stores go through an unaligned, may_alias view of the pack (as _mm256_loadu_pd
+// does): one vector move. A memcpy of 32 bytes is expanded by pieces of 16 under generic
+// tuning, and the pack reloaded whole from the stack stalls store forwarding.
 template <int L>
 [[gnu::always_inline]] inline void load(Pack<L>& v, const double* p) {
-  std::memcpy(&v, p, sizeof v);
+  v = *reinterpret_cast<const typename PackOf<L>::unaligned*>(
+      p);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
 }
 
 template <int L>
 [[gnu::always_inline]] inline void store(double* p, const Pack<L>& v) {
-  std::memcpy(p, &v, sizeof v);
+  *reinterpret_cast<typename PackOf<L>::unaligned*>(p) = v;  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
 }
 
 template <int L>
 [[gnu::always_inline]] inline void splat(Pack<L>& v, double x) {
-  for (int i = 0; i < L; ++i) v[i] = x;
+  Pack<L> r{};
+  for (int i = 0; i < L; ++i) r[i] = x;
+  v = r;
 }
 
-/// Lane-wise min(x, c), |x| and |m| sign(d) of a 2-lane pack, branch-free (compare + mask).
+/// The sum of the lanes, by halving in registers (lane extraction from a spilled pack would
+/// read a wide store back in pieces, which stalls store forwarding).
+template <int L>
+[[gnu::always_inline]] inline double sum(const Pack<L>& v) {
+  if constexpr (L == 4) {
+    const Pack<2> half = __builtin_shufflevector(v, v, 0, 1) + __builtin_shufflevector(v, v, 2, 3);
+    return half[0] + half[1];
+  } else {
+    return v[0] + v[1];
+  }
+}
+
+/// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0) and max(x, 0) of a 2-lane pack, branch-free:
+/// one SSE2 instruction each (minpd, andnot, and + or, maxpd); the generic forms compile to
+/// compare-and-blend sequences of 3–9 instructions.
 [[gnu::always_inline]] inline Pack<2> min_with(Pack<2> x, double c) {
   Pack<2> cv;
   splat<2>(cv, c);
+#if defined(__SSE2__)
+  return _mm_min_pd(x, cv);
+#else
   return x < cv ? x : cv;
+#endif
 }
 [[gnu::always_inline]] inline Pack<2> abs(Pack<2> x) {
+#if defined(__SSE2__)
+  return _mm_andnot_pd(_mm_set1_pd(-0.0), x);
+#else
   return x < 0.0 ? -x : x;
+#endif
 }
 [[gnu::always_inline]] inline Pack<2> with_sign_of(Pack<2> m, Pack<2> d) {
+#if defined(__SSE2__)
+  return _mm_or_pd(m, _mm_and_pd(_mm_set1_pd(-0.0), d));
+#else
   return d < 0.0 ? -m : m;
+#endif
 }
 /// max(x, 0); lane-wise for a pack (V: double or Pack<2>).
 template <class V>
 [[gnu::always_inline]] inline V positive_part(const V& x) {
+#if defined(__SSE2__)
+  if constexpr (sizeof(V) == 16) return _mm_max_pd(x, _mm_setzero_pd());
+#endif
   const V zero{};
   return x > zero ? x : zero;
 }

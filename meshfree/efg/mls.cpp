@@ -9,6 +9,7 @@
 
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
+#include "meshfree/efg/mls_point_algebra.hpp"
 
 namespace xefg {
 namespace {
@@ -16,21 +17,6 @@ namespace {
 int n_basis_terms(int dim, int order) {
   if (order == 1) return dim + 1;
   return dim == 2 ? 6 : 10;
-}
-
-// p(ξ) with M terms: 1, ξ_k, then (quadratic, M > dim + 1) ξ_k ξ_l for k ≤ l. Built in place
-// as a fixed-size vector (no copy through a dynamic one: that stalled store forwarding).
-template <int dim, int M>
-Eigen::Matrix<double, M, 1> basis(const Vec<dim>& xi) {
-  Eigen::Matrix<double, M, 1> p;
-  p[0] = 1.0;
-  for (int k = 0; k < dim; ++k) p[1 + k] = xi[k];
-  if constexpr (M > dim + 1) {
-    int m = dim + 1;
-    for (int k = 0; k < dim; ++k)
-      for (int l = k; l < dim; ++l) p[m++] = xi[k] * xi[l];
-  }
-  return p;
 }
 
 // One 1D factor of a tensor-product (rectangular-support) weight at the signed offset d:
@@ -66,68 +52,42 @@ inline V tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& 
   return w;
 }
 
-// ∂p/∂x = (∂p/∂ξ) s⁻¹ of the basis in the scaled coordinates ξ = (x − c) s⁻¹.
-template <int dim, int M>
-void basis_gradient(const Vec<dim>& xi, double inv_s, std::array<Eigen::Matrix<double, M, 1>, dim>& dp) {
-  for (int j = 0; j < dim; ++j) {
-    dp[j].setZero();
-    dp[j][1 + j] = inv_s;
-    if constexpr (M > dim + 1) {
-      int m = dim + 1;
-      for (int k = 0; k < dim; ++k)
-        for (int l = k; l < dim; ++l, ++m) dp[j][m] = ((j == k ? xi[l] : 0.0) + (j == l ? xi[k] : 0.0)) * inv_s;
+// The moments of one point: A = Σ w p pᵀ and ∂_k A = Σ ∂_k w p pᵀ (the nodes' basis p does
+// not move with x), n_products × (1 + dim) sums over the ns neighbours, L per step (SIMD
+// lanes), a block of products per pass; unsupported neighbours add zero. weight: w, ∂_k w
+// of the point; pp[rc][i] = p_r p_c at node i; out[(k · n_products + rc) · stride].
+template <int dim, int n_products, int L>
+[[gnu::always_inline]] inline void moment_sums(const std::array<const double*, dim + 1>& weight,
+                                               const std::array<std::vector<double>, n_products>& pp, std::size_t ns,
+                                               double* out, std::size_t stride) {
+  using V = simd::Pack<L>;
+  auto block = [&]<int B>(std::integral_constant<int, B>, int rc0) {
+    std::array<std::array<V, dim + 1>, B> acc;
+    for (auto& row : acc)
+      for (auto& v : row) simd::splat<L>(v, 0.0);
+    std::size_t i = 0;
+    for (; i + L <= ns; i += L) {
+      std::array<V, dim + 1> w;
+      for (int k = 0; k <= dim; ++k) simd::load<L>(w[k], weight[k] + i);
+      for (int b = 0; b < B; ++b) {
+        V v;
+        simd::load<L>(v, pp[static_cast<std::size_t>(rc0 + b)].data() + i);
+        for (int k = 0; k <= dim; ++k) acc[b][k] += w[k] * v;
+      }
     }
-  }
-}
-
-// LDLᵀ of a small symmetric matrix without pivoting (Golub & Van Loan, Alg. 4.1.2): the
-// pivots D_j (the squared diagonal of the Cholesky factor) and the unit lower factor.
-// Returns false when a pivot is not positive (A not positive definite).
-template <int M>
-bool small_ldlt(const Eigen::Matrix<double, M, M>& a, Eigen::Matrix<double, M, M>& l, Eigen::Matrix<double, M, 1>& d) {
-  l.setIdentity();
-  for (int j = 0; j < M; ++j) {
-    double dj = a(j, j);
-    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d[k];
-    if (!(dj > 0.0)) return false;
-    d[j] = dj;
-    for (int i = j + 1; i < M; ++i) {
-      double v = a(i, j);
-      for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k) * d[k];
-      l(i, j) = v / dj;
+    for (int b = 0; b < B; ++b) {
+      const double* ppb = pp[static_cast<std::size_t>(rc0 + b)].data();
+      for (int k = 0; k <= dim; ++k) {
+        double t = simd::sum<L>(acc[b][k]);
+        for (std::size_t j = i; j < ns; ++j) t += weight[k][j] * ppb[j];
+        out[static_cast<std::size_t>(k * n_products + rc0 + b) * stride] = t;
+      }
     }
-  }
-  return true;
-}
-
-// 2D linear basis: the inverse of a symmetric 3 × 3 matrix from its cofactors, with the LDLᵀ
-// pivots from the same numbers (leading minors a00, C22 = a00 a11 − a01², det A):
-// D = (a00, C22 / a00, det / C22). Returns false when a minor is not positive.
-inline bool symmetric_inverse_3x3(const Eigen::Matrix3d& a, Eigen::Matrix3d& inverse, Eigen::Vector3d& d) {
-  const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
-  const double c01 = a(0, 2) * a(1, 2) - a(0, 1) * a(2, 2);
-  const double c02 = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
-  const double c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2);
-  const double c12 = a(0, 1) * a(0, 2) - a(0, 0) * a(1, 2);
-  const double c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
-  const double det = a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02;
-  if (!(a(0, 0) > 0.0 && c22 > 0.0 && det > 0.0)) return false;
-  d = Eigen::Vector3d(a(0, 0), c22 / a(0, 0), det / c22);
-  const double inv_det = 1.0 / det;
-  inverse << c00, c01, c02, c01, c11, c12, c02, c12, c22;
-  inverse *= inv_det;
-  return true;
-}
-
-template <int M>
-Eigen::Matrix<double, M, 1> ldlt_solve(const Eigen::Matrix<double, M, M>& l, const Eigen::Matrix<double, M, 1>& d,
-                                       Eigen::Matrix<double, M, 1> b) {
-  for (int i = 0; i < M; ++i)
-    for (int k = 0; k < i; ++k) b[i] -= l(i, k) * b[k];
-  for (int i = 0; i < M; ++i) b[i] /= d[i];
-  for (int i = M - 1; i >= 0; --i)
-    for (int k = i + 1; k < M; ++k) b[i] -= l(k, i) * b[k];
-  return b;
+  };
+  constexpr int B = 3;  // 3 × (1 + dim) accumulators stay in the 16 SIMD registers
+  int rc0 = 0;
+  for (; rc0 + B <= n_products; rc0 += B) block(std::integral_constant<int, B>{}, rc0);
+  for (; rc0 < n_products; ++rc0) block(std::integral_constant<int, 1>{}, rc0);
 }
 
 template <int dim>
@@ -234,9 +194,6 @@ template <int dim>
 template <int M, KernelType T>
 void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                               std::vector<Vec<dim>>& grads) const {
-  using P = Eigen::Matrix<double, M, 1>;
-  using A = Eigen::Matrix<double, M, M>;
-  using Lanes = Eigen::Array2d;                // two neighbours per step of the moment sums (SIMD)
   constexpr int n_products = M * (M + 1) / 2;  // p_r p_c, r ≤ c
   // Structure of arrays over the neighbours, so that the sums over them run in registers.
   struct Scratch {
@@ -250,7 +207,8 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     std::array<std::vector<double>, dim> factor, dfactor;              // 1D weights: [j · nc + i]
     std::vector<double> weight_sum;                                    // Σ_q w(x_q) per candidate
     std::vector<char> used;
-    std::vector<Index> at_point;  // the supporting nodes of one point (diagnostics)
+    std::vector<double> moment, xi, gamma, dgamma;  // per point, point-minor (see below)
+    std::vector<Index> at_point;                    // the supporting nodes of one point (diagnostics)
   };
   thread_local Scratch tls;
   Scratch& sc = tls;  // one TLS look-up per call (the library is PIC)
@@ -391,95 +349,68 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
   for (auto& v : sc.p) v.resize(ns);
   for (auto& v : sc.pp) v.resize(ns);
   for (std::size_t i = 0; i < ns; ++i) {
-    const P p = basis<dim, M>((nodes_[static_cast<std::size_t>(ids[i])] - centre) * inv_s);
+    const Vec<dim> xi = (nodes_[static_cast<std::size_t>(ids[i])] - centre) * inv_s;
+    std::array<double, dim> xi_k;
+    for (int k = 0; k < dim; ++k) xi_k[k] = xi[k];
+    std::array<double, M> p;
+    mls_algebra::basis_terms<dim, M, double>(xi_k, p);
     for (int r = 0, rc = 0; r < M; ++r) {
       sc.p[r][i] = p[r];
       for (int c = r; c < M; ++c, ++rc) sc.pp[rc][i] = p[r] * p[c];
     }
   }
+  // Three passes over the points: the moment sums (lanes over neighbours), the per-point
+  // algebra (lanes over points, mls_point_algebra.hpp), the shape functions (lanes over
+  // neighbours). Between them the data are point-minor: [quantity · nq + q].
+  sc.moment.resize(static_cast<std::size_t>((dim + 1) * n_products) * nq);
+  sc.xi.resize(dim * nq);
+  sc.gamma.resize(M * nq);
+  sc.dgamma.resize(dim * M * nq);
+  auto all_sums = [&]<int L>(std::integral_constant<int, L>) {
+    for (std::size_t q = 0; q < nq; ++q) {
+      std::array<const double*, dim + 1> weight;
+      weight[0] = sc.w.data() + q * ns;
+      for (int k = 0; k < dim; ++k) weight[1 + k] = sc.dw[k].data() + q * ns;
+      moment_sums<dim, n_products, L>(weight, sc.pp, ns, sc.moment.data() + q, nq);
+    }
+  };
+  if (simd::wide())
+    simd::run_wide([&] { all_sums(std::integral_constant<int, 4>{}); });
+  else
+    all_sums(std::integral_constant<int, 2>{});
+  for (std::size_t q = 0; q < nq; ++q)
+    for (int k = 0; k < dim; ++k) sc.xi[k * nq + q] = (x[q][k] - centre[k]) * inv_s;
+  // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ), two points per step. A is symmetric positive
+  // semi-definite; the pivot ratio min D / max D of its LDLᵀ is the conditioning check.
+  {
+    auto check = [&](int lane, std::size_t q) {
+      if (lane < 0) return;
+      const std::size_t at = q + static_cast<std::size_t>(lane);
+      sc.at_point.clear();
+      for (std::size_t i = 0; i < ns; ++i)
+        if (sc.w[at * ns + i] > 0.0) sc.at_point.push_back(ids[i]);
+      fail(x[at], sc.at_point, static_cast<int>(sc.at_point.size()) < M ? "singular" : "singular or ill-conditioned");
+    };
+    const double rcond = options_.min_rcond;
+    std::size_t q = 0;
+    for (; q + 2 <= nq; q += 2)
+      check(mls_algebra::solve_points<dim, M, simd::Pack<2>>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
+                                                             sc.gamma.data(), sc.dgamma.data()),
+            q);
+    for (; q < nq; ++q)
+      check(mls_algebra::solve_points<dim, M, double>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
+                                                      sc.gamma.data(), sc.dgamma.data()),
+            q);
+  }
   for (std::size_t q = 0; q < nq; ++q) {
     const double* wq = sc.w.data() + q * ns;
     std::array<const double*, dim> dwq;
     for (int k = 0; k < dim; ++k) dwq[k] = sc.dw[k].data() + q * ns;
-    auto supporting = [&] {
-      sc.at_point.clear();
-      for (std::size_t i = 0; i < ns; ++i)
-        if (wq[i] > 0.0) sc.at_point.push_back(ids[i]);
-      return std::span<const Index>(sc.at_point);
-    };
-    // A = Σ w p pᵀ and ∂A/∂x_k = Σ ∂w/∂x_k p pᵀ (the nodes' basis p does not move with x):
-    // the n_products × (1 + dim) sums, a block of products per pass over the neighbours, two
-    // neighbours per step; unsupported nodes add zero.
-    std::array<std::array<double, n_products>, dim + 1> moment;
-    auto sum_block = [&]<int B>(std::integral_constant<int, B>, int rc0) {
-      std::array<std::array<Lanes, dim + 1>, B> acc;
-      for (auto& row : acc)
-        for (auto& v : row) v.setZero();
-      std::size_t i = 0;
-      for (; i + 2 <= ns; i += 2) {
-        std::array<Lanes, dim + 1> weight;
-        weight[0] = Lanes::Map(wq + i);
-        for (int k = 0; k < dim; ++k) weight[1 + k] = Lanes::Map(dwq[k] + i);
-        for (int b = 0; b < B; ++b) {
-          const Lanes v = Lanes::Map(sc.pp[static_cast<std::size_t>(rc0 + b)].data() + i);
-          for (int k = 0; k <= dim; ++k) acc[b][k] += weight[k] * v;
-        }
-      }
-      for (int b = 0; b < B; ++b) {
-        const double* pp = sc.pp[static_cast<std::size_t>(rc0 + b)].data();
-        double t0 = acc[b][0].sum();
-        std::array<double, dim> tk;
-        for (int k = 0; k < dim; ++k) tk[k] = acc[b][1 + k].sum();
-        for (std::size_t j = i; j < ns; ++j) {
-          t0 += wq[j] * pp[j];
-          for (int k = 0; k < dim; ++k) tk[k] += dwq[k][j] * pp[j];
-        }
-        moment[0][rc0 + b] = t0;
-        for (int k = 0; k < dim; ++k) moment[1 + k][rc0 + b] = tk[k];
-      }
-    };
-    constexpr int block = 3;  // 3 × (1 + dim) accumulators stay in the 16 SIMD registers
-    int rc0 = 0;
-    for (; rc0 + block <= n_products; rc0 += block) sum_block(std::integral_constant<int, block>{}, rc0);
-    for (; rc0 < n_products; ++rc0) sum_block(std::integral_constant<int, 1>{}, rc0);
-    A a;
-    std::array<A, dim> da;
-    for (int r = 0, rc = 0; r < M; ++r)
-      for (int c = r; c < M; ++c, ++rc) {
-        a(r, c) = a(c, r) = moment[0][rc];
-        for (int k = 0; k < dim; ++k) da[k](r, c) = da[k](c, r) = moment[1 + k][rc];
-      }
-    // A is symmetric positive semi-definite: LDLᵀ, with the pivot ratio min D / max D as the
-    // conditioning check (a vanishing pivot means a singular moment matrix).
-    A l;
-    P d;
-    bool positive;
-    A inverse;  // M ≤ 4: closed form, cheaper than dim + 1 triangular solve pairs
-    if constexpr (M == 3) {
-      positive = symmetric_inverse_3x3(a, inverse, d);
-    } else if constexpr (M <= 4) {
-      positive = small_ldlt<M>(a, l, d);
-      if (positive) inverse = a.inverse();
-    } else {
-      positive = small_ldlt<M>(a, l, d);
-    }
-    if (!positive || !(d.minCoeff() > options_.min_rcond * d.maxCoeff())) {
-      const auto around = supporting();
-      fail(x[q], around, static_cast<int>(around.size()) < M ? "singular" : "singular or ill-conditioned");
-    }
-    // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ).
-    const Vec<dim> xi = (x[q] - centre) * inv_s;
-    const P px = basis<dim, M>(xi);
-    std::array<P, dim> dpx;
-    basis_gradient<dim, M>(xi, inv_s, dpx);
-    P gamma;
-    Eigen::Matrix<double, dim, M> dgamma;  // column r: ∂γ_r/∂x
-    if constexpr (M <= 4) {
-      gamma = inverse * px;
-      for (int k = 0; k < dim; ++k) dgamma.row(k) = (inverse * (dpx[k] - da[k] * gamma)).transpose();
-    } else {
-      gamma = ldlt_solve<M>(l, d, px);
-      for (int k = 0; k < dim; ++k) dgamma.row(k) = ldlt_solve<M>(l, d, dpx[k] - da[k] * gamma).transpose();
+    std::array<double, M> gamma;
+    std::array<std::array<double, M>, dim> dgamma;  // [k][r] = ∂γ_r/∂x_k
+    for (int r = 0; r < M; ++r) {
+      gamma[r] = sc.gamma[r * nq + q];
+      for (int k = 0; k < dim; ++k) dgamma[k][r] = sc.dgamma[(k * M + r) * nq + q];
     }
     // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
     double* vq = values.data() + q * ns;
@@ -489,11 +420,11 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
       const V p0 = Eigen::Map<const V>(sc.p[0].data() + i);
       V gp = gamma[0] * p0;
       std::array<V, dim> dgp;
-      for (int k = 0; k < dim; ++k) dgp[k] = dgamma(k, 0) * p0;
+      for (int k = 0; k < dim; ++k) dgp[k] = dgamma[k][0] * p0;
       for (int r = 1; r < M; ++r) {
         const V pr = Eigen::Map<const V>(sc.p[r].data() + i);
         gp += gamma[r] * pr;
-        for (int k = 0; k < dim; ++k) dgp[k] += dgamma(k, r) * pr;
+        for (int k = 0; k < dim; ++k) dgp[k] += dgamma[k][r] * pr;
       }
       const V w = Eigen::Map<const V>(wq + i);
       Eigen::Map<V>(vq + i) = gp * w;

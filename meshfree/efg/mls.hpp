@@ -39,7 +39,8 @@ class Mls final : public Approximation<dim> {
   [[nodiscard]] Index n_basis() const override { return static_cast<Index>(nodes_.size()); }
   void evaluate(const Vec<dim>& x, const PointHint<dim>& hint, ShapeSet<dim>& out) const override;
   /// One box search for the whole group (the nodes whose support meets the points' bounding
-  /// box), then the moment matrices point by point over that candidate list.
+  /// box), then the moment sums point by point over that candidate list (SIMD over the
+  /// neighbours) and the solves two points at a time (SIMD over the points).
   void evaluate_group(std::span<const Vec<dim>> x, std::span<const PointHint<dim>> hints,
                       ShapeTable<dim>& out) const override;
   void support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const override;

@@ -12,6 +12,7 @@
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 #include "meshfree/kernels/kernel.hpp"
+#include "simd_widths.hpp"
 
 namespace xefg {
 namespace {
@@ -25,6 +26,16 @@ Mesh<dim> perturbed_nodes(int n, double perturbation) {
   box.perturbation = perturbation;
   box.seed = 3;
   return structured_mesh(box);
+}
+
+// Dilation 2 for the linear basis, 3 for the quadratic (its 6 or 10 terms need more nodes).
+MlsOptions options_for(int order, bool rectangular = true, KernelType kernel = KernelType::CubicSpline) {
+  MlsOptions o;
+  o.basis_order = order;
+  o.rectangular = rectangular;
+  o.kernel = kernel;
+  o.dilation = order == 1 ? 2.0 : 3.0;
+  return o;
 }
 
 template <int dim>
@@ -112,22 +123,12 @@ TEST(Mls, ReproducesLinearAndQuadraticBasesIn2D) {
   for (const int order : {1, 2})
     for (const bool rectangular : {true, false})
       for (const KernelType k : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
-        MlsOptions o;
-        o.basis_order = order;
-        o.rectangular = rectangular;
-        o.kernel = k;
-        o.dilation = order == 1 ? 2.0 : 3.0;
-        check_reproduction<2>(o);
+        check_reproduction<2>(options_for(order, rectangular, k));
       }
 }
 
 TEST(Mls, ReproducesLinearAndQuadraticBasesIn3D) {
-  for (const int order : {1, 2}) {
-    MlsOptions o;
-    o.basis_order = order;
-    o.dilation = order == 1 ? 2.0 : 3.0;
-    check_reproduction<3>(o);
-  }
+  for (const int order : {1, 2}) check_reproduction<3>(options_for(order));
 }
 
 TEST(Mls, GradientsMatchFiniteDifferences) {
@@ -167,6 +168,68 @@ TEST(Mls, TooSmallSupportRaisesTheDiagnostic) {
     EXPECT_NE(m.find("MLS moment matrix is singular at x = (0.5, 0.5)"), std::string::npos) << m;
     EXPECT_NE(m.find("neighbour(s) for a quadratic basis of 6 terms"), std::string::npos) << m;
     EXPECT_NE(m.find("Increase the dilation (now 1)"), std::string::npos) << m;
+  }
+}
+
+// A group evaluation (what assembly calls: moment sums per point, the algebra two points per
+// step with a one-point tail, SIMD sums of either width) gives the shape functions of the
+// point-by-point evaluation; group ids are the union of the point supports, so a node outside
+// one point's support carries an exact zero there.
+template <int dim>
+void check_group_matches_points(const MlsOptions& o) {
+  const Mesh<dim> mesh = perturbed_nodes<dim>(dim == 2 ? 6 : 4, 0.2);
+  const auto mls = Mls<dim>::on_mesh_nodes(mesh, o);
+  std::vector<Vec<dim>> x;  // an odd count: pairs and a tail
+  for (int q = 0; q < (dim == 2 ? 9 : 7); ++q) {
+    Vec<dim> v;
+    for (int k = 0; k < dim; ++k) v[k] = 0.71 + 0.05 * ((q * (k + 2)) % 5) + 0.013 * q;
+    x.push_back(v);
+  }
+  const std::vector<PointHint<dim>> hints(x.size());
+  ShapeTable<dim> table;
+  mls->evaluate_group(x, hints, table);
+  const std::size_t n = table.ids.size();
+  ASSERT_EQ(table.values.size(), x.size() * n);
+  ShapeSet<dim> s;
+  for (std::size_t q = 0; q < x.size(); ++q) {
+    mls->evaluate(x[q], {}, s);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto at = std::find(s.ids.begin(), s.ids.end(), table.ids[i]);
+      const double phi = at == s.ids.end() ? 0.0 : s.values[static_cast<std::size_t>(at - s.ids.begin())];
+      const Vec<dim> grad =
+          at == s.ids.end() ? Vec<dim>::Zero() : s.grads[static_cast<std::size_t>(at - s.ids.begin())];
+      EXPECT_NEAR(table.values[q * n + i], phi, 1e-12) << "point " << q << ", node " << table.ids[i];
+      EXPECT_LT((table.grads[q * n + i] - grad).norm(), 1e-10) << "point " << q << ", node " << table.ids[i];
+    }
+  }
+}
+
+TEST(Mls, GroupEvaluationMatchesPointByPointAtBothSimdWidths) {
+  for_each_simd_width([] {
+    for (const int order : {1, 2})
+      for (const bool rectangular : {true, false}) {
+        check_group_matches_points<2>(options_for(order, rectangular));
+        check_group_matches_points<3>(options_for(order, rectangular));
+      }
+  });
+}
+
+// In a group, the point whose moment matrix is singular is the one named (here the second of
+// a pair: a node position where, with dilation 1, only that node's weight is non-zero).
+TEST(Mls, GroupDiagnosticNamesTheFailingPoint) {
+  const Mesh<2> mesh = perturbed_nodes<2>(4, 0.0);
+  MlsOptions o;
+  o.dilation = 1.0;
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
+  const std::vector<Vec<2>> x = {Vec<2>(0.3, 0.2), Vec<2>(0.5, 0.5), Vec<2>(0.4, 0.1)};
+  const std::vector<PointHint<2>> hints(x.size());
+  ShapeTable<2> table;
+  try {
+    mls->evaluate_group(x, hints, table);
+    FAIL() << "no diagnostic";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("MLS moment matrix is singular at x = (0.5, 0.5): 1 neighbour(s)"), std::string::npos) << m;
   }
 }
 
