@@ -52,42 +52,73 @@ inline V tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& 
   return w;
 }
 
-// The moments of one point: A = Σ w p pᵀ and ∂_k A = Σ ∂_k w p pᵀ (the nodes' basis p does
-// not move with x), n_products × (1 + dim) sums over the ns neighbours, L per step (SIMD
-// lanes), a block of products per pass; unsupported neighbours add zero. weight: w, ∂_k w
-// of the point; pp[rc][i] = p_r p_c at node i; out[(k · n_products + rc) · stride].
-template <int dim, int n_products, int L>
-[[gnu::always_inline]] inline void moment_sums(const std::array<const double*, dim + 1>& weight,
-                                               const std::array<std::vector<double>, n_products>& pp, std::size_t ns,
-                                               double* out, std::size_t stride) {
+// n rounded up to a multiple of 4 (the rows of the SIMD sums, padded with zeros).
+inline std::size_t padded(std::size_t n) {
+  return (n + 3) & ~std::size_t{3};
+}
+
+// The sums of the lanes of P packs, stored to out[0, P): for P = 4 by a transpose-and-add
+// (two pairwise adds, then the halves), for P = 2 one pairwise add, so P results cost a few
+// shuffles rather than P horizontal sums.
+template <int L, int P>
+[[gnu::always_inline]] inline void store_lane_sums(const std::array<simd::Pack<L>, P>& acc, double* out) {
   using V = simd::Pack<L>;
-  auto block = [&]<int B>(std::integral_constant<int, B>, int rc0) {
-    std::array<std::array<V, dim + 1>, B> acc;
+  if constexpr (P == 1) {
+    out[0] = simd::sum<L>(acc[0]);
+  } else if constexpr (L == 2) {
+    for (int p = 0; p < P; p += 2) {
+      const V s = __builtin_shufflevector(acc[p], acc[p + 1], 0, 2) + __builtin_shufflevector(acc[p], acc[p + 1], 1, 3);
+      simd::store<2>(out + p, s);
+    }
+  } else if constexpr (P == 2) {
+    const V s =
+        __builtin_shufflevector(acc[0], acc[1], 0, 4, 2, 6) + __builtin_shufflevector(acc[0], acc[1], 1, 5, 3, 7);
+    const simd::Pack<2> t = __builtin_shufflevector(s, s, 0, 1) + __builtin_shufflevector(s, s, 2, 3);
+    simd::store<2>(out, t);
+  } else {
+    const V s01 =
+        __builtin_shufflevector(acc[0], acc[1], 0, 4, 2, 6) + __builtin_shufflevector(acc[0], acc[1], 1, 5, 3, 7);
+    const V s23 =
+        __builtin_shufflevector(acc[2], acc[3], 0, 4, 2, 6) + __builtin_shufflevector(acc[2], acc[3], 1, 5, 3, 7);
+    const V t = __builtin_shufflevector(s01, s23, 0, 1, 4, 5) + __builtin_shufflevector(s01, s23, 2, 3, 6, 7);
+    simd::store<4>(out, t);
+  }
+}
+
+// The moments of the P points q0, …: A = Σ w p pᵀ and ∂_k A = Σ ∂_k w p pᵀ (the nodes' basis p
+// does not move with x), n_products × (1 + dim) sums over the neighbours, L per step (SIMD
+// lanes), a block of B products per pass so that P × B accumulators stay in registers;
+// unsupported neighbours add zero. weights[k]: w (k = 0) and ∂w/∂x_k (1 + k), point-major
+// with rows of `stride` (a multiple of 4, padded with zeros); pp[rc][i] = p_r p_c at node i,
+// padded the same way; moment[(k · n_products + rc) · nq + q].
+template <int dim, int n_products, int L, int P>
+[[gnu::always_inline]] inline void moment_sums(const std::array<const double*, dim + 1>& weights, std::size_t stride,
+                                               const std::array<std::vector<double>, n_products>& pp, std::size_t q0,
+                                               double* moment, std::size_t nq) {
+  using V = simd::Pack<L>;
+  constexpr int B = 3;  // P × 3 accumulators and the operands fit the 16 SIMD registers (P ≤ 4)
+  auto block = [&]<int NB>(std::integral_constant<int, NB>, int k, int rc0) {
+    std::array<std::array<V, P>, NB> acc;
     for (auto& row : acc)
       for (auto& v : row) simd::splat<L>(v, 0.0);
-    std::size_t i = 0;
-    for (; i + L <= ns; i += L) {
-      std::array<V, dim + 1> w;
-      for (int k = 0; k <= dim; ++k) simd::load<L>(w[k], weight[k] + i);
-      for (int b = 0; b < B; ++b) {
-        V v;
-        simd::load<L>(v, pp[static_cast<std::size_t>(rc0 + b)].data() + i);
-        for (int k = 0; k <= dim; ++k) acc[b][k] += w[k] * v;
+    const double* rows = weights[static_cast<std::size_t>(k)] + q0 * stride;
+    for (std::size_t i = 0; i < stride; i += L) {
+      std::array<V, NB> v;
+      for (int b = 0; b < NB; ++b) simd::load<L>(v[b], pp[static_cast<std::size_t>(rc0 + b)].data() + i);
+      for (int p = 0; p < P; ++p) {
+        V w;
+        simd::load<L>(w, rows + static_cast<std::size_t>(p) * stride + i);
+        for (int b = 0; b < NB; ++b) acc[b][p] += w * v[b];
       }
     }
-    for (int b = 0; b < B; ++b) {
-      const double* ppb = pp[static_cast<std::size_t>(rc0 + b)].data();
-      for (int k = 0; k <= dim; ++k) {
-        double t = simd::sum<L>(acc[b][k]);
-        for (std::size_t j = i; j < ns; ++j) t += weight[k][j] * ppb[j];
-        out[static_cast<std::size_t>(k * n_products + rc0 + b) * stride] = t;
-      }
-    }
+    for (int b = 0; b < NB; ++b)
+      store_lane_sums<L, P>(acc[b], moment + static_cast<std::size_t>(k * n_products + rc0 + b) * nq + q0);
   };
-  constexpr int B = 3;  // 3 × (1 + dim) accumulators stay in the 16 SIMD registers
-  int rc0 = 0;
-  for (; rc0 + B <= n_products; rc0 += B) block(std::integral_constant<int, B>{}, rc0);
-  for (; rc0 < n_products; ++rc0) block(std::integral_constant<int, 1>{}, rc0);
+  for (int k = 0; k <= dim; ++k) {
+    int rc0 = 0;
+    for (; rc0 + B <= n_products; rc0 += B) block(std::integral_constant<int, B>{}, k, rc0);
+    for (; rc0 < n_products; ++rc0) block(std::integral_constant<int, 1>{}, k, rc0);
+  }
 }
 
 template <int dim>
@@ -230,8 +261,11 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
   // Weights at every (point, candidate) pair, then the candidates no point sees are dropped
   // (in-place compaction: row q moves from stride nc to stride ns ≤ nc, forwards).
   const std::size_t nc = ids.size();
-  sc.w.resize(nq * nc);
-  for (auto& v : sc.dw) v.resize(nq * nc);
+  // Rows of the weight arrays padded with zeros to a multiple of 4 (the widest SIMD step), so
+  // the moment sums need no remainder loop.
+  const std::size_t ncp = padded(nc);
+  sc.w.resize(nq * ncp);
+  for (auto& v : sc.dw) v.resize(nq * ncp);
   sc.used.assign(nc, 0);
   if (options_.rectangular) {
     // Tensor product: the 1D factors depend on one coordinate of the point only, so they are
@@ -285,14 +319,14 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
       }
     }
     for (std::size_t q = 0; q < nq; ++q) {
-      double* wq = sc.w.data() + q * nc;
+      double* wq = sc.w.data() + q * ncp;
       std::array<const double*, dim> f, df;
       std::array<double*, dim> dwq;
       for (int k = 0; k < dim; ++k) {
         const std::size_t row = static_cast<std::size_t>(sc.slot[q][k]) * nc;
         f[k] = sc.factor[k].data() + row;
         df[k] = sc.dfactor[k].data() + row;
-        dwq[k] = sc.dw[k].data() + q * nc;
+        dwq[k] = sc.dw[k].data() + q * ncp;
       }
       // L neighbours at once (SIMD lanes; L = 1 for an odd last one).
       auto weigh = [&]<int L>(std::integral_constant<int, L>, std::size_t i) {
@@ -320,22 +354,32 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
           w = 0.0;
           dw.setZero();
         }
-        sc.w[q * nc + i] = w;
-        for (int k = 0; k < dim; ++k) sc.dw[k][q * nc + i] = dw[k];
+        sc.w[q * ncp + i] = w;
+        for (int k = 0; k < dim; ++k) sc.dw[k][q * ncp + i] = dw[k];
       }
   }
   std::size_t ns = 0;
   for (std::size_t i = 0; i < nc; ++i)
     if (sc.used[i]) ids[ns++] = ids[i];
   ids.resize(ns);
-  if (ns < nc)
-    for (std::size_t q = 0; q < nq; ++q)
-      for (std::size_t i = 0, j = 0; i < nc; ++i)
+  const std::size_t nsp = padded(ns);
+  for (std::size_t q = 0; q < nq; ++q) {  // row q from stride ncp to nsp ≤ ncp: forwards, in place
+    std::size_t j = 0;
+    if (ns < nc) {
+      for (std::size_t i = 0; i < nc; ++i)
         if (sc.used[i]) {
-          sc.w[q * ns + j] = sc.w[q * nc + i];
-          for (int k = 0; k < dim; ++k) sc.dw[k][q * ns + j] = sc.dw[k][q * nc + i];
+          sc.w[q * nsp + j] = sc.w[q * ncp + i];
+          for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = sc.dw[k][q * ncp + i];
           ++j;
         }
+    } else {
+      j = ns;
+    }
+    for (; j < nsp; ++j) {
+      sc.w[q * nsp + j] = 0.0;
+      for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = 0.0;
+    }
+  }
   values.resize(nq * ns);
   grads.resize(nq * ns);
   // The basis is centred at the middle c of the group's bounding box (the point itself for a
@@ -347,7 +391,7 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
   const double inv_s = scale > 0.0 ? 1.0 / scale : 1.0;
   const Vec<dim> centre = 0.5 * (lo + hi);
   for (auto& v : sc.p) v.resize(ns);
-  for (auto& v : sc.pp) v.resize(ns);
+  for (auto& v : sc.pp) v.assign(nsp, 0.0);
   for (std::size_t i = 0; i < ns; ++i) {
     const Vec<dim> xi = (nodes_[static_cast<std::size_t>(ids[i])] - centre) * inv_s;
     std::array<double, dim> xi_k;
@@ -366,13 +410,16 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
   sc.xi.resize(dim * nq);
   sc.gamma.resize(M * nq);
   sc.dgamma.resize(dim * M * nq);
+  const std::array<const double*, dim + 1> weights = [&] {
+    std::array<const double*, dim + 1> rows{sc.w.data()};
+    for (int k = 0; k < dim; ++k) rows[1 + k] = sc.dw[k].data();
+    return rows;
+  }();
   auto all_sums = [&]<int L>(std::integral_constant<int, L>) {
-    for (std::size_t q = 0; q < nq; ++q) {
-      std::array<const double*, dim + 1> weight;
-      weight[0] = sc.w.data() + q * ns;
-      for (int k = 0; k < dim; ++k) weight[1 + k] = sc.dw[k].data() + q * ns;
-      moment_sums<dim, n_products, L>(weight, sc.pp, ns, sc.moment.data() + q, nq);
-    }
+    std::size_t q = 0;
+    for (; q + 4 <= nq; q += 4) moment_sums<dim, n_products, L, 4>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
+    for (; q + 2 <= nq; q += 2) moment_sums<dim, n_products, L, 2>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
+    for (; q < nq; ++q) moment_sums<dim, n_products, L, 1>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
   };
   if (simd::wide())
     simd::run_wide([&] { all_sums(std::integral_constant<int, 4>{}); });
@@ -388,7 +435,7 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
       const std::size_t at = q + static_cast<std::size_t>(lane);
       sc.at_point.clear();
       for (std::size_t i = 0; i < ns; ++i)
-        if (sc.w[at * ns + i] > 0.0) sc.at_point.push_back(ids[i]);
+        if (sc.w[at * nsp + i] > 0.0) sc.at_point.push_back(ids[i]);
       fail(x[at], sc.at_point, static_cast<int>(sc.at_point.size()) < M ? "singular" : "singular or ill-conditioned");
     };
     const double rcond = options_.min_rcond;
@@ -403,9 +450,9 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
             q);
   }
   for (std::size_t q = 0; q < nq; ++q) {
-    const double* wq = sc.w.data() + q * ns;
+    const double* wq = sc.w.data() + q * nsp;
     std::array<const double*, dim> dwq;
-    for (int k = 0; k < dim; ++k) dwq[k] = sc.dw[k].data() + q * ns;
+    for (int k = 0; k < dim; ++k) dwq[k] = sc.dw[k].data() + q * nsp;
     std::array<double, M> gamma;
     std::array<std::array<double, M>, dim> dgamma;  // [k][r] = ∂γ_r/∂x_k
     for (int r = 0; r < M; ++r) {
