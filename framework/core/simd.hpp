@@ -65,33 +65,37 @@ template <int L>
   }
 }
 
-/// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0) and max(x, 0) of a 2-lane pack, branch-free:
-/// one SSE2 instruction each (minpd, andnot, and + or, maxpd); the generic forms compile to
-/// compare-and-blend sequences of 3–9 instructions.
-[[gnu::always_inline]] inline Pack<2> min_with(Pack<2> x, double c) {
-  Pack<2> cv;
-  splat<2>(cv, c);
+/// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0) and max(x, 0) of a pack (V = Pack<2> or
+/// Pack<4>; for V = double the same with scalars), branch-free: for 2 lanes one SSE2
+/// instruction each (minpd, andnot, and + or, maxpd; the compare-and-blend forms take 3–9),
+/// for 4 lanes the same through bit masks (compiled inside run_wide, so AVX).
+template <class V>
+[[gnu::always_inline]] inline V min_with(const V& x, double c) {
+  if constexpr (sizeof(V) == sizeof(double)) {
+    return x < c ? x : c;
+  } else {
+    V cv;
+    splat<sizeof(V) / sizeof(double)>(cv, c);
 #if defined(__SSE2__)
-  return _mm_min_pd(x, cv);
-#else
-  return x < cv ? x : cv;
+    if constexpr (sizeof(V) == 16) return _mm_min_pd(x, cv);
 #endif
+    return x < cv ? x : cv;
+  }
 }
-[[gnu::always_inline]] inline Pack<2> abs(Pack<2> x) {
+template <class V>
+[[gnu::always_inline]] inline V abs(const V& x) {
 #if defined(__SSE2__)
-  return _mm_andnot_pd(_mm_set1_pd(-0.0), x);
-#else
+  if constexpr (sizeof(V) == 16) return _mm_andnot_pd(_mm_set1_pd(-0.0), x);
+#endif
   return x < 0.0 ? -x : x;
-#endif
 }
-[[gnu::always_inline]] inline Pack<2> with_sign_of(Pack<2> m, Pack<2> d) {
+template <class V>
+[[gnu::always_inline]] inline V with_sign_of(const V& m, const V& d) {
 #if defined(__SSE2__)
-  return _mm_or_pd(m, _mm_and_pd(_mm_set1_pd(-0.0), d));
-#else
-  return d < 0.0 ? -m : m;
+  if constexpr (sizeof(V) == 16) return _mm_or_pd(m, _mm_and_pd(_mm_set1_pd(-0.0), d));
 #endif
+  return d < 0.0 ? -m : m;
 }
-/// max(x, 0); lane-wise for a pack (V: double or Pack<2>).
 template <class V>
 [[gnu::always_inline]] inline V positive_part(const V& x) {
 #if defined(__SSE2__)

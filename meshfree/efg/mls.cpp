@@ -1,3 +1,9 @@
+// The lane-generic helpers (simd.hpp, kernel.hpp and below) return packs by value; with 4-lane
+// packs they are instantiated only inside simd::run_wide (AVX2) and are always_inline, so no
+// 32-byte pack crosses a call: the calling-convention note GCC gives for them does not apply.
+// (Before the includes: GCC places the note at the helper's definition.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include "meshfree/efg/mls.hpp"
 
 #include <algorithm>
@@ -22,26 +28,21 @@ int n_basis_terms(int dim, int order) {
 // One 1D factor of a tensor-product (rectangular-support) weight at the signed offset d:
 // w_k = w(min(|d| ρ⁻¹, 1)) and dw_k = ∂w_k/∂x. Branch-free: q clamped to 1 gives w = ∂w = 0
 // outside the support for all three kernels (each vanishes with its derivative at q = 1).
-// V = double, or simd::Pack<2> (two candidates at once; compare-and-mask, no branch: GCC
+// V = double, or simd::Pack<L> (L candidates at once; compare-and-mask, no branch: GCC
 // turned the scalar min and select into branches, which mispredict).
 template <KernelType T, class V = double>
-inline void tensor_factor(const V& d, const V& inv_rho, V& w, V& dw) {
-  if constexpr (std::is_same_v<V, double>) {
-    const KernelValue v = kernel_value_of<T>(std::min(std::abs(d) * inv_rho, 1.0));
-    w = v.w;
-    dw = v.dw_dq * std::copysign(inv_rho, d);
-  } else {
-    const KernelValues<V> v = kernel_value_of<T, V>(simd::min_with(simd::abs(d) * inv_rho, 1.0));
-    w = v.w;
-    dw = v.dw_dq * simd::with_sign_of(inv_rho, d);
-  }
+[[gnu::always_inline]] inline void tensor_factor(const V& d, const V& inv_rho, V& w, V& dw) {
+  const KernelValues<V> v = kernel_value_of<T, V>(simd::min_with(simd::abs(d) * inv_rho, 1.0));
+  w = v.w;
+  dw = v.dw_dq * simd::with_sign_of(inv_rho, d);
 }
 
 // The tensor-product weight from its factors: w = Π_k w_k, ∂w/∂x_k = dw_k Π_{l≠k} w_l.
-// V: double, or an Eigen array of lanes (several neighbours at once).
+// V: double, or a pack of lanes (several neighbours at once).
 template <int dim, class V = double>
-inline V tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& dwk, std::array<V, dim>& dw) {
-  V w = wk[0];
+[[gnu::always_inline]] inline void tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& dwk, V& w,
+                                                  std::array<V, dim>& dw) {
+  w = wk[0];
   for (int k = 1; k < dim; ++k) w *= wk[k];
   for (int k = 0; k < dim; ++k) {
     V g = dwk[k];
@@ -49,7 +50,6 @@ inline V tensor_product(const std::array<V, dim>& wk, const std::array<V, dim>& 
       if (l != k) g *= wk[l];
     dw[k] = g;
   }
-  return w;
 }
 
 // n rounded up to a multiple of 4 (the rows of the SIMD sums, padded with zeros).
@@ -175,7 +175,7 @@ bool Mls<dim>::weight_of(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) co
   if (options_.rectangular) {
     std::array<double, dim> wk, dwk, g;
     for (int k = 0; k < dim; ++k) tensor_factor<T>(d[k], inv_radii_[static_cast<std::size_t>(I)][k], wk[k], dwk[k]);
-    w = tensor_product<dim>(wk, dwk, g);
+    tensor_product<dim>(wk, dwk, w, g);
     for (int k = 0; k < dim; ++k) dw[k] = g[k];
     return w > 0.0;
   }
@@ -222,10 +222,12 @@ void Mls<dim>::fail(const Vec<dim>& x, std::span<const Index> ids, const std::st
 }
 
 template <int dim>
-template <int M, KernelType T>
-void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
-                              std::vector<Vec<dim>>& grads) const {
+template <int M, KernelType T, int L>
+[[gnu::always_inline]] inline void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids,
+                                                            std::vector<double>& values,
+                                                            std::vector<Vec<dim>>& grads) const {
   constexpr int n_products = M * (M + 1) / 2;  // p_r p_c, r ≤ c
+  using Lanes = simd::Pack<L>;                 // L neighbours per SIMD step
   // Structure of arrays over the neighbours, so that the sums over them run in registers.
   struct Scratch {
     std::vector<double> w;                                             // [q · n + i]
@@ -306,14 +308,13 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
         double* fj = sc.factor[k].data() + j * nc;
         double* dfj = sc.dfactor[k].data() + j * nc;
         std::size_t i = 0;
-        for (; i + 2 <= nc; i += 2) {  // two candidates per step
-          using V = simd::Pack<2>;
-          V x_node, inv_node, w, dw;
-          simd::load<2>(x_node, xn.data() + i);
-          simd::load<2>(inv_node, inv.data() + i);
-          tensor_factor<T, V>(u[j] - x_node, inv_node, w, dw);
-          simd::store<2>(fj + i, w);
-          simd::store<2>(dfj + i, dw);
+        for (; i + L <= nc; i += L) {  // L candidates per step
+          Lanes x_node, inv_node, w, dw;
+          simd::load<L>(x_node, xn.data() + i);
+          simd::load<L>(inv_node, inv.data() + i);
+          tensor_factor<T, Lanes>(u[j] - x_node, inv_node, w, dw);
+          simd::store<L>(fj + i, w);
+          simd::store<L>(dfj + i, dw);
         }
         for (; i < nc; ++i) tensor_factor<T>(u[j] - xn[i], inv[i], fj[i], dfj[i]);
       }
@@ -328,19 +329,27 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
         df[k] = sc.dfactor[k].data() + row;
         dwq[k] = sc.dw[k].data() + q * ncp;
       }
-      // L neighbours at once (SIMD lanes; L = 1 for an odd last one).
-      auto weigh = [&]<int L>(std::integral_constant<int, L>, std::size_t i) {
-        using V = Eigen::Array<double, L, 1>;
-        std::array<V, dim> wk, dwk, g;
-        for (int k = 0; k < dim; ++k) wk[k] = Eigen::Map<const V>(f[k] + i), dwk[k] = Eigen::Map<const V>(df[k] + i);
-        const V w = tensor_product<dim, V>(wk, dwk, g);
-        Eigen::Map<V>(wq + i) = w;
-        for (int k = 0; k < dim; ++k) Eigen::Map<V>(dwq[k] + i) = g[k];
-        Eigen::Map<V>(sc.weight_sum.data() + i) += w;
-      };
       std::size_t i = 0;
-      for (; i + 2 <= nc; i += 2) weigh(std::integral_constant<int, 2>{}, i);
-      if (i < nc) weigh(std::integral_constant<int, 1>{}, i);
+      for (; i + L <= nc; i += L) {  // L neighbours at once
+        std::array<Lanes, dim> wk, dwk, g;
+        for (int k = 0; k < dim; ++k) simd::load<L>(wk[k], f[k] + i), simd::load<L>(dwk[k], df[k] + i);
+        Lanes w;
+        tensor_product<dim, Lanes>(wk, dwk, w, g);
+        simd::store<L>(wq + i, w);
+        for (int k = 0; k < dim; ++k) simd::store<L>(dwq[k] + i, g[k]);
+        Lanes sum;
+        simd::load<L>(sum, sc.weight_sum.data() + i);
+        simd::store<L>(sc.weight_sum.data() + i, sum + w);
+      }
+      for (; i < nc; ++i) {
+        std::array<double, dim> wk, dwk, g;
+        for (int k = 0; k < dim; ++k) wk[k] = f[k][i], dwk[k] = df[k][i];
+        double w;
+        tensor_product<dim>(wk, dwk, w, g);
+        wq[i] = w;
+        for (int k = 0; k < dim; ++k) dwq[k][i] = g[k];
+        sc.weight_sum[i] += w;
+      }
     }
     for (std::size_t i = 0; i < nc; ++i) sc.used[i] = static_cast<char>(sc.weight_sum[i] > 0.0);
   } else {
@@ -415,16 +424,12 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     for (int k = 0; k < dim; ++k) rows[1 + k] = sc.dw[k].data();
     return rows;
   }();
-  auto all_sums = [&]<int L>(std::integral_constant<int, L>) {
+  {
     std::size_t q = 0;
     for (; q + 4 <= nq; q += 4) moment_sums<dim, n_products, L, 4>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
     for (; q + 2 <= nq; q += 2) moment_sums<dim, n_products, L, 2>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
     for (; q < nq; ++q) moment_sums<dim, n_products, L, 1>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
-  };
-  if (simd::wide())
-    simd::run_wide([&] { all_sums(std::integral_constant<int, 4>{}); });
-  else
-    all_sums(std::integral_constant<int, 2>{});
+  }
   for (std::size_t q = 0; q < nq; ++q)
     for (int k = 0; k < dim; ++k) sc.xi[k * nq + q] = (x[q][k] - centre[k]) * inv_s;
   // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ), two points per step. A is symmetric positive
@@ -462,28 +467,55 @@ void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& i
     // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
     double* vq = values.data() + q * ns;
     Vec<dim>* gq = grads.data() + q * ns;
-    auto shapes = [&]<int L>(std::integral_constant<int, L>, std::size_t i) {  // L neighbours at once
-      using V = Eigen::Array<double, L, 1>;
-      const V p0 = Eigen::Map<const V>(sc.p[0].data() + i);
-      V gp = gamma[0] * p0;
-      std::array<V, dim> dgp;
+    // L neighbours at once, then one at a time (V = Pack<L> or double).
+    auto shapes = [&]<class V>(std::type_identity<V>, std::size_t i) {
+      constexpr int lanes = mls_algebra::lanes_of<V>;
+      V p0, w, gp;
+      mls_algebra::load(p0, sc.p[0].data() + i);
+      mls_algebra::load(w, wq + i);
+      gp = gamma[0] * p0;
+      std::array<V, dim> dgp, g;
       for (int k = 0; k < dim; ++k) dgp[k] = dgamma[k][0] * p0;
       for (int r = 1; r < M; ++r) {
-        const V pr = Eigen::Map<const V>(sc.p[r].data() + i);
+        V pr;
+        mls_algebra::load(pr, sc.p[r].data() + i);
         gp += gamma[r] * pr;
         for (int k = 0; k < dim; ++k) dgp[k] += dgamma[k][r] * pr;
       }
-      const V w = Eigen::Map<const V>(wq + i);
-      Eigen::Map<V>(vq + i) = gp * w;
+      mls_algebra::store(vq + i, V(gp * w));
       for (int k = 0; k < dim; ++k) {
-        const V g = dgp[k] * w + gp * Eigen::Map<const V>(dwq[k] + i);
-        for (int j = 0; j < L; ++j) gq[i + static_cast<std::size_t>(j)][k] = g[j];
+        V dw;
+        mls_algebra::load(dw, dwq[k] + i);
+        g[k] = dgp[k] * w + gp * dw;
+      }
+      double* out = gq[i].data();  // Vec<dim> rows are contiguous: (x, y), (x, y), ...
+      if constexpr (lanes == 1) {
+        for (int k = 0; k < dim; ++k) out[k] = g[k];
+      } else if constexpr (dim == 2 && lanes == 2) {
+        simd::store<2>(out, __builtin_shufflevector(g[0], g[1], 0, 2));
+        simd::store<2>(out + 2, __builtin_shufflevector(g[0], g[1], 1, 3));
+      } else if constexpr (dim == 2 && lanes == 4) {
+        simd::store<4>(out, __builtin_shufflevector(g[0], g[1], 0, 4, 1, 5));
+        simd::store<4>(out + 4, __builtin_shufflevector(g[0], g[1], 2, 6, 3, 7));
+      } else {
+        for (int j = 0; j < lanes; ++j)
+          for (int k = 0; k < dim; ++k) out[j * dim + k] = g[k][j];
       }
     };
     std::size_t i = 0;
-    for (; i + 2 <= ns; i += 2) shapes(std::integral_constant<int, 2>{}, i);
-    if (i < ns) shapes(std::integral_constant<int, 1>{}, i);
+    for (; i + L <= ns; i += L) shapes(std::type_identity<Lanes>{}, i);
+    for (; i < ns; ++i) shapes(std::type_identity<double>{}, i);
   }
+}
+
+template <int dim>
+template <int M, KernelType T>
+void Mls<dim>::evaluate_at_width(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
+                                 std::vector<Vec<dim>>& grads) const {
+  if (simd::wide())
+    simd::run_wide([&] { evaluate_fixed<M, T, 4>(x, ids, values, grads); });
+  else
+    evaluate_fixed<M, T, 2>(x, ids, values, grads);
 }
 
 template <int dim>
@@ -492,9 +524,9 @@ void Mls<dim>::evaluate_any(std::span<const Vec<dim>> x, std::vector<Index>& ids
   with_kernel(options_.kernel, [&](auto t) {
     constexpr KernelType T = decltype(t)::value;
     if (options_.basis_order == 1) {
-      evaluate_fixed<dim + 1, T>(x, ids, values, grads);
+      evaluate_at_width<dim + 1, T>(x, ids, values, grads);
     } else {
-      evaluate_fixed<dim == 2 ? 6 : 10, T>(x, ids, values, grads);
+      evaluate_at_width<dim == 2 ? 6 : 10, T>(x, ids, values, grads);
     }
   });
 }

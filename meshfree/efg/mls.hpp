@@ -57,15 +57,20 @@ class Mls final : public Approximation<dim> {
   [[nodiscard]] bool weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const;
   template <KernelType T>
   [[nodiscard]] bool weight_of(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const;
-  /// The evaluation at a group of points with a fixed basis size M and kernel T (fixed-size
-  /// types, inlined kernel, no allocation): ids = union of the supports, values/grads
-  /// point-major (ShapeTable layout).
-  template <int M, KernelType T>
+  /// The evaluation at a group of points with a fixed basis size M, kernel T and SIMD width L
+  /// (fixed-size types, inlined kernel, no allocation): ids = union of the supports,
+  /// values/grads point-major (ShapeTable layout). evaluate_at_width runs it at L = 4 (AVX2,
+  /// simd::run_wide) or L = 2.
+  template <int M, KernelType T, int L>
   void evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                       std::vector<Vec<dim>>& grads) const;
+  template <int M, KernelType T>
+  void evaluate_at_width(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
+                         std::vector<Vec<dim>>& grads) const;
   void evaluate_any(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                     std::vector<Vec<dim>>& grads) const;
-  [[noreturn]] void fail(const Vec<dim>& x, std::span<const Index> ids, const std::string& why) const;
+  [[noreturn, gnu::noinline, gnu::cold]] void fail(const Vec<dim>& x, std::span<const Index> ids,
+                                                   const std::string& why) const;
   std::vector<Vec<dim>> nodes_;
   std::vector<Vec<dim>> radii_;
   std::vector<Vec<dim>> inv_radii_;
