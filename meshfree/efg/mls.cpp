@@ -230,7 +230,7 @@ template <int M, KernelType T, int L>
   using Lanes = simd::Pack<L>;                 // L neighbours per SIMD step
   // Structure of arrays over the neighbours, so that the sums over them run in registers.
   struct Scratch {
-    std::vector<double> w;                                             // [q · n + i]
+    std::vector<double> w;                                             // [q · stride + i], zero-padded rows
     std::array<std::vector<double>, dim> dw;                           // ∂w/∂x_k, same layout
     std::array<std::vector<double>, M> p;                              // basis at the nodes: [r][i]
     std::array<std::vector<double>, n_products> pp;                    // p_r p_c at the nodes: [rc][i]
