@@ -1,5 +1,5 @@
-// SIMD width chosen at run time for hand-vectorised kernels (now the gradient-moment stiffness
-// of meshfree cells): packs of 4 doubles with AVX2 + FMA where the CPU has them, else
+// SIMD width chosen at run time for hand-vectorised kernels (the gradient-moment stiffness of
+// meshfree cells, the MLS group evaluation): packs of 4 doubles with AVX2 + FMA where the CPU has them, else
 // packs of 2 (SSE2, the x86-64 baseline the library is built for). A kernel is a template on
 // the pack width L; run_wide() compiles its L = 4 instance for AVX2 by inlining it completely
 // (gnu::flatten), so no AVX2 code leaks into shared symbols and no pack crosses a function
@@ -15,35 +15,47 @@ namespace xefg::simd {
 
 template <int L>
 struct PackOf;
+// The typedefs carry vector attributes, which `using` cannot:
+// NOLINTBEGIN(modernize-use-using)
 template <>
 struct PackOf<2> {
-  typedef double type __attribute__((vector_size(16)));                              // NOLINT(modernize-use-using)
-  typedef double unaligned __attribute__((vector_size(16), aligned(8), may_alias));  // NOLINT
+  typedef double type __attribute__((vector_size(16)));
+  typedef double unaligned __attribute__((vector_size(16), aligned(8), may_alias));
+  typedef long long bits __attribute__((vector_size(16)));
 };
 template <>
 struct PackOf<4> {
-  typedef double type __attribute__((vector_size(32)));                              // NOLINT(modernize-use-using)
-  typedef double unaligned __attribute__((vector_size(32), aligned(8), may_alias));  // NOLINT
+  typedef double type __attribute__((vector_size(32)));
+  typedef double unaligned __attribute__((vector_size(32), aligned(8), may_alias));
+  typedef long long bits __attribute__((vector_size(32)));
 };
+// NOLINTEND(modernize-use-using)
 /// L doubles in one register (GCC/Clang vector extension); L = 2 or 4.
 template <int L>
 using Pack = typename PackOf<L>::type;
 
-// 4-lane packs pass by reference only: a 32-byte pack by value would change the calling
-// convention between AVX2 and baseline code (-Wpsabi). 2-lane packs travel in one SSE register
-// either way, so the lane-wise helpers below take and return them by value.
+/// Lanes of V: 1 for double, L for Pack<L>. The helpers below that take V serve both, so one
+/// kernel body compiles for a scalar tail and for the packs.
+template <class V>
+inline constexpr int lanes_of = sizeof(V) == sizeof(double) ? 1 : static_cast<int>(sizeof(V) / sizeof(double));
+
+// Passing packs: kernels pass 4-lane packs by reference, and every helper here is
+// always_inline, so no 32-byte pack crosses a real call (that would change the calling
+// convention between AVX2 and baseline code); the helpers that return a pack by value exist
+// only inlined. 2-lane packs travel in one SSE register either way.
 // Loads and stores go through an unaligned, may_alias view of the pack (as _mm256_loadu_pd
 // does): one vector move. A memcpy of 32 bytes is expanded by pieces of 16 under generic
 // tuning, and the pack reloaded whole from the stack stalls store forwarding.
 template <int L>
 [[gnu::always_inline]] inline void load(Pack<L>& v, const double* p) {
-  v = *reinterpret_cast<const typename PackOf<L>::unaligned*>(
-      p);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): the may_alias view
+  v = *reinterpret_cast<const typename PackOf<L>::unaligned*>(p);
 }
 
 template <int L>
 [[gnu::always_inline]] inline void store(double* p, const Pack<L>& v) {
-  *reinterpret_cast<typename PackOf<L>::unaligned*>(p) = v;  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): the may_alias view
+  *reinterpret_cast<typename PackOf<L>::unaligned*>(p) = v;
 }
 
 template <int L>
@@ -53,53 +65,96 @@ template <int L>
   v = r;
 }
 
+/// load, store and splat for V = double or a pack.
+template <class V>
+[[gnu::always_inline]] inline void load_as(V& v, const double* p) {
+  if constexpr (lanes_of<V> == 1)
+    v = *p;
+  else
+    load<lanes_of<V>>(v, p);
+}
+template <class V>
+[[gnu::always_inline]] inline void store_as(double* p, const V& v) {
+  if constexpr (lanes_of<V> == 1)
+    *p = v;
+  else
+    store<lanes_of<V>>(p, v);
+}
+template <class V>
+[[gnu::always_inline]] inline void splat_as(V& v, double x) {
+  if constexpr (lanes_of<V> == 1)
+    v = x;
+  else
+    splat<lanes_of<V>>(v, x);
+}
+
 /// The sum of the lanes, by halving in registers (lane extraction from a spilled pack would
-/// read a wide store back in pieces, which stalls store forwarding).
+/// read a wide store back in pieces, which stalls store forwarding). The order is fixed,
+/// (v0 + v1) + (v2 + v3), the order of the transposed sums of several packs (pair_sums), so
+/// that a sum does not depend on which of the two forms computed it.
 template <int L>
 [[gnu::always_inline]] inline double sum(const Pack<L>& v) {
   if constexpr (L == 4) {
-    const Pack<2> half = __builtin_shufflevector(v, v, 0, 1) + __builtin_shufflevector(v, v, 2, 3);
+    const Pack<2> half = __builtin_shufflevector(v, v, 0, 2) + __builtin_shufflevector(v, v, 1, 3);
     return half[0] + half[1];
   } else {
     return v[0] + v[1];
   }
 }
 
-/// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0) and max(x, 0) of a pack (V = Pack<2> or
-/// Pack<4>; for V = double the same with scalars), branch-free: for 2 lanes one SSE2
+/// Adjacent lanes of a and b summed, interleaved: (a0 + a1, b0 + b1) for 2 lanes,
+/// (a0 + a1, b0 + b1, a2 + a3, b2 + b3) for 4 (one step of a transposed lane sum).
+template <int L>
+[[gnu::always_inline]] inline Pack<L> pair_sums(const Pack<L>& a, const Pack<L>& b) {
+  if constexpr (L == 4)
+    return __builtin_shufflevector(a, b, 0, 4, 2, 6) + __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  else
+    return __builtin_shufflevector(a, b, 0, 2) + __builtin_shufflevector(a, b, 1, 3);
+}
+
+/// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0; the sign bit of d, so −0 counts as negative,
+/// as std::copysign) and max(x, 0), for V = double or a pack, branch-free: for 2 lanes one SSE2
 /// instruction each (minpd, andnot, and + or, maxpd; the compare-and-blend forms take 3–9),
-/// for 4 lanes the same through bit masks (compiled inside run_wide, so AVX).
+/// for 4 lanes compare-and-blend or bit operations (compiled inside run_wide, so AVX).
 template <class V>
 [[gnu::always_inline]] inline V min_with(const V& x, double c) {
-  if constexpr (sizeof(V) == sizeof(double)) {
+  if constexpr (lanes_of<V> == 1) {
     return x < c ? x : c;
   } else {
     V cv;
-    splat<sizeof(V) / sizeof(double)>(cv, c);
+    splat<lanes_of<V>>(cv, c);
 #if defined(__SSE2__)
-    if constexpr (sizeof(V) == 16) return _mm_min_pd(x, cv);
+    if constexpr (lanes_of<V> == 2) return _mm_min_pd(x, cv);
 #endif
     return x < cv ? x : cv;
   }
 }
 template <class V>
 [[gnu::always_inline]] inline V abs(const V& x) {
-#if defined(__SSE2__)
-  if constexpr (sizeof(V) == 16) return _mm_andnot_pd(_mm_set1_pd(-0.0), x);
-#endif
-  return x < 0.0 ? -x : x;
+  if constexpr (lanes_of<V> == 1) {
+    return __builtin_fabs(x);
+  } else {
+    using Bits = typename PackOf<lanes_of<V>>::bits;
+    V sign;
+    splat<lanes_of<V>>(sign, -0.0);
+    return (V)((Bits)x & ~(Bits)sign);  // NOLINT(google-readability-casting): vector bit cast
+  }
 }
 template <class V>
 [[gnu::always_inline]] inline V with_sign_of(const V& m, const V& d) {
-#if defined(__SSE2__)
-  if constexpr (sizeof(V) == 16) return _mm_or_pd(m, _mm_and_pd(_mm_set1_pd(-0.0), d));
-#endif
-  return d < 0.0 ? -m : m;
+  if constexpr (lanes_of<V> == 1) {
+    return __builtin_copysign(m, d);
+  } else {
+    using Bits = typename PackOf<lanes_of<V>>::bits;
+    V sign;
+    splat<lanes_of<V>>(sign, -0.0);
+    return (V)((Bits)m | ((Bits)d & (Bits)sign));  // NOLINT(google-readability-casting): vector bit cast
+  }
 }
 template <class V>
 [[gnu::always_inline]] inline V positive_part(const V& x) {
 #if defined(__SSE2__)
-  if constexpr (sizeof(V) == 16) return _mm_max_pd(x, _mm_setzero_pd());
+  if constexpr (lanes_of<V> == 2) return _mm_max_pd(x, _mm_setzero_pd());
 #endif
   const V zero{};
   return x > zero ? x : zero;

@@ -1,7 +1,7 @@
-// The lane-generic helpers (simd.hpp, kernel.hpp and below) return packs by value; with 4-lane
-// packs they are instantiated only inside simd::run_wide (AVX2) and are always_inline, so no
-// 32-byte pack crosses a call: the calling-convention note GCC gives for them does not apply.
-// (Before the includes: GCC places the note at the helper's definition.)
+// The lane-generic helpers (simd.hpp, kernel.hpp and below) return packs by value; they are
+// always_inline and their 4-lane instances are used only inside simd::run_wide (AVX2), so no
+// 32-byte pack crosses a call: the calling-convention note GCC gives for them (-Wpsabi) does
+// not apply. (Before the includes: GCC places the note at the helper's definition.)
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #include "meshfree/efg/mls.hpp"
@@ -53,35 +53,27 @@ template <int dim, class V = double>
 }
 
 // n rounded up to a multiple of 4 (the rows of the SIMD sums, padded with zeros).
-inline std::size_t padded(std::size_t n) {
+inline std::size_t round_up_to_4(std::size_t n) {
   return (n + 3) & ~std::size_t{3};
 }
 
-// The sums of the lanes of P packs, stored to out[0, P): for P = 4 by a transpose-and-add
-// (two pairwise adds, then the halves), for P = 2 one pairwise add, so P results cost a few
-// shuffles rather than P horizontal sums.
+// The sums of the lanes of P packs, stored to out[0, P): for P > 1 by transposed pairwise adds
+// (simd::pair_sums, then the halves for 4 lanes), so P results cost a few shuffles rather than P
+// horizontal sums; every result is summed in the order of simd::sum.
 template <int L, int P>
 [[gnu::always_inline]] inline void store_lane_sums(const std::array<simd::Pack<L>, P>& acc, double* out) {
   using V = simd::Pack<L>;
   if constexpr (P == 1) {
     out[0] = simd::sum<L>(acc[0]);
   } else if constexpr (L == 2) {
-    for (int p = 0; p < P; p += 2) {
-      const V s = __builtin_shufflevector(acc[p], acc[p + 1], 0, 2) + __builtin_shufflevector(acc[p], acc[p + 1], 1, 3);
-      simd::store<2>(out + p, s);
-    }
+    for (int p = 0; p < P; p += 2) simd::store<2>(out + p, simd::pair_sums<2>(acc[p], acc[p + 1]));
   } else if constexpr (P == 2) {
-    const V s =
-        __builtin_shufflevector(acc[0], acc[1], 0, 4, 2, 6) + __builtin_shufflevector(acc[0], acc[1], 1, 5, 3, 7);
-    const simd::Pack<2> t = __builtin_shufflevector(s, s, 0, 1) + __builtin_shufflevector(s, s, 2, 3);
-    simd::store<2>(out, t);
+    const V s = simd::pair_sums<4>(acc[0], acc[1]);  // (a01, b01, a23, b23)
+    simd::store<2>(out, simd::Pack<2>(__builtin_shufflevector(s, s, 0, 1) + __builtin_shufflevector(s, s, 2, 3)));
   } else {
-    const V s01 =
-        __builtin_shufflevector(acc[0], acc[1], 0, 4, 2, 6) + __builtin_shufflevector(acc[0], acc[1], 1, 5, 3, 7);
-    const V s23 =
-        __builtin_shufflevector(acc[2], acc[3], 0, 4, 2, 6) + __builtin_shufflevector(acc[2], acc[3], 1, 5, 3, 7);
-    const V t = __builtin_shufflevector(s01, s23, 0, 1, 4, 5) + __builtin_shufflevector(s01, s23, 2, 3, 6, 7);
-    simd::store<4>(out, t);
+    const V s01 = simd::pair_sums<4>(acc[0], acc[1]), s23 = simd::pair_sums<4>(acc[2], acc[3]);
+    simd::store<4>(out,
+                   V(__builtin_shufflevector(s01, s23, 0, 1, 4, 5) + __builtin_shufflevector(s01, s23, 2, 3, 6, 7)));
   }
 }
 
@@ -96,7 +88,7 @@ template <int dim, int n_products, int L, int P>
                                                const std::array<std::vector<double>, n_products>& pp, std::size_t q0,
                                                double* moment, std::size_t nq) {
   using V = simd::Pack<L>;
-  constexpr int B = 3;  // P × 3 accumulators and the operands fit the 16 SIMD registers (P ≤ 4)
+  constexpr int block_size = 3;  // P × 3 accumulators and the operands fit the 16 SIMD registers (P ≤ 4)
   auto block = [&]<int NB>(std::integral_constant<int, NB>, int k, int rc0) {
     std::array<std::array<V, P>, NB> acc;
     for (auto& row : acc)
@@ -104,7 +96,8 @@ template <int dim, int n_products, int L, int P>
     const double* rows = weights[static_cast<std::size_t>(k)] + q0 * stride;
     for (std::size_t i = 0; i < stride; i += L) {
       std::array<V, NB> v;
-      for (int b = 0; b < NB; ++b) simd::load<L>(v[b], pp[static_cast<std::size_t>(rc0 + b)].data() + i);
+      for (int b = 0; b < NB; ++b)
+        simd::load<L>(v[b], pp[static_cast<std::size_t>(rc0) + static_cast<std::size_t>(b)].data() + i);
       for (int p = 0; p < P; ++p) {
         V w;
         simd::load<L>(w, rows + static_cast<std::size_t>(p) * stride + i);
@@ -116,7 +109,7 @@ template <int dim, int n_products, int L, int P>
   };
   for (int k = 0; k <= dim; ++k) {
     int rc0 = 0;
-    for (; rc0 + B <= n_products; rc0 += B) block(std::integral_constant<int, B>{}, k, rc0);
+    for (; rc0 + block_size <= n_products; rc0 += block_size) block(std::integral_constant<int, block_size>{}, k, rc0);
     for (; rc0 < n_products; ++rc0) block(std::integral_constant<int, 1>{}, k, rc0);
   }
 }
@@ -265,7 +258,7 @@ template <int M, KernelType T, int L>
   const std::size_t nc = ids.size();
   // Rows of the weight arrays padded with zeros to a multiple of 4 (the widest SIMD step), so
   // the moment sums need no remainder loop.
-  const std::size_t ncp = padded(nc);
+  const std::size_t ncp = round_up_to_4(nc);
   sc.w.resize(nq * ncp);
   for (auto& v : sc.dw) v.resize(nq * ncp);
   sc.used.assign(nc, 0);
@@ -329,27 +322,20 @@ template <int M, KernelType T, int L>
         df[k] = sc.dfactor[k].data() + row;
         dwq[k] = sc.dw[k].data() + q * ncp;
       }
+      // L neighbours at once, then one at a time (V = Pack<L> or double).
+      auto weigh = [&]<class V>(std::type_identity<V>, std::size_t i) {
+        std::array<V, dim> wk, dwk, g;
+        for (int k = 0; k < dim; ++k) simd::load_as(wk[k], f[k] + i), simd::load_as(dwk[k], df[k] + i);
+        V w, sum;
+        tensor_product<dim, V>(wk, dwk, w, g);
+        simd::store_as(wq + i, w);
+        for (int k = 0; k < dim; ++k) simd::store_as(dwq[k] + i, g[k]);
+        simd::load_as(sum, sc.weight_sum.data() + i);
+        simd::store_as(sc.weight_sum.data() + i, V(sum + w));
+      };
       std::size_t i = 0;
-      for (; i + L <= nc; i += L) {  // L neighbours at once
-        std::array<Lanes, dim> wk, dwk, g;
-        for (int k = 0; k < dim; ++k) simd::load<L>(wk[k], f[k] + i), simd::load<L>(dwk[k], df[k] + i);
-        Lanes w;
-        tensor_product<dim, Lanes>(wk, dwk, w, g);
-        simd::store<L>(wq + i, w);
-        for (int k = 0; k < dim; ++k) simd::store<L>(dwq[k] + i, g[k]);
-        Lanes sum;
-        simd::load<L>(sum, sc.weight_sum.data() + i);
-        simd::store<L>(sc.weight_sum.data() + i, sum + w);
-      }
-      for (; i < nc; ++i) {
-        std::array<double, dim> wk, dwk, g;
-        for (int k = 0; k < dim; ++k) wk[k] = f[k][i], dwk[k] = df[k][i];
-        double w;
-        tensor_product<dim>(wk, dwk, w, g);
-        wq[i] = w;
-        for (int k = 0; k < dim; ++k) dwq[k][i] = g[k];
-        sc.weight_sum[i] += w;
-      }
+      for (; i + L <= nc; i += L) weigh(std::type_identity<Lanes>{}, i);
+      for (; i < nc; ++i) weigh(std::type_identity<double>{}, i);
     }
     for (std::size_t i = 0; i < nc; ++i) sc.used[i] = static_cast<char>(sc.weight_sum[i] > 0.0);
   } else {
@@ -371,7 +357,7 @@ template <int M, KernelType T, int L>
   for (std::size_t i = 0; i < nc; ++i)
     if (sc.used[i]) ids[ns++] = ids[i];
   ids.resize(ns);
-  const std::size_t nsp = padded(ns);
+  const std::size_t nsp = round_up_to_4(ns);
   for (std::size_t q = 0; q < nq; ++q) {  // row q from stride ncp to nsp ≤ ncp: forwards, in place
     std::size_t j = 0;
     if (ns < nc) {
@@ -391,6 +377,7 @@ template <int M, KernelType T, int L>
   }
   values.resize(nq * ns);
   grads.resize(nq * ns);
+  double* const grad_base = grads.empty() ? nullptr : grads.data()->data();
   // The basis is centred at the middle c of the group's bounding box (the point itself for a
   // single point) and scaled by the largest support radius of the group: p_I = p((x_I − c)/s)
   // and its products are computed once per group, not once per point. MLS is invariant under
@@ -418,7 +405,7 @@ template <int M, KernelType T, int L>
   sc.moment.resize(static_cast<std::size_t>((dim + 1) * n_products) * nq);
   sc.xi.resize(dim * nq);
   sc.gamma.resize(M * nq);
-  sc.dgamma.resize(dim * M * nq);
+  sc.dgamma.resize(static_cast<std::size_t>(dim * M) * nq);
   const std::array<const double*, dim + 1> weights = [&] {
     std::array<const double*, dim + 1> rows{sc.w.data()};
     for (int k = 0; k < dim; ++k) rows[1 + k] = sc.dw[k].data();
@@ -435,7 +422,7 @@ template <int M, KernelType T, int L>
   // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ), two points per step. A is symmetric positive
   // semi-definite; the pivot ratio min D / max D of its LDLᵀ is the conditioning check.
   {
-    auto check = [&](int lane, std::size_t q) {
+    auto fail_if_lane = [&](int lane, std::size_t q) {  // lane ≥ 0: that point failed
       if (lane < 0) return;
       const std::size_t at = q + static_cast<std::size_t>(lane);
       sc.at_point.clear();
@@ -446,13 +433,13 @@ template <int M, KernelType T, int L>
     const double rcond = options_.min_rcond;
     std::size_t q = 0;
     for (; q + 2 <= nq; q += 2)
-      check(mls_algebra::solve_points<dim, M, simd::Pack<2>>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
-                                                             sc.gamma.data(), sc.dgamma.data()),
-            q);
+      fail_if_lane(mls_algebra::solve_points<dim, M, simd::Pack<2>>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
+                                                                    sc.gamma.data(), sc.dgamma.data()),
+                   q);
     for (; q < nq; ++q)
-      check(mls_algebra::solve_points<dim, M, double>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
-                                                      sc.gamma.data(), sc.dgamma.data()),
-            q);
+      fail_if_lane(mls_algebra::solve_points<dim, M, double>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
+                                                             sc.gamma.data(), sc.dgamma.data()),
+                   q);
   }
   for (std::size_t q = 0; q < nq; ++q) {
     const double* wq = sc.w.data() + q * nsp;
@@ -466,29 +453,29 @@ template <int M, KernelType T, int L>
     }
     // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
     double* vq = values.data() + q * ns;
-    Vec<dim>* gq = grads.data() + q * ns;
     // L neighbours at once, then one at a time (V = Pack<L> or double).
     auto shapes = [&]<class V>(std::type_identity<V>, std::size_t i) {
-      constexpr int lanes = mls_algebra::lanes_of<V>;
+      constexpr int lanes = simd::lanes_of<V>;
       V p0, w, gp;
-      mls_algebra::load(p0, sc.p[0].data() + i);
-      mls_algebra::load(w, wq + i);
+      simd::load_as(p0, sc.p[0].data() + i);
+      simd::load_as(w, wq + i);
       gp = gamma[0] * p0;
       std::array<V, dim> dgp, g;
       for (int k = 0; k < dim; ++k) dgp[k] = dgamma[k][0] * p0;
       for (int r = 1; r < M; ++r) {
         V pr;
-        mls_algebra::load(pr, sc.p[r].data() + i);
+        simd::load_as(pr, sc.p[r].data() + i);
         gp += gamma[r] * pr;
         for (int k = 0; k < dim; ++k) dgp[k] += dgamma[k][r] * pr;
       }
-      mls_algebra::store(vq + i, V(gp * w));
+      simd::store_as(vq + i, V(gp * w));
       for (int k = 0; k < dim; ++k) {
         V dw;
-        mls_algebra::load(dw, dwq[k] + i);
+        simd::load_as(dw, dwq[k] + i);
         g[k] = dgp[k] * w + gp * dw;
       }
-      double* out = gq[i].data();  // Vec<dim> rows are contiguous: (x, y), (x, y), ...
+      static_assert(sizeof(Vec<dim>) == dim * sizeof(double), "gradients stored as contiguous doubles");
+      double* out = grad_base + (q * ns + i) * dim;  // (x, y), (x, y), ...
       if constexpr (lanes == 1) {
         for (int k = 0; k < dim; ++k) out[k] = g[k];
       } else if constexpr (dim == 2 && lanes == 2) {

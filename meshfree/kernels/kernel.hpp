@@ -21,7 +21,7 @@ KernelType parse_kernel(const std::string& name);
 std::string to_string(KernelType type);
 std::vector<std::string> kernel_names();
 
-/// w and dw/dq; V = double, or a SIMD pack of lanes (simd::Pack<2>: two points at once).
+/// w and dw/dq; V = double, or a SIMD pack of lanes (simd::Pack<L>: L points at once).
 template <class V>
 struct KernelValues {
   V w;
@@ -31,7 +31,7 @@ using KernelValue = KernelValues<double>;
 
 /// The kernel known at compile time (inlined in hot loops); q ∈ [0, 1) is the caller's check.
 template <KernelType type, class V = double>
-inline KernelValues<V> kernel_value_of(const V& q) {
+[[gnu::always_inline]] inline KernelValues<V> kernel_value_of(const V& q) {
   using simd::positive_part;
   if constexpr (type == KernelType::CubicSpline) {
     // As truncated powers (de Boor, A Practical Guide to Splines, ch. IX): with s = 1 − q and

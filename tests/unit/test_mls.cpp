@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/assembly/static_elasticity.hpp"
 #include "framework/core/error.hpp"
 #include "framework/field/field.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
+#include "meshfree/efg/mls_point_algebra.hpp"
 #include "meshfree/kernels/kernel.hpp"
 #include "simd_widths.hpp"
 
@@ -179,8 +181,8 @@ template <int dim>
 void check_group_matches_points(const MlsOptions& o) {
   const Mesh<dim> mesh = perturbed_nodes<dim>(dim == 2 ? 6 : 4, 0.2);
   const auto mls = Mls<dim>::on_mesh_nodes(mesh, o);
-  std::vector<Vec<dim>> x;  // an odd count: pairs and a tail
-  for (int q = 0; q < (dim == 2 ? 9 : 7); ++q) {
+  std::vector<Vec<dim>> x;  // 11 = 4 + 4 + 2 + 1 (moment passes) = 5 pairs + 1 (solves)
+  for (int q = 0; q < 11; ++q) {
     Vec<dim> v;
     for (int k = 0; k < dim; ++k) v[k] = 0.71 + 0.05 * ((q * (k + 2)) % 5) + 0.013 * q;
     x.push_back(v);
@@ -214,23 +216,83 @@ TEST(Mls, GroupEvaluationMatchesPointByPointAtBothSimdWidths) {
   });
 }
 
-// In a group, the point whose moment matrix is singular is the one named (here the second of
-// a pair: a node position where, with dilation 1, only that node's weight is non-zero).
+// In a group, the point whose moment matrix is singular is the one named: the second of a
+// pair, the first of a pair, and the one-point tail (a node position where, with dilation 1,
+// only that node's weight is non-zero), at both SIMD widths.
 TEST(Mls, GroupDiagnosticNamesTheFailingPoint) {
   const Mesh<2> mesh = perturbed_nodes<2>(4, 0.0);
   MlsOptions o;
   o.dilation = 1.0;
   const auto mls = Mls<2>::on_mesh_nodes(mesh, o);
-  const std::vector<Vec<2>> x = {Vec<2>(0.3, 0.2), Vec<2>(0.5, 0.5), Vec<2>(0.4, 0.1)};
-  const std::vector<PointHint<2>> hints(x.size());
-  ShapeTable<2> table;
-  try {
-    mls->evaluate_group(x, hints, table);
-    FAIL() << "no diagnostic";
-  } catch (const NumericalError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("MLS moment matrix is singular at x = (0.5, 0.5): 1 neighbour(s)"), std::string::npos) << m;
+  const Vec<2> good_a(0.3, 0.2), good_b(0.4, 0.1), singular(0.5, 0.5);
+  for_each_simd_width([&] {
+    for (const std::vector<Vec<2>>& x :
+         {std::vector<Vec<2>>{good_a, singular, good_b}, std::vector<Vec<2>>{singular, good_a, good_b},
+          std::vector<Vec<2>>{good_a, good_b, singular}}) {
+      const std::vector<PointHint<2>> hints(x.size());
+      ShapeTable<2> table;
+      try {
+        mls->evaluate_group(x, hints, table);
+        ADD_FAILURE() << "no diagnostic";
+      } catch (const NumericalError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("MLS moment matrix is singular at x = (0.5, 0.5): 1 neighbour(s)"), std::string::npos) << m;
+      }
+    }
+  });
+}
+
+// The per-point solves (mls_point_algebra.hpp) on given moments, two points per pack and a
+// one-point tail: γ = A⁻¹ p(ξ) and ∂γ against Eigen, and the check reports the right lane
+// for a NaN entry, an ill-conditioned matrix (pivot ratio 1e-14 < min_rcond) and a zero one.
+TEST(MlsAlgebra, SolvesMatchEigenAndTheCheckReportsTheFailingLane) {
+  constexpr int M = 3, n_products = 6, nq = 3;
+  Eigen::Matrix3d a;
+  a << 2.0, 0.1, 0.2, 0.1, 1.0, 0.05, 0.2, 0.05, 1.5;
+  Eigen::Matrix3d da0;
+  da0 << 0.3, -0.1, 0.0, -0.1, 0.2, 0.1, 0.0, 0.1, -0.4;
+  const double xi[2 * nq] = {0.1, -0.2, 0.3, 0.25, 0.05, -0.15};  // [k][q]
+  const double inv_s = 2.0;
+  auto moments = [&](const std::array<Eigen::Matrix3d, nq>& aq) {
+    std::vector<double> m((1 + 2) * n_products * nq, 0.0);  // ∂_1 A = da0, ∂_2 A = 0
+    for (int q = 0; q < nq; ++q)
+      for (int r = 0, rc = 0; r < M; ++r)
+        for (int c = r; c < M; ++c, ++rc) {
+          m[static_cast<std::size_t>(rc * nq + q)] = aq[static_cast<std::size_t>(q)](r, c);
+          m[static_cast<std::size_t>((n_products + rc) * nq + q)] = da0(r, c);
+        }
+    return m;
+  };
+  std::vector<double> gamma(M * nq), dgamma(2 * M * nq);
+  auto solve = [&](const std::vector<double>& m, int& pair, int& tail) {
+    pair =
+        mls_algebra::solve_points<2, M, simd::Pack<2>>(m.data(), xi, nq, 0, inv_s, 1e-12, gamma.data(), dgamma.data());
+    tail = mls_algebra::solve_points<2, M, double>(m.data(), xi, nq, 2, inv_s, 1e-12, gamma.data(), dgamma.data());
+  };
+  int pair = 0, tail = 0;
+  solve(moments({a, a, a}), pair, tail);
+  EXPECT_EQ(pair, -1);
+  EXPECT_EQ(tail, -1);
+  for (int q = 0; q < nq; ++q) {
+    const Eigen::Vector3d p(1.0, xi[q], xi[nq + q]);
+    const Eigen::Vector3d g = a.ldlt().solve(p);
+    const Eigen::Vector3d dg0 = a.ldlt().solve(Eigen::Vector3d(0.0, inv_s, 0.0) - da0 * g);
+    const Eigen::Vector3d dg1 = a.ldlt().solve(Eigen::Vector3d(0.0, 0.0, inv_s) - Eigen::Matrix3d::Zero() * g);
+    for (int r = 0; r < M; ++r) {
+      EXPECT_NEAR(gamma[static_cast<std::size_t>(r * nq + q)], g[r], 1e-14) << "point " << q;
+      EXPECT_NEAR(dgamma[static_cast<std::size_t>(r * nq + q)], dg0[r], 1e-13) << "point " << q;
+      EXPECT_NEAR(dgamma[static_cast<std::size_t>((M + r) * nq + q)], dg1[r], 1e-13) << "point " << q;
+    }
   }
+  Eigen::Matrix3d with_nan = a;
+  with_nan(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  solve(moments({a, with_nan, a}), pair, tail);
+  EXPECT_EQ(pair, 1);
+  EXPECT_EQ(tail, -1);
+  const Eigen::Matrix3d ill = Eigen::Vector3d(1.0, 1.0, 1e-14).asDiagonal();
+  solve(moments({ill, a, Eigen::Matrix3d::Zero()}), pair, tail);
+  EXPECT_EQ(pair, 0);
+  EXPECT_EQ(tail, 0);
 }
 
 // Linear patch test (shared/references/elasticity.md): [0,2]², 5×5 nodes perturbed by 20 %,
