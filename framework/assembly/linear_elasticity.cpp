@@ -131,13 +131,7 @@ template <class K, int L, int dim = K::dim>
           if constexpr (dim == 2) {
             if (a0 + L <= n) {  // rows (a0, 0), (a0, 1), (a0 + 1, 0), ... are contiguous
               Lanes first, second, v;
-              if constexpr (L == 4) {
-                first = __builtin_shufflevector(kj[0], kj[1], 0, 4, 1, 5);
-                second = __builtin_shufflevector(kj[0], kj[1], 2, 6, 3, 7);
-              } else {
-                first = __builtin_shufflevector(kj[0], kj[1], 0, 2);
-                second = __builtin_shufflevector(kj[0], kj[1], 1, 3);
-              }
+              simd::interleave<L>(kj[0], kj[1], first, second);
               simd::load<L>(v, col);
               simd::store<L>(col, v + first);
               simd::load<L>(v, col + L);

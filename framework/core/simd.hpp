@@ -112,6 +112,19 @@ template <int L>
     return __builtin_shufflevector(a, b, 0, 2) + __builtin_shufflevector(a, b, 1, 3);
 }
 
+/// The lanes of a and b interleaved into two packs: (a0, b0, a1, b1), (a2, b2, a3, b3) for 4
+/// lanes, (a0, b0), (a1, b1) for 2 (the x, y pairs of 2D vectors from their components).
+template <int L>
+[[gnu::always_inline]] inline void interleave(const Pack<L>& a, const Pack<L>& b, Pack<L>& first, Pack<L>& second) {
+  if constexpr (L == 4) {
+    first = __builtin_shufflevector(a, b, 0, 4, 1, 5);
+    second = __builtin_shufflevector(a, b, 2, 6, 3, 7);
+  } else {
+    first = __builtin_shufflevector(a, b, 0, 2);
+    second = __builtin_shufflevector(a, b, 1, 3);
+  }
+}
+
 /// Lane-wise min(x, c), |x|, |m| sign(d) (m ≥ 0; the sign bit of d, so −0 counts as negative,
 /// as std::copysign) and max(x, 0), for V = double or a pack, branch-free: for 2 lanes one SSE2
 /// instruction each (minpd, andnot, and + or, maxpd; the compare-and-blend forms take 3–9),

@@ -79,10 +79,10 @@ template <int L, int P>
 
 // The moments of the P points q0, …: A = Σ w p pᵀ and ∂_k A = Σ ∂_k w p pᵀ (the nodes' basis p
 // does not move with x), n_products × (1 + dim) sums over the neighbours, L per step (SIMD
-// lanes), a block of B products per pass so that P × B accumulators stay in registers;
-// unsupported neighbours add zero. weights[k]: w (k = 0) and ∂w/∂x_k (1 + k), point-major
-// with rows of `stride` (a multiple of 4, padded with zeros); pp[rc][i] = p_r p_c at node i,
-// padded the same way; moment[(k · n_products + rc) · nq + q].
+// lanes), a block of block_size products per pass so that P × block_size accumulators stay in
+// registers; unsupported neighbours add zero. weights[k]: w (k = 0) and ∂w/∂x_k (1 + k),
+// point-major with rows of `stride` (a multiple of 4, padded with zeros); pp[rc][i] = p_r p_c
+// at node i, padded the same way; moment[(k · n_products + rc) · nq + q].
 template <int dim, int n_products, int L, int P>
 [[gnu::always_inline]] inline void moment_sums(const std::array<const double*, dim + 1>& weights, std::size_t stride,
                                                const std::array<std::vector<double>, n_products>& pp, std::size_t q0,
@@ -254,7 +254,7 @@ template <int M, KernelType T, int L>
   // cell support). The cell list yields them sorted on lexicographically numbered nodes.
   if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
   // Weights at every (point, candidate) pair, then the candidates no point sees are dropped
-  // (in-place compaction: row q moves from stride nc to stride ns ≤ nc, forwards).
+  // (in-place compaction: row q moves from stride ncp to stride nsp ≤ ncp, forwards).
   const std::size_t nc = ids.size();
   // Rows of the weight arrays padded with zeros to a multiple of 4 (the widest SIMD step), so
   // the moment sums need no remainder loop.
@@ -300,16 +300,18 @@ template <int M, KernelType T, int L>
       for (std::size_t j = 0; j < u.size(); ++j) {
         double* fj = sc.factor[k].data() + j * nc;
         double* dfj = sc.dfactor[k].data() + j * nc;
+        // L candidates per step, then one at a time (V = Pack<L> or double).
+        auto factor = [&]<class V>(std::type_identity<V>, std::size_t i) {
+          V x_node, inv_node, w, dw;
+          simd::load_as(x_node, xn.data() + i);
+          simd::load_as(inv_node, inv.data() + i);
+          tensor_factor<T, V>(V(u[j] - x_node), inv_node, w, dw);
+          simd::store_as(fj + i, w);
+          simd::store_as(dfj + i, dw);
+        };
         std::size_t i = 0;
-        for (; i + L <= nc; i += L) {  // L candidates per step
-          Lanes x_node, inv_node, w, dw;
-          simd::load<L>(x_node, xn.data() + i);
-          simd::load<L>(inv_node, inv.data() + i);
-          tensor_factor<T, Lanes>(u[j] - x_node, inv_node, w, dw);
-          simd::store<L>(fj + i, w);
-          simd::store<L>(dfj + i, dw);
-        }
-        for (; i < nc; ++i) tensor_factor<T>(u[j] - xn[i], inv[i], fj[i], dfj[i]);
+        for (; i + L <= nc; i += L) factor(std::type_identity<Lanes>{}, i);
+        for (; i < nc; ++i) factor(std::type_identity<double>{}, i);
       }
     }
     for (std::size_t q = 0; q < nq; ++q) {
@@ -478,12 +480,11 @@ template <int M, KernelType T, int L>
       double* out = grad_base + (q * ns + i) * dim;  // (x, y), (x, y), ...
       if constexpr (lanes == 1) {
         for (int k = 0; k < dim; ++k) out[k] = g[k];
-      } else if constexpr (dim == 2 && lanes == 2) {
-        simd::store<2>(out, __builtin_shufflevector(g[0], g[1], 0, 2));
-        simd::store<2>(out + 2, __builtin_shufflevector(g[0], g[1], 1, 3));
-      } else if constexpr (dim == 2 && lanes == 4) {
-        simd::store<4>(out, __builtin_shufflevector(g[0], g[1], 0, 4, 1, 5));
-        simd::store<4>(out + 4, __builtin_shufflevector(g[0], g[1], 2, 6, 3, 7));
+      } else if constexpr (dim == 2) {
+        V first, second;
+        simd::interleave<lanes>(g[0], g[1], first, second);
+        simd::store<lanes>(out, first);
+        simd::store<lanes>(out + lanes, second);
       } else {
         for (int j = 0; j < lanes; ++j)
           for (int k = 0; k < dim; ++k) out[j * dim + k] = g[k][j];

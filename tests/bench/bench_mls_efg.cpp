@@ -32,8 +32,8 @@
 //   Mls<2>::evaluate_group over the cells, one thread, no assembly; Gauss only), mls_share
 //   (mls_eval_ms / efg_ms for 1 thread; an estimate of the fraction of the assembly spent in MLS
 //   evaluation), pattern_s, nnz, dofs, avg_cell_support (basis functions per integration cell),
-//   simd_lanes (4: the AVX2 + FMA stiffness kernel ran; 2: SSE2, e.g. with XEFG_SIMD=sse2; see
-//   framework/core/simd.hpp).
+//   simd_lanes (4: the AVX2 + FMA stiffness and MLS kernels ran; 2: SSE2, e.g. with
+//   XEFG_SIMD=sse2; see framework/core/simd.hpp).
 // Note: Assembler::add runs serially when the scheme has < 4000 cells, so n = 50 (2500 cells)
 // runs on one thread whatever asm_threads says.
 //
