@@ -10,6 +10,7 @@ void register_builtin(Registries& r) {
   register_cantilever(r);
   register_thick_cylinder(r);
   register_plate_hole(r);
+  register_solid(r);
 }
 
 }  // namespace xefg::apps

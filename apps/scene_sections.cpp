@@ -28,6 +28,8 @@ Schema solver_schema(const Registries& r) {
 Schema output_schema() {
   Schema s("what the run writes besides summary.json");
   s.add_bool("vtk", true, "write the ParaView .vtu of the solution");
+  s.add_int("error_gauss_points", 5, "Gauss points per direction (degree 2n-1 on triangles) for errors and energy")
+      .range(1, 12);
   return s;
 }
 

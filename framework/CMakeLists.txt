@@ -30,4 +30,6 @@ target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=${XEFG_PLUGIN_
 target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+    ${XEFG_GMSH_LIBRARY} ${XEFG_MUPARSER_LIBRARY})
+target_include_directories(xefg_framework SYSTEM PRIVATE ${XEFG_GMSH_INCLUDE_DIR} ${XEFG_MUPARSER_INCLUDE_DIR})

@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libsundials-dev libcgal-dev libvtk9-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  # Gmsh's C++ API (geometry files and meshes in scenes) and muParser (scene expressions).
+  libgmsh-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
   # Optimised BLAS behind libblas.so.3 (Debian's alternatives pick it over the reference BLAS):

@@ -37,20 +37,46 @@ std::string to_string(BcMethod method) {
 
 namespace {
 
-// Fixed dofs and their values from nodal conditions (basis index = mesh node index).
+// Fixed dofs and their values from nodal conditions (basis index = mesh node index); owner is
+// the first condition that fixes each dof (for its reaction).
 template <int dim>
 void collect_nodal_constraints(const std::vector<DirichletCondition<dim>>& conditions, const Mesh<dim>& mesh,
-                               const DofMap& dofs, std::vector<char>& fixed, std::vector<double>& value) {
-  for (const auto& c : conditions)
-    for (const Index node : mesh.boundary_nodes(c.boundary)) {
-      const Vec<dim> g = c.value(mesh.nodes[static_cast<std::size_t>(node)]);
+                               const DofMap& dofs, std::vector<char>& fixed, std::vector<double>& value,
+                               std::vector<int>& owner) {
+  owner.assign(fixed.size(), -1);
+  for (std::size_t c = 0; c < conditions.size(); ++c)
+    for (const Index node : mesh.boundary_nodes(conditions[c].boundary)) {
+      const Vec<dim> g = conditions[c].value(mesh.nodes[static_cast<std::size_t>(node)]);
       for (int k = 0; k < dim; ++k)
-        if (c.mask.on[static_cast<std::size_t>(k)]) {
+        if (conditions[c].mask.on[static_cast<std::size_t>(k)]) {
           const auto d = static_cast<std::size_t>(dofs.dof(node, k));
           fixed[d] = 1;
           value[d] = g[k];
+          if (owner[d] < 0) owner[d] = static_cast<int>(c);
         }
     }
+}
+
+// Keeps the columns and loads of the fixed dofs before elimination (for the reactions).
+void keep_constrained_columns(const std::vector<char>& fixed, const std::vector<int>& owner, int n_components,
+                              LinearSystem& sys) {
+  ReactionData& r = sys.reactions;
+  std::vector<Eigen::Triplet<double, Index>> t;
+  std::vector<double> loads;
+  r.owner.clear();
+  r.component.clear();
+  Index n_c = 0;
+  for (Index j = 0; j < sys.K.outerSize(); ++j) {
+    if (!fixed[static_cast<std::size_t>(j)]) continue;
+    for (SparseMatrix::InnerIterator it(sys.K, j); it; ++it) t.emplace_back(it.row(), n_c, it.value());
+    loads.push_back(sys.f[j]);
+    r.owner.push_back(owner[static_cast<std::size_t>(j)]);
+    r.component.push_back(static_cast<int>(j % n_components));
+    ++n_c;
+  }
+  r.constrained_columns.resize(sys.K.rows(), n_c);
+  r.constrained_columns.setFromTriplets(t.begin(), t.end());
+  r.constrained_loads = Eigen::Map<const Vector>(loads.data(), n_c);
 }
 
 // Symmetric elimination: f −= K(:, c) g_c, rows and columns of fixed dofs zeroed, K_dd = s,
@@ -80,7 +106,9 @@ void impose_direct(const std::vector<DirichletCondition<dim>>& conditions, const
     throw InputError("essential BC method 'direct': the boundary mesh is not the approximation's mesh");
   std::vector<double> value(static_cast<std::size_t>(sys.K.rows()), 0.0);
   std::vector<char> fixed(static_cast<std::size_t>(sys.K.rows()), 0);
-  collect_nodal_constraints(conditions, mesh, assembler.dofs(), fixed, value);
+  std::vector<int> owner;
+  collect_nodal_constraints(conditions, mesh, assembler.dofs(), fixed, value, owner);
+  keep_constrained_columns(fixed, owner, assembler.dofs().n_components(), sys);
   eliminate(fixed, value, sys);
 }
 
@@ -153,7 +181,9 @@ void impose_transformation(const std::vector<DirichletCondition<dim>>& condition
   sys.transform = std::move(T);
   std::vector<double> value(static_cast<std::size_t>(sys.K.rows()), 0.0);
   std::vector<char> fixed(static_cast<std::size_t>(sys.K.rows()), 0);
-  collect_nodal_constraints(conditions, mesh, dofs, fixed, value);
+  std::vector<int> owner;
+  collect_nodal_constraints(conditions, mesh, dofs, fixed, value, owner);
+  keep_constrained_columns(fixed, owner, dofs.n_components(), sys);
   eliminate(fixed, value, sys);
 }
 
@@ -173,16 +203,24 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
   // that constrain it: a corner on two fixed edges gets one row (the sum of both edges'
   // integrals), so G keeps full row rank.
   std::map<std::pair<Index, int>, Index> multiplier_of;
+  std::vector<int> multiplier_component;
   for (const auto& c : conditions) {
     std::vector<int> comps;
     for (int k = 0; k < dim; ++k)
       if (c.mask.on[static_cast<std::size_t>(k)]) comps.push_back(k);
     for (const Index node : mesh.boundary_nodes(c.boundary))
       for (const int k : comps)
-        if (multiplier_of.emplace(std::pair{node, k}, n_mult).second) ++n_mult;
+        if (multiplier_of.emplace(std::pair{node, k}, n_mult).second) {
+          multiplier_component.push_back(k);
+          ++n_mult;
+        }
   }
   q.assign(static_cast<std::size_t>(n_mult), 0.0);
-  for (const auto& c : conditions) {
+  auto& weights = sys.reactions.multiplier_weights;
+  weights.assign(conditions.size() * dim, {});
+  for (std::size_t ci = 0; ci < conditions.size(); ++ci) {
+    const auto& c = conditions[ci];
+    std::map<Index, double> weight_of;  // multiplier row → ∫_Γc ψ
     std::vector<int> comps;
     for (int k = 0; k < dim; ++k)
       if (c.mask.on[static_cast<std::size_t>(k)]) comps.push_back(k);
@@ -203,6 +241,7 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
           for (const int k : comps) {
             const Index row = multiplier_of.at({node, k});
             q[static_cast<std::size_t>(row)] += w * psi[m] * g[k];
+            weight_of[row] += w * psi[m];
             for (int b = 0; b < pv.n_shapes(); ++b) {
               const double v = w * psi[m] * pv.shape(b, qp);
               if (v != 0.0)
@@ -211,6 +250,10 @@ void impose_lagrange(const std::vector<DirichletCondition<dim>>& conditions, con
           }
         }
       }
+    }
+    for (const auto& [row, weight] : weight_of) {
+      const auto k = static_cast<std::size_t>(multiplier_component[static_cast<std::size_t>(row)]);
+      weights[ci * dim + k].emplace_back(row, weight);
     }
   }
   // [K Gᵀ; G 0] built column by column (CSC, rows sorted): column j < n holds K's column j,
@@ -296,6 +339,87 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
   }
 }
 
+namespace {
+
+// Σ_I (f_c − K_c u)_I per component of one weak term over its boundary scheme: the force the
+// term exerts on the body (the integrand itself is the oracle of its own reaction).
+template <int dim>
+Vec<dim> term_resultant(const QuadratureScheme<dim>& scheme, const Integrand<dim>& term,
+                        const Approximation<dim>& approx, const DofMap& dofs, const Vector& u) {
+  Vec<dim> r = Vec<dim>::Zero();
+  PointValues<dim> pv;
+  Matrix ke;
+  Vector fe, ue;
+  for (Index c = 0; c < scheme.n_cells(); ++c) {
+    scheme.reinit(c, approx, pv);
+    const int n = pv.n_shapes() * dim;
+    ke.setZero(n, n);
+    fe.setZero(n);
+    ue.resize(n);
+    for (int a = 0; a < pv.n_shapes(); ++a)
+      for (int k = 0; k < dim; ++k) ue[a * dim + k] = u[dofs.dof(pv.basis_ids()[static_cast<std::size_t>(a)], k)];
+    term.add_cell_matrix(pv, ke);
+    term.add_cell_vector(pv, fe);
+    const Vector re = fe - ke * ue;
+    for (int a = 0; a < pv.n_shapes(); ++a) r += re.template segment<dim>(a * dim);
+  }
+  return r;
+}
+
+}  // namespace
+
+template <int dim>
+std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
+                                             const BcOptions& options, ElasticModel model,
+                                             const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
+                                             const Assembler<dim>& assembler, const LinearSystem& system,
+                                             const Vector& solution, const Vector& u) {
+  std::vector<Vec<dim>> out(conditions.size(), Vec<dim>::Zero());
+  const ReactionData& r = system.reactions;
+  switch (options.method) {
+    case BcMethod::Direct:
+    case BcMethod::Transformation: {
+      const Vector x = solution.head(r.constrained_columns.rows());
+      const Vector residual = r.constrained_columns.transpose() * x - r.constrained_loads;
+      for (Index i = 0; i < residual.size(); ++i)
+        out[static_cast<std::size_t>(r.owner[static_cast<std::size_t>(i)])][r.component[static_cast<std::size_t>(i)]] +=
+            residual[i];
+      return out;
+    }
+    case BcMethod::Lagrange: {
+      const Index n_field = system.n_field_dofs;
+      for (std::size_t c = 0; c < conditions.size(); ++c)
+        for (int k = 0; k < dim; ++k)
+          for (const auto& [row, weight] : r.multiplier_weights[c * dim + static_cast<std::size_t>(k)])
+            out[c][k] -= weight * solution[n_field + row];
+      return out;
+    }
+    case BcMethod::Penalty:
+    case BcMethod::Nitsche:
+      for (std::size_t c = 0; c < conditions.size(); ++c) {
+        const DirichletCondition<dim>& dc = conditions[c];
+        FacetGauss<dim> scheme(boundary_mesh, dc.boundary, options.quadrature_degree);
+        if (options.method == BcMethod::Penalty) {
+          const PenaltyTerm<dim> term(model, options.penalty_factor * material.youngs_modulus, dc.mask, dc.value);
+          out[c] = term_resultant(scheme, term, assembler.approximation(), assembler.dofs(), u);
+        } else {
+          const NitscheTerm<dim> term(model, material, options.nitsche_factor, dc.mask, dc.value);
+          out[c] = term_resultant(scheme, term, assembler.approximation(), assembler.dofs(), u);
+        }
+      }
+      return out;
+  }
+  return out;
+}
+
+template std::vector<Vec<2>> essential_bc_reactions<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&,
+                                                       ElasticModel, const IsotropicElastic&, const Mesh<2>&,
+                                                       const Assembler<2>&, const LinearSystem&, const Vector&,
+                                                       const Vector&);
+template std::vector<Vec<3>> essential_bc_reactions<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&,
+                                                       ElasticModel, const IsotropicElastic&, const Mesh<3>&,
+                                                       const Assembler<3>&, const LinearSystem&, const Vector&,
+                                                       const Vector&);
 template std::vector<FacetGauss<2>> essential_bc_schemes<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&,
                                                             const Mesh<2>&);
 template std::vector<FacetGauss<3>> essential_bc_schemes<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&,

@@ -39,6 +39,19 @@ struct BcOptions {
   int quadrature_degree = 4;      ///< boundary rule degree for the weak methods
 };
 
+/// What the reactions need from the imposition (essential_bc_reactions): for direct and
+/// transformation, the matrix columns and loads of the constrained dofs before elimination
+/// (reaction = K_c ᵀ x − f_c there, owned by the first condition that constrains the dof); for
+/// Lagrange, ∫_Γc ψ_m of each multiplier m per condition c and component k (reaction
+/// = −Σ_m ∫ψ_m λ_m). Weak methods need nothing stored: their terms are re-integrated.
+struct ReactionData {
+  SparseMatrix constrained_columns;  ///< n × n_constrained
+  Vector constrained_loads;
+  std::vector<int> owner;                                                 ///< condition of each constrained dof
+  std::vector<int> component;                                             ///< its component
+  std::vector<std::vector<std::pair<Index, double>>> multiplier_weights;  ///< [c · dim + k]
+};
+
 /// The assembled linear system, possibly augmented by multipliers.
 struct LinearSystem {
   SparseMatrix K;
@@ -46,6 +59,7 @@ struct LinearSystem {
   bool positive_definite = true;  ///< false once multipliers are appended
   SparseMatrix transform;         ///< non-empty: field unknowns u = transform · v (solved v)
   Index n_field_dofs = 0;
+  ReactionData reactions;
 };
 
 /// Imposes the conditions on `system` (K, f assembled over the field dofs by `assembler`).
@@ -54,6 +68,20 @@ template <int dim>
 void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions, const BcOptions& options,
                           ElasticModel model, const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
                           const Assembler<dim>& assembler, LinearSystem& system);
+
+/// The support reaction of each condition: the force its boundary exerts on the body, so that
+/// Σ reactions + applied loads = 0 to solver precision for every method. `solution` is the
+/// solved vector of `system` (transformed unknowns and multipliers included), `u` the field
+/// coefficients. The variational reaction: for direct/transformation the residual of the
+/// unconstrained equations at the constrained dofs; for penalty and Nitsche −Σ_I (K_c u − f_c)_I
+/// of the condition's own term (by the partition of unity, its boundary integral); for Lagrange
+/// −∫_Γ λ. A dof on two conditions (a corner) counts for the first.
+template <int dim>
+std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
+                                             const BcOptions& options, ElasticModel model,
+                                             const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
+                                             const Assembler<dim>& assembler, const LinearSystem& system,
+                                             const Vector& solution, const Vector& u);
 
 /// The boundary schemes the weak methods will integrate over (so the pattern includes them).
 template <int dim>

@@ -53,6 +53,16 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   for (std::size_t i = 0; i < traction_schemes.size(); ++i)
     assembler.add(traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second), nullptr,
                   &sys.f);
+  if (!problem.point_loads.empty()) {
+    ShapeSet<dim> shapes;
+    for (const PointLoad<dim>& load : problem.point_loads) {
+      approximation.evaluate(load.x, {}, shapes);
+      for (int a = 0; a < shapes.size(); ++a)
+        for (int k = 0; k < dim; ++k)
+          sys.f[dofs.dof(shapes.ids[static_cast<std::size_t>(a)], k)] +=
+              shapes.values[static_cast<std::size_t>(a)] * load.force[k];
+    }
+  }
   const Vector loads = sys.f;
   impose_essential_bcs(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh, assembler, sys);
   const auto t1 = clock::now();
@@ -71,6 +81,11 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   if (sys.transform.rows() > 0) out.u = sys.transform * out.u;
   if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
   out.external_work = loads.dot(out.u);
+  const auto reactions = essential_bc_reactions(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh,
+                                                assembler, sys, x, out.u);
+  for (const Vec<dim>& r : reactions) out.reactions.emplace_back(r.data(), r.data() + dim);
+  out.load_resultant.assign(dim, 0.0);
+  for (Index i = 0; i < loads.size(); ++i) out.load_resultant[static_cast<std::size_t>(i % dim)] += loads[i];
   return out;
 }
 

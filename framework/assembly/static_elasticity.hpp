@@ -14,6 +14,13 @@
 
 namespace xefg {
 
+/// A concentrated force at a point, f_I += φ_I(x) F (axisymmetric: F is the ring's total force).
+template <int dim>
+struct PointLoad {
+  Vec<dim> x = Vec<dim>::Zero();
+  Vec<dim> force = Vec<dim>::Zero();
+};
+
 template <int dim>
 struct ElasticityProblem {
   ElasticModel model = dim == 2 ? ElasticModel::PlaneStress : ElasticModel::Solid3D;
@@ -21,6 +28,7 @@ struct ElasticityProblem {
   std::vector<DirichletCondition<dim>> dirichlet;
   std::vector<std::pair<std::string, SurfaceFunction<dim>>> tractions;  ///< boundary → t(x, n)
   VectorFunction<dim> body_force;                                       ///< empty: none
+  std::vector<PointLoad<dim>> point_loads;
 };
 
 struct SolverOptions {
@@ -43,6 +51,10 @@ struct ElasticitySolution {
   double solve_seconds = 0.0;
   double external_work = 0.0;          ///< fᵀu of the loads (before BC modification)
   double integration_residual = -1.0;  ///< integration-constraint residual (−1: not checked)
+  /// Support reaction of each Dirichlet condition (dim entries; essential_bc_reactions) and
+  /// the resultant of the applied loads, Σ_I f_I per component: they balance to solver precision.
+  std::vector<std::vector<double>> reactions;
+  std::vector<double> load_resultant;
   SolveReport report;
 };
 

@@ -1,7 +1,9 @@
 #include "framework/io/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -234,8 +236,19 @@ class Validator {
 
   std::optional<std::string> string(const ParamSpec& spec, const toml::node& node, const std::string& key_path) {
     const auto* s = node.as_string();
+    if (s == nullptr && spec.expression && (node.is_integer() || node.is_floating_point())) {
+      const double x =
+          node.is_integer() ? static_cast<double>(node.as_integer()->get()) : node.as_floating_point()->get();
+      if (!std::isfinite(x)) {
+        report(locate(node.source(), key_path), "key '" + key_path + "' must be finite, got " + format_value(x));
+        return std::nullopt;
+      }
+      std::array<char, 32> buffer{};
+      const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+      return std::string(buffer.data(), end.ptr);
+    }
     if (s == nullptr) {
-      type_error(node, key_path, "a string");
+      type_error(node, key_path, spec.expression ? "a number or an expression string" : "a string");
       return std::nullopt;
     }
     const std::string& value = s->get();

@@ -190,6 +190,14 @@ ParamBuilder& ParamBuilder::min_length(std::size_t lo) {
   return *this;
 }
 
+ParamBuilder& ParamBuilder::expression() {
+  ParamSpec& s = mutable_spec();
+  if (s.type != ParamType::String && s.type != ParamType::StringList)
+    throw Error("schema: expression on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
+  s.expression = true;
+  return *this;
+}
+
 ParamBuilder& ParamBuilder::optional() {
   ParamSpec& s = mutable_spec();
   s.required = false;
@@ -418,6 +426,7 @@ std::string Schema::describe(int indent) const {
         out << (s.required ? ", required" : ", optional");
       if (s.min || s.max) out << ", range " << format_range(s);
       if (!s.choices.empty()) out << ", one of " << join_names(s.choices);
+      if (s.expression) out << ", number or expression of x, y, z";
       if (s.min_length || s.max_length) out << ", " << format_length(s);
       if (!s.units.empty()) out << ", units " << s.units;
       out << "): " << s.description << '\n';

@@ -50,7 +50,8 @@ struct ParamSpec {
   bool min_exclusive = false;
   bool max_exclusive = false;
   std::vector<std::string> choices;
-  bool required = false;  // absent → error (otherwise absent → default, or not present)
+  bool expression = false;  // String/StringList holding expressions: a number is accepted too
+  bool required = false;    // absent → error (otherwise absent → default, or not present)
   std::optional<std::size_t> min_length;
   std::optional<std::size_t> max_length;
 
@@ -85,6 +86,9 @@ class ParamBuilder {
   ParamBuilder& positive() { return greater_than(0.0); }
   ParamBuilder& non_negative() { return at_least(0.0); }
   ParamBuilder& choices(std::vector<std::string> allowed);
+  /// String or string-list keys that hold expressions (io/expression.hpp): a TOML number is
+  /// accepted as well and kept in its shortest exact decimal form.
+  ParamBuilder& expression();
   ParamBuilder& length(std::size_t n);  // lists: exactly n elements; table arrays: n tables
   ParamBuilder& length_range(std::size_t lo, std::size_t hi);
   ParamBuilder& min_length(std::size_t lo);

@@ -1,6 +1,7 @@
 // An unstructured Lagrange mesh of one cell type in dim space dimensions: node coordinates,
 // flat cell connectivity (VTK node order, see cell_type.hpp), named boundary groups made of
-// (cell, local face) pairs, and named node sets. Invariants: every connectivity entry is a
+// (cell, local face) pairs, named regions (cell lists, e.g. Gmsh physical surfaces) and named
+// node sets. Invariants: every connectivity entry is a
 // valid node index; every boundary facet names an existing cell and a face < n_faces.
 #pragma once
 
@@ -27,6 +28,7 @@ struct Mesh {
   std::vector<Index> connectivity;  ///< n_cells() * nodes_per_cell() entries
   std::map<std::string, std::vector<BoundaryFacet>> boundaries;
   std::map<std::string, std::vector<Index>> node_sets;
+  std::map<std::string, std::vector<Index>> regions;  ///< name → cells (empty: one unnamed region)
 
   [[nodiscard]] int nodes_per_cell() const { return cell_info(cell_type).n_nodes; }
   [[nodiscard]] Index n_nodes() const { return static_cast<Index>(nodes.size()); }

@@ -1,0 +1,291 @@
+//                          xefg app: solid
+// Sample runs:  xefg run apps/solid/bracket-t6.toml --out out/bracket-t6
+//               xefg run apps/solid/bracket-efg.toml --out out/bracket-efg
+//               xefg run apps/solid/bracket-gmsh.toml --out out/bracket-gmsh
+//               xefg run apps/solid/block-hole-3d.toml --out out/block
+//               xefg run apps/solid/cantilever.toml --out out/cantilever-solid
+// Description:  Any linear elastic solid a scene describes, with every method: geometry (box,
+//               polygon with arcs, Gmsh file), model, material, displacement / symmetry
+//               conditions, tractions, pressures, point loads and body forces on named
+//               boundaries, values as expressions of x, y, z. Reports the reaction on every
+//               supported boundary, the strain energy, probes and, when the scene gives an
+//               exact solution as expressions, the L2 and energy errors.
+#include <array>
+
+#include "apps/register_apps.hpp"
+#include "apps/scene_sections.hpp"
+#include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
+#include "framework/core/timer.hpp"
+#include "framework/geometry/scene_geometry.hpp"
+#include "framework/io/expression.hpp"
+#include "framework/run/elastic_run.hpp"
+
+namespace xefg::apps {
+namespace {
+
+constexpr std::array<const char*, 3> component_keys{"x", "y", "z"};
+
+Schema solid_schema(const Registries& r) {
+  Schema s("a linear elastic solid described by the scene (geometry, BCs and loads by name)");
+  s.add_string("model", "plane_stress", "elastic model")
+      .choices({"plane_stress", "plane_strain", "axisymmetric", "3d"});
+  add_geometry_section(s);
+  s.add_section("material", material_schema(2.1e11, 0.3), "material");
+  add_method_section(s, r, "fem-t6");
+  Schema displacement("imposed displacement on a named boundary; the components given are constrained");
+  displacement.required_string("boundary", "boundary name");
+  for (const char* k : component_keys)
+    displacement.optional_string(k, std::string("u_") + k + " (number or expression of x, y, z) [m]").expression();
+  s.add_table_array("displacement", displacement, "displacement conditions");
+  Schema symmetry("symmetry plane: the normal displacement is zero (the boundary must be axis-aligned)");
+  symmetry.required_string("boundary", "boundary name");
+  s.add_table_array("symmetry", symmetry, "symmetry conditions");
+  Schema traction("traction vector on a named boundary");
+  traction.required_string("boundary", "boundary name");
+  traction.required_string_list("t", "traction components (numbers or expressions) [Pa]")
+      .length_range(2, 3)
+      .expression();
+  s.add_table_array("traction", traction, "tractions");
+  Schema pressure("normal pressure on a named boundary (positive pushes into the body: t = -p n)");
+  pressure.required_string("boundary", "boundary name");
+  pressure.required_string("p", "pressure (number or expression) [Pa]").expression();
+  s.add_table_array("pressure", pressure, "pressures");
+  Schema point_load("concentrated force at a point (axisymmetric: the ring's total force)");
+  point_load.optional_list("at", "the point", "m").length_range(2, 3);
+  point_load.add_string("point", "", "or a named point (a node set of one node)");
+  point_load.required_list("force", "force components", "N").length_range(2, 3);
+  s.add_table_array("point_load", point_load, "point loads");
+  Schema body("body force per unit volume b + density * gravity");
+  body.add_string_list("b", {}, "force density components (numbers or expressions) [N/m^3]").expression();
+  body.add_double("density", 0.0, "mass density", "kg/m^3").non_negative();
+  body.add_list("gravity", {}, "gravitational acceleration", "m/s^2");
+  s.add_section("body_force", body, "body force");
+  Schema exact("exact solution, for error norms");
+  exact.required_string_list("displacement", "exact u components (expressions)").length_range(2, 3).expression();
+  exact
+      .optional_string_list("gradient",
+                            "exact du_i/dx_j, row-major (dim*dim expressions); absent: 4th-order central differences")
+      .length_range(4, 9)
+      .expression();
+  s.add_section("exact", exact, "exact solution").optional();
+  Schema probe("a point where u and the stress are reported");
+  probe.required_string("name", "probe name");
+  probe.required_list("at", "the point", "m").length_range(2, 3);
+  s.add_table_array("probe", probe, "probes");
+  add_run_sections(s, r);
+  return s;
+}
+
+template <int dim>
+Vec<dim> vec_of(const Parameters& p, const std::string& key) {
+  const auto& v = p.get_list(key);
+  if (v.size() != static_cast<std::size_t>(dim))
+    p.fail(key, "needs " + std::to_string(dim) + " entries for this " + std::to_string(dim) + "D model");
+  Vec<dim> out;
+  for (int k = 0; k < dim; ++k) out[k] = v[static_cast<std::size_t>(k)];
+  return out;
+}
+
+Expression expression_of(const Parameters& p, const std::string& key) {
+  return {p.get_string(key), p.where(key) + ": key '" + p.key_path(key) + "'"};
+}
+
+template <int dim>
+VectorExpression<dim> vector_expression(const Parameters& p, const std::string& key, std::size_t offset = 0,
+                                        std::size_t n = dim) {
+  const auto& v = p.get_string_list(key);
+  if (v.size() != n) p.fail(key, "needs " + std::to_string(n) + " entries for this " + std::to_string(dim) + "D model");
+  VectorExpression<dim> e;
+  for (int k = 0; k < dim; ++k) {
+    const std::size_t i = offset + static_cast<std::size_t>(k);
+    e.components.emplace_back(v[i], p.where(key) + ": key '" + p.key_path(key) + "[" + std::to_string(i) + "]'");
+  }
+  return e;
+}
+
+// A boundary name the mesh knows, or an InputError at the key with the nearest known name.
+template <int dim>
+const std::string& known_boundary(const Parameters& p, const Mesh<dim>& mesh) {
+  const std::string& name = p.get_string("boundary");
+  if (mesh.boundaries.count(name) == 0) {
+    std::vector<std::string> known;
+    for (const auto& [n, f] : mesh.boundaries) known.push_back(n);
+    p.fail("boundary", unknown_name_message("boundary", name, known));
+  }
+  return name;
+}
+
+// The axis of a boundary's normal, if every facet normal is (within 1e-8) that axis.
+template <int dim>
+int normal_axis(const Parameters& p, const Mesh<dim>& mesh, const std::string& name) {
+  const FacetGauss<dim> scheme(mesh, name, 1);
+  std::vector<QuadraturePoint<dim>> points;
+  int axis = -1;
+  for (Index f = 0; f < scheme.n_cells(); ++f) {
+    scheme.cell_points(f, points);
+    for (const auto& q : points) {
+      int a = 0;
+      q.normal.cwiseAbs().maxCoeff(&a);
+      if (std::abs(std::abs(q.normal[a]) - 1.0) > 1e-8 || (axis >= 0 && a != axis))
+        p.fail("boundary", "symmetry needs an axis-aligned boundary, but '" + name +
+                               "' is not (use [[displacement]] on the normal component of an axis-aligned edge)");
+      axis = a;
+    }
+  }
+  return axis;
+}
+
+template <int dim>
+ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, ElasticModel model) {
+  ElasticityProblem<dim> problem;
+  problem.model = model;
+  problem.material = read_material(p.section("material"));
+  for (const Parameters& d : p.table_array("displacement")) {
+    DirichletCondition<dim> c;
+    c.boundary = known_boundary(d, mesh);
+    VectorExpression<dim> g;
+    bool any = false;
+    for (int k = 0; k < dim; ++k) {
+      const char* key = component_keys[static_cast<std::size_t>(k)];
+      c.mask.on[static_cast<std::size_t>(k)] = d.has(key);
+      g.components.push_back(d.has(key) ? expression_of(d, key) : Expression(0.0));
+      any = any || d.has(key);
+    }
+    for (int k = dim; k < 3; ++k)
+      if (d.has(component_keys[static_cast<std::size_t>(k)]))
+        d.fail(component_keys[static_cast<std::size_t>(k)],
+               "a " + std::to_string(dim) + "D model has no such component");
+    if (!any) d.fail("boundary", "constrains no component; give x, y (and z in 3D)");
+    c.value = [g = std::move(g)](const Vec<dim>& x) { return g.at(x); };
+    problem.dirichlet.push_back(std::move(c));
+  }
+  for (const Parameters& s : p.table_array("symmetry")) {
+    DirichletCondition<dim> c;
+    c.boundary = known_boundary(s, mesh);
+    c.mask.on.fill(false);
+    c.mask.on[static_cast<std::size_t>(normal_axis(s, mesh, c.boundary))] = true;
+    problem.dirichlet.push_back(std::move(c));
+  }
+  for (const Parameters& t : p.table_array("traction")) {
+    const std::string& name = known_boundary(t, mesh);
+    problem.tractions.emplace_back(
+        name, [g = vector_expression<dim>(t, "t")](const Vec<dim>& x, const Vec<dim>&) { return g.at(x); });
+  }
+  for (const Parameters& q : p.table_array("pressure")) {
+    const std::string& name = known_boundary(q, mesh);
+    problem.tractions.emplace_back(name, [e = expression_of(q, "p")](const Vec<dim>& x, const Vec<dim>& n) {
+      return Vec<dim>(-e.at<dim>(x) * n);
+    });
+  }
+  for (const Parameters& l : p.table_array("point_load")) {
+    PointLoad<dim> load;
+    load.force = vec_of<dim>(l, "force");
+    const std::string& point = l.get_string("point");
+    if (l.has("at") == !point.empty()) l.fail("at", "give either `at` or `point` (one of them)");
+    if (l.has("at")) {
+      load.x = vec_of<dim>(l, "at");
+    } else {
+      const auto it = mesh.node_sets.find(point);
+      if (it == mesh.node_sets.end() || it->second.size() != 1) {
+        std::vector<std::string> single;
+        for (const auto& [n, nodes] : mesh.node_sets)
+          if (nodes.size() == 1) single.push_back(n);
+        l.fail("point", it == mesh.node_sets.end()
+                            ? unknown_name_message("named point", point, single)
+                            : "'" + point + "' names " + std::to_string(it->second.size()) + " nodes, not one point");
+      }
+      load.x = mesh.nodes[static_cast<std::size_t>(it->second.front())];
+    }
+    problem.point_loads.push_back(load);
+  }
+  const Parameters& body = p.section("body_force");
+  const bool has_b = !body.get_string_list("b").empty();
+  const bool has_gravity = !body.get_list("gravity").empty() && body.get_double("density") > 0.0;
+  if (has_b || has_gravity) {
+    const VectorExpression<dim> b = has_b ? vector_expression<dim>(body, "b") : VectorExpression<dim>{};
+    const Vec<dim> rho_g =
+        has_gravity ? Vec<dim>(body.get_double("density") * vec_of<dim>(body, "gravity")) : Vec<dim>(Vec<dim>::Zero());
+    problem.body_force = [b, rho_g, has_b](const Vec<dim>& x) {
+      return Vec<dim>((has_b ? b.at(x) : Vec<dim>::Zero()) + rho_g);
+    };
+  }
+  return problem;
+}
+
+// u from expressions; ∇u from expressions or from 4th-order central differences of u
+// (f' = (f(x−2h) − 8f(x−h) + 8f(x+h) − f(x+2h)) / 12h, exact for cubics; h = 1e-3 (1 + |x|)).
+template <int dim>
+ExactSolution<dim> read_exact(const Parameters& e) {
+  ExactSolution<dim> exact;
+  const auto u = vector_expression<dim>(e, "displacement");
+  exact.displacement = [u](const Vec<dim>& x) { return u.at(x); };
+  if (e.has("gradient")) {
+    std::vector<VectorExpression<dim>> rows;
+    for (int i = 0; i < dim; ++i)
+      rows.push_back(vector_expression<dim>(e, "gradient", static_cast<std::size_t>(i * dim), dim * dim));
+    exact.gradient = [rows](const Vec<dim>& x) {
+      Mat<dim> g;
+      for (int i = 0; i < dim; ++i) g.row(i) = rows[static_cast<std::size_t>(i)].at(x).transpose();
+      return g;
+    };
+  } else {
+    exact.gradient = [u](const Vec<dim>& x) {
+      Mat<dim> g;
+      const double h = 1e-3 * (1.0 + x.norm());
+      for (int j = 0; j < dim; ++j) {
+        const Vec<dim> e = Vec<dim>::Unit(j) * h;
+        g.col(j) = (u.at(x - 2 * e) - 8.0 * u.at(x - e) + 8.0 * u.at(x + e) - u.at(x + 2 * e)) / (12.0 * h);
+      }
+      return g;
+    };
+  }
+  return exact;
+}
+
+template <int dim>
+nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunContext& context, ElasticModel model) {
+  Stopwatch clock;
+  const Parameters& method_section = p.section("method");
+  ElasticRunSpec<dim> spec;
+  spec.method = r.methods.get(method_section.selected()).factory(method_section);
+  const Mesh<dim> mesh =
+      scene_mesh<dim>(p.section("geometry"), spec.method, context.scene_file.parent_path(), context.show_progress);
+  spec.mesh_seconds = clock.lap();
+  spec.problem = read_problem<dim>(p, mesh, model);
+  spec.bc = read_bc(p.section("bc"));
+  spec.solver.solver = p.section("solver").get_string("type");
+  spec.solver.n_threads = static_cast<int>(p.section("solver").get_int("threads"));
+  if (p.has("exact")) spec.exact = read_exact<dim>(p.section("exact"));
+  spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
+  for (const Parameters& q : p.table_array("probe"))
+    spec.probes.emplace_back(q.get_string("name"), vec_of<dim>(q, "at"));
+  if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "solid.vtu";
+  const ElasticRun<dim> run(mesh, std::move(spec));
+  nlohmann::json summary = run.summary();
+  summary["geometry"] = p.section("geometry").selected();
+  summary["boundaries"] = [&] {
+    std::vector<std::string> names;
+    for (const auto& [n, f] : mesh.boundaries) names.push_back(n);
+    return names;
+  }();
+  summary["regions"] = [&] {
+    std::vector<std::string> names;
+    for (const auto& [n, c] : mesh.regions) names.push_back(n);
+    return names;
+  }();
+  summary["timings"]["mesh_s"] = run.spec().mesh_seconds;
+  return summary;
+}
+
+}  // namespace
+
+void register_solid(Registries& r) {
+  r.apps.add("solid", "any linear elastic solid from the scene: geometry, BCs and loads by name", solid_schema(r),
+             [&r](const Parameters& p, const RunContext& c) {
+               const ElasticModel model = parse_elastic_model(p.get_string("model"));
+               return model == ElasticModel::Solid3D ? run_solid<3>(r, p, c, model) : run_solid<2>(r, p, c, model);
+             });
+}
+
+}  // namespace xefg::apps

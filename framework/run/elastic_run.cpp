@@ -1,0 +1,173 @@
+#include "framework/run/elastic_run.hpp"
+
+#include <cmath>
+
+#include "framework/core/error.hpp"
+#include "framework/core/timer.hpp"
+#include "framework/io/field_output.hpp"
+
+namespace xefg {
+
+template <int dim>
+std::unique_ptr<QuadratureScheme<dim>> domain_scheme(const MethodInfo& method, const Mesh<dim>& mesh) {
+  if constexpr (dim == 2) {
+    if (method.make_scheme_2d) return method.make_scheme_2d(mesh);
+  }
+  return std::make_unique<MeshGauss<dim>>(MeshGauss<dim>::with_points_per_direction(mesh, method.gauss_points));
+}
+
+namespace {
+
+template <int dim>
+std::unique_ptr<Approximation<dim>> make_approximation(const MethodInfo& method, const Mesh<dim>& mesh) {
+  if constexpr (dim == 2) {
+    if (!method.make_2d) throw InputError("method '" + method.name + "' has no 2D form");
+    return method.make_2d(mesh);
+  } else {
+    if (!method.make_3d) throw InputError("method '" + method.name + "' has no 3D form");
+    return method.make_3d(mesh);
+  }
+}
+
+template <int dim>
+nlohmann::json vec_json(const Vec<dim>& v) {
+  return std::vector<double>(v.data(), v.data() + dim);
+}
+
+// Region id per cell (index in the sorted region names, −1 outside every region) and boundary
+// id per node (index of the first boundary group holding it, −1 inside), for ParaView.
+template <int dim>
+void add_ids(const Mesh<dim>& mesh, VtkGrid& grid) {
+  VtkDataArray region{"region", 1, std::vector<double>(static_cast<std::size_t>(mesh.n_cells()), -1.0)};
+  int id = 0;
+  for (const auto& [name, cells] : mesh.regions) {
+    for (const Index c : cells) region.values[static_cast<std::size_t>(c)] = id;
+    ++id;
+  }
+  VtkDataArray boundary{"boundary", 1, std::vector<double>(static_cast<std::size_t>(mesh.n_nodes()), -1.0)};
+  id = 0;
+  for (const auto& [name, facets] : mesh.boundaries) {
+    for (const Index n : mesh.boundary_nodes(name))
+      if (boundary.values[static_cast<std::size_t>(n)] < 0.0) boundary.values[static_cast<std::size_t>(n)] = id;
+    ++id;
+  }
+  grid.cell_data.push_back(std::move(region));
+  grid.point_data.push_back(std::move(boundary));
+}
+
+}  // namespace
+
+template <int dim>
+ElasticRun<dim>::ElasticRun(const Mesh<dim>& mesh, ElasticRunSpec<dim> spec) : mesh_(mesh), spec_(std::move(spec)) {
+  Stopwatch total, phase;
+  approximation_ = make_approximation<dim>(spec_.method, mesh_);
+  dofs_ = std::make_unique<DofMap>(approximation_->n_basis(), dim);
+  domain_ = domain_scheme<dim>(spec_.method, mesh_);
+  setup_s_ = phase.lap() + spec_.mesh_seconds;
+  solution_ = solve_elasticity<dim>(*approximation_, mesh_, *domain_, *dofs_, spec_.problem, spec_.bc, spec_.solver);
+  phase.lap();
+  field_ = std::make_unique<Field<dim>>(*approximation_, *dofs_, solution_.u);
+  const MeshGauss<dim> error_scheme(mesh_, spec_.error_degree);
+  const ElasticityProblem<dim>& p = spec_.problem;
+  if (spec_.exact) {
+    errors_ = elasticity_errors<dim>(*field_, error_scheme, p.model, p.material, *spec_.exact);
+  } else {
+    ExactSolution<dim> zero{[](const Vec<dim>&) { return Vec<dim>::Zero(); },
+                            [](const Vec<dim>&) { return Mat<dim>::Zero(); }};
+    const ErrorNorms e = elasticity_errors<dim>(*field_, error_scheme, p.model, p.material, zero);
+    errors_.strain_energy = e.strain_energy;
+  }
+  if (!spec_.vtu.empty()) {
+    VtkGrid grid =
+        elasticity_grid<dim>(mesh_, *field_, p.model, p.material, &error_scheme, spec_.exact ? &*spec_.exact : nullptr);
+    add_ids(mesh_, grid);
+    write_vtu(spec_.vtu, grid);
+  }
+  post_s_ = phase.lap();
+  total_s_ = total.elapsed() + spec_.mesh_seconds;
+}
+
+template <int dim>
+VoigtVector ElasticRun<dim>::stress(const Vec<dim>& x) const {
+  Vec<dim> u;
+  Mat<dim> g;
+  field_->evaluate_at(x, {}, u, g);
+  return spec_.problem.material.stiffness(spec_.problem.model) * voigt_strain<dim>(spec_.problem.model, u, g, x);
+}
+
+template <int dim>
+nlohmann::json ElasticRun<dim>::summary() const {
+  const ElasticitySolution& s = solution_;
+  nlohmann::json reactions = nlohmann::json::object();
+  std::vector<double> total(dim, 0.0);
+  for (std::size_t c = 0; c < s.reactions.size(); ++c) {
+    const std::string& name = spec_.problem.dirichlet[c].boundary;
+    if (!reactions.contains(name)) reactions[name] = std::vector<double>(dim, 0.0);
+    for (int k = 0; k < dim; ++k) {
+      reactions[name][static_cast<std::size_t>(k)] =
+          reactions[name][static_cast<std::size_t>(k)].get<double>() + s.reactions[c][static_cast<std::size_t>(k)];
+      total[static_cast<std::size_t>(k)] += s.reactions[c][static_cast<std::size_t>(k)];
+    }
+  }
+  // |Σ R + F| / |F|: 0 to solver precision when the supports carry the loads.
+  double imbalance = 0.0, load = 0.0;
+  for (int k = 0; k < dim; ++k) {
+    const double f = s.load_resultant[static_cast<std::size_t>(k)];
+    imbalance += std::pow(total[static_cast<std::size_t>(k)] + f, 2);
+    load += f * f;
+  }
+  nlohmann::json probes = nlohmann::json::object();
+  for (const auto& [name, x] : spec_.probes) {
+    probes[name] = {{"x", vec_json<dim>(x)}, {"displacement", vec_json<dim>(field_->value(x))}};
+    const VoigtVector sigma = stress(x);
+    probes[name]["stress"] = std::vector<double>(sigma.data(), sigma.data() + sigma.size());
+  }
+  const ElasticityProblem<dim>& p = spec_.problem;
+  nlohmann::json j = {
+      {"method", spec_.method.name},
+      {"method_options", spec_.method.options},
+      {"model", to_string(p.model)},
+      {"bc_method", to_string(spec_.bc.method)},
+      {"solver", s.report.solver},
+      {"nodes", mesh_.n_nodes()},
+      {"cells", mesh_.n_cells()},
+      {"cell_type", std::string(cell_info(mesh_.cell_type).name)},
+      {"dofs", s.n_dofs},
+      {"nnz", s.nnz},
+      {"strain_energy", errors_.strain_energy},
+      {"external_work_half", 0.5 * s.external_work},
+      {"integration", domain_->name()},
+      {"integration_cells", domain_->n_cells()},
+      {"integration_residual", s.integration_residual},
+      {"reactions", reactions},
+      {"load_resultant", s.load_resultant},
+      {"reaction_imbalance", load > 0.0 ? std::sqrt(imbalance / load) : std::sqrt(imbalance)},
+      {"reaction_imbalance_kind", load > 0.0 ? "relative to |load|" : "absolute (no applied load)"},
+      {"probes", probes},
+      {"solve_report",
+       {{"relative_residual", s.report.relative_residual},
+        {"rcond_estimate", s.report.rcond_estimate},
+        {"factor_s", s.report.factor_seconds}}},
+      {"timings",
+       {{"setup_s", setup_s_},
+        {"assembly_s", s.assembly_seconds},
+        {"solve_s", s.solve_seconds},
+        {"compute_s", setup_s_ + s.assembly_seconds + s.solve_seconds},
+        {"post_s", post_s_},
+        {"total_s", total_s_}}},
+      {"peak_rss_mb", peak_rss_mb()},
+  };
+  if (spec_.exact)
+    j["errors"] = {{"l2_rel", errors_.l2_rel},
+                   {"energy_rel", errors_.energy_rel},
+                   {"l2_abs", errors_.l2_abs},
+                   {"energy_abs", errors_.energy_abs}};
+  return j;
+}
+
+template std::unique_ptr<QuadratureScheme<2>> domain_scheme<2>(const MethodInfo&, const Mesh<2>&);
+template std::unique_ptr<QuadratureScheme<3>> domain_scheme<3>(const MethodInfo&, const Mesh<3>&);
+template class ElasticRun<2>;
+template class ElasticRun<3>;
+
+}  // namespace xefg
