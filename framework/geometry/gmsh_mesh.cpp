@@ -1,15 +1,23 @@
 // Gmsh keeps global state (one current model), so every use is serialised by a mutex and runs
-// between gmsh::initialize and gmsh::finalize. Gmsh 4.8 reports most failures through its
-// logger rather than by throwing, so each step checks the logger's last error too.
+// between gmsh::initialize and gmsh::finalize. Meshing runs in a child process that writes a
+// .msh file, which this process then reads: Gmsh 4.8 throws from inside its OpenMP regions on
+// bad geometry (which terminates the process) and can crash on some inputs, and neither may
+// take the run down. Gmsh reports most other failures through its logger, so each step checks
+// the logger's last error too.
 #include "framework/geometry/gmsh_mesh.hpp"
 
 #include <gmsh.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <set>
+#include <sstream>
 
 #include "framework/core/error.hpp"
 #include "framework/mesh/reference_element.hpp"
@@ -158,11 +166,21 @@ void generate(const GmshOptions& o, CellType wanted) {
   const int order = cell_info(wanted).order;
   const bool quads = wanted == CellType::Q4 || wanted == CellType::Q9;
   if (quads) {
+    // Frontal-Delaunay triangles recombined by Blossom (Gmsh 4.8's Frontal-Delaunay for quads,
+    // algorithm 8, crashes in its cross-field octree on simple planar faces).
+    gmsh::option::setNumber("Mesh.Algorithm", 6);
     gmsh::option::setNumber("Mesh.RecombineAll", 1);
-    gmsh::option::setNumber("Mesh.Algorithm", 8);  // Frontal-Delaunay for quads
+    gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);
   }
   if (order == 2) gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 0);
   checked(o.file, "mesh it", [&] { gmsh::model::mesh::generate(dim); });
+  if (quads && element_types(2) != std::set<int>{3}) {
+    // Blossom left triangles: the full-quad variant (every cell split into quads, half the size).
+    gmsh::model::mesh::clear();
+    if (o.size > 0.0) gmsh::option::setNumber("Mesh.MeshSizeMax", 2.0 * o.size);
+    gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 3);
+    checked(o.file, "mesh it with quadrangles", [&] { gmsh::model::mesh::generate(2); });
+  }
   if constexpr (dim == 3) {
     // Volumes that the file does not mesh with hexahedra: Gmsh's all-hex subdivision of the
     // tetrahedral mesh (each tetrahedron into four hexahedra), at twice the size so the hex
@@ -178,6 +196,61 @@ void generate(const GmshOptions& o, CellType wanted) {
   if (order == 2) checked(o.file, "raise the mesh to order 2", [&] { gmsh::model::mesh::setOrder(2); });
 }
 
+// Gmsh's error lines from a child's log ("Error   : ..."), or its last lines.
+std::string log_errors(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  std::string line, errors, last;
+  while (std::getline(in, line)) {
+    if (line.find("Error") != std::string::npos) errors += (errors.empty() ? "" : "; ") + line;
+    last = line;
+  }
+  return errors.empty() ? last : errors;
+}
+
+// Meshes the geometry file into `msh` in a child process (see the top of this file).
+template <int dim>
+void mesh_in_child(const GmshOptions& o, CellType wanted, const std::filesystem::path& msh,
+                   const std::filesystem::path& log) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) throw Error("gmsh: fork failed");
+  if (pid == 0) {
+    int code = 0;
+    if (std::FILE* f = std::fopen(log.c_str(), "w")) {
+      dup2(fileno(f), STDOUT_FILENO);
+      dup2(fileno(f), STDERR_FILENO);
+    }
+    try {
+      const GmshSession session(true);
+      if (o.size > 0.0) gmsh::option::setNumber("Mesh.MeshSizeMax", o.size);
+      checked(o.file, "read it", [&] { gmsh::open(o.file.string()); });
+      if (gmsh::model::getDimension() < dim)
+        throw InputError("the geometry is " + std::to_string(gmsh::model::getDimension()) +
+                         "-dimensional; the scene's model needs " + std::to_string(dim) + "D");
+      generate<dim>(o, wanted);
+      checked(o.file, "write the mesh", [&] { gmsh::write(msh.string()); });
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "Error   : %s\n", e.what());
+      code = 2;
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    _exit(code);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (o.verbose) {
+    std::ifstream in(log);
+    std::cerr << in.rdbuf();
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::exists(msh)) return;
+  std::string why = log_errors(log);
+  if (WIFSIGNALED(status))
+    why += (why.empty() ? "" : "; ") + std::string("Gmsh crashed (signal ") + std::to_string(WTERMSIG(status)) + ")";
+  throw InputError(o.file.string() + ": gmsh could not mesh it: " + why);
+}
+
 }  // namespace
 
 template <int dim>
@@ -185,18 +258,23 @@ Mesh<dim> gmsh_mesh(const GmshOptions& o, CellType wanted) {
   if (!std::filesystem::is_regular_file(o.file))
     throw InputError(o.file.string() + ": no such file (geometry.file; relative paths are relative to the scene)");
   const std::lock_guard lock(gmsh_mutex);
-  const GmshSession session(o.verbose);
-  if (!is_mesh_file(o.file) && o.size > 0.0) {
-    gmsh::option::setNumber("Mesh.MeshSizeMax", o.size);
-  }
-  checked(o.file, "read it", [&] { gmsh::open(o.file.string()); });
+  std::filesystem::path msh = o.file;
+  const auto scratch =
+      std::filesystem::temp_directory_path() / ("xefg-gmsh-" + std::to_string(getpid()) + "-" + o.file.stem().string());
+  struct Cleanup {
+    std::filesystem::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } cleanup{scratch};
   if (!is_mesh_file(o.file)) {
-    if (gmsh::model::getDimension() < dim)
-      throw InputError(o.file.string() + ": the geometry is " + std::to_string(gmsh::model::getDimension()) +
-                       "-dimensional; the scene's model needs " + std::to_string(dim) + "D");
-    generate<dim>(o, wanted);
+    std::filesystem::create_directories(scratch);
+    msh = scratch / "mesh.msh";
+    mesh_in_child<dim>(o, wanted, msh, scratch / "gmsh.log");
   }
-
+  const GmshSession session(o.verbose);
+  checked(o.file, "read it", [&] { gmsh::open(msh.string()); });
   // Cells: every element of dimension dim, by entity (for the regions).
   const std::set<int> types = element_types(dim);
   int code = -1;

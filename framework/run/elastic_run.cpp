@@ -109,9 +109,11 @@ nlohmann::json ElasticRun<dim>::summary() const {
       total[static_cast<std::size_t>(k)] += s.reactions[c][static_cast<std::size_t>(k)];
     }
   }
-  // |Σ R + F| / |F|: 0 to solver precision when the supports carry the loads.
+  // |Σ R + F| / |F|: 0 to solver precision when the supports carry the loads. Axisymmetric:
+  // the axial component only (radial ring forces balance around the ring, not at supports).
   double imbalance = 0.0, load = 0.0;
-  for (int k = 0; k < dim; ++k) {
+  const int first = spec_.problem.model == ElasticModel::Axisymmetric ? 1 : 0;
+  for (int k = first; k < dim; ++k) {
     const double f = s.load_resultant[static_cast<std::size_t>(k)];
     imbalance += std::pow(total[static_cast<std::size_t>(k)] + f, 2);
     load += f * f;

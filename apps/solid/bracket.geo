@@ -1,0 +1,42 @@
+// The L-shaped bracket of bracket-t6.toml as a Gmsh geometry: same edges, same names (physical
+// curves), same hole. The mesh size comes from the scene (geometry.size) and from lc_fillet.
+lc = 0.1;
+lc_fillet = 0.02;
+Point(1) = {0, 0, 0, lc};
+Point(2) = {2, 0, 0, lc};
+Point(3) = {2, 1, 0, lc};
+Point(4) = {1.25, 1, 0, lc_fillet};
+Point(5) = {1.25, 1.25, 0, lc};   // fillet centre
+Point(6) = {1, 1.25, 0, lc_fillet};
+Point(7) = {1, 2, 0, lc};
+Point(8) = {0, 2, 0, lc};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Circle(4) = {4, 5, 6};
+Line(5) = {6, 7};
+Line(6) = {7, 8};
+Line(7) = {8, 1};
+// the bolt hole: four quarter arcs (Gmsh arcs are shorter than half a circle)
+Point(10) = {0.5, 0.5, 0, lc};
+Point(11) = {0.7, 0.5, 0, lc};
+Point(12) = {0.5, 0.7, 0, lc};
+Point(13) = {0.3, 0.5, 0, lc};
+Point(14) = {0.5, 0.3, 0, lc};
+Circle(11) = {11, 10, 12};
+Circle(12) = {12, 10, 13};
+Circle(13) = {13, 10, 14};
+Circle(14) = {14, 10, 11};
+Curve Loop(1) = {1, 2, 3, 4, 5, 6, 7};
+Curve Loop(2) = {11, 12, 13, 14};
+Plane Surface(1) = {1, 2};
+Physical Curve("bottom") = {1};
+Physical Curve("load") = {2};
+Physical Curve("top") = {3};
+Physical Curve("fillet") = {4};
+Physical Curve("inner") = {5};
+Physical Curve("fixed") = {6};
+Physical Curve("left") = {7};
+Physical Curve("hole") = {11, 12, 13, 14};
+Physical Surface("steel") = {1};
+Physical Point("corner") = {3};

@@ -1,0 +1,181 @@
+// The general `solid` app driven by scenes alone: a new part (an L-shaped bracket with a fillet
+// and a hole) as a polygon and as a Gmsh file, a 3D Gmsh block, the cantilever and thick
+// cylinder written as solid scenes, a patch test through expressions, and bad input. The
+// oracles: the equilibrium of reactions and loads (for every BC method), the dedicated apps'
+// errors (their exact solutions in C++ against the scenes' expressions), a linear field, and
+// the convergence of two different meshings of one part to one strain energy.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "apps/register_apps.hpp"
+#include "framework/core/error.hpp"
+#include "framework/study/run_scene.hpp"
+
+namespace xefg::apps {
+namespace {
+
+const std::filesystem::path source_dir = XEFG_SOURCE_DIR;
+
+nlohmann::json run(const std::filesystem::path& scene_file, const std::vector<std::string>& sets = {}) {
+  static Registries registries = [] {
+    Registries r;
+    register_builtin(r);
+    return r;
+  }();
+  SceneSource scene = parse_scene_file(scene_file);
+  for (const auto& s : sets) apply_override(scene, s);
+  std::string name = scene_file.stem().string();
+  for (const auto& s : sets) name += "_" + std::to_string(std::hash<std::string>{}(s) % 100000);
+  const auto out = std::filesystem::temp_directory_path() / "xefg-solid-tests" / name;
+  std::filesystem::remove_all(out);
+  nlohmann::json summary = run_scene(registries, scene, out, false);
+  EXPECT_EQ(summary["status"], "ok") << scene_file << ": " << summary.value("error", "");
+  return summary;
+}
+
+double rel(double a, double b) {
+  return std::abs(a - b) / std::abs(b);
+}
+
+// Σ reactions + applied load = 0: the supports carry the whole load.
+void expect_balanced(const nlohmann::json& s, double tolerance, const std::string& what) {
+  const auto& load = s["load_resultant"];
+  double load_norm = 0.0;
+  for (const auto& f : load) load_norm += f.get<double>() * f.get<double>();
+  ASSERT_GT(load_norm, 0.0) << what;
+  std::vector<double> total(load.size(), 0.0);
+  for (const auto& [name, r] : s["reactions"].items())
+    for (std::size_t k = 0; k < total.size(); ++k) total[k] += r[k].get<double>();
+  double imbalance = 0.0;
+  for (std::size_t k = 0; k < total.size(); ++k) imbalance += std::pow(total[k] + load[k].get<double>(), 2);
+  EXPECT_LT(std::sqrt(imbalance / load_norm), tolerance) << what;
+  EXPECT_LT(s["reaction_imbalance"].get<double>(), tolerance) << what;
+}
+
+TEST(SolidScenes, BracketReactionBalancesTheLoadWithT6AndEfgForEveryBcMethod) {
+  const auto t6 = run(source_dir / "apps/solid/bracket-t6.toml");
+  expect_balanced(t6, 1e-8, "T6 direct");
+  // The load is a shear of 1e6 N/m on the unit-high right end: the fixed edge carries +1e6 in y.
+  EXPECT_NEAR(t6["reactions"]["fixed"][1].get<double>(), 1e6, 1e-2);
+  EXPECT_NEAR(t6["load_resultant"][1].get<double>(), -1e6, 1e-2);
+  for (const char* bc : {"lagrange", "nitsche", "penalty", "transformation"}) {
+    const auto efg = run(source_dir / "apps/solid/bracket-efg.toml", {std::string("bc.method=") + bc});
+    expect_balanced(efg, 1e-8, std::string("EFG ") + bc);
+    // EFG and T6 on the same part agree on the strain energy (measured 0.05-1.6 %; penalty's
+    // boundary layer costs the most).
+    EXPECT_LT(rel(efg["strain_energy"].get<double>(), t6["strain_energy"].get<double>()), 0.02) << bc;
+  }
+}
+
+TEST(SolidScenes, GmshBracketConvergesToThePolygonBracketsEnergy) {
+  // Different meshers give different meshes: the strain energies differ by the discretisation
+  // error (measured 0.46 % at size 0.1 and 0.13 % at 0.05), and the difference shrinks.
+  const auto diff = [](double size) {
+    const std::string set = "geometry.size=" + std::to_string(size);
+    const double polygon = run(source_dir / "apps/solid/bracket-t6.toml", {set})["strain_energy"].get<double>();
+    const double gmsh = run(source_dir / "apps/solid/bracket-gmsh.toml", {set})["strain_energy"].get<double>();
+    return rel(gmsh, polygon);
+  };
+  const double coarse = diff(0.1), fine = diff(0.05);
+  EXPECT_LT(fine, 2.5e-3);
+  EXPECT_LT(fine, 0.5 * coarse);
+}
+
+TEST(SolidScenes, GmshBracketRunsWithEvery2dMethod) {
+  const auto t6 = run(source_dir / "apps/solid/bracket-gmsh.toml");
+  const double reference = t6["strain_energy"].get<double>();
+  const std::map<std::string, std::string> cell_of{
+      {"fem-t3", "T3"}, {"fem-t6", "T6"}, {"fem-q4", "Q4"}, {"fem-q9", "Q9"}, {"efg", "T3"}};
+  for (const auto& [method, cell] : cell_of) {
+    std::vector<std::string> sets{"method.type=" + method};
+    if (method == "efg") sets.emplace_back("bc.method=nitsche");
+    const auto s = run(source_dir / "apps/solid/bracket-gmsh.toml", sets);
+    expect_balanced(s, 1e-8, method);
+    // Linear elements are stiffer on this mesh (measured T3 2.3 %, Q4 1.6 % below T6).
+    EXPECT_LT(rel(s["strain_energy"].get<double>(), reference), 0.04) << method;
+    EXPECT_EQ(s["cell_type"], cell) << method;  // meshfree: the nodes and background cells of T3
+  }
+}
+
+TEST(SolidScenes, GmshBlockWithHoleIn3dBalancesTheLoad) {
+  const auto s = run(source_dir / "apps/solid/block-hole-3d.toml");
+  EXPECT_EQ(s["cell_type"], "H8");
+  expect_balanced(s, 1e-8, "H8");
+  // ∫ t dA over the 1 x 0.5 face: (1e6 · 0.5, 0, −2e5 ∫ z dz dy = −2.5e4).
+  EXPECT_NEAR(s["load_resultant"][0].get<double>(), 5e5, 1e-6);
+  EXPECT_NEAR(s["load_resultant"][2].get<double>(), -2.5e4, 1e-6);
+  for (const char* name : {"fixed", "load", "hole"})
+    EXPECT_NE(std::find(s["boundaries"].begin(), s["boundaries"].end(), name), s["boundaries"].end()) << name;
+  EXPECT_EQ(s["regions"][0], "block");
+}
+
+TEST(SolidScenes, CantileverSceneReproducesTheCantileverApp) {
+  for (const char* method : {"fem-q4", "efg"}) {
+    std::vector<std::string> app_sets, solid_sets{std::string("method.type=") + method};
+    if (std::string(method) == "efg") {
+      app_sets = {"method.type=efg", "mesh.nx=20", "mesh.ny=8", "bc.method=lagrange", "bc.quadrature_degree=8"};
+      solid_sets.insert(solid_sets.end(),
+                        {"geometry.divisions=[20, 8]", "bc.method=lagrange", "bc.quadrature_degree=8"});
+    }
+    const auto app = run(source_dir / "apps/cantilever/fem-q4.toml", app_sets);
+    const auto solid = run(source_dir / "apps/solid/cantilever.toml", solid_sets);
+    for (const char* e : {"l2_rel", "energy_rel"})
+      EXPECT_LT(rel(solid["errors"][e].get<double>(), app["errors"][e].get<double>()), 1e-10) << method << " " << e;
+    EXPECT_LT(rel(solid["probes"]["tip"]["displacement"][1].get<double>(), app["tip_deflection"].get<double>()), 1e-10);
+  }
+}
+
+TEST(SolidScenes, ThickCylinderSceneReproducesTheThickCylinderApp) {
+  for (const char* method : {"fem-q4", "fem-q9"}) {
+    const std::string set = std::string("method.type=") + method;
+    const auto app = run(source_dir / "apps/thick_cylinder/fem-q4.toml", {set});
+    // The app's error rule is degree 2 · order + 4: 4 points (Q4), 5 points (Q9).
+    const auto solid = run(source_dir / "apps/solid/thick-cylinder.toml",
+                           {set, std::string("output.error_gauss_points=") + (method[5] == '4' ? "4" : "5")});
+    for (const char* e : {"l2_rel", "energy_rel"})
+      EXPECT_LT(rel(solid["errors"][e].get<double>(), app["errors"][e].get<double>()), 1e-10) << method << " " << e;
+    // Axisymmetric: the axial reactions of the two ends balance (no axial load).
+    EXPECT_NEAR(solid["reactions"]["ymin"][1].get<double>() + solid["reactions"]["ymax"][1].get<double>(), 0.0, 1e-9);
+  }
+}
+
+TEST(SolidScenes, LinearFieldThroughTheSceneIsReproducedOnADistortedMesh) {
+  for (const char* method : {"fem-q4", "fem-q9", "fem-t3", "fem-t6"}) {
+    for (const char* bc : {"direct", "lagrange", "nitsche", "transformation"}) {
+      const auto s = run(source_dir / "tests/scenes/solid/patch_distorted.toml",
+                         {std::string("method.type=") + method, std::string("bc.method=") + bc});
+      EXPECT_LT(s["errors"]["l2_rel"].get<double>(), 1e-10) << method << " " << bc;
+      EXPECT_LT(s["errors"]["energy_rel"].get<double>(), 1e-10) << method << " " << bc;
+    }
+  }
+}
+
+TEST(SolidScenes, BadInputIsAnInputErrorNamingFileLineAndKey) {
+  Registries r;
+  register_builtin(r);
+  const auto out = std::filesystem::temp_directory_path() / "xefg-solid-tests" / "bad";
+  auto message = [&](const char* file) -> std::string {
+    try {
+      run_scene(r, parse_scene_file(source_dir / "tests/scenes/solid" / file), out, false);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no InputError";
+  };
+  const std::string expression = message("bad_expression.toml");
+  EXPECT_NE(expression.find("bad_expression.toml:8:5: key 'displacement[0].x'"), std::string::npos) << expression;
+  EXPECT_NE(expression.find("1e-3 * (x + "), std::string::npos) << expression;
+  const std::string boundary = message("unknown_boundary.toml");
+  EXPECT_NE(boundary.find("unknown_boundary.toml:9:12"), std::string::npos) << boundary;
+  EXPECT_NE(boundary.find("did you mean 'xmin'"), std::string::npos) << boundary;
+  const std::string geo = message("unmeshable.toml");
+  EXPECT_NE(geo.find("unmeshable.toml:4:8"), std::string::npos) << geo;
+  EXPECT_NE(geo.find("unmeshable.geo"), std::string::npos) << geo;
+}
+
+}  // namespace
+}  // namespace xefg::apps
