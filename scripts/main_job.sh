@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+# Only what the main job runs (the CLI and its libraries), not the tests and benchmarks.
+TARGETS=xefg bash scripts/build.sh
 out="${OUT:-out/cantilever}"
 build/bin/xefg study apps/cantilever/study.toml --out "$out"
 /usr/bin/python3 scripts/print_study_table.py "$out/study.csv"

@@ -24,7 +24,11 @@ def main():
     with open(args.csv, newline="") as f:
         rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
     variants = list(dict.fromkeys(r["variant"] for r in rows))
-    xs = [("timings.total_s", "total wall time [s]"), ("dofs", "dofs")]
+    # Cost: setup + assembly + solve where the runs report it (error norms and output apart).
+    if rows and all(r.get("timings.compute_s") not in (None, "") for r in rows):
+        xs = [("timings.compute_s", "setup + assembly + solve [s]"), ("dofs", "dofs")]
+    else:
+        xs = [("timings.total_s", "total wall time [s]"), ("dofs", "dofs")]
     if args.x_extra:
         xs.append((args.x_extra, args.x_extra.removeprefix("level.")))
     fig, axes = plt.subplots(1, len(xs), figsize=(5.2 * len(xs), 4.2))

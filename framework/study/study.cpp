@@ -236,7 +236,12 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     for (const auto& var : variants) {
       std::vector<std::pair<double, double>> pts;  // (time, error) in level order
       for (const auto& r : rows)
-        if (r.variant == var.label && r.status == "ok") pts.emplace_back(r.get("timings.total_s"), r.get(y_keys[0]));
+        if (r.variant == var.label && r.status == "ok") {
+          // The cost axis: setup + assembly + solve (error norms and output apart) where the
+          // app reports it, else the whole run.
+          const double compute = r.get("timings.compute_s");
+          pts.emplace_back(std::isnan(compute) ? r.get("timings.total_s") : compute, r.get(y_keys[0]));
+        }
       double t_target = std::nan("");
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         const auto [t0, e0] = pts[i];

@@ -29,8 +29,13 @@ nlohmann::json run(const std::filesystem::path& scene_file, const std::vector<st
   SceneSource scene = parse_scene_file(scene_file);
   for (const auto& s : sets) apply_override(scene, s);
   std::string name = scene_file.stem().string();
-  for (const auto& s : sets) name += "_" + std::to_string(std::hash<std::string>{}(s) % 100000);
-  const auto out = std::filesystem::temp_directory_path() / "xefg-solid-tests" / name;
+  for (const auto& s : sets) {
+    name += '_';
+    name += std::to_string(std::hash<std::string>{}(s) % 100000);
+  }
+  // One folder per test: ctest runs the tests of this file in parallel processes.
+  const auto out = std::filesystem::temp_directory_path() / "xefg-solid-tests" /
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
   std::filesystem::remove_all(out);
   nlohmann::json summary = run_scene(registries, scene, out, false);
   EXPECT_EQ(summary["status"], "ok") << scene_file << ": " << summary.value("error", "");
