@@ -6,11 +6,10 @@
 
 #include "apps/plate_hole/kirsch_exact.hpp"
 #include "apps/plate_hole/quarter_plate_mesh.hpp"
-#include "framework/assembly/static_elasticity.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
-#include "framework/io/field_output.hpp"
 #include "framework/mesh/polygon_mesher.hpp"
+#include "framework/run/elastic_run.hpp"
 
 namespace xefg::apps {
 
@@ -42,7 +41,7 @@ Mesh<2> triangle_mesh(const PlateHoleOptions& o, double h, double h_hole) {
 }  // namespace
 
 nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::path& out_dir) {
-  Stopwatch total, phase;
+  Stopwatch clock;
   const double a = o.radius, w = o.half_width;
   if (!(w > a)) throw InputError("plate_hole: half_width must exceed the hole radius");
   const double h = o.mesh_size, h_hole = o.mesh_size * o.hole_size_ratio;
@@ -55,18 +54,14 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
                      " cells; use fem-t3, fem-t6, fem-q4, fem-q9 or a meshfree method");
   const Mesh<2> mesh = triangles ? triangle_mesh(o, h, h_hole)
                                  : quarter_plate_mesh(quarter_plate_spec(a, w, h, h_hole, o.method.cell_type));
-  const auto approximation = o.method.make_2d(mesh);
-  const DofMap dofs(approximation->n_basis(), 2);
-  const std::unique_ptr<QuadratureScheme<2>> domain_scheme =
-      o.method.make_scheme_2d
-          ? o.method.make_scheme_2d(mesh)
-          : std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, o.method.gauss_points));
-  const QuadratureScheme<2>& domain = *domain_scheme;
   const KirschExact exact(a, o.remote_stress, o.material, o.model);
-
-  ElasticityProblem<2> p;
+  ElasticRunSpec<2> spec;
+  spec.mesh_seconds = clock.lap();
+  spec.method = o.method;
+  ElasticityProblem<2>& p = spec.problem;
   p.model = o.model;
   p.material = o.material;
+  // Symmetry on x = 0 and y = 0; the exact Kirsch tractions on x = w and y = w.
   ComponentMask<2> ux, uy;
   ux.on = {true, false};
   uy.on = {false, true};
@@ -74,46 +69,21 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
   p.dirichlet.push_back({"ymin", uy});
   for (const char* b : {"xmax", "ymax"})
     p.tractions.emplace_back(b, [&exact](const Vec<2>& x, const Vec<2>& n) { return exact.traction(x, n); });
-  SolverOptions so;
-  so.solver = o.solver;
-  const double setup_s = phase.lap();
-  const ElasticitySolution s = solve_elasticity<2>(*approximation, mesh, domain, dofs, p, o.bc, so);
-  phase.lap();
-  const Field<2> field(*approximation, dofs, s.u);
-  const MeshGauss<2> error_scheme(mesh, o.error_degree);
-  const ErrorNorms err = elasticity_errors<2>(field, error_scheme, p.model, p.material, exact.as_exact_solution());
-  const Vec<2> top(0.0, a);
-  const VoigtVector sigma_top =
-      p.material.stiffness(p.model) * voigt_strain<2>(p.model, field.value(top), field.gradient(top), top);
-  if (!out_dir.empty()) {
-    const auto ex = exact.as_exact_solution();
-    write_elasticity_vtu<2>(out_dir / "plate_hole.vtu", mesh, field, p.model, p.material, error_scheme, ex);
-  }
-  const double post_s = phase.lap();
-  return {{"app", "plate-hole"},
-          {"method", o.method.name},
-          {"method_options", o.method.options},
-          {"model", to_string(o.model)},
-          {"bc_method", to_string(o.bc.method)},
-          {"integration", domain.name()},
-          {"integration_cells", domain.n_cells()},
-          {"mesh", triangles ? "cgal-triangles" : "coons-quadrilaterals"},
-          {"nodes", mesh.n_nodes()},
-          {"cells", mesh.n_cells()},
-          {"h", h},
-          {"dofs", s.n_dofs},
-          {"nnz", s.nnz},
-          {"sigma_xx_hole_top", sigma_top[0]},
-          {"stress_concentration_ratio", sigma_top[0] / (3.0 * o.remote_stress)},
-          {"errors", {{"l2_rel", err.l2_rel}, {"energy_rel", err.energy_rel}}},
-          {"strain_energy", err.strain_energy},
-          {"timings",
-           {{"setup_s", setup_s},
-            {"assembly_s", s.assembly_seconds},
-            {"solve_s", s.solve_seconds},
-            {"post_s", post_s},
-            {"total_s", total.elapsed()}}},
-          {"peak_rss_mb", peak_rss_mb()}};
+  spec.bc = o.bc;
+  spec.solver.solver = o.solver;
+  spec.exact = exact.as_exact_solution();
+  spec.error_degree = o.error_degree;
+  spec.probes = {{"hole_top", Vec<2>(0.0, a)}};
+  if (!out_dir.empty()) spec.vtu = out_dir / "plate_hole.vtu";
+  const ElasticRun<2> run(mesh, std::move(spec));
+  const double sigma_top = run.stress(Vec<2>(0.0, a))[0];
+  nlohmann::json summary = run.summary();
+  summary["app"] = "plate-hole";
+  summary["mesh"] = triangles ? "cgal-triangles" : "coons-quadrilaterals";
+  summary["h"] = h;
+  summary["sigma_xx_hole_top"] = sigma_top;
+  summary["stress_concentration_ratio"] = sigma_top / (3.0 * o.remote_stress);
+  return summary;
 }
 
 }  // namespace xefg::apps
