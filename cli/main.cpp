@@ -11,6 +11,7 @@
 
 #include "apps/register_apps.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/io/scene.hpp"
 #include "framework/plugin/plugin_loader.hpp"
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output directory (created)");
   run->add_option("--set", overrides, "override a scene value, e.g. --set mesh.nx=32")->type_name("KEY=VALUE");
+  bool force = false;
+  run->add_flag("--force", force, "clear --out even when it holds files that are not an xefg run's");
 
   auto* study = cli.add_subcommand("study", "run a study: study.csv, rates.json, work_precision.png");
   std::string study_file, study_out = "out/study";
@@ -68,15 +71,23 @@ int main(int argc, char** argv) {
   study->add_option("study", study_file, "study file (TOML)")->required();
   study->add_option("--out", study_out, "output directory (created)");
   study->add_option("--set", study_overrides, "override a value of the base scene")->type_name("KEY=VALUE");
+  study->add_flag("--force", force, "clear --out even when it holds files that are not an xefg study's");
 
   auto* list = cli.add_subcommand("list", "list registered apps, methods, solvers and BC methods");
   auto* describe = cli.add_subcommand("describe", "describe a registered component's parameters");
   std::string describe_name;
   describe->add_option("name", describe_name, "component name")->required();
 
-  CLI11_PARSE(cli, argc, argv);
+  // Bad command lines are bad input: exit 2 like every other input error (CLI11's own codes
+  // are 100+); --help exits 0.
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
   const bool tty = isatty(STDERR_FILENO) != 0;
   try {
+    xefg::simd::check_environment();
     xefg::Registries registries;
     xefg::apps::register_builtin(registries);
     for (const auto& p : plugins) xefg::load_plugin(p, registries);
@@ -106,13 +117,13 @@ int main(int argc, char** argv) {
             const std::filesystem::path p(*path);
             xefg::load_plugin(p.is_absolute() ? p : std::filesystem::path(scene_file).parent_path() / p, registries);
           }
-      const auto summary = xefg::run_scene(registries, scene, out_dir, tty);
+      const auto summary = xefg::run_scene(registries, scene, out_dir, tty, force);
       print_summary(summary);
       std::cout << "wrote " << (std::filesystem::path(out_dir) / "summary.json").string() << "\n";
       return summary.value("status", "") == "ok" ? 0 : 1;
     }
     if (*study) {
-      const auto r = xefg::run_study(registries, study_file, study_out, study_overrides, tty);
+      const auto r = xefg::run_study(registries, study_file, study_out, study_overrides, tty, force);
       std::cout << "rates (successive refinements, in h):\n";
       for (const auto& rate : r.rates) {
         std::cout << "  " << std::left << std::setw(20) << rate.variant << " " << std::setw(20) << rate.quantity;
@@ -122,8 +133,9 @@ int main(int argc, char** argv) {
       for (const auto& [label, t] : r.time_to_target)
         std::cout << "  time to target  " << std::left << std::setw(20) << label << " "
                   << (std::isnan(t) ? std::string("not reached") : std::to_string(t) + " s") << "\n";
-      std::cout << "wrote " << r.csv.string() << ", " << r.chart.string() << " (" << r.n_runs << " runs, " << r.n_failed
-                << " failed)\n";
+      std::cout << "wrote " << r.csv.string();
+      if (r.chart_written) std::cout << ", " << r.chart.string();
+      std::cout << " (" << r.n_runs << " runs, " << r.n_failed << " failed)\n";
       return r.n_failed == 0 ? 0 : 1;
     }
   } catch (const xefg::InputError& e) {

@@ -2,7 +2,10 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <string>
 #include <string_view>
+
+#include "framework/core/error.hpp"
 
 namespace xefg::simd {
 namespace {
@@ -25,6 +28,20 @@ std::atomic<bool>& wide_setting() {
 }
 
 }  // namespace
+
+const char* width_name() {
+  return wide() ? "avx2" : "sse2";
+}
+
+void check_environment() {
+  const char* forced = std::getenv("XEFG_SIMD");
+  if (forced == nullptr) return;
+  const std::string_view v(forced);
+  if (v.empty() || v == "auto" || v == "sse2") return;
+  throw InputError("environment variable XEFG_SIMD = '" + std::string(v) +
+                   "' is not one of '', 'auto', 'sse2' (sse2 forces the baseline kernels; unset or auto: the "
+                   "widest the CPU has)");
+}
 
 bool wide() {
   return wide_setting().load(std::memory_order_relaxed);

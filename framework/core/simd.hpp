@@ -176,6 +176,10 @@ template <class V>
 /// True when the wide (AVX2 + FMA) kernels run: the CPU has both and neither XEFG_SIMD=sse2
 /// nor use_wide(false) turned them off.
 bool wide();
+/// "avx2" or "sse2": the kernels in use (recorded in summary.json).
+const char* width_name();
+/// Throws InputError when XEFG_SIMD holds a value other than "", "auto" or "sse2".
+void check_environment();
 /// Turns the wide kernels on (when the CPU has them) or off; returns the previous setting.
 /// For tests that compare both paths; not thread-safe against running kernels.
 bool use_wide(bool on);

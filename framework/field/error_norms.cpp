@@ -41,7 +41,20 @@ template <int dim>
 ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim>& scheme, ElasticModel model,
                              const IsotropicElastic& material, const ExactSolution<dim>& exact) {
   const VoigtMatrix D = material.stiffness(model);
-  double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
+  // Sums in long double (x86: exponents to ±4932): with extreme but valid scales (E = 1e200 gives
+  // u ~ 1e-197) the squares of displacements leave the double range.
+  long double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
+  const auto squared = [](const Vec<dim>& v) {
+    long double s = 0;
+    for (int k = 0; k < dim; ++k) s += static_cast<long double>(v[k]) * static_cast<long double>(v[k]);
+    return s;
+  };
+  const auto energy_product = [&D](const VoigtVector& a, const VoigtVector& b) {
+    const VoigtVector Db = D * b;
+    long double s = 0;
+    for (Index k = 0; k < a.size(); ++k) s += static_cast<long double>(a[k]) * static_cast<long double>(Db[k]);
+    return s;
+  };
   for_each_point<dim>(field, scheme, [&](Index, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& g, double JxW) {
     const double w = JxW * measure_factor(model, x[0]);
     const Vec<dim> ue = exact.displacement(x);
@@ -49,19 +62,20 @@ ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim
     const VoigtVector e = voigt_strain<dim>(model, u, g, x);
     const VoigtVector ee = voigt_strain<dim>(model, ue, ge, x);
     const VoigtVector d = e - ee;
-    l2 += w * (u - ue).squaredNorm();
-    l2_ex += w * ue.squaredNorm();
-    en += w * d.dot(D * d);
-    en_ex += w * ee.dot(D * ee);
-    energy += 0.5 * w * e.dot(D * e);
+    l2 += w * squared(u - ue);
+    l2_ex += w * squared(ue);
+    en += w * energy_product(d, d);
+    en_ex += w * energy_product(ee, ee);
+    energy += 0.5L * w * energy_product(e, e);
   });
   ErrorNorms n;
-  n.l2_abs = std::sqrt(l2);
-  n.l2_rel = l2_ex > 0 ? std::sqrt(l2 / l2_ex) : n.l2_abs;
-  n.energy_abs = std::sqrt(en);
-  n.exact_energy_norm = std::sqrt(en_ex);
-  n.energy_rel = en_ex > 0 ? std::sqrt(en / en_ex) : n.energy_abs;
-  n.strain_energy = energy;
+  n.l2_abs = static_cast<double>(std::sqrt(l2));
+  n.l2_rel = l2_ex > 0 ? static_cast<double>(std::sqrt(l2 / l2_ex)) : n.l2_abs;
+  n.energy_abs = static_cast<double>(std::sqrt(en));
+  n.exact_energy_norm = static_cast<double>(std::sqrt(en_ex));
+  n.energy_rel = en_ex > 0 ? static_cast<double>(std::sqrt(en / en_ex)) : n.energy_abs;
+  n.zero_reference = !(l2_ex > 0) || !(en_ex > 0);
+  n.strain_energy = static_cast<double>(energy);
   return n;
 }
 

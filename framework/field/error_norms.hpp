@@ -23,7 +23,8 @@ struct ErrorNorms {
   double l2_abs = 0.0, l2_rel = 0.0;
   double energy_abs = 0.0, energy_rel = 0.0;
   double exact_energy_norm = 0.0;
-  double strain_energy = 0.0;  ///< ½ ∫ εᵀ D ε of the computed field
+  bool zero_reference = false;  ///< the exact solution is zero: the "relative" errors are absolute
+  double strain_energy = 0.0;   ///< ½ ∫ εᵀ D ε of the computed field
 };
 
 /// Voigt strain of the model from u, ∇u and the point (hoop strain u_r / r for axisymmetry).

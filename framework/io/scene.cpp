@@ -218,8 +218,11 @@ class Validator {
       type_error(node, key_path, "a number (double)");
       return std::nullopt;
     }
-    if (std::isnan(x)) {
-      report(locate(node.source(), key_path), "key '" + key_path + "' must be a number (double), got nan");
+    if (!std::isfinite(x)) {
+      report(locate(node.source(), key_path), "key '" + key_path + "' must be a finite number, got " +
+                                                  (std::isnan(x) ? "nan"
+                                                   : x > 0       ? "inf"
+                                                                 : "-inf"));
       return std::nullopt;
     }
     if (!check_range(spec, node, key_path, x, format_value(x))) return std::nullopt;

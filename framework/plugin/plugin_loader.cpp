@@ -52,6 +52,10 @@ void load_plugin(const std::filesystem::path& lib, Registries& registries) {
   const std::string open_path = ec ? lib.string() : absolute.string();
 
   std::lock_guard lock(loaded().mutex);
+  // The same library named twice (by --plugin and by a scene's plugins) is loaded once.
+  const auto canonical = std::filesystem::weakly_canonical(absolute, ec);
+  for (const auto& p : loaded().paths)
+    if (std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec) == canonical) return;
   dlerror();  // clear a stale error
   void* handle = dlopen(open_path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) throw InputError(name + " could not be loaded: " + dl_error());

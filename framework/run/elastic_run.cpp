@@ -163,7 +163,8 @@ nlohmann::json ElasticRun<dim>::summary() const {
     j["errors"] = {{"l2_rel", errors_.l2_rel},
                    {"energy_rel", errors_.energy_rel},
                    {"l2_abs", errors_.l2_abs},
-                   {"energy_abs", errors_.energy_abs}};
+                   {"energy_abs", errors_.energy_abs},
+                   {"relative_to", errors_.zero_reference ? "absolute: the exact solution is zero" : "exact"}};
   return j;
 }
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,9 +18,20 @@ namespace xefg {
 /// unknown.
 const Registry<AppRunner>::Entry& scene_app(const Registries& registries, const SceneSource& scene);
 
+/// Makes out_dir the run's own folder: created if missing; an earlier xefg run there (its
+/// summary.json, VTK, CSV, JSON files, stale temporaries) is cleared and said so on stderr;
+/// other files are refused (InputError) unless force, which clears everything. InputError
+/// naming the folder when it cannot be created or is a file.
+void prepare_run_folder(const std::filesystem::path& out_dir, bool force);
+
+/// The keys of every non-finite number in a summary ("errors.l2_rel"), in document order.
+std::vector<std::string> non_finite_keys(const nlohmann::json& summary);
+
 /// Validates and runs; writes out_dir/summary.json. Returns the summary (status "ok" or
-/// "failed"); rethrows InputError (bad scene) without running.
+/// "failed"); rethrows InputError (bad scene) without running. A run whose results hold a
+/// non-finite number is "failed", with the keys named. An interrupt (SIGINT, SIGTERM) during
+/// the run writes a failed summary before the process ends.
 nlohmann::json run_scene(const Registries& registries, const SceneSource& scene, const std::filesystem::path& out_dir,
-                         bool show_progress);
+                         bool show_progress, bool force = false);
 
 }  // namespace xefg

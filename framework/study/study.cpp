@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "framework/core/error.hpp"
+#include "framework/core/subprocess.hpp"
+#include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/json_file.hpp"
@@ -48,6 +50,7 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std
 struct Variant {
   std::string label;
   std::vector<std::string> overrides;
+  std::vector<std::string> override_where;  ///< "study.toml:12:9: " of each override
   std::vector<std::pair<std::string, std::vector<std::string>>> levels;
   std::size_t n_levels = 1;
 };
@@ -81,7 +84,7 @@ std::string chart_python() {
 
 StudyResult run_study(const Registries& registries, const std::filesystem::path& study_file,
                       const std::filesystem::path& out_dir, const std::vector<std::string>& extra_overrides,
-                      bool show_progress) {
+                      bool show_progress, bool force) {
   const SceneSource study = parse_scene_file(study_file);
   const auto& t = study.table;
   static const char* known[] = {"scene", "title", "y", "x_extra", "levels", "variant", "target"};
@@ -95,6 +98,22 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   const auto scene_name = t["scene"].value<std::string>();
   if (!scene_name)
     throw InputError(study_file.string() + ": missing required key 'scene' (base scene, relative to the study file)");
+  auto require_type = [&](const char* key, bool ok, const char* what) {
+    if (t[key] && !ok) throw InputError(at(study_file, *t.get(key)) + "key '" + key + "' must be " + what);
+  };
+  require_type("title", t["title"].is_string(), "a string");
+  require_type("x_extra", t["x_extra"].is_string(), "a string (a level key)");
+  require_type("target", t["target"].is_number(), "a positive number");
+  require_type("levels", t["levels"].is_table(), "a table of zipped lists ([levels])");
+  require_type("variant", t["variant"].is_array_of_tables(), "an array of tables ([[variant]])");
+  if (const auto* y = t["y"].as_array()) {
+    if (y->empty() || !y->is_homogeneous(toml::node_type::string))
+      throw InputError(at(study_file, *y) + "key 'y' must be a non-empty array of summary keys (strings)");
+  } else {
+    require_type("y", false, "an array of summary keys (strings)");
+  }
+  if (const auto* target_node = t.get("target"); target_node && !(t["target"].value_or(0.0) > 0.0))
+    throw InputError(at(study_file, *target_node) + "key 'target' must be > 0");
   const std::filesystem::path base_scene = study_file.parent_path() / *scene_name;
   const std::string title = t["title"].value_or(std::string(study_file.stem().string()));
   std::vector<std::string> y_keys;
@@ -127,7 +146,11 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   };
   Levels global_levels;
   std::size_t global_n = 1;
-  if (const auto* levels = t["levels"].as_table()) global_levels = read_levels(*levels, "levels.", global_n);
+  if (const auto* levels = t["levels"].as_table()) {
+    if (levels->empty())
+      throw InputError(at(study_file, *levels) + "[levels] is empty: give zipped lists, e.g. \"mesh.nx\" = [8, 16]");
+    global_levels = read_levels(*levels, "levels.", global_n);
+  }
   // Target accuracy: report each variant's interpolated cost to reach it.
   const double target = t["target"].value_or(0.0);
   std::vector<Variant> variants;
@@ -135,10 +158,33 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     for (const auto& v : *arr) {
       const auto* vt = v.as_table();
       if (!vt) throw InputError(at(study_file, v) + "each [[variant]] must be a table");
+      for (const auto& [key, node] : *vt)
+        if (key.str() != "label" && key.str() != "set" && key.str() != "levels")
+          throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in [[variant]]" +
+                           did_you_mean_suffix(key.str(), {"label", "set", "levels"}) + "; known: label, set, levels");
       Variant var;
       var.label = (*vt)["label"].value_or(std::string("variant") + std::to_string(variants.size()));
+      const toml::node& label_node = (*vt)["label"] ? *vt->get("label") : v;
+      const bool label_ok =
+          !var.label.empty() && var.label.front() != '.' &&
+          var.label.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
+              std::string::npos;
+      if (!label_ok)
+        throw InputError(at(study_file, label_node) + "variant label '" + var.label +
+                         "' names a run folder: use letters, digits, '.', '_' and '-' (not starting with '.')");
+      for (const auto& other : variants)
+        if (other.label == var.label)
+          throw InputError(at(study_file, label_node) + "variant label '" + var.label +
+                           "' is used twice; labels name run folders and chart lines");
+      if ((*vt)["set"] && !(*vt)["set"].is_array())
+        throw InputError(at(study_file, *vt->get("set")) + "key 'set' must be an array of \"key=value\" strings");
       if (const auto* set = (*vt)["set"].as_array())
-        for (const auto& s : *set) var.overrides.push_back(s.value_or(std::string{}));
+        for (const auto& s : *set) {
+          const auto text = s.value<std::string>();
+          if (!text) throw InputError(at(study_file, s) + "each entry of 'set' must be a \"key=value\" string");
+          var.overrides.push_back(*text);
+          var.override_where.push_back(at(study_file, s));
+        }
       if (const auto* own = (*vt)["levels"].as_table()) {
         var.levels = read_levels(*own, "variant." + var.label + ".levels.", var.n_levels);
       } else {
@@ -148,9 +194,15 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       variants.push_back(std::move(var));
     }
   }
-  if (variants.empty()) variants.push_back({"base", {}, global_levels, global_n});
+  if (variants.empty()) variants.push_back({"base", {}, {}, global_levels, global_n});
 
-  std::filesystem::create_directories(out_dir);
+  if (!x_extra.empty()) {
+    bool found = false;
+    for (const auto& var : variants)
+      for (const auto& [key, values] : var.levels) found = found || key == x_extra;
+    if (!found) throw InputError(at(study_file, *t.get("x_extra")) + "x_extra '" + x_extra + "' is not a level key");
+  }
+  prepare_run_folder(out_dir, force);
   std::vector<Row> rows;
   StudyResult result;
   int total = 0;
@@ -160,14 +212,26 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     for (std::size_t level = 0; level < var.n_levels; ++level) {
       SceneSource scene = parse_scene_file(base_scene);
       for (const auto& o : extra_overrides) apply_override(scene, o);
-      for (const auto& o : var.overrides) apply_override(scene, o);
+      for (std::size_t i = 0; i < var.overrides.size(); ++i) {
+        try {
+          apply_override(scene, var.overrides[i]);
+        } catch (const InputError& e) {
+          throw InputError(var.override_where[i] + "[[variant]] '" + var.label + "', set: " + e.what());
+        }
+      }
       Row row{var.label, "ok", "", static_cast<int>(level), {}};
       for (const auto& [key, values] : var.levels) {
         apply_override(scene, key + "=" + values[level]);
         row.values.emplace_back("level." + key, std::atof(values[level].c_str()));
       }
       const auto dir = out_dir / "runs" / (var.label + "-" + std::to_string(level));
-      const nlohmann::json summary = run_scene(registries, scene, dir, false);
+      nlohmann::json summary;
+      try {
+        summary = run_scene(registries, scene, dir, false, true);
+      } catch (const InputError& e) {
+        throw InputError(study_file.string() + ": [[variant]] '" + var.label + "', level " + std::to_string(level) +
+                         " (base scene " + base_scene.string() + "): " + e.what());
+      }
       flatten(summary, "", row.values);
       row.status = summary.value("status", "ok");
       if (summary.contains("error")) row.error = summary["error"].get<std::string>();
@@ -215,6 +279,14 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     if (series.size() > 0) series.write();
   }
 
+  // A y key no run reports is a mistake in the study file (the rates would all be NaN).
+  for (const auto& y : y_keys) {
+    bool seen = false;
+    for (const auto& r : rows) seen = seen || !std::isnan(r.get(y));
+    if (!seen && result.n_failed < result.n_runs)
+      throw InputError(at(study_file, *t.get("y")) + "y key '" + y + "' is in no run's summary" +
+                       did_you_mean_suffix(y, numeric) + "; study.csv lists the keys");
+  }
   // Rates per variant and quantity, in terms of h when the app reports it, else dofs.
   nlohmann::json rates_json = nlohmann::json::object();
   for (const auto& var : variants)
@@ -262,12 +334,17 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
 
   // Chart: matplotlib through the plot script; a missing matplotlib is reported, the data stay.
   result.chart = out_dir / "work_precision.png";
-  std::string cmd = chart_python() + " " + std::string(XEFG_SCRIPTS_DIR) + "/plot_work_precision.py --csv '" +
-                    result.csv.string() + "' --out '" + result.chart.string() + "' --title '" + title + "'";
-  for (const auto& y : y_keys) cmd += " --y " + y;
-  if (!x_extra.empty()) cmd += " --x-extra level." + x_extra;
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "xefg study: the chart could not be drawn (" << cmd << "); study.csv and rates.json are written\n";
+  std::vector<std::string> argv = {chart_python(), std::string(XEFG_SCRIPTS_DIR) + "/plot_work_precision.py",
+                                   "--csv",        result.csv.string(),
+                                   "--out",        result.chart.string(),
+                                   "--title",      title};
+  for (const auto& y : y_keys) argv.insert(argv.end(), {"--y", y});
+  if (!x_extra.empty()) argv.insert(argv.end(), {"--x-extra", "level." + x_extra});
+  const int status = run_program(argv);
+  result.chart_written = status == 0 && std::filesystem::exists(result.chart);
+  if (!result.chart_written)
+    std::cerr << "xefg study: the chart could not be drawn (" << argv[0] << " " << argv[1] << " exited with " << status
+              << "); study.csv and rates.json are written\n";
   return result;
 }
 

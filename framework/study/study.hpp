@@ -16,6 +16,10 @@
 //   label = "Q4"
 //   set = ["method.type=\"fem-q4\""]  --set style overrides
 //   [variant.levels]                  optional: this variant's own levels (replaces [levels])
+// Labels name run folders: letters, digits, '.', '_', '-' (not starting with '.'), unique.
+// Errors name the study file, line and variant; the out folder is the study's own
+// (prepare_run_folder). y keys missing from every run's summary are an InputError after the
+// runs (study.csv is written first).
 #pragma once
 
 #include <filesystem>
@@ -34,6 +38,7 @@ struct StudyRates {
 
 struct StudyResult {
   std::filesystem::path csv, chart;
+  bool chart_written = false;
   std::vector<StudyRates> rates;
   std::vector<std::pair<std::string, double>> time_to_target;  ///< NaN when not reached
   int n_runs = 0, n_failed = 0;
@@ -41,7 +46,7 @@ struct StudyResult {
 
 StudyResult run_study(const Registries& registries, const std::filesystem::path& study_file,
                       const std::filesystem::path& out_dir, const std::vector<std::string>& extra_overrides,
-                      bool show_progress);
+                      bool show_progress, bool force = false);
 
 /// Observed rates −log(e_i / e_{i+1}) / log(h_{i+1} / h_i) between successive entries.
 std::vector<double> observed_rates(const std::vector<double>& h, const std::vector<double>& error);
