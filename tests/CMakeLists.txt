@@ -68,7 +68,7 @@ foreach(case parse_error_exit_2 out_is_a_file out_cannot_be_created unknown_simd
     non_finite_is_failure extreme_scale_keeps_relative_errors run_owns_its_folder failed_run_replaces_old_summary
     interrupt_writes_failed_summary study_shell_injection study_label_is_not_a_path study_duplicate_labels
     study_unknown_variant_key study_unknown_y_key study_empty_levels study_bad_set_names_the_study
-    study_failed_chart_is_not_announced)
+    study_failed_chart_is_not_announced size_guard huge_value_is_not_echoed)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/robustness.sh $<TARGET_FILE:xefg>
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli-out ${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed")

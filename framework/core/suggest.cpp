@@ -64,6 +64,12 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return {};
 }
 
+std::string shown(std::string_view text) {
+  constexpr std::size_t max_shown = 120;
+  if (text.size() <= max_shown) return std::string(text);
+  return std::string(text.substr(0, max_shown)) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string nearest = nearest_name(name, candidates);
   if (nearest.empty()) return {};
@@ -79,7 +85,9 @@ std::string join_names(const std::vector<std::string>& names, std::string_view s
   return out;
 }
 
-std::string unknown_name_message(std::string_view kind, std::string_view name, const std::vector<std::string>& known) {
+std::string unknown_name_message(std::string_view kind, std::string_view name_given,
+                                 const std::vector<std::string>& known) {
+  const std::string name = shown(name_given);
   std::string message = "unknown " + std::string(kind) + " '" + std::string(name) + "'";
   if (known.empty()) return message + "; none are registered";
   return message + "; known: " + join_names(known) + did_you_mean_suffix(name, known);

@@ -19,6 +19,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 /// "; did you mean 'x'?" when nearest_name finds one, else "".
+/// Text the user gave, as messages show it: at most 120 characters, longer text cut with its
+/// length said ("aaaa... (10485760 characters)"), so an error never echoes a huge value.
+std::string shown(std::string_view text);
+
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates);
 
 /// The names joined by separator: "a, b, c".

@@ -1,11 +1,13 @@
 #include "framework/io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -59,20 +61,28 @@ void create_parent_directories(const std::filesystem::path& path) {
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   create_parent_directories(path);
   const std::filesystem::path tmp = temporary_sibling(path);
+  // The text is formed in memory and written with write(2): streams lose errno, and a full
+  // disk must say "No space left on device", not "unknown I/O error". (These files are small:
+  // summaries, tables; VTK writes its own.)
+  std::ostringstream buffer;
+  write(buffer);
+  const std::string text = std::move(buffer).str();
   try {
-    std::ofstream out;
-    errno = 0;
-    out.open(tmp, std::ios::out | std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw Error("cannot write " + quoted(path) + " (temporary " + quoted(tmp) + "): " + errno_text(errno));
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw Error("cannot write " + quoted(path) + " (temporary " + quoted(tmp) + "): " + errno_text(errno));
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int e = n < 0 ? errno : ENOSPC;
+        ::close(fd);
+        throw Error("error while writing " + quoted(path) + ": " + errno_text(e) + " (after " + std::to_string(done) +
+                    " of " + std::to_string(text.size()) + " bytes)");
+      }
+      done += static_cast<std::size_t>(n);
     }
-    write(out);
-    errno = 0;
-    out.flush();
-    if (!out) throw Error("error while writing " + quoted(path) + ": " + errno_text(errno));
-    errno = 0;
-    out.close();
-    if (out.fail()) throw Error("error closing " + quoted(path) + ": " + errno_text(errno));
+    if (::close(fd) != 0) throw Error("error closing " + quoted(path) + ": " + errno_text(errno));
   } catch (...) {
     remove_quietly(tmp);
     throw;

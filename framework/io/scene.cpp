@@ -143,12 +143,12 @@ class Validator {
   }
 
   Location locate(const toml::source_region& source, const std::string& path) const {
-    if (const auto* o = override_for(path, false)) return {"--set " + o->assignment, 1, 0, 0};
+    if (const auto* o = override_for(path, false)) return {"--set " + shown(o->assignment), 1, 0, 0};
     if (source.begin.line > 0)
       return {file_ + ":" + std::to_string(source.begin.line) + ":" + std::to_string(source.begin.column), 0,
               source.begin.line, source.begin.column};
     // A table created by an override of one of its keys.
-    if (const auto* o = override_for(path, true)) return {"--set " + o->assignment, 1, 0, 0};
+    if (const auto* o = override_for(path, true)) return {"--set " + shown(o->assignment), 1, 0, 0};
     return {file_, 2, 0, 0};
   }
 
@@ -183,7 +183,7 @@ class Validator {
         const std::string known_text =
             known.empty() ? " (this table takes no keys)" : " (known: " + join_names(known) + ")";
         report(locate(key.source(), join_path(path, name)),
-               "unknown key '" + name + "' " + label + did_you_mean_suffix(name, known) + known_text);
+               "unknown key '" + shown(name) + "' " + label + did_you_mean_suffix(name, known) + known_text);
       }
     }
     for (const ParamSpec& spec : schema.params()) {
@@ -256,7 +256,7 @@ class Validator {
     }
     const std::string& value = s->get();
     if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
-      report(locate(node.source(), key_path), "key '" + key_path + "' = '" + value + "' is not one of " +
+      report(locate(node.source(), key_path), "key '" + key_path + "' = '" + shown(value) + "' is not one of " +
                                                   join_names(spec.choices) + did_you_mean_suffix(value, spec.choices));
       return std::nullopt;
     }
@@ -507,7 +507,7 @@ SceneSource parse_scene_string(std::string_view text, std::string name) {
 }
 
 void apply_override(SceneSource& scene, std::string_view assignment) {
-  const auto fail = [&](const std::string& why) { throw InputError("--set " + std::string(assignment) + ": " + why); };
+  const auto fail = [&](const std::string& why) { throw InputError("--set " + shown(assignment) + ": " + why); };
   const auto equals = assignment.find('=');
   if (equals == std::string_view::npos) fail("expected key.path=value");
   const std::string_view key = trim(assignment.substr(0, equals));

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 
 namespace xefg {
 namespace {
@@ -160,17 +161,33 @@ Mesh<3> box(const BoxSpec<3>& spec) {
   return m;
 }
 
+// Nodes of the box (corner and edge nodes: order · n + 1 per direction), before allocation.
+template <int dim>
+void check_size(const BoxSpec<dim>& spec) {
+  const int s = cell_info(spec.cell_type).order;
+  double nodes = 1.0;
+  std::string cells;
+  for (int k = 0; k < dim; ++k) {
+    nodes *= s * static_cast<double>(spec.divisions[static_cast<std::size_t>(k)]) + 1.0;
+    cells += (k ? " x " : "") + std::to_string(spec.divisions[static_cast<std::size_t>(k)]);
+  }
+  check_problem_size(nodes, dim,
+                     "structured mesh of " + cells + " " + std::string(cell_info(spec.cell_type).name) + " cells");
+}
+
 }  // namespace
 
 template <>
 Mesh<2> structured_mesh<2>(const BoxSpec<2>& spec) {
   validate(2, spec.divisions.data(), spec.size.data(), spec.perturbation, spec.cell_type);
+  check_size(spec);
   return rectangle(spec);
 }
 
 template <>
 Mesh<3> structured_mesh<3>(const BoxSpec<3>& spec) {
   validate(3, spec.divisions.data(), spec.size.data(), spec.perturbation, spec.cell_type);
+  check_size(spec);
   return box(spec);
 }
 

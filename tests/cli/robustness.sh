@@ -130,6 +130,15 @@ set = ["mesh.nx"]'
     study_file "" ""
     expect 0 "wrote .*study.csv \(2 runs" env PYTHON=/bin/false "$xefg" study "$dir/study.toml" --out "$dir/o"
     if grep -q "wrote .*work_precision.png" "$dir/out.txt"; then fail "a failed chart was announced"; fi ;;
+  size_guard)
+    expect 2 "structured mesh of 100000 x 100000 Q4 cells: about 1e\+10 nodes .* above the memory limit" \
+      "$xefg" run "$q4" --out "$dir/o" --set mesh.nx=100000 --set mesh.ny=100000
+    expect 2 "above the memory limit of 1 MB" env XEFG_MAX_MEMORY_MB=1 "$xefg" run "$q4" --out "$dir/o" --set mesh.nx=400
+    expect 0 "status ok" env XEFG_MAX_MEMORY_MB=1 "$xefg" run "$q4" --out "$dir/o" ;;
+  huge_value_is_not_echoed)
+    { echo 'app = "cantilever"'; printf 'model = "'; head -c 2000000 /dev/zero | tr '\0' 'x'; echo '"'; } > "$dir/huge.toml"
+    expect 2 "is not one of" "$xefg" run "$dir/huge.toml" --out "$dir/o"
+    [ "$(wc -c < "$dir/out.txt")" -lt 2000 ] || fail "the message echoes the 2 MB value ($(wc -c < "$dir/out.txt") bytes)" ;;
   *) fail "unknown case" ;;
 esac
 echo "1 passed, 0 failed"

@@ -34,3 +34,9 @@ add_test(NAME plugin.scene_key COMMAND $<TARGET_FILE:xefg> run ${CMAKE_BINARY_DI
   --out ${CMAKE_BINARY_DIR}/plugin-out-scene)
 set_tests_properties(plugin.scene_key PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "status ok  method fem-q4")
+
+# The same plugin by --plugin and by the scene's plugins key is loaded once (not "duplicate app").
+add_test(NAME plugin.given_twice COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so
+  run ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-twice)
+set_tests_properties(plugin.given_twice PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "status ok  method fem-q4")

@@ -1,6 +1,9 @@
 // Unit tests of framework/io: atomic writes, CSV, JSON, VTU and PVD output.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <cmath>
@@ -367,6 +370,38 @@ TEST_F(VtkOutputTest, PvdSeriesListsFilesWithTimesRelativeToItsDirectory) {
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(fs::exists(out / "steps" / ("u_" + std::to_string(k) + ".vtu")));
   EXPECT_THROW(series.add(std::nan(""), out / "x.vtu"), Error);
   EXPECT_EQ(file_names(out), (std::vector<std::string>{"solution.pvd", "steps"}));
+}
+
+}  // namespace
+}  // namespace xefg
+
+namespace xefg {
+namespace {
+
+// A write that runs out of space names the file and the system's reason (here the file-size
+// limit, EFBIG, standing in for a full disk), never "unknown I/O error"; nothing is left behind.
+TEST(AtomicFile, AFailedWriteSaysWhyAndLeavesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / ("xefg-atomic-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    write_file_atomically(dir / "summary.json", [](std::ostream& out) { out << std::string(100000, 'x'); });
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(message.find("summary.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+  EXPECT_EQ(message.find("unknown I/O error"), std::string::npos) << message;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
