@@ -1,5 +1,7 @@
 #include "apps/scene_sections.hpp"
 
+#include "framework/io/scene.hpp"
+
 namespace xefg::apps {
 
 Schema material_schema(double default_E, double default_nu) {
@@ -39,8 +41,16 @@ void add_run_sections(Schema& s, const Registries& r) {
   s.add_section("output", output_schema(), "output");
 }
 
-void add_method_section(Schema& s, const Registries& r, const std::string& default_method) {
-  s.add_selector_section("method", "type", r.methods.alternatives(), "discretisation method")
+bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim) {
+  const MethodInfo info = method.factory(validate(method.schema, parse_scene_string("", "defaults")));
+  return dim == 2 ? static_cast<bool>(info.make_2d) : static_cast<bool>(info.make_3d);
+}
+
+void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim) {
+  auto alternatives = dim == 0 ? r.methods.alternatives() : r.methods.alternatives([dim](const auto& entry) {
+    return method_has_dimension(entry, dim);
+  });
+  s.add_selector_section("method", "type", std::move(alternatives), "discretisation method")
       .default_selection(default_method);
 }
 

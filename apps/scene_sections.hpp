@@ -13,8 +13,11 @@ Schema solver_schema(const Registries& r);
 Schema output_schema();
 /// Adds the [bc], [solver] and [output] sections every elasticity app shares.
 void add_run_sections(Schema& s, const Registries& r);
-/// Adds the method selector section ([method] type = "fem-q4", ...).
-void add_method_section(Schema& s, const Registries& r, const std::string& default_method);
+/// Adds the method selector section ([method] type = "fem-q4", ...); dim 2 or 3 offers only
+/// the methods with a form in that dimension, 0 every method.
+void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim = 0);
+/// Whether the method (built with its default options) has a form in dimension dim.
+bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim);
 
 IsotropicElastic read_material(const Parameters& p);
 BcOptions read_bc(const Parameters& p);

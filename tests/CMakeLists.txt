@@ -32,7 +32,7 @@ set(xefg_bad_scenes
   "unknown_key|unknown_key.toml:5:1: unknown key 'nxx' in \\[mesh\\]. did you mean 'nx'\\?"
   "wrong_type|wrong_type.toml:5:5: key 'material.E' must be a number \\(double\\), got string"
   "out_of_range|out_of_range.toml:5:6: key 'material.nu' = 0.7 is out of range .0, 0.5\\)"
-  "unknown_method|unknown_method.toml:5:8: unknown method 'fem-q5'. known: efg, fem-h8, fem-q4, fem-q9, fem-t3, fem-t6. did you mean 'fem-q4'\\?"
+  "unknown_method|unknown_method.toml:5:8: unknown method 'fem-q5'. known: efg, fem-q4, fem-q9, fem-t3, fem-t6. did you mean 'fem-q4'\\?"
   "unknown_app|unknown_app.toml:2:7: unknown app 'cantilevr'. known: .*did you mean 'cantilever'\\?"
   "unknown_choice|unknown_choice.toml:3:9: key 'model' = 'plane_stres' is not one of .*did you mean 'plane_stress'\\?"
   "malformed|malformed.toml:5:[0-9]+: malformed TOML")
@@ -68,7 +68,7 @@ foreach(case parse_error_exit_2 out_is_a_file out_cannot_be_created unknown_simd
     non_finite_is_failure extreme_scale_keeps_relative_errors run_owns_its_folder failed_run_replaces_old_summary
     interrupt_writes_failed_summary study_shell_injection study_label_is_not_a_path study_duplicate_labels
     study_unknown_variant_key study_unknown_y_key study_empty_levels study_bad_set_names_the_study
-    study_failed_chart_is_not_announced size_guard huge_value_is_not_echoed)
+    study_failed_chart_is_not_announced size_guard huge_value_is_not_echoed methods_offered_run)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/robustness.sh $<TARGET_FILE:xefg>
     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli-out ${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed")

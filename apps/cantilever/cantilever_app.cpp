@@ -24,7 +24,7 @@ Schema cantilever_schema(const Registries& r) {
   Schema load("end load");
   load.add_double("P", 1000.0, "resultant of the parabolic end shear", "N");
   s.add_section("load", load, "end load");
-  add_method_section(s, r, "fem-q4");
+  add_method_section(s, r, "fem-q4", 2);
   Schema mesh("structured discretisation of the beam");
   mesh.add_int("nx", 16, "cells along the length").range(1, 100000);
   mesh.add_int("ny", 4, "cells across the depth").range(1, 100000);

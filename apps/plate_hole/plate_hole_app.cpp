@@ -22,7 +22,7 @@ void register_plate_hole(Registries& r) {
   g.add_double("remote_stress", 1.0, "remote tension sigma_0 along x", "Pa");
   s.add_section("geometry", g, "geometry and load");
   s.add_section("material", material_schema(1.0e5, 0.3), "material");
-  add_method_section(s, r, "efg");
+  add_method_section(s, r, "efg", 2);
   Schema mesh("CGAL triangles (T3, T6, meshfree) or two Coons patches of quadrilaterals (Q4, Q9)");
   mesh.add_double("size", 0.5,
                   "max edge length far from the hole (quads: of the cells on x = w, y = w; radial size at r = w "

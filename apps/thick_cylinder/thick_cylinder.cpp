@@ -14,7 +14,9 @@ double lame_radial_displacement(const ThickCylinderOptions& o, double r) {
 nlohmann::json run_thick_cylinder(const ThickCylinderOptions& o, const std::filesystem::path& out_dir) {
   Stopwatch clock;
   ElasticRunSpec<2> spec;
-  spec.method = fem_method(o.method);  // its default rule is exact to degree 2 · order + 1
+  // FE methods' default rules are exact to degree 2 · order + 1 (the 1/r hoop terms are not
+  // polynomial, so the next degree up would not be exact either).
+  spec.method = o.method_info ? *o.method_info : fem_method(o.method);
   BoxSpec<2> box;
   box.origin = Vec<2>(o.inner_radius, 0.0);
   box.size = Vec<2>(o.outer_radius - o.inner_radius, o.height);

@@ -5,11 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
 
@@ -19,7 +21,8 @@ struct ThickCylinderOptions {
   double height = 0.5;        ///< H [m]
   double pressure = 100.0;    ///< p [Pa]
   IsotropicElastic material{1000.0, 0.3};
-  std::string method = "fem-q4";
+  std::string method = "fem-q4";          ///< an FE method (used when method_info is empty)
+  std::optional<MethodInfo> method_info;  ///< any registered 2D method (EFG, plugins)
   int nr = 16, nz = 4;
   BcOptions bc;
   std::string solver = "auto";

@@ -17,14 +17,14 @@ void register_thick_cylinder(Registries& r) {
   g.add_double("pressure", 100.0, "internal pressure p", "Pa");
   s.add_section("geometry", g, "geometry and load");
   s.add_section("material", material_schema(1000.0, 0.3), "material");
-  add_method_section(s, r, "fem-q4");
+  add_method_section(s, r, "fem-q4", 2);
   Schema mesh("structured (r, z) mesh");
   mesh.add_int("nr", 16, "cells across the wall").range(1, 100000);
   mesh.add_int("nz", 4, "cells along the axis").range(1, 100000);
   s.add_section("mesh", mesh, "discretisation");
   add_run_sections(s, r);
   r.apps.add("thick-cylinder", "Lame thick cylinder under internal pressure (axisymmetric)", std::move(s),
-             [](const Parameters& p, const RunContext& c) {
+             [&r](const Parameters& p, const RunContext& c) {
                ThickCylinderOptions o;
                const Parameters& g = p.section("geometry");
                o.inner_radius = g.get_double("inner_radius");
@@ -34,6 +34,7 @@ void register_thick_cylinder(Registries& r) {
                o.pressure = g.get_double("pressure");
                o.material = read_material(p.section("material"));
                o.method = p.section("method").selected();
+               o.method_info = r.methods.get(o.method).factory(p.section("method"));
                o.nr = static_cast<int>(p.section("mesh").get_int("nr"));
                o.nz = static_cast<int>(p.section("mesh").get_int("nz"));
                o.bc = read_bc(p.section("bc"));

@@ -39,8 +39,11 @@ MethodInfo fem_method(const std::string& name, int gauss_points) {
     m.name = name;
     m.cell_type = k.type;
     m.gauss_points = gauss_points > 0 ? gauss_points : k.default_points;
-    m.make_2d = [](const Mesh<2>& mesh) { return std::make_unique<LagrangeFE<2>>(mesh); };
-    m.make_3d = [](const Mesh<3>& mesh) { return std::make_unique<LagrangeFE<3>>(mesh); };
+    // One dimension each: the cell type decides (H8 is 3D, the others 2D).
+    if (cell_info(k.type).ref_dim == 2)
+      m.make_2d = [](const Mesh<2>& mesh) { return std::make_unique<LagrangeFE<2>>(mesh); };
+    else
+      m.make_3d = [](const Mesh<3>& mesh) { return std::make_unique<LagrangeFE<3>>(mesh); };
     m.options = {{"gauss_points", m.gauss_points}};
     return m;
   }

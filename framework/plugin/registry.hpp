@@ -72,17 +72,23 @@ class Registry {
   /// (so entries a plugin adds later are included): `s.add_selector_section("method", "type",
   /// registries.approximations.alternatives(), "...")`.
   SchemaAlternatives alternatives() const {
+    return alternatives([](const Entry&) { return true; });
+  }
+  /// Only the entries `keep` accepts (e.g. the methods that have a 2D form), so that a scene,
+  /// `xefg describe` and the "known:" lists offer only what runs.
+  SchemaAlternatives alternatives(std::function<bool(const Entry&)> keep) const {
     std::shared_ptr<const Map> entries = entries_;
     return SchemaAlternatives(
         kind_,
-        [entries] {
+        [entries, keep] {
           std::vector<std::string> out;
-          for (const auto& [name, entry] : *entries) out.push_back(name);
+          for (const auto& [name, entry] : *entries)
+            if (keep(entry)) out.push_back(name);
           return out;
         },
-        [entries](std::string_view name) -> const Schema* {
+        [entries, keep](std::string_view name) -> const Schema* {
           const auto it = entries->find(name);
-          return it == entries->end() ? nullptr : &it->second.schema;
+          return it == entries->end() || !keep(it->second) ? nullptr : &it->second.schema;
         });
   }
 

@@ -139,6 +139,15 @@ set = ["mesh.nx"]'
     { echo 'app = "cantilever"'; printf 'model = "'; head -c 2000000 /dev/zero | tr '\0' 'x'; echo '"'; } > "$dir/huge.toml"
     expect 2 "is not one of" "$xefg" run "$dir/huge.toml" --out "$dir/o"
     [ "$(wc -c < "$dir/out.txt")" -lt 2000 ] || fail "the message echoes the 2 MB value ($(wc -c < "$dir/out.txt") bytes)" ;;
+  methods_offered_run)
+    # A 2D app offers only 2D methods: fem-h8 is unknown there, not an internal error.
+    expect 2 "unknown method 'fem-h8'; known: efg, fem-q4" "$xefg" run "$q4" --out "$dir/o" --set method.type=fem-h8
+    "$xefg" describe cantilever > "$dir/describe.txt" 2>&1
+    if grep -q "fem-h8" "$dir/describe.txt"; then fail "describe cantilever offers fem-h8"; fi
+    grep -q "fem-h8" <("$xefg" describe solid) || fail "describe solid does not offer fem-h8"
+    # The thick cylinder runs every 2D method it offers, EFG included.
+    expect 0 "status ok  method efg" "$xefg" run "$src/apps/thick_cylinder/fem-q4.toml" --out "$dir/o" \
+      --set method.type=efg --set bc.method=lagrange ;;
   *) fail "unknown case" ;;
 esac
 echo "1 passed, 0 failed"
