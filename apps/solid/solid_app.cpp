@@ -10,6 +10,7 @@
 //               boundaries, values as expressions of x, y, z. Reports the reaction on every
 //               supported boundary, the strain energy, probes and, when the scene gives an
 //               exact solution as expressions, the L2 and energy errors.
+#include <algorithm>
 #include <array>
 
 #include "apps/register_apps.hpp"
@@ -31,7 +32,12 @@ Schema solid_schema(const Registries& r) {
   s.add_string("model", "plane_stress", "elastic model")
       .choices({"plane_stress", "plane_strain", "axisymmetric", "3d"});
   add_geometry_section(s);
-  s.add_section("material", material_schema(2.1e11, 0.3), "material");
+  Schema material = material_schema(2.1e11, 0.3);
+  material.add_string("name", "", "material name (for messages)");
+  material.add_string_list("regions", {},
+                           "mesh regions (Gmsh physical groups) of this material; empty: every cell that no other "
+                           "[[material]] claims");
+  s.add_table_array("material", material, "materials, per region (absent: one material, E = 2.1e11 Pa, nu = 0.3)");
   add_method_section(s, r, "fem-t6");
   Schema displacement("imposed displacement on a named boundary; the components given are constrained");
   displacement.required_string("boundary", "boundary name");
@@ -136,11 +142,69 @@ int normal_axis(const Parameters& p, const Mesh<dim>& mesh, const std::string& n
   return axis;
 }
 
+// The [[material]] tables as a material per mesh cell: each claims its regions; the one without
+// regions (at most one) takes every other cell; a cell left without a material is an error that
+// names its region.
+template <int dim>
+MaterialMap read_materials(const Parameters& p, const Mesh<dim>& mesh) {
+  const auto& tables = p.table_array("material");
+  if (tables.empty()) return MaterialMap(IsotropicElastic{2.1e11, 0.3});  // the schema's defaults
+  MaterialMap map;
+  map.materials.clear();
+  for (const Parameters& m : tables) {
+    map.materials.push_back(read_material(m));
+    map.names.push_back(m.get_string("name"));
+  }
+  if (tables.size() == 1 && tables[0].get_string_list("regions").empty()) return map;
+  std::vector<std::string> known;
+  for (const auto& [name, cells] : mesh.regions) known.push_back(name);
+  map.cell_material.assign(static_cast<std::size_t>(mesh.n_cells()), -1);
+  int fill = -1;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const Parameters& m = tables[i];
+    const auto& regions = m.get_string_list("regions");
+    if (regions.empty()) {
+      if (fill >= 0) m.fail("regions", "two [[material]] tables without regions; give each but one its regions");
+      fill = static_cast<int>(i);
+    }
+    for (const std::string& region : regions) {
+      const auto it = mesh.regions.find(region);
+      if (it == mesh.regions.end())
+        m.fail("regions", unknown_name_message("region", region, known) +
+                              (known.empty() ? " (box and polygon geometries have no regions; Gmsh physical "
+                                               "surfaces or volumes name them)"
+                                             : ""));
+      for (const Index c : it->second) {
+        int& id = map.cell_material[static_cast<std::size_t>(c)];
+        if (id >= 0 && id != static_cast<int>(i))
+          m.fail("regions",
+                 "region '" + region + "' overlaps cells that material " + std::to_string(id) + " already claims");
+        id = static_cast<int>(i);
+      }
+    }
+  }
+  for (Index c = 0; c < mesh.n_cells(); ++c) {
+    int& id = map.cell_material[static_cast<std::size_t>(c)];
+    if (id >= 0) continue;
+    if (fill >= 0) {
+      id = fill;
+      continue;
+    }
+    std::string region = "outside every region";
+    for (const auto& [name, cells] : mesh.regions)
+      if (std::find(cells.begin(), cells.end(), c) != cells.end()) region = "region '" + name + "'";
+    tables.back().fail("regions", "cells of " + region +
+                                      " have no material; add it to a [[material]]'s regions, or give one "
+                                      "[[material]] without regions for the rest");
+  }
+  return map;
+}
+
 template <int dim>
 ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, ElasticModel model) {
   ElasticityProblem<dim> problem;
   problem.model = model;
-  problem.material = read_material(p.section("material"));
+  problem.material = read_materials(p, mesh);
   for (const Parameters& d : p.table_array("displacement")) {
     DirichletCondition<dim> c;
     c.boundary = known_boundary(d, mesh);

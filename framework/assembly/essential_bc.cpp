@@ -309,7 +309,7 @@ std::vector<FacetGauss<dim>> essential_bc_schemes(const std::vector<DirichletCon
 
 template <int dim>
 void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions, const BcOptions& options,
-                          ElasticModel model, const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
+                          ElasticModel model, const MaterialMap& material, const Mesh<dim>& boundary_mesh,
                           const Assembler<dim>& assembler, LinearSystem& system) {
   system.n_field_dofs = assembler.dofs().n_field_dofs();
   switch (options.method) {
@@ -324,15 +324,19 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
       return;
     case BcMethod::Penalty:
     case BcMethod::Nitsche: {
+      // Each facet's term takes the material of the cell it bounds.
       for (const auto& c : conditions) {
         FacetGauss<dim> scheme(boundary_mesh, c.boundary, options.quadrature_degree);
-        if (options.method == BcMethod::Penalty) {
-          PenaltyTerm<dim> term(model, options.penalty_factor * material.youngs_modulus, c.mask, c.value);
-          assembler.add(scheme, term, &system.K, &system.f);
-        } else {
-          NitscheTerm<dim> term(model, material, options.nitsche_factor, c.mask, c.value);
-          assembler.add(scheme, term, &system.K, &system.f);
-        }
+        for_each_material_part<dim>(
+            scheme, material, [&](const QuadratureScheme<dim>& part, const IsotropicElastic& m) {
+              if (options.method == BcMethod::Penalty) {
+                PenaltyTerm<dim> term(model, options.penalty_factor * m.youngs_modulus, c.mask, c.value);
+                assembler.add(part, term, &system.K, &system.f);
+              } else {
+                NitscheTerm<dim> term(model, m, options.nitsche_factor, c.mask, c.value);
+                assembler.add(part, term, &system.K, &system.f);
+              }
+            });
       }
       return;
     }
@@ -370,10 +374,9 @@ Vec<dim> term_resultant(const QuadratureScheme<dim>& scheme, const Integrand<dim
 
 template <int dim>
 std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
-                                             const BcOptions& options, ElasticModel model,
-                                             const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
-                                             const Assembler<dim>& assembler, const LinearSystem& system,
-                                             const Vector& solution, const Vector& u) {
+                                             const BcOptions& options, ElasticModel model, const MaterialMap& material,
+                                             const Mesh<dim>& boundary_mesh, const Assembler<dim>& assembler,
+                                             const LinearSystem& system, const Vector& solution, const Vector& u) {
   std::vector<Vec<dim>> out(conditions.size(), Vec<dim>::Zero());
   const ReactionData& r = system.reactions;
   switch (options.method) {
@@ -399,13 +402,16 @@ std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletConditio
       for (std::size_t c = 0; c < conditions.size(); ++c) {
         const DirichletCondition<dim>& dc = conditions[c];
         FacetGauss<dim> scheme(boundary_mesh, dc.boundary, options.quadrature_degree);
-        if (options.method == BcMethod::Penalty) {
-          const PenaltyTerm<dim> term(model, options.penalty_factor * material.youngs_modulus, dc.mask, dc.value);
-          out[c] = term_resultant(scheme, term, assembler.approximation(), assembler.dofs(), u);
-        } else {
-          const NitscheTerm<dim> term(model, material, options.nitsche_factor, dc.mask, dc.value);
-          out[c] = term_resultant(scheme, term, assembler.approximation(), assembler.dofs(), u);
-        }
+        for_each_material_part<dim>(
+            scheme, material, [&](const QuadratureScheme<dim>& part, const IsotropicElastic& m) {
+              if (options.method == BcMethod::Penalty) {
+                const PenaltyTerm<dim> term(model, options.penalty_factor * m.youngs_modulus, dc.mask, dc.value);
+                out[c] += term_resultant(part, term, assembler.approximation(), assembler.dofs(), u);
+              } else {
+                const NitscheTerm<dim> term(model, m, options.nitsche_factor, dc.mask, dc.value);
+                out[c] += term_resultant(part, term, assembler.approximation(), assembler.dofs(), u);
+              }
+            });
       }
       return out;
   }
@@ -413,11 +419,11 @@ std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletConditio
 }
 
 template std::vector<Vec<2>> essential_bc_reactions<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&,
-                                                       ElasticModel, const IsotropicElastic&, const Mesh<2>&,
+                                                       ElasticModel, const MaterialMap&, const Mesh<2>&,
                                                        const Assembler<2>&, const LinearSystem&, const Vector&,
                                                        const Vector&);
 template std::vector<Vec<3>> essential_bc_reactions<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&,
-                                                       ElasticModel, const IsotropicElastic&, const Mesh<3>&,
+                                                       ElasticModel, const MaterialMap&, const Mesh<3>&,
                                                        const Assembler<3>&, const LinearSystem&, const Vector&,
                                                        const Vector&);
 template std::vector<FacetGauss<2>> essential_bc_schemes<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&,
@@ -425,8 +431,8 @@ template std::vector<FacetGauss<2>> essential_bc_schemes<2>(const std::vector<Di
 template std::vector<FacetGauss<3>> essential_bc_schemes<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&,
                                                             const Mesh<3>&);
 template void impose_essential_bcs<2>(const std::vector<DirichletCondition<2>>&, const BcOptions&, ElasticModel,
-                                      const IsotropicElastic&, const Mesh<2>&, const Assembler<2>&, LinearSystem&);
+                                      const MaterialMap&, const Mesh<2>&, const Assembler<2>&, LinearSystem&);
 template void impose_essential_bcs<3>(const std::vector<DirichletCondition<3>>&, const BcOptions&, ElasticModel,
-                                      const IsotropicElastic&, const Mesh<3>&, const Assembler<3>&, LinearSystem&);
+                                      const MaterialMap&, const Mesh<3>&, const Assembler<3>&, LinearSystem&);
 
 }  // namespace xefg

@@ -17,6 +17,7 @@
 
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/boundary_terms.hpp"
+#include "framework/materials/material_map.hpp"
 #include "framework/mesh/mesh.hpp"
 
 namespace xefg {
@@ -66,7 +67,7 @@ struct LinearSystem {
 /// `boundary_mesh` supplies the boundary groups (the FE mesh, or an EFG background mesh).
 template <int dim>
 void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions, const BcOptions& options,
-                          ElasticModel model, const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
+                          ElasticModel model, const MaterialMap& material, const Mesh<dim>& boundary_mesh,
                           const Assembler<dim>& assembler, LinearSystem& system);
 
 /// The support reaction of each condition: the force its boundary exerts on the body, so that
@@ -79,7 +80,7 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
 template <int dim>
 std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
                                              const BcOptions& options, ElasticModel model,
-                                             const IsotropicElastic& material, const Mesh<dim>& boundary_mesh,
+                                             const MaterialMap& material, const Mesh<dim>& boundary_mesh,
                                              const Assembler<dim>& assembler, const LinearSystem& system,
                                              const Vector& solution, const Vector& u);
 

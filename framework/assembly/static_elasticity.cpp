@@ -47,7 +47,10 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   LinearSystem sys;
   sys.K = assembler.make_matrix();
   sys.f = Vector::Zero(dofs.n_field_dofs());
-  assembler.add(domain, LinearElasticity<dim>(problem.model, problem.material), &sys.K, nullptr);
+  for_each_material_part<dim>(domain, problem.material,
+                              [&](const QuadratureScheme<dim>& part, const IsotropicElastic& m) {
+                                assembler.add(part, LinearElasticity<dim>(problem.model, m), &sys.K, nullptr);
+                              });
   if (problem.body_force)
     assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
   for (std::size_t i = 0; i < traction_schemes.size(); ++i)

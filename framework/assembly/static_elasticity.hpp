@@ -10,6 +10,7 @@
 
 #include "framework/assembly/essential_bc.hpp"
 #include "framework/assembly/loads.hpp"
+#include "framework/materials/material_map.hpp"
 #include "framework/solvers/linear_solver.hpp"
 
 namespace xefg {
@@ -24,7 +25,7 @@ struct PointLoad {
 template <int dim>
 struct ElasticityProblem {
   ElasticModel model = dim == 2 ? ElasticModel::PlaneStress : ElasticModel::Solid3D;
-  IsotropicElastic material;
+  MaterialMap material;  ///< one material, or one per mesh cell (materials per region)
   std::vector<DirichletCondition<dim>> dirichlet;
   std::vector<std::pair<std::string, SurfaceFunction<dim>>> tractions;  ///< boundary → t(x, n)
   VectorFunction<dim> body_force;                                       ///< empty: none

@@ -39,8 +39,9 @@ void for_each_point(const Field<dim>& field, const QuadratureScheme<dim>& scheme
 
 template <int dim>
 ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim>& scheme, ElasticModel model,
-                             const IsotropicElastic& material, const ExactSolution<dim>& exact) {
-  const VoigtMatrix D = material.stiffness(model);
+                             const MaterialMap& material, const ExactSolution<dim>& exact) {
+  std::vector<VoigtMatrix> D_of;
+  for (const auto& m : material.materials) D_of.push_back(m.stiffness(model));
   // Sums in long double (x86: exponents to ±4932): with extreme but valid scales (E = 1e200 gives
   // u ~ 1e-197) the squares of displacements leave the double range.
   long double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
@@ -49,13 +50,15 @@ ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim
     for (int k = 0; k < dim; ++k) s += static_cast<long double>(v[k]) * static_cast<long double>(v[k]);
     return s;
   };
+  const VoigtMatrix* D = &D_of.front();
   const auto energy_product = [&D](const VoigtVector& a, const VoigtVector& b) {
-    const VoigtVector Db = D * b;
+    const VoigtVector Db = *D * b;
     long double s = 0;
     for (Index k = 0; k < a.size(); ++k) s += static_cast<long double>(a[k]) * static_cast<long double>(Db[k]);
     return s;
   };
-  for_each_point<dim>(field, scheme, [&](Index, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& g, double JxW) {
+  for_each_point<dim>(field, scheme, [&](Index c, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& g, double JxW) {
+    D = &D_of[static_cast<std::size_t>(material.id_of_cell(c))];
     const double w = JxW * measure_factor(model, x[0]);
     const Vec<dim> ue = exact.displacement(x);
     const Mat<dim> ge = exact.gradient(x);
@@ -85,9 +88,9 @@ template void for_each_point<2>(const Field<2>&, const QuadratureScheme<2>&,
                                 const std::function<void(Index, const Vec<2>&, const Vec<2>&, const Mat<2>&, double)>&);
 template void for_each_point<3>(const Field<3>&, const QuadratureScheme<3>&,
                                 const std::function<void(Index, const Vec<3>&, const Vec<3>&, const Mat<3>&, double)>&);
-template ErrorNorms elasticity_errors<2>(const Field<2>&, const QuadratureScheme<2>&, ElasticModel,
-                                         const IsotropicElastic&, const ExactSolution<2>&);
-template ErrorNorms elasticity_errors<3>(const Field<3>&, const QuadratureScheme<3>&, ElasticModel,
-                                         const IsotropicElastic&, const ExactSolution<3>&);
+template ErrorNorms elasticity_errors<2>(const Field<2>&, const QuadratureScheme<2>&, ElasticModel, const MaterialMap&,
+                                         const ExactSolution<2>&);
+template ErrorNorms elasticity_errors<3>(const Field<3>&, const QuadratureScheme<3>&, ElasticModel, const MaterialMap&,
+                                         const ExactSolution<3>&);
 
 }  // namespace xefg

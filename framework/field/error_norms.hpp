@@ -9,6 +9,7 @@
 
 #include "framework/field/field.hpp"
 #include "framework/materials/elastic_model.hpp"
+#include "framework/materials/material_map.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
@@ -31,9 +32,10 @@ struct ErrorNorms {
 template <int dim>
 VoigtVector voigt_strain(ElasticModel model, const Vec<dim>& u, const Mat<dim>& grad, const Vec<dim>& x);
 
+/// With materials per region, the scheme's cell c must be mesh cell c (MeshGauss on the mesh).
 template <int dim>
 ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim>& scheme, ElasticModel model,
-                             const IsotropicElastic& material, const ExactSolution<dim>& exact);
+                             const MaterialMap& material, const ExactSolution<dim>& exact);
 
 /// Integrates f(x, u, ∇u, JxW·measure) over the scheme: a generic reduction for derived
 /// quantities (energy density, error density per cell).

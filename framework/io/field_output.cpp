@@ -20,11 +20,11 @@ VtkGrid mesh_grid(const Mesh<dim>& mesh) {
 }
 
 template <int dim>
-VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticModel model,
-                        const IsotropicElastic& material, const QuadratureScheme<dim>* error_scheme,
-                        const ExactSolution<dim>* exact) {
+VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticModel model, const MaterialMap& material,
+                        const QuadratureScheme<dim>* error_scheme, const ExactSolution<dim>* exact) {
   VtkGrid g = mesh_grid(mesh);
-  const VoigtMatrix D = material.stiffness(model);
+  std::vector<VoigtMatrix> D_of;  // per material; a cell's is D_of[material.id_of_cell(c)]
+  for (const auto& m : material.materials) D_of.push_back(m.stiffness(model));
   const int ns = n_strains(model);
   VtkDataArray disp{"displacement", 3, {}};
   disp.values.reserve(3 * mesh.nodes.size());
@@ -58,7 +58,7 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
     const auto nodes = mesh.cell_nodes(c);
     for (std::size_t a = 0; a < nodes.size(); ++a) x += N[a] * mesh.nodes[static_cast<std::size_t>(nodes[a])];
     const VoigtVector e = voigt_strain<dim>(model, field.value(x, hint), field.gradient(x, hint), x);
-    const VoigtVector s = D * e;
+    const VoigtVector s = D_of[static_cast<std::size_t>(material.id_of_cell(c))] * e;
     strain.values.insert(strain.values.end(), e.data(), e.data() + ns);
     stress.values.insert(stress.values.end(), s.data(), s.data() + ns);
   }
@@ -71,6 +71,7 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
                         [&](Index c, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& grad, double JxW) {
                           const VoigtVector d = voigt_strain<dim>(model, u, grad, x) -
                                                 voigt_strain<dim>(model, exact->displacement(x), exact->gradient(x), x);
+                          const VoigtMatrix& D = D_of[static_cast<std::size_t>(material.id_of_cell(c))];
                           density.values[static_cast<std::size_t>(c)] += JxW * d.dot(D * d);
                           volume[static_cast<std::size_t>(c)] += JxW;
                         });
@@ -82,20 +83,20 @@ VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticM
 
 template <int dim>
 void write_elasticity_vtu(const std::filesystem::path& path, const Mesh<dim>& mesh, const Field<dim>& field,
-                          ElasticModel model, const IsotropicElastic& material,
-                          const QuadratureScheme<dim>& error_scheme, const ExactSolution<dim>& exact) {
+                          ElasticModel model, const MaterialMap& material, const QuadratureScheme<dim>& error_scheme,
+                          const ExactSolution<dim>& exact) {
   write_vtu(path, elasticity_grid(mesh, field, model, material, &error_scheme, &exact));
 }
 
 template VtkGrid mesh_grid<2>(const Mesh<2>&);
 template VtkGrid mesh_grid<3>(const Mesh<3>&);
-template VtkGrid elasticity_grid<2>(const Mesh<2>&, const Field<2>&, ElasticModel, const IsotropicElastic&,
+template VtkGrid elasticity_grid<2>(const Mesh<2>&, const Field<2>&, ElasticModel, const MaterialMap&,
                                     const QuadratureScheme<2>*, const ExactSolution<2>*);
-template VtkGrid elasticity_grid<3>(const Mesh<3>&, const Field<3>&, ElasticModel, const IsotropicElastic&,
+template VtkGrid elasticity_grid<3>(const Mesh<3>&, const Field<3>&, ElasticModel, const MaterialMap&,
                                     const QuadratureScheme<3>*, const ExactSolution<3>*);
 template void write_elasticity_vtu<2>(const std::filesystem::path&, const Mesh<2>&, const Field<2>&, ElasticModel,
-                                      const IsotropicElastic&, const QuadratureScheme<2>&, const ExactSolution<2>&);
+                                      const MaterialMap&, const QuadratureScheme<2>&, const ExactSolution<2>&);
 template void write_elasticity_vtu<3>(const std::filesystem::path&, const Mesh<3>&, const Field<3>&, ElasticModel,
-                                      const IsotropicElastic&, const QuadratureScheme<3>&, const ExactSolution<3>&);
+                                      const MaterialMap&, const QuadratureScheme<3>&, const ExactSolution<3>&);
 
 }  // namespace xefg

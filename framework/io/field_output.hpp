@@ -13,14 +13,13 @@
 namespace xefg {
 
 template <int dim>
-VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticModel model,
-                        const IsotropicElastic& material, const QuadratureScheme<dim>* error_scheme = nullptr,
-                        const ExactSolution<dim>* exact = nullptr);
+VtkGrid elasticity_grid(const Mesh<dim>& mesh, const Field<dim>& field, ElasticModel model, const MaterialMap& material,
+                        const QuadratureScheme<dim>* error_scheme = nullptr, const ExactSolution<dim>* exact = nullptr);
 
 template <int dim>
 void write_elasticity_vtu(const std::filesystem::path& path, const Mesh<dim>& mesh, const Field<dim>& field,
-                          ElasticModel model, const IsotropicElastic& material,
-                          const QuadratureScheme<dim>& error_scheme, const ExactSolution<dim>& exact);
+                          ElasticModel model, const MaterialMap& material, const QuadratureScheme<dim>& error_scheme,
+                          const ExactSolution<dim>& exact);
 
 /// The cells and nodes of a mesh as a VtkGrid without data.
 template <int dim>

@@ -1,6 +1,7 @@
 #include "framework/run/elastic_run.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
@@ -92,7 +93,21 @@ VoigtVector ElasticRun<dim>::stress(const Vec<dim>& x) const {
   Vec<dim> u;
   Mat<dim> g;
   field_->evaluate_at(x, {}, u, g);
-  return spec_.problem.material.stiffness(spec_.problem.model) * voigt_strain<dim>(spec_.problem.model, u, g, x);
+  const MaterialMap& materials = spec_.problem.material;
+  // Materials per region: the material of the cell whose centroid is nearest (exact inside a
+  // region; on an interface either side's).
+  Index cell = 0;
+  if (!materials.uniform()) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Index c = 0; c < mesh_.n_cells(); ++c) {
+      Vec<dim> centroid = Vec<dim>::Zero();
+      const auto nodes = mesh_.cell_nodes(c);
+      for (const Index n : nodes) centroid += mesh_.nodes[static_cast<std::size_t>(n)];
+      centroid /= static_cast<double>(nodes.size());
+      if (const double d = (centroid - x).squaredNorm(); d < best) best = d, cell = c;
+    }
+  }
+  return materials.of_cell(cell).stiffness(spec_.problem.model) * voigt_strain<dim>(spec_.problem.model, u, g, x);
 }
 
 template <int dim>

@@ -50,7 +50,7 @@ Result solve_bar(bool efg, int n) {
   }
   const DofMap dofs(approx->n_basis(), 3);
   ElasticityProblem<3> p;
-  p.material = {E, nu};
+  p.material = IsotropicElastic{E, nu};
   p.dirichlet.push_back({"xmin", ComponentMask<3>::all(), bar_exact});
   p.body_force = [](const Vec<3>&) { return Vec<3>(b, 0.0, 0.0); };
   BcOptions bc;
@@ -76,7 +76,7 @@ TEST(Efg3D, LinearPatchTest) {
                   0.5e-3 - 1e-3 * x[0] + 1e-3 * x[2]);
   };
   ElasticityProblem<3> p;
-  p.material = {200e3, 0.3};
+  p.material = IsotropicElastic{200e3, 0.3};
   for (const char* f : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
     p.dirichlet.push_back({f, ComponentMask<3>::all(), linear});
   BcOptions bc;

@@ -159,6 +159,24 @@ TEST(SolidScenes, LinearFieldThroughTheSceneIsReproducedOnADistortedMesh) {
   }
 }
 
+TEST(SolidScenes, BimaterialBarIsExactAcrossTheInterface) {
+  // Materials per region (Gmsh physical surfaces): the piecewise-linear exact solution is in the
+  // space of conforming Q4 and Q9, so any error above rounding is a wrong material somewhere.
+  for (const char* method : {"fem-q4", "fem-q9"})
+    for (const char* bc : {"direct", "nitsche", "lagrange"}) {
+      const auto s = run(source_dir / "tests/scenes/solid/bimaterial_bar.toml",
+                         {std::string("method.type=") + method, std::string("bc.method=") + bc});
+      EXPECT_LT(s["errors"]["l2_rel"].get<double>(), 1e-10) << method << " " << bc;
+      EXPECT_LT(s["errors"]["energy_rel"].get<double>(), 1e-10) << method << " " << bc;
+      // The bar carries sigma · 1 = 1e6 N: the symmetry plane x = 0 reacts with −1e6.
+      EXPECT_NEAR(s["reactions"]["xmin"][0].get<double>(), -1e6, 1e-3) << method << " " << bc;
+    }
+  // Swapping the materials changes the answer (the regions are really read).
+  const auto swapped = run(source_dir / "tests/scenes/solid/bimaterial_bar.toml",
+                           {"material[0].regions=[\"stiff\"]", "material[1].regions=[\"soft\"]"});
+  EXPECT_GT(swapped["errors"]["l2_rel"].get<double>(), 0.1);
+}
+
 TEST(SolidScenes, BadInputIsAnInputErrorNamingFileLineAndKey) {
   Registries r;
   register_builtin(r);
@@ -177,6 +195,9 @@ TEST(SolidScenes, BadInputIsAnInputErrorNamingFileLineAndKey) {
   const std::string boundary = message("unknown_boundary.toml");
   EXPECT_NE(boundary.find("unknown_boundary.toml:9:12"), std::string::npos) << boundary;
   EXPECT_NE(boundary.find("did you mean 'xmin'"), std::string::npos) << boundary;
+  const std::string missing = message("bimaterial_missing.toml");
+  EXPECT_NE(missing.find("bimaterial_missing.toml:"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("cells of region 'stiff' have no material"), std::string::npos) << missing;
   const std::string geo = message("unmeshable.toml");
   EXPECT_NE(geo.find("unmeshable.toml:4:8"), std::string::npos) << geo;
   EXPECT_NE(geo.find("unmeshable.geo"), std::string::npos) << geo;

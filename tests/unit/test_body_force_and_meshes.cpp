@@ -34,7 +34,7 @@ double gravity_bar_error(CellType type, int nx, double perturbation = 0.15) {
   const LagrangeFE<2> fe(mesh);
   const DofMap dofs(fe.n_basis(), 2);
   ElasticityProblem<2> p;
-  p.material = {E, nu};
+  p.material = IsotropicElastic{E, nu};
   p.dirichlet.push_back({"xmin", ComponentMask<2>::all(), gravity_bar_exact});
   p.body_force = [](const Vec<2>&) { return Vec<2>(b, 0.0); };
   const auto s = solve_elasticity<2>(fe, mesh, MeshGauss<2>(mesh, 6), dofs, p, BcOptions{}, SolverOptions{});
@@ -88,8 +88,8 @@ TEST(UnstructuredMesh, LinearPatchOnACgalPlateWithAHole) {
       return Vec<2>(1e-3 + grad.row(0).dot(x), -2e-3 + grad.row(1).dot(x));
     };
     ElasticityProblem<2> p;
-    p.material = {E, nu};
-    const VoigtMatrix D = p.material.stiffness(p.model);
+    p.material = IsotropicElastic{E, nu};
+    const VoigtMatrix D = p.material.first().stiffness(p.model);
     const Vec<3> s = D * Vec<3>(grad(0, 0), grad(1, 1), grad(0, 1) + grad(1, 0));
     p.dirichlet.push_back({"outer", ComponentMask<2>::all(), linear});
     p.tractions.emplace_back("hole", [s](const Vec<2>&, const Vec<2>& n) {

@@ -307,7 +307,7 @@ double efg_patch_error(int gauss_points) {
     return Vec<2>(1e-3 + 2e-3 * x[0] - 1e-3 * x[1], -2e-3 + 0.5e-3 * x[0] + 3e-3 * x[1]);
   };
   ElasticityProblem<2> p;
-  p.material = {200e3, 0.3};
+  p.material = IsotropicElastic{200e3, 0.3};
   for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) p.dirichlet.push_back({b, ComponentMask<2>::all(), linear});
   BcOptions bc;
   bc.method = BcMethod::Lagrange;

@@ -314,7 +314,7 @@ TEST(NodalIntegration, TheSolveRefusesDirectNodalIntegrationWithADiagnostic) {
   const NodalIntegration dni(mesh.nodes, NodalIntegration::boundary_of(mesh), false);
   const DofMap dofs(mls->n_basis(), 2);
   ElasticityProblem<2> p;
-  p.material = {200e3, 0.3};
+  p.material = IsotropicElastic{200e3, 0.3};
   p.dirichlet.push_back({"xmin"});
   BcOptions bc;
   bc.method = BcMethod::Nitsche;

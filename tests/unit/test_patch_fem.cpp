@@ -77,14 +77,14 @@ double patch_error(const PatchCase& pc) {
   const MeshGauss<dim> domain(mesh, 2 * order + 2);  // perturbed cells: rational integrands
   ElasticityProblem<dim> p;
   p.model = dim == 2 ? ElasticModel::PlaneStress : ElasticModel::Solid3D;
-  p.material = {200e3, 0.3};
+  p.material = IsotropicElastic{200e3, 0.3};
   const char* min_faces[3] = {"xmin", "ymin", "zmin"};
   const char* max_faces[3] = {"xmax", "ymax", "zmax"};
   for (int k = 0; k < dim; ++k) {
     p.dirichlet.push_back({min_faces[k], ComponentMask<dim>::all(), linear_field<dim>});
     if (pc.mixed) {
       p.tractions.emplace_back(max_faces[k], [&p](const Vec<dim>&, const Vec<dim>& n) {
-        return linear_traction<dim>(p.model, p.material, n);
+        return linear_traction<dim>(p.model, p.material.first(), n);
       });
     } else {
       p.dirichlet.push_back({max_faces[k], ComponentMask<dim>::all(), linear_field<dim>});

@@ -24,7 +24,7 @@ struct Beam {
     mesh = structured_mesh(box);
     fe = std::make_unique<LagrangeFE<2>>(mesh);
     dofs = std::make_unique<DofMap>(fe->n_basis(), 2);
-    problem.material = {1000.0, 0.3};
+    problem.material = IsotropicElastic{1000.0, 0.3};
     if (fixed) problem.dirichlet.push_back({"xmin"});
     problem.tractions.emplace_back("xmax", [](const Vec<2>&, const Vec<2>&) { return Vec<2>(0.0, -1.0); });
   }

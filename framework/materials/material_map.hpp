@@ -1,0 +1,61 @@
+// Materials per mesh cell (materials per named region): the material of an integration cell is
+// that of the mesh cell its points lie in (their hint), so any scheme whose points carry their
+// mesh cell (Gauss on mesh cells, boundary facets) splits into one part per material.
+// Invariants: at least one material; cell_material is empty (materials[0] everywhere) or holds
+// one id < materials.size() per mesh cell.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/materials/elastic_model.hpp"
+#include "framework/quadrature/subset_scheme.hpp"
+
+namespace xefg {
+
+struct MaterialMap {
+  std::vector<IsotropicElastic> materials{IsotropicElastic{}};
+  std::vector<int> cell_material;
+  std::vector<std::string> names;  ///< optional, per material (for messages and output)
+
+  MaterialMap() = default;
+  MaterialMap(const IsotropicElastic& m) : materials{m} {}  // NOLINT: one material everywhere
+
+  [[nodiscard]] bool uniform() const { return cell_material.empty(); }
+  [[nodiscard]] int id_of_cell(Index c) const {
+    return cell_material.empty() ? 0 : cell_material[static_cast<std::size_t>(c)];
+  }
+  [[nodiscard]] const IsotropicElastic& of_cell(Index c) const {
+    return materials[static_cast<std::size_t>(id_of_cell(c))];
+  }
+  /// The first material (the only one when uniform): for scales (penalty E, diagnostics).
+  [[nodiscard]] const IsotropicElastic& first() const { return materials.front(); }
+  [[nodiscard]] double max_youngs_modulus() const;
+};
+
+/// The scheme's cells grouped by the material of their points' mesh cell: one SubsetScheme per
+/// material that has cells. Throws InputError when the map is not uniform and a cell's points
+/// carry no mesh cell (nodal integration, background grids), naming the scheme.
+template <int dim>
+std::vector<std::pair<int, SubsetScheme<dim>>> split_by_material(const QuadratureScheme<dim>& scheme,
+                                                                 const MaterialMap& materials);
+
+/// Calls f(part, material) for each material's part of the scheme (the whole scheme once when
+/// the map is uniform).
+template <int dim, class F>
+void for_each_material_part(const QuadratureScheme<dim>& scheme, const MaterialMap& materials, F&& f) {
+  if (materials.uniform()) {
+    f(scheme, materials.first());
+    return;
+  }
+  for (const auto& [id, part] : split_by_material(scheme, materials))
+    f(static_cast<const QuadratureScheme<dim>&>(part), materials.materials[static_cast<std::size_t>(id)]);
+}
+
+extern template std::vector<std::pair<int, SubsetScheme<2>>> split_by_material<2>(const QuadratureScheme<2>&,
+                                                                                  const MaterialMap&);
+extern template std::vector<std::pair<int, SubsetScheme<3>>> split_by_material<3>(const QuadratureScheme<3>&,
+                                                                                  const MaterialMap&);
+
+}  // namespace xefg

@@ -1,0 +1,34 @@
+// Some of the cells of another quadrature scheme, by index: the part of a domain (or boundary)
+// scheme that lies in one material region. Invariant: every index is a cell of the base scheme,
+// and the base outlives the subset.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "framework/quadrature/quadrature_scheme.hpp"
+
+namespace xefg {
+
+template <int dim>
+class SubsetScheme final : public QuadratureScheme<dim> {
+ public:
+  SubsetScheme(const QuadratureScheme<dim>& base, std::vector<Index> cells) : base_(base), cells_(std::move(cells)) {}
+  [[nodiscard]] Index n_cells() const override { return static_cast<Index>(cells_.size()); }
+  void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override {
+    base_.cell_points(cells_[static_cast<std::size_t>(c)], out);
+  }
+  void reinit(Index c, const Approximation<dim>& approximation, PointValues<dim>& pv) const override {
+    base_.reinit(cells_[static_cast<std::size_t>(c)], approximation, pv);
+  }
+  void cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const override {
+    base_.cell_support(cells_[static_cast<std::size_t>(c)], approximation, ids);
+  }
+  [[nodiscard]] std::string name() const override { return base_.name(); }
+
+ private:
+  const QuadratureScheme<dim>& base_;
+  std::vector<Index> cells_;
+};
+
+}  // namespace xefg

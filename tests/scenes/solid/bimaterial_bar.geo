@@ -1,0 +1,31 @@
+// A 2 x 1 bar of two materials in series: "soft" on 0 <= x <= 1, "stiff" on 1 <= x <= 2, with
+// a structured quadrangle mesh (transfinite) that conforms to the interface x = 1.
+n = 4;
+Point(1) = {0, 0, 0};
+Point(2) = {1, 0, 0};
+Point(3) = {2, 0, 0};
+Point(4) = {2, 1, 0};
+Point(5) = {1, 1, 0};
+Point(6) = {0, 1, 0};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 5};
+Line(5) = {5, 6};
+Line(6) = {6, 1};
+Line(7) = {2, 5};
+Curve Loop(1) = {1, 7, 5, 6};
+Curve Loop(2) = {2, 3, 4, -7};
+Plane Surface(1) = {1};
+Plane Surface(2) = {2};
+Transfinite Curve {1, 2, 4, 5} = n + 1;
+Transfinite Curve {3, 6, 7} = n + 1;
+Transfinite Surface {1};
+Transfinite Surface {2};
+Recombine Surface {1, 2};
+Physical Curve("xmin") = {6};
+Physical Curve("xmax") = {3};
+Physical Curve("ymin") = {1, 2};
+Physical Curve("ymax") = {4, 5};
+Physical Surface("soft") = {1};
+Physical Surface("stiff") = {2};
