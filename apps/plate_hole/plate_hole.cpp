@@ -8,6 +8,7 @@
 #include "apps/plate_hole/quarter_plate_mesh.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
+#include "framework/geometry/curved_polygon.hpp"
 #include "framework/mesh/polygon_mesher.hpp"
 #include "framework/run/elastic_run.hpp"
 
@@ -16,26 +17,27 @@ namespace xefg::apps {
 namespace {
 
 // Triangles (T3, T6, and the nodes and background cells of meshfree methods) by CGAL, with the
-// size graded linearly in r from h_hole at the hole to h at r = w.
+// size graded linearly in r from h_hole at the hole to h at r = w: the same geometry calls as
+// apps/solid/kirsch.toml (a polygon with a quarter-circle arc, refined towards the centre).
 Mesh<2> triangle_mesh(const PlateHoleOptions& o, double h, double h_hole) {
   const double a = o.radius, w = o.half_width;
   // Quarter domain, counter-clockwise: (a,0) → (w,0) → (w,w) → (0,w) → (0,a) → arc → (a,0).
-  PolygonDomain d;
-  d.outer.vertices = {Vec<2>(a, 0), Vec<2>(w, 0), Vec<2>(w, w), Vec<2>(0, w), Vec<2>(0, a)};
-  d.outer.edge_names = {"ymin", "xmax", "ymax", "xmin"};
-  const int n_arc = std::max(4, static_cast<int>(std::ceil(0.5 * std::numbers::pi * a / h_hole)));
-  for (int k = 1; k < n_arc; ++k) {
-    const double t = 0.5 * std::numbers::pi * (1.0 - static_cast<double>(k) / n_arc);
-    d.outer.vertices.emplace_back(a * std::cos(t), a * std::sin(t));
-  }
-  d.outer.edge_names.resize(d.outer.vertices.size(), "hole");
+  CurvedPolygon d;
+  d.outer.start = Vec<2>(a, 0);
+  d.outer.edges = {{Vec<2>(w, 0), "ymin", {}, false, 0},
+                   {Vec<2>(w, w), "xmax", {}, false, 0},
+                   {Vec<2>(0, w), "ymax", {}, false, 0},
+                   {Vec<2>(0, a), "xmin", {}, false, 0},
+                   {Vec<2>(a, 0), "hole", Vec<2>(0, 0), true, 4}};
+  // h(r) = h_hole + (h − h_hole)(r − a)/(w − a), capped at h: a refinement towards the centre.
+  const double growth = (h - h_hole) / (w - a);
+  const std::vector<SizeRefinement> refine{{"", Vec<2>(0, 0), h_hole - growth * a, growth}};
+  const PolygonDomain polygon = discretise(d, h, refine);
   PolygonMeshOptions mo;
   mo.max_edge_length = h;
   mo.quadratic = !o.method.mesh_free && o.method.cell_type == CellType::T6;
-  mo.size_field = [a, w, h, h_hole](const Vec<2>& x) {
-    return h_hole + (h - h_hole) * std::clamp((x.norm() - a) / (w - a), 0.0, 1.0);
-  };
-  return mesh_polygon(d, mo);
+  mo.size_field = refinement_size_field(polygon, refine);
+  return mesh_polygon(polygon, mo);
 }
 
 }  // namespace

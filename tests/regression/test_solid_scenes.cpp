@@ -148,6 +148,29 @@ TEST(SolidScenes, ThickCylinderSceneReproducesTheThickCylinderApp) {
   }
 }
 
+TEST(SolidScenes, KirschSceneReproducesThePlateHoleApp) {
+  // The same polygon, arc and graded size field give the same CGAL mesh; the scene's Kirsch
+  // solution and tractions are expressions, the app's C++. Error rule: degree 9 in both.
+  struct Case {
+    std::vector<std::string> solid_sets;
+    const char* app_scene;
+    std::string app_method;
+  };
+  const std::vector<Case> cases{
+      {{"method.type=fem-t6"}, "fem-t6.toml", "method.type=fem-t6"},
+      {{"method.type=fem-t3"}, "fem-t6.toml", "method.type=fem-t3"},
+      {{"method.type=efg", "method.gauss_points=5", "bc.method=lagrange"}, "efg.toml", "method.type=efg"}};
+  for (const auto& [solid_sets, app_scene, app_method] : cases) {
+    const auto app = run(source_dir / "apps/plate_hole" / app_scene, {app_method, "mesh.error_degree=9"});
+    const auto solid = run(source_dir / "apps/solid/kirsch.toml", solid_sets);
+    EXPECT_EQ(solid["nodes"], app["nodes"]) << solid_sets[0];
+    for (const char* e : {"l2_rel", "energy_rel"})
+      EXPECT_LT(rel(solid["errors"][e].get<double>(), app["errors"][e].get<double>()), 1e-10) << solid_sets[0] << e;
+    EXPECT_LT(rel(solid["probes"]["hole_top"]["stress"][0].get<double>(), app["sigma_xx_hole_top"].get<double>()),
+              1e-10);
+  }
+}
+
 TEST(SolidScenes, LinearFieldThroughTheSceneIsReproducedOnADistortedMesh) {
   for (const char* method : {"fem-q4", "fem-q9", "fem-t3", "fem-t6"}) {
     for (const char* bc : {"direct", "lagrange", "nitsche", "transformation"}) {
