@@ -68,8 +68,6 @@ class Approximation {
   [[nodiscard]] virtual Vec<dim> basis_node(Index i) const = 0;
   /// True when φ_I(x_J) = δ_IJ, so nodal values are point values and direct BCs are exact.
   [[nodiscard]] virtual bool is_interpolating() const = 0;
-  /// Upper bound on the number of non-zero functions at a point (to reserve storage).
-  [[nodiscard]] virtual int max_support_size() const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
 };
 

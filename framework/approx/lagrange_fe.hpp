@@ -26,7 +26,6 @@ class LagrangeFE final : public Approximation<dim> {
   void support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const override;
   [[nodiscard]] Vec<dim> basis_node(Index i) const override { return mesh_.nodes[static_cast<std::size_t>(i)]; }
   [[nodiscard]] bool is_interpolating() const override { return true; }
-  [[nodiscard]] int max_support_size() const override { return mesh_.nodes_per_cell(); }
   [[nodiscard]] std::string name() const override;
 
   [[nodiscard]] const Mesh<dim>& mesh() const { return mesh_; }

@@ -6,10 +6,12 @@
 //   component dof   d = I · n_components + k    k ∈ [0, n_components): interleaved, so the
 //                                               dofs of one basis function are contiguous
 //   field dof       d ∈ [0, n_field_dofs)       all component dofs
-//   multiplier dof  m ∈ [n_field_dofs, n_dofs)  Lagrange multipliers appended by essential-BC
-//                                               methods (reserve_multipliers returns the first)
+//   multiplier dof  m ≥ n_field_dofs            Lagrange multipliers, appended to the linear
+//                                               system by the lagrange BC method (LinearSystem;
+//                                               not part of the DofMap or the Field)
 //   constrained dof a field dof fixed by the direct method; it stays in the system as a
-//                   trivial row (K_dd = 1, f_d = g) so the numbering never changes.
+//                   trivial row (K_dd = s, f_d = s g, s = mean |diag K|) so the numbering never
+//                   changes.
 #pragma once
 
 #include "framework/core/types.hpp"
@@ -24,19 +26,10 @@ class DofMap {
   [[nodiscard]] Index n_basis() const { return n_basis_; }
   [[nodiscard]] int n_components() const { return n_components_; }
   [[nodiscard]] Index n_field_dofs() const { return n_basis_ * n_components_; }
-  [[nodiscard]] Index n_multipliers() const { return n_multipliers_; }
-  [[nodiscard]] Index n_dofs() const { return n_field_dofs() + n_multipliers_; }
-  /// Appends n multiplier dofs and returns the index of the first.
-  Index reserve_multipliers(Index n) {
-    const Index first = n_dofs();
-    n_multipliers_ += n;
-    return first;
-  }
 
  private:
   Index n_basis_;
   int n_components_;
-  Index n_multipliers_ = 0;
 };
 
 }  // namespace xefg

@@ -2,22 +2,20 @@
 
 #include <cmath>
 
+#include "framework/assembly/kinematics.hpp"
+
 namespace xefg {
 
 template <int dim>
 VoigtVector voigt_strain(ElasticModel model, const Vec<dim>& u, const Mat<dim>& g, const Vec<dim>& x) {
-  VoigtVector e(n_strains(model));
-  if constexpr (dim == 3) {
-    e << g(0, 0), g(1, 1), g(2, 2), g(1, 2) + g(2, 1), g(0, 2) + g(2, 0), g(0, 1) + g(1, 0);
-    (void)u, (void)x, (void)model;
-  } else {
-    if (model == ElasticModel::Axisymmetric) {
-      e << g(0, 0), g(1, 1), u[0] / x[0], g(0, 1) + g(1, 0);
-    } else {
-      e << g(0, 0), g(1, 1), g(0, 1) + g(1, 0);
-    }
-  }
-  return e;
+  // The kinematics are defined once (kinematics.hpp): ε = Σ_k B(u_k, ∇u_k) e_k, i.e. column k
+  // of the strain operator of "shape" u_k applied to the unit vector of component k.
+  return with_kinematics<dim>(model, [&](auto kin) {
+    using K = decltype(kin);
+    VoigtVector e = VoigtVector::Zero(K::ns);
+    for (int k = 0; k < dim; ++k) e += K::strain_operator(u[k], g.row(k).transpose(), x).col(k);
+    return e;
+  });
 }
 
 template <int dim>

@@ -35,7 +35,6 @@ class PointValues {
   [[nodiscard]] std::span<const Index> basis_ids() const { return table_.ids; }
   [[nodiscard]] double shape(int i, int q) const { return table_.values[idx(i, q)]; }
   [[nodiscard]] const Vec<dim>& grad(int i, int q) const { return table_.grads[idx(i, q)]; }
-  Vec<dim>& grad_mutable(int i, int q) { return table_.grads[idx(i, q)]; }
   /// All gradients, point-major: grad(i, q) is gradients()[q · n_shapes() + i].
   [[nodiscard]] std::span<const Vec<dim>> gradients() const { return table_.grads; }
   [[nodiscard]] double JxW(int q) const { return points_[static_cast<std::size_t>(q)].JxW; }

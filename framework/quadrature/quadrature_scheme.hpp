@@ -44,7 +44,6 @@ class MeshGauss final : public QuadratureScheme<dim> {
   /// Fast path for a Lagrange approximation on this very mesh: the cell's nodes.
   void cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const override;
   [[nodiscard]] std::string name() const override { return "mesh-gauss"; }
-  [[nodiscard]] const ReferenceRule& rule() const { return rule_; }
 
  private:
   MeshGauss(const Mesh<dim>& mesh, ReferenceRule rule);

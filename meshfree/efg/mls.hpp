@@ -46,7 +46,6 @@ class Mls final : public Approximation<dim> {
   void support(const Vec<dim>& x, const PointHint<dim>& hint, std::vector<Index>& ids) const override;
   [[nodiscard]] Vec<dim> basis_node(Index i) const override { return nodes_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] bool is_interpolating() const override { return false; }
-  [[nodiscard]] int max_support_size() const override { return max_support_; }
   [[nodiscard]] std::string name() const override { return "efg"; }
   [[nodiscard]] int basis_size() const { return basis_size_; }
   /// Support half-widths of node I per direction (circular: the radius is the largest).
@@ -76,7 +75,6 @@ class Mls final : public Approximation<dim> {
   std::vector<Vec<dim>> inv_radii_;
   MlsOptions options_;
   int basis_size_;
-  int max_support_ = 64;
   double max_radius_ = 0.0;
   std::unique_ptr<CellList<dim>> search_;
 };
