@@ -8,7 +8,7 @@
 //               and the seed paper's Fig. 5 quantity, tip deflection computed / exact.
 #include "apps/cantilever/cantilever.hpp"
 #include "apps/register_apps.hpp"
-#include "apps/scene_sections.hpp"
+#include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
 namespace {
@@ -46,7 +46,7 @@ nlohmann::json run_cantilever_scene(const Registries& r, const Parameters& p, co
   o.material = read_material(p.section("material"));
   const Parameters& method = p.section("method");
   o.method = method.selected();
-  o.method_info = r.methods.get(o.method).factory(method);
+  o.method_info = read_method(r, method);
   const Parameters& mesh = p.section("mesh");
   o.nx = static_cast<int>(mesh.get_int("nx"));
   o.ny = static_cast<int>(mesh.get_int("ny"));

@@ -9,7 +9,7 @@
 //               error norms against the exact field.
 #include "apps/plate_hole/plate_hole.hpp"
 #include "apps/register_apps.hpp"
-#include "apps/scene_sections.hpp"
+#include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
 
@@ -48,7 +48,7 @@ void register_plate_hole(Registries& r) {
                o.remote_stress = g.get_double("remote_stress");
                o.material = read_material(p.section("material"));
                const Parameters& m = p.section("method");
-               o.method = r.methods.get(m.selected()).factory(m);
+               o.method = read_method(r, m);
                o.mesh_size = p.section("mesh").get_double("size");
                o.hole_size_ratio = p.section("mesh").get_double("hole_size_ratio");
                o.error_degree = static_cast<int>(p.section("mesh").get_int("error_degree"));

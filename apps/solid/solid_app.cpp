@@ -14,13 +14,13 @@
 #include <array>
 
 #include "apps/register_apps.hpp"
-#include "apps/scene_sections.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/geometry/scene_geometry.hpp"
 #include "framework/io/expression.hpp"
 #include "framework/run/elastic_run.hpp"
+#include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
 namespace {
@@ -312,14 +312,13 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   Stopwatch clock;
   const Parameters& method_section = p.section("method");
   ElasticRunSpec<dim> spec;
-  spec.method = r.methods.get(method_section.selected()).factory(method_section);
+  spec.method = read_method(r, method_section);
   const Mesh<dim> mesh =
       scene_mesh<dim>(p.section("geometry"), spec.method, context.scene_file.parent_path(), context.show_progress);
   spec.mesh_seconds = clock.lap();
   spec.problem = read_problem<dim>(p, mesh, model);
   spec.bc = read_bc(p.section("bc"));
-  spec.solver.solver = p.section("solver").get_string("type");
-  spec.solver.n_threads = static_cast<int>(p.section("solver").get_int("threads"));
+  spec.solver = read_solver(p.section("solver"));
   if (p.has("exact")) spec.exact = read_exact<dim>(p.section("exact"));
   spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
   for (const Parameters& q : p.table_array("probe"))

@@ -3,8 +3,8 @@
 // Description:  Lamé thick-walled cylinder under internal pressure as an axisymmetric (r, z)
 //               section with u_z = 0 on both ends; radial displacement against the exact one.
 #include "apps/register_apps.hpp"
-#include "apps/scene_sections.hpp"
 #include "apps/thick_cylinder/thick_cylinder.hpp"
+#include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
 
@@ -34,7 +34,7 @@ void register_thick_cylinder(Registries& r) {
                o.pressure = g.get_double("pressure");
                o.material = read_material(p.section("material"));
                o.method = p.section("method").selected();
-               o.method_info = r.methods.get(o.method).factory(p.section("method"));
+               o.method_info = read_method(r, p.section("method"));
                o.nr = static_cast<int>(p.section("mesh").get_int("nr"));
                o.nz = static_cast<int>(p.section("mesh").get_int("nz"));
                o.bc = read_bc(p.section("bc"));

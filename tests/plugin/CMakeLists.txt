@@ -40,3 +40,11 @@ add_test(NAME plugin.given_twice COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/
   run ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-twice)
 set_tests_properties(plugin.given_twice PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "status ok  method fem-q4")
+
+# The plugin app uses the installed scene sections and run path, so every registered method and
+# BC method reaches it: EFG with Lagrange multipliers here.
+add_test(NAME plugin.any_method COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so
+  run ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-efg --set method.type=efg
+  --set bc.method=lagrange)
+set_tests_properties(plugin.any_method PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "status ok  method efg  dofs [0-9]+  tip_rel [0-9.]+e-0[4-9]")

@@ -1,44 +1,47 @@
 // An out-of-tree app plugin: a bar under uniform axial tension, modelled as a plane-stress
-// strip with symmetry (roller) conditions, solved with the framework's FEM. Exact solution:
-// u_x = σ x / E, u_y = −ν σ y / E, which bilinear elements reproduce to round-off.
+// strip with symmetry (roller) conditions. Exact solution u_x = σ x / E, u_y = −ν σ y / E,
+// which bilinear elements reproduce to round-off. It uses what the installed package offers an
+// app: the shared scene sections ([method], [bc], [solver], [output]) and the shared run path
+// (ElasticRun), so it runs with every registered 2D method and BC method.
 #include <cmath>
 
-#include "framework/approx/lagrange_fe.hpp"
-#include "framework/assembly/static_elasticity.hpp"
-#include "framework/field/field.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "framework/plugin/plugin_loader.hpp"
 #include "framework/plugin/registries.hpp"
+#include "framework/run/elastic_run.hpp"
+#include "framework/run/scene_sections.hpp"
 
 namespace {
 
-nlohmann::json run_bar(const xefg::Parameters& p, const xefg::RunContext&) {
+nlohmann::json run_bar(const xefg::Registries& r, const xefg::Parameters& p, const xefg::RunContext& context) {
   using namespace xefg;
   const double length = p.get_double("length"), stress = p.get_double("stress");
-  const IsotropicElastic material{p.get_double("E"), 0.3};
+  ElasticRunSpec<2> spec;
+  spec.method = read_method(r, p.section("method"));
   BoxSpec<2> box;
   box.size = Vec<2>(length, 1.0);
   box.divisions = {static_cast<int>(p.get_int("nx")), 2};
+  box.cell_type = spec.method.mesh_free ? CellType::Q4 : spec.method.cell_type;
   const Mesh<2> mesh = structured_mesh(box);
-  const LagrangeFE<2> fe(mesh);
-  const DofMap dofs(fe.n_basis(), 2);
-  ElasticityProblem<2> problem;
-  problem.material = material;
+  spec.problem.material = IsotropicElastic{p.get_double("E"), 0.3};
   ComponentMask<2> x_only, y_only;
   x_only.on = {true, false};
   y_only.on = {false, true};
-  problem.dirichlet.push_back({"xmin", x_only});
-  problem.dirichlet.push_back({"ymin", y_only});
-  problem.tractions.emplace_back("xmax", [stress](const Vec<2>&, const Vec<2>&) { return Vec<2>(stress, 0.0); });
-  const auto solution =
-      solve_elasticity<2>(fe, mesh, MeshGauss<2>(mesh, 2), dofs, problem, BcOptions{}, SolverOptions{});
-  const double tip = Field<2>(fe, dofs, solution.u).value(Vec<2>(length, 0.5))[0];
-  const double exact = stress * length / material.youngs_modulus;
-  return {{"method", "fem-q4"},
-          {"dofs", solution.n_dofs},
-          {"tip_displacement", tip},
-          {"tip_exact", exact},
-          {"errors", {{"tip_rel", std::abs(tip - exact) / exact}}}};
+  spec.problem.dirichlet.push_back({"xmin", x_only});
+  spec.problem.dirichlet.push_back({"ymin", y_only});
+  spec.problem.tractions.emplace_back("xmax", [stress](const Vec<2>&, const Vec<2>&) { return Vec<2>(stress, 0.0); });
+  spec.bc = read_bc(p.section("bc"));
+  spec.solver = read_solver(p.section("solver"));
+  spec.probes = {{"tip", Vec<2>(length, 0.5)}};
+  if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "bar.vtu";
+  const ElasticRun<2> run(mesh, std::move(spec));
+  nlohmann::json summary = run.summary();
+  const double tip = run.field().value(Vec<2>(length, 0.5))[0];
+  const double exact = stress * length / p.get_double("E");
+  summary["tip_displacement"] = tip;
+  summary["tip_exact"] = exact;
+  summary["errors"] = {{"tip_rel", std::abs(tip - exact) / exact}};
+  return summary;
 }
 
 }  // namespace
@@ -53,5 +56,9 @@ extern "C" void xefg_plugin_register(xefg::Registries* registries) {
   s.add_double("E", 200e9, "Young's modulus", "Pa").positive();
   s.add_double("stress", 1e6, "applied axial stress", "Pa");
   s.add_int("nx", 8, "cells along the bar").range(1, 10000);
-  registries->apps.add("plugin-bar", "bar under axial tension (out-of-tree plugin)", std::move(s), run_bar);
+  xefg::add_method_section(s, *registries, "fem-q4", 2);
+  xefg::add_run_sections(s, *registries);
+  const xefg::Registries& r = *registries;
+  registries->apps.add("plugin-bar", "bar under axial tension (out-of-tree plugin)", std::move(s),
+                       [&r](const xefg::Parameters& p, const xefg::RunContext& c) { return run_bar(r, p, c); });
 }

@@ -1,11 +1,13 @@
-// Scene sections shared by the elasticity apps, so every app reads material, method, bc,
-// solver and output keys the same way and documents them once.
+// Scene sections shared by the elasticity apps, built-in and plugins alike (installed with the
+// framework), so every app reads material, method, bc, solver and output keys the same way and
+// documents them once.
 #pragma once
 
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/static_elasticity.hpp"
 #include "framework/plugin/registries.hpp"
 
-namespace xefg::apps {
+namespace xefg {
 
 Schema material_schema(double default_E, double default_nu);
 Schema bc_schema(const Registries& r);
@@ -21,5 +23,9 @@ bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim)
 
 IsotropicElastic read_material(const Parameters& p);
 BcOptions read_bc(const Parameters& p);
+/// The selected method of a [method] section, built by its registered factory.
+MethodInfo read_method(const Registries& r, const Parameters& method_section);
+/// The [solver] section (type, threads).
+SolverOptions read_solver(const Parameters& solver_section);
 
-}  // namespace xefg::apps
+}  // namespace xefg

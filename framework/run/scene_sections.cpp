@@ -1,8 +1,8 @@
-#include "apps/scene_sections.hpp"
+#include "framework/run/scene_sections.hpp"
 
 #include "framework/io/scene.hpp"
 
-namespace xefg::apps {
+namespace xefg {
 
 Schema material_schema(double default_E, double default_nu) {
   Schema s("isotropic linear elastic material");
@@ -47,15 +47,26 @@ bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim)
 }
 
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim) {
-  auto alternatives = dim == 0 ? r.methods.alternatives() : r.methods.alternatives([dim](const auto& entry) {
-    return method_has_dimension(entry, dim);
-  });
+  auto alternatives =
+      dim == 0 ? r.methods.alternatives()
+               : r.methods.alternatives([dim](const auto& entry) { return method_has_dimension(entry, dim); });
   s.add_selector_section("method", "type", std::move(alternatives), "discretisation method")
       .default_selection(default_method);
 }
 
 IsotropicElastic read_material(const Parameters& p) {
   return {p.get_double("E"), p.get_double("nu")};
+}
+
+MethodInfo read_method(const Registries& r, const Parameters& method_section) {
+  return r.methods.get(method_section.selected()).factory(method_section);
+}
+
+SolverOptions read_solver(const Parameters& p) {
+  SolverOptions s;
+  s.solver = p.get_string("type");
+  s.n_threads = static_cast<int>(p.get_int("threads"));
+  return s;
 }
 
 BcOptions read_bc(const Parameters& p) {
@@ -67,4 +78,4 @@ BcOptions read_bc(const Parameters& p) {
   return bc;
 }
 
-}  // namespace xefg::apps
+}  // namespace xefg
