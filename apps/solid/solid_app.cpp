@@ -29,8 +29,7 @@ constexpr std::array<const char*, 3> component_keys{"x", "y", "z"};
 
 Schema solid_schema(const Registries& r) {
   Schema s("a linear elastic solid described by the scene (geometry, BCs and loads by name)");
-  s.add_string("model", "plane_stress", "elastic model")
-      .choices({"plane_stress", "plane_strain", "axisymmetric", "3d"});
+  s.add_string("model", "plane_stress", "elastic model").choices(elastic_model_names());
   add_geometry_section(s);
   Schema material = material_schema(2.1e11, 0.3);
   material.add_string("name", "", "material name (for messages)");

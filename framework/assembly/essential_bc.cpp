@@ -4,35 +4,26 @@
 #include <cmath>
 #include <map>
 
+#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
 #include "framework/mesh/reference_element.hpp"
 
 namespace xefg {
 
+namespace {
+constexpr std::array<EnumName<BcMethod>, 5> bc_method_table{{{BcMethod::Direct, "direct"},
+                                                             {BcMethod::Penalty, "penalty"},
+                                                             {BcMethod::Nitsche, "nitsche"},
+                                                             {BcMethod::Lagrange, "lagrange"},
+                                                             {BcMethod::Transformation, "transformation"}}};
+}  // namespace
+
 BcMethod parse_bc_method(const std::string& name) {
-  if (name == "direct") return BcMethod::Direct;
-  if (name == "penalty") return BcMethod::Penalty;
-  if (name == "nitsche") return BcMethod::Nitsche;
-  if (name == "lagrange") return BcMethod::Lagrange;
-  if (name == "transformation") return BcMethod::Transformation;
-  throw InputError("unknown essential-BC method '" + name +
-                   "'; known: direct, lagrange, nitsche, penalty, transformation");
+  return parse_enum(bc_method_table, name, "essential-BC method");
 }
 
 std::string to_string(BcMethod method) {
-  switch (method) {
-    case BcMethod::Direct:
-      return "direct";
-    case BcMethod::Penalty:
-      return "penalty";
-    case BcMethod::Nitsche:
-      return "nitsche";
-    case BcMethod::Lagrange:
-      return "lagrange";
-    case BcMethod::Transformation:
-      return "transformation";
-  }
-  return "?";
+  return enum_name(bc_method_table, method);
 }
 
 namespace {

@@ -1,31 +1,30 @@
 #include "framework/materials/elastic_model.hpp"
 
+#include "framework/core/enum_names.hpp"
+
 #include <numbers>
 
 #include "framework/core/error.hpp"
 
 namespace xefg {
 
+namespace {
+constexpr std::array<EnumName<ElasticModel>, 4> model_table{{{ElasticModel::PlaneStress, "plane_stress"},
+                                                             {ElasticModel::PlaneStrain, "plane_strain"},
+                                                             {ElasticModel::Axisymmetric, "axisymmetric"},
+                                                             {ElasticModel::Solid3D, "3d"}}};
+}  // namespace
+
 ElasticModel parse_elastic_model(const std::string& name) {
-  if (name == "plane_stress") return ElasticModel::PlaneStress;
-  if (name == "plane_strain") return ElasticModel::PlaneStrain;
-  if (name == "axisymmetric") return ElasticModel::Axisymmetric;
-  if (name == "3d") return ElasticModel::Solid3D;
-  throw InputError("unknown elastic model '" + name + "'; known: plane_stress, plane_strain, axisymmetric, 3d");
+  return parse_enum(model_table, name, "elastic model");
 }
 
 std::string to_string(ElasticModel model) {
-  switch (model) {
-    case ElasticModel::PlaneStress:
-      return "plane_stress";
-    case ElasticModel::PlaneStrain:
-      return "plane_strain";
-    case ElasticModel::Axisymmetric:
-      return "axisymmetric";
-    case ElasticModel::Solid3D:
-      return "3d";
-  }
-  return "?";
+  return enum_name(model_table, model);
+}
+
+std::vector<std::string> elastic_model_names() {
+  return enum_names(model_table);
 }
 
 VoigtMatrix IsotropicElastic::stiffness(ElasticModel model) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "framework/core/types.hpp"
 
@@ -15,6 +16,8 @@ enum class ElasticModel { PlaneStress, PlaneStrain, Axisymmetric, Solid3D };
 
 ElasticModel parse_elastic_model(const std::string& name);
 std::string to_string(ElasticModel model);
+/// plane_stress, plane_strain, axisymmetric, 3d (the scene choices).
+std::vector<std::string> elastic_model_names();
 /// Spatial dimension a model lives in.
 constexpr int model_dim(ElasticModel m) {
   return m == ElasticModel::Solid3D ? 3 : 2;

@@ -1,30 +1,26 @@
 #include "meshfree/kernels/kernel.hpp"
 
+#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
 
 namespace xefg {
 
+namespace {
+constexpr std::array<EnumName<KernelType>, 3> kernel_table{{{KernelType::CubicSpline, "cubic_spline"},
+                                                            {KernelType::QuarticSpline, "quartic_spline"},
+                                                            {KernelType::WendlandC2, "wendland_c2"}}};
+}  // namespace
+
 KernelType parse_kernel(const std::string& name) {
-  if (name == "cubic_spline") return KernelType::CubicSpline;
-  if (name == "quartic_spline") return KernelType::QuarticSpline;
-  if (name == "wendland_c2") return KernelType::WendlandC2;
-  throw InputError("unknown kernel '" + name + "'; known: cubic_spline, quartic_spline, wendland_c2");
+  return parse_enum(kernel_table, name, "kernel");
 }
 
 std::string to_string(KernelType type) {
-  switch (type) {
-    case KernelType::CubicSpline:
-      return "cubic_spline";
-    case KernelType::QuarticSpline:
-      return "quartic_spline";
-    case KernelType::WendlandC2:
-      return "wendland_c2";
-  }
-  return "?";
+  return enum_name(kernel_table, type);
 }
 
 std::vector<std::string> kernel_names() {
-  return {"cubic_spline", "quartic_spline", "wendland_c2"};
+  return enum_names(kernel_table);
 }
 
 }  // namespace xefg
