@@ -40,10 +40,18 @@ MethodInfo fem_method(const std::string& name, int gauss_points) {
     m.cell_type = k.type;
     m.gauss_points = gauss_points > 0 ? gauss_points : k.default_points;
     // One dimension each: the cell type decides (H8 is 3D, the others 2D).
-    if (cell_info(k.type).ref_dim == 2)
+    const int points = m.gauss_points;
+    if (cell_info(k.type).ref_dim == 2) {
       m.make_2d = [](const Mesh<2>& mesh) { return std::make_unique<LagrangeFE<2>>(mesh); };
-    else
+      m.make_scheme_2d = [points](const Mesh<2>& mesh) {
+        return std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, points));
+      };
+    } else {
       m.make_3d = [](const Mesh<3>& mesh) { return std::make_unique<LagrangeFE<3>>(mesh); };
+      m.make_scheme_3d = [points](const Mesh<3>& mesh) {
+        return std::make_unique<MeshGauss<3>>(MeshGauss<3>::with_points_per_direction(mesh, points));
+      };
+    }
     m.options = {{"gauss_points", m.gauss_points}};
     return m;
   }
@@ -53,9 +61,10 @@ MethodInfo fem_method(const std::string& name, int gauss_points) {
 void register_framework(Registries& r) {
   for (const FeKind& k : fe_kinds) {
     const std::string name = k.name;
-    r.methods.add(name, k.description, fe_method_schema(k.description, k.default_points), [name](const Parameters& p) {
-      return fem_method(name, static_cast<int>(p.get_int("gauss_points")));
-    });
+    r.methods.add(name, k.description, fe_method_schema(k.description, k.default_points),
+                  [name](const Registries&, const Parameters& p) {
+                    return fem_method(name, static_cast<int>(p.get_int("gauss_points")));
+                  });
   }
   auto name_only = [](std::string n) { return [n] { return n; }; };
   r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, name_only("auto"));

@@ -41,8 +41,10 @@ struct MethodInfo {
   int gauss_points = 2;
   ApproximationMaker<2> make_2d;
   ApproximationMaker<3> make_3d;
-  /// Domain integration other than Gauss on the mesh cells (e.g. SCNI); empty: MeshGauss.
+  /// The method's own domain integration on its mesh (Gauss on the cells, SCNI, a background
+  /// grid, later cut-cell rules): set for each dimension the method has (with make_2d/make_3d).
   std::function<std::unique_ptr<QuadratureScheme<2>>(const Mesh<2>& mesh)> make_scheme_2d;
+  std::function<std::unique_ptr<QuadratureScheme<3>>(const Mesh<3>& mesh)> make_scheme_3d;
   nlohmann::json options = nlohmann::json::object();  ///< echoed into summary.json
   /// Meshfree: the mesh only supplies nodes and background cells, so any cell type serves
   /// (apps on unstructured domains use triangles); essential BCs must be weak.
@@ -52,7 +54,10 @@ struct MethodInfo {
 /// A Lagrange FE method by name (fem-t3, fem-t6, fem-q4, fem-q9, fem-h8); gauss_points 0 =
 /// the element's default rule.
 MethodInfo fem_method(const std::string& name, int gauss_points = 0);
-using MethodFactory = std::function<MethodInfo(const Parameters& method_section)>;
+struct Registries;
+/// Builds a method from its [method] section. It receives the registries so that a method can
+/// compose others by name (X-FEM over a base method named in its section).
+using MethodFactory = std::function<MethodInfo(const Registries& registries, const Parameters& method_section)>;
 
 /// A marker factory for components that are selected by name and read their own keys.
 using NamedOption = std::function<std::string()>;

@@ -11,10 +11,17 @@ namespace xefg {
 
 template <int dim>
 std::unique_ptr<QuadratureScheme<dim>> domain_scheme(const MethodInfo& method, const Mesh<dim>& mesh) {
-  if constexpr (dim == 2) {
-    if (method.make_scheme_2d) return method.make_scheme_2d(mesh);
+  const auto& make = [&]() -> const auto& {
+    if constexpr (dim == 2)
+      return method.make_scheme_2d;
+    else
+      return method.make_scheme_3d;
   }
-  return std::make_unique<MeshGauss<dim>>(MeshGauss<dim>::with_points_per_direction(mesh, method.gauss_points));
+  ();
+  if (!make)
+    throw InputError("method '" + method.name + "' has no " + std::to_string(dim) + "D domain integration (" +
+                     method.options.dump() + ")");
+  return make(mesh);
 }
 
 namespace {

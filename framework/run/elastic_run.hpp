@@ -33,7 +33,8 @@ struct ElasticRunSpec {
   double mesh_seconds = 0.0;                             ///< the caller's meshing time (in setup_s)
 };
 
-/// The method's domain scheme on the mesh: its own (SCNI, background grid) or Gauss on the cells.
+/// The method's own domain scheme on the mesh (MethodInfo::make_scheme_2d/3d); InputError when
+/// it has none in this dimension.
 template <int dim>
 std::unique_ptr<QuadratureScheme<dim>> domain_scheme(const MethodInfo& method, const Mesh<dim>& mesh);
 

@@ -41,15 +41,15 @@ void add_run_sections(Schema& s, const Registries& r) {
   s.add_section("output", output_schema(), "output");
 }
 
-bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim) {
-  const MethodInfo info = method.factory(validate(method.schema, parse_scene_string("", "defaults")));
-  return dim == 2 ? static_cast<bool>(info.make_2d) : static_cast<bool>(info.make_3d);
+bool method_has_dimension(const Registries& r, const Registry<MethodFactory>::Entry& method, int dim) {
+  const MethodInfo info = method.factory(r, validate(method.schema, parse_scene_string("", "defaults")));
+  return dim == 2 ? info.make_2d && info.make_scheme_2d : info.make_3d && info.make_scheme_3d;
 }
 
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim) {
   auto alternatives =
       dim == 0 ? r.methods.alternatives()
-               : r.methods.alternatives([dim](const auto& entry) { return method_has_dimension(entry, dim); });
+               : r.methods.alternatives([&r, dim](const auto& entry) { return method_has_dimension(r, entry, dim); });
   s.add_selector_section("method", "type", std::move(alternatives), "discretisation method")
       .default_selection(default_method);
 }
@@ -59,7 +59,7 @@ IsotropicElastic read_material(const Parameters& p) {
 }
 
 MethodInfo read_method(const Registries& r, const Parameters& method_section) {
-  return r.methods.get(method_section.selected()).factory(method_section);
+  return r.methods.get(method_section.selected()).factory(r, method_section);
 }
 
 SolverOptions read_solver(const Parameters& p) {

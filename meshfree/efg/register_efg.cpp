@@ -34,9 +34,17 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
       }
       return std::make_unique<BackgroundGridIntegration>(mesh, h, 2 * gauss_points - 1);
     };
-  } else if (integration != "gauss") {
+  } else if (integration == "gauss") {
+    m.make_scheme_2d = [gauss_points](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {
+      return std::make_unique<MeshGauss<2>>(MeshGauss<2>::with_points_per_direction(mesh, gauss_points));
+    };
+    m.make_scheme_3d = [gauss_points](const Mesh<3>& mesh) -> std::unique_ptr<QuadratureScheme<3>> {
+      return std::make_unique<MeshGauss<3>>(MeshGauss<3>::with_points_per_direction(mesh, gauss_points));
+    };
+  } else {
     throw InputError("unknown EFG integration '" + integration + "'; known: background, gauss, nodal, scni");
   }
+  if (!m.make_scheme_3d) m.make_3d = nullptr;  // nodal and background-grid integration are 2D
   m.options = {{"basis_order", o.basis_order},  {"dilation", o.dilation},
                {"kernel", to_string(o.kernel)}, {"support", o.rectangular ? "rectangular" : "circular"},
                {"gauss_points", gauss_points},  {"integration", integration}};
@@ -59,15 +67,16 @@ void register_meshfree(Registries& r) {
   s.add_double("background_size", 0.0, "background-grid cell size (integration = background); 0: mean node-cell size",
                "m")
       .non_negative();
-  r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s), [](const Parameters& p) {
-    MlsOptions o;
-    o.basis_order = static_cast<int>(p.get_int("basis_order"));
-    o.dilation = p.get_double("dilation");
-    o.kernel = parse_kernel(p.get_string("kernel"));
-    o.rectangular = p.get_string("support") == "rectangular";
-    return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"),
-                      p.get_double("background_size"));
-  });
+  r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s),
+                [](const Registries&, const Parameters& p) {
+                  MlsOptions o;
+                  o.basis_order = static_cast<int>(p.get_int("basis_order"));
+                  o.dilation = p.get_double("dilation");
+                  o.kernel = parse_kernel(p.get_string("kernel"));
+                  o.rectangular = p.get_string("support") == "rectangular";
+                  return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"),
+                                    p.get_double("background_size"));
+                });
 }
 
 }  // namespace xefg
