@@ -347,26 +347,17 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
   }
   // Colour by colour; within a colour no two tiles share a basis function, so the threads
   // write disjoint entries of K and f. Each thread takes a contiguous run of the colour's tiles.
-  const int n_threads = n_threads_;
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  // The pool's threads persist across colours and add() calls (created with the first one).
+  std::call_once(pool_once_, [&] { pool_ = std::make_unique<ThreadPool>(n_threads_); });
+  const int n_threads = pool_->size();
   for (std::size_t k = 0; k + 1 < sc.color_offsets.size(); ++k) {
     const Index first_tile = sc.color_offsets[k];
     const Index n_tiles = sc.color_offsets[k + 1] - first_tile;
-    auto work = [&](int t) {
+    pool_->run([&](int t) {
       const Index tb = first_tile + n_tiles * t / n_threads, te = first_tile + n_tiles * (t + 1) / n_threads;
       const Index b = sc.tile_offsets[static_cast<std::size_t>(tb)], e = sc.tile_offsets[static_cast<std::size_t>(te)];
-      try {
-        add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs);
-      } catch (...) {
-        errors[static_cast<std::size_t>(t)] = std::current_exception();
-      }
-    };
-    std::vector<std::thread> workers;
-    for (int t = 1; t < n_threads; ++t) workers.emplace_back(work, t);
-    work(0);
-    for (auto& w : workers) w.join();
-    for (const auto& err : errors)
-      if (err) std::rethrow_exception(err);
+      add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs);
+    });
   }
 }
 

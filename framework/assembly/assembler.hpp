@@ -17,10 +17,13 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
 #include "framework/assembly/integrand.hpp"
+#include "framework/core/thread_pool.hpp"
 #include "framework/field/dof_map.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
 
@@ -78,6 +81,8 @@ class Assembler {
   const Approximation<dim>& approximation_;
   const DofMap& dofs_;
   int n_threads_;
+  mutable std::once_flag pool_once_;
+  mutable std::unique_ptr<ThreadPool> pool_;  ///< the assembly threads, made by the first threaded add()
   std::map<const QuadratureScheme<dim>*, Schedule> schedules_;
   std::map<const QuadratureScheme<dim>*, CellOffsets> offsets_;
   bool keep_offsets_ = true;

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <vector>
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
@@ -215,6 +218,37 @@ TEST(Assembler, ThreadCountsGiveTheSameMatrix) {
     EXPECT_LT((v1 - v2).cwiseAbs().maxCoeff(), 1e-13 * v1.cwiseAbs().maxCoeff()) << approximation->name();
     EXPECT_GT(v1.cwiseAbs().maxCoeff(), 0.0);
   }
+}
+
+}  // namespace
+}  // namespace xefg
+
+namespace xefg {
+namespace {
+
+// The assembly pool: every index once per run, many runs on the same threads, exceptions
+// carried to the caller and the pool still usable after one.
+TEST(ThreadPool, RunsEveryIndexOncePerRunAndRethrows) {
+  ThreadPool pool(3);
+  ASSERT_EQ(pool.size(), 3);
+  std::vector<std::atomic<int>> hits(3);
+  for (int run = 0; run < 2000; ++run) pool.run([&](int t) { hits[static_cast<std::size_t>(t)].fetch_add(1); });
+  for (const auto& h : hits) EXPECT_EQ(h.load(), 2000);
+  EXPECT_THROW(pool.run([](int t) {
+    if (t == 2) throw NumericalError("worker 2 failed");
+  }),
+               NumericalError);
+  int sum = 0;
+  std::mutex m;
+  pool.run([&](int t) {
+    const std::lock_guard lock(m);
+    sum += t;
+  });
+  EXPECT_EQ(sum, 0 + 1 + 2);
+  ThreadPool single(1);
+  int calls = 0;
+  single.run([&](int t) { calls += 1 + t; });
+  EXPECT_EQ(calls, 1);
 }
 
 }  // namespace
