@@ -40,43 +40,34 @@ ErrorNorms elasticity_errors(const Field<dim>& field, const QuadratureScheme<dim
                              const MaterialMap& material, const ExactSolution<dim>& exact) {
   std::vector<VoigtMatrix> D_of;
   for (const auto& m : material.materials) D_of.push_back(m.stiffness(model));
-  // Sums in long double (x86: exponents to ±4932): with extreme but valid scales (E = 1e200 gives
-  // u ~ 1e-197) the squares of displacements leave the double range.
-  long double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
-  const auto squared = [](const Vec<dim>& v) {
-    long double s = 0;
-    for (int k = 0; k < dim; ++k) s += static_cast<long double>(v[k]) * static_cast<long double>(v[k]);
-    return s;
-  };
-  const VoigtMatrix* D = &D_of.front();
-  const auto energy_product = [&D](const VoigtVector& a, const VoigtVector& b) {
-    const VoigtVector Db = *D * b;
-    long double s = 0;
-    for (Index k = 0; k < a.size(); ++k) s += static_cast<long double>(a[k]) * static_cast<long double>(Db[k]);
-    return s;
-  };
+  // Displacements and strains are scaled by s = max |coefficient| before they are squared:
+  // with extreme but valid scales (E = 1e200 gives u ~ 1e-197) the squares would leave the
+  // double range; the norms are s times the scaled ones.
+  const double max_u = field.coefficients().size() > 0 ? field.coefficients().cwiseAbs().maxCoeff() : 0.0;
+  const double s = max_u > 0.0 && std::isfinite(max_u) ? max_u : 1.0, inv_s = 1.0 / s;
+  double l2 = 0, l2_ex = 0, en = 0, en_ex = 0, energy = 0;
   for_each_point<dim>(field, scheme, [&](Index c, const Vec<dim>& x, const Vec<dim>& u, const Mat<dim>& g, double JxW) {
-    D = &D_of[static_cast<std::size_t>(material.id_of_cell(c))];
+    const VoigtMatrix& D = D_of[static_cast<std::size_t>(material.id_of_cell(c))];
     const double w = JxW * measure_factor(model, x[0]);
     const Vec<dim> ue = exact.displacement(x);
     const Mat<dim> ge = exact.gradient(x);
-    const VoigtVector e = voigt_strain<dim>(model, u, g, x);
-    const VoigtVector ee = voigt_strain<dim>(model, ue, ge, x);
+    const VoigtVector e = inv_s * voigt_strain<dim>(model, u, g, x);
+    const VoigtVector ee = inv_s * voigt_strain<dim>(model, ue, ge, x);
     const VoigtVector d = e - ee;
-    l2 += w * squared(u - ue);
-    l2_ex += w * squared(ue);
-    en += w * energy_product(d, d);
-    en_ex += w * energy_product(ee, ee);
-    energy += 0.5L * w * energy_product(e, e);
+    l2 += w * (inv_s * (u - ue)).squaredNorm();
+    l2_ex += w * (inv_s * ue).squaredNorm();
+    en += w * d.dot(D * d);
+    en_ex += w * ee.dot(D * ee);
+    energy += 0.5 * w * e.dot(D * e);
   });
   ErrorNorms n;
-  n.l2_abs = static_cast<double>(std::sqrt(l2));
-  n.l2_rel = l2_ex > 0 ? static_cast<double>(std::sqrt(l2 / l2_ex)) : n.l2_abs;
-  n.energy_abs = static_cast<double>(std::sqrt(en));
-  n.exact_energy_norm = static_cast<double>(std::sqrt(en_ex));
-  n.energy_rel = en_ex > 0 ? static_cast<double>(std::sqrt(en / en_ex)) : n.energy_abs;
+  n.l2_abs = std::sqrt(l2) * s;
+  n.l2_rel = l2_ex > 0 ? std::sqrt(l2 / l2_ex) : n.l2_abs;
+  n.energy_abs = std::sqrt(en) * s;
+  n.exact_energy_norm = std::sqrt(en_ex) * s;
+  n.energy_rel = en_ex > 0 ? std::sqrt(en / en_ex) : n.energy_abs;
   n.zero_reference = !(l2_ex > 0) || !(en_ex > 0);
-  n.strain_energy = static_cast<double>(energy);
+  n.strain_energy = energy * s * s;
   return n;
 }
 

@@ -30,8 +30,17 @@ std::atomic<std::uint64_t> next_id{1};
 
 Compiled& compiled_for_this_thread(std::uint64_t id, const std::string& source) {
   thread_local std::unordered_map<std::uint64_t, std::unique_ptr<Compiled>> cache;
+  // A few recently used expressions first (a vector expression evaluates its components in
+  // turn at every point): a linear scan of 8 ids is cheaper than the hash look-up.
+  constexpr std::size_t n_recent = 8;
+  thread_local std::array<std::pair<std::uint64_t, Compiled*>, n_recent> recent{};
+  thread_local std::size_t next = 0;
+  for (const auto& [key, compiled] : recent)
+    if (key == id) return *compiled;
   auto& slot = cache[id];
   if (!slot) slot = std::make_unique<Compiled>(source);
+  recent[next] = {id, slot.get()};
+  next = (next + 1) % n_recent;
   return *slot;
 }
 
