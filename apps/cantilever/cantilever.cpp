@@ -29,8 +29,7 @@ CantileverResult run_cantilever(const CantileverOptions& o, const std::filesyste
   spec.problem.tractions.emplace_back("xmax",
                                       [&exact](const Vec<2>& x, const Vec<2>& n) { return exact.traction(x, n); });
   spec.bc = o.bc;
-  spec.solver.solver = o.solver;
-  spec.solver.n_threads = o.n_threads;
+  spec.solver = o.solver;
   spec.exact = exact.as_exact_solution();
   spec.error_degree = 2 * o.error_gauss_points - 1;
   spec.probes = {{"tip", Vec<2>(o.geometry.length, 0.0)},

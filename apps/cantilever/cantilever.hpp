@@ -11,6 +11,7 @@
 
 #include "apps/cantilever/cantilever_exact.hpp"
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/static_elasticity.hpp"
 #include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
@@ -26,8 +27,7 @@ struct CantileverOptions {
   unsigned seed = 1;
   int error_gauss_points = 5;  ///< rule for the error norms
   BcOptions bc;
-  std::string solver = "auto";
-  int n_threads = 2;
+  SolverOptions solver;  ///< the [solver] section (read_solver: a registered solver's factory)
 };
 
 struct CantileverResult {

@@ -72,7 +72,7 @@ nlohmann::json run_plate_hole(const PlateHoleOptions& o, const std::filesystem::
   for (const char* b : {"xmax", "ymax"})
     p.tractions.emplace_back(b, [&exact](const Vec<2>& x, const Vec<2>& n) { return exact.traction(x, n); });
   spec.bc = o.bc;
-  spec.solver.solver = o.solver;
+  spec.solver = o.solver;
   spec.exact = exact.as_exact_solution();
   spec.error_degree = o.error_degree;
   spec.probes = {{"hole_top", Vec<2>(0.0, a)}};

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/static_elasticity.hpp"
 #include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
@@ -26,7 +27,7 @@ struct PlateHoleOptions {
   double mesh_size = 0.5;         ///< max edge length far from the hole [m] (quads: quarter_plate_spec)
   double hole_size_ratio = 0.25;  ///< edge length at the hole / mesh_size
   BcOptions bc;
-  std::string solver = "auto";
+  SolverOptions solver;  ///< the [solver] section (read_solver: a registered solver's factory)
   int error_degree = 8;
 };
 

@@ -317,7 +317,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   spec.mesh_seconds = clock.lap();
   spec.problem = read_problem<dim>(p, mesh, model);
   spec.bc = read_bc(p.section("bc"));
-  spec.solver = read_solver(p.section("solver"));
+  spec.solver = read_solver(r, p.section("solver"));
   if (p.has("exact")) spec.exact = read_exact<dim>(p.section("exact"));
   spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
   for (const Parameters& q : p.table_array("probe"))

@@ -34,7 +34,7 @@ nlohmann::json run_thick_cylinder(const ThickCylinderOptions& o, const std::file
   const double pressure = o.pressure;
   p.tractions.emplace_back("xmin", [pressure](const Vec<2>&, const Vec<2>& n) { return Vec<2>(-pressure * n); });
   spec.bc = o.bc;
-  spec.solver.solver = o.solver;
+  spec.solver = o.solver;
   ExactSolution<2> exact;
   exact.displacement = [&o](const Vec<2>& x) { return Vec<2>(lame_radial_displacement(o, x[0]), 0.0); };
   exact.gradient = [&o](const Vec<2>& x) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/static_elasticity.hpp"
 #include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
@@ -25,7 +26,7 @@ struct ThickCylinderOptions {
   std::optional<MethodInfo> method_info;  ///< any registered 2D method (EFG, plugins)
   int nr = 16, nz = 4;
   BcOptions bc;
-  std::string solver = "auto";
+  SolverOptions solver;  ///< the [solver] section (read_solver: a registered solver's factory)
 };
 
 double lame_radial_displacement(const ThickCylinderOptions& o, double r);

@@ -73,7 +73,7 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
 
   MatrixTraits traits;
   traits.positive_definite = sys.positive_definite;
-  auto solver = make_linear_solver(options.solver, traits);
+  auto solver = options.make ? options.make(traits) : make_linear_solver(options.solver, traits);
   out.report.solver = solver->name();
   Vector x = solver->solve(sys.K, sys.f, out.report);
   check_solution(sys.K, sys.f, x, out.report);

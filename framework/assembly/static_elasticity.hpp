@@ -33,7 +33,9 @@ struct ElasticityProblem {
 };
 
 struct SolverOptions {
-  std::string solver = "auto";
+  std::string solver = "auto";  ///< a built-in solver's name (used when `make` is empty)
+  /// The solver's factory, from the solver registry (read_solver), so a plugin's solver runs.
+  std::function<std::unique_ptr<LinearSolver>(const MatrixTraits&)> make;
   int n_threads = 2;
   int boundary_degree = 4;  ///< Gauss degree on boundary facets (tractions)
   /// For non-interpolating (meshfree) bases: check the integration constraint

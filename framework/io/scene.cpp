@@ -255,9 +255,10 @@ class Validator {
       return std::nullopt;
     }
     const std::string& value = s->get();
-    if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
+    const std::vector<std::string> choices = allowed_choices(spec);
+    if (!choices.empty() && std::find(choices.begin(), choices.end(), value) == choices.end()) {
       report(locate(node.source(), key_path), "key '" + key_path + "' = '" + shown(value) + "' is not one of " +
-                                                  join_names(spec.choices) + did_you_mean_suffix(value, spec.choices));
+                                                  join_names(choices) + did_you_mean_suffix(value, choices));
       return std::nullopt;
     }
     return value;

@@ -31,9 +31,18 @@ nlohmann::json value_to_json(const ParamValue& value) {
   return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
 }
 
+}  // namespace
+
+std::vector<std::string> allowed_choices(const ParamSpec& spec) {
+  return spec.choices_from ? spec.choices_from() : spec.choices;
+}
+
+namespace {
+
 bool in_choices(const ParamSpec& spec, const std::string& s) {
-  if (spec.choices.empty()) return true;
-  for (const auto& c : spec.choices)
+  const auto choices = allowed_choices(spec);
+  if (choices.empty()) return true;
+  for (const auto& c : choices)
     if (c == s) return true;
   return false;
 }
@@ -155,6 +164,14 @@ ParamBuilder& ParamBuilder::less_than(double hi) {
   return set_bounds(spec().min, spec().min_exclusive, hi, true);
 }
 
+ParamBuilder& ParamBuilder::choices_from(std::function<std::vector<std::string>()> allowed) {
+  ParamSpec& s = mutable_spec();
+  if (s.type != ParamType::String && s.type != ParamType::StringList)
+    throw Error("schema: choices on " + std::string(to_string(s.type)) + " parameter '" + s.name + "'");
+  s.choices_from = std::move(allowed);
+  return *this;
+}
+
 ParamBuilder& ParamBuilder::choices(std::vector<std::string> allowed) {
   ParamSpec& s = mutable_spec();
   if (s.type != ParamType::String && s.type != ParamType::StringList)
@@ -242,7 +259,7 @@ void ParamBuilder::check_default() const {
   if (const auto* i = std::get_if<std::int64_t>(&v)) check_number(static_cast<double>(*i));
   if (const auto* x = std::get_if<double>(&v)) check_number(*x);
   if (const auto* str = std::get_if<std::string>(&v)) {
-    if (!in_choices(s, *str)) bad("is not one of " + join_names(s.choices));
+    if (!in_choices(s, *str)) bad("is not one of " + join_names(allowed_choices(s)));
   }
   if (const auto* list = std::get_if<std::vector<double>>(&v)) {
     for (double x : *list) check_number(x);
@@ -250,7 +267,7 @@ void ParamBuilder::check_default() const {
   }
   if (const auto* list = std::get_if<std::vector<std::string>>(&v)) {
     for (const auto& str : *list)
-      if (!in_choices(s, str)) bad("is not one of " + join_names(s.choices));
+      if (!in_choices(s, str)) bad("is not one of " + join_names(allowed_choices(s)));
     check_length(list->size());
   }
 }
@@ -425,7 +442,7 @@ std::string Schema::describe(int indent) const {
       else
         out << (s.required ? ", required" : ", optional");
       if (s.min || s.max) out << ", range " << format_range(s);
-      if (!s.choices.empty()) out << ", one of " << join_names(s.choices);
+      if (const auto c = allowed_choices(s); !c.empty()) out << ", one of " << join_names(c);
       if (s.expression) out << ", number or expression of x, y, z";
       if (s.min_length || s.max_length) out << ", " << format_length(s);
       if (!s.units.empty()) out << ", units " << s.units;
@@ -481,7 +498,7 @@ nlohmann::json Schema::to_json() const {
         j["max"] = *s.max;
         j["max_exclusive"] = s.max_exclusive;
       }
-      if (!s.choices.empty()) j["choices"] = s.choices;
+      if (const auto c = allowed_choices(s); !c.empty()) j["choices"] = c;
     } else {
       j["type"] = s.is_array ? "table_array" : "table";
       if (!s.is_array) j["defaulted"] = s.fill_defaults;

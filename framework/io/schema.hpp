@@ -50,6 +50,7 @@ struct ParamSpec {
   bool min_exclusive = false;
   bool max_exclusive = false;
   std::vector<std::string> choices;
+  std::function<std::vector<std::string>()> choices_from;  // choices read at validation time
   bool expression = false;  // String/StringList holding expressions: a number is accepted too
   bool required = false;    // absent → error (otherwise absent → default, or not present)
   std::optional<std::size_t> min_length;
@@ -63,6 +64,10 @@ struct ParamSpec {
   std::shared_ptr<const SchemaAlternatives> alternatives;
   std::optional<std::string> default_selection;  // used when the selector key is absent
 };
+
+/// The allowed strings of a String/StringList parameter (choices, or choices_from() now);
+/// empty: any string.
+std::vector<std::string> allowed_choices(const ParamSpec& spec);
 
 /// The declared bounds as an interval, "[0, 0.5)", "(0, inf)".
 std::string format_range(const ParamSpec& spec);
@@ -86,6 +91,9 @@ class ParamBuilder {
   ParamBuilder& positive() { return greater_than(0.0); }
   ParamBuilder& non_negative() { return at_least(0.0); }
   ParamBuilder& choices(std::vector<std::string> allowed);
+  /// Choices read when a scene is validated or described (a registry's names, so entries a
+  /// plugin adds later are allowed). The default must be among them then.
+  ParamBuilder& choices_from(std::function<std::vector<std::string>()> allowed);
   /// String or string-list keys that hold expressions (io/expression.hpp): a TOML number is
   /// accepted as well and kept in its shortest exact decimal form.
   ParamBuilder& expression();

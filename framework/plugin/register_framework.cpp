@@ -67,10 +67,11 @@ void register_framework(Registries& r) {
                   });
   }
   auto name_only = [](std::string n) { return [n] { return n; }; };
-  r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, name_only("auto"));
-  r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, name_only("cholmod"));
-  r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, name_only("umfpack"));
-  r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, name_only("klu"));
+  auto solver = [](std::string n) { return [n](const MatrixTraits& traits) { return make_linear_solver(n, traits); }; };
+  r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, solver("auto"));
+  r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, solver("cholmod"));
+  r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, solver("umfpack"));
+  r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
   r.bc_methods.add("direct", "nodal values fixed by elimination (interpolating bases only)", Schema{},
                    name_only("direct"));
   r.bc_methods.add("penalty", "penalty term beta * int v.(u-g), beta = penalty_factor * E / h", Schema{},

@@ -15,6 +15,7 @@
 #include "framework/mesh/mesh.hpp"
 #include "framework/plugin/registry.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
+#include "framework/solvers/linear_solver.hpp"
 
 namespace xefg {
 
@@ -59,13 +60,16 @@ struct Registries;
 /// compose others by name (X-FEM over a base method named in its section).
 using MethodFactory = std::function<MethodInfo(const Registries& registries, const Parameters& method_section)>;
 
+/// A linear solver for a matrix with these traits (framework/solvers/linear_solver.hpp).
+using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const MatrixTraits& traits)>;
+
 /// A marker factory for components that are selected by name and read their own keys.
 using NamedOption = std::function<std::string()>;
 
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
-  Registry<NamedOption> solvers{"solver"};
+  Registry<SolverFactory> solvers{"solver"};
   Registry<NamedOption> bc_methods{"essential-BC method"};
 };
 

@@ -65,6 +65,16 @@ class Registry {
     return out;
   }
 
+  /// names() as a function that stays valid when the registry is moved (for lazy choices).
+  std::function<std::vector<std::string>()> names_function() const {
+    std::shared_ptr<const Map> entries = entries_;
+    return [entries] {
+      std::vector<std::string> out;
+      for (const auto& [name, entry] : *entries) out.push_back(name);
+      return out;
+    };
+  }
+
   std::size_t size() const { return entries_->size(); }
   const std::string& kind() const { return kind_; }
 

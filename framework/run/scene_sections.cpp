@@ -22,7 +22,8 @@ Schema bc_schema(const Registries& r) {
 
 Schema solver_schema(const Registries& r) {
   Schema s("sparse direct solver (SuiteSparse) and threads");
-  s.add_string("type", "auto", "solver").choices(r.solvers.names());
+  // Choices read when a scene is validated, so solvers a plugin registers later are offered.
+  s.add_string("type", "auto", "solver").choices_from(r.solvers.names_function());
   s.add_int("threads", 2, "assembly threads").range(1, 64);
   return s;
 }
@@ -62,9 +63,10 @@ MethodInfo read_method(const Registries& r, const Parameters& method_section) {
   return r.methods.get(method_section.selected()).factory(r, method_section);
 }
 
-SolverOptions read_solver(const Parameters& p) {
+SolverOptions read_solver(const Registries& r, const Parameters& p) {
   SolverOptions s;
   s.solver = p.get_string("type");
+  s.make = r.solvers.get(s.solver).factory;
   s.n_threads = static_cast<int>(p.get_int("threads"));
   return s;
 }

@@ -25,7 +25,7 @@ IsotropicElastic read_material(const Parameters& p);
 BcOptions read_bc(const Parameters& p);
 /// The selected method of a [method] section, built by its registered factory.
 MethodInfo read_method(const Registries& r, const Parameters& method_section);
-/// The [solver] section (type, threads).
-SolverOptions read_solver(const Parameters& solver_section);
+/// The [solver] section (type, threads), with the registered solver's factory.
+SolverOptions read_solver(const Registries& r, const Parameters& solver_section);
 
 }  // namespace xefg

@@ -48,3 +48,10 @@ add_test(NAME plugin.any_method COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/l
   --set bc.method=lagrange)
 set_tests_properties(plugin.any_method PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "status ok  method efg  dofs [0-9]+  tip_rel [0-9.]+e-0[4-9]")
+
+# A solver a plugin registers runs in a built-in app, chosen by name in [solver].
+add_test(NAME plugin.solver COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so run \
+${PROJECT_SOURCE_DIR}/apps/cantilever/fem-q4.toml --out ${CMAKE_BINARY_DIR}/plugin-out-solver \
+--set solver.type=plugin-umfpack && grep '\"solver\": \"plugin-umfpack\"' ${CMAKE_BINARY_DIR}/plugin-out-solver/summary.json")
+set_tests_properties(plugin.solver PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "\"solver\": \"plugin-umfpack\"")

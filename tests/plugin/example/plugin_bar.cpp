@@ -4,6 +4,8 @@
 // app: the shared scene sections ([method], [bc], [solver], [output]) and the shared run path
 // (ElasticRun), so it runs with every registered 2D method and BC method.
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "framework/mesh/structured_mesh.hpp"
 #include "framework/plugin/plugin_loader.hpp"
@@ -31,7 +33,7 @@ nlohmann::json run_bar(const xefg::Registries& r, const xefg::Parameters& p, con
   spec.problem.dirichlet.push_back({"ymin", y_only});
   spec.problem.tractions.emplace_back("xmax", [stress](const Vec<2>&, const Vec<2>&) { return Vec<2>(stress, 0.0); });
   spec.bc = read_bc(p.section("bc"));
-  spec.solver = read_solver(p.section("solver"));
+  spec.solver = read_solver(r, p.section("solver"));
   spec.probes = {{"tip", Vec<2>(length, 0.5)}};
   if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "bar.vtu";
   const ElasticRun<2> run(mesh, std::move(spec));
@@ -44,6 +46,20 @@ nlohmann::json run_bar(const xefg::Registries& r, const xefg::Parameters& p, con
   return summary;
 }
 
+// A plugin's own linear solver: UMFPACK under another name, enough to show that a solver a
+// plugin registers is chosen by name in any app's [solver] section and runs end to end.
+class RenamedSolver final : public xefg::LinearSolver {
+ public:
+  explicit RenamedSolver(std::unique_ptr<xefg::LinearSolver> inner) : inner_(std::move(inner)) {}
+  xefg::Vector solve(const xefg::SparseMatrix& K, const xefg::Vector& f, xefg::SolveReport& report) override {
+    return inner_->solve(K, f, report);
+  }
+  [[nodiscard]] std::string name() const override { return "plugin-umfpack"; }
+
+ private:
+  std::unique_ptr<xefg::LinearSolver> inner_;
+};
+
 }  // namespace
 
 extern "C" int xefg_plugin_abi_version() {
@@ -51,6 +67,10 @@ extern "C" int xefg_plugin_abi_version() {
 }
 
 extern "C" void xefg_plugin_register(xefg::Registries* registries) {
+  registries->solvers.add("plugin-umfpack", "UMFPACK under a plugin's name (example of a plugin solver)",
+                          xefg::Schema{}, [](const xefg::MatrixTraits& traits) {
+                            return std::make_unique<RenamedSolver>(xefg::make_linear_solver("umfpack", traits));
+                          });
   xefg::Schema s("bar under axial tension (plugin example)");
   s.add_double("length", 10.0, "bar length", "m").positive();
   s.add_double("E", 200e9, "Young's modulus", "Pa").positive();
