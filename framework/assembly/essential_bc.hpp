@@ -79,10 +79,9 @@ void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions
 /// −∫_Γ λ. A dof on two conditions (a corner) counts for the first.
 template <int dim>
 std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
-                                             const BcOptions& options, ElasticModel model,
-                                             const MaterialMap& material, const Mesh<dim>& boundary_mesh,
-                                             const Assembler<dim>& assembler, const LinearSystem& system,
-                                             const Vector& solution, const Vector& u);
+                                             const BcOptions& options, ElasticModel model, const MaterialMap& material,
+                                             const Mesh<dim>& boundary_mesh, const Assembler<dim>& assembler,
+                                             const LinearSystem& system, const Vector& solution, const Vector& u);
 
 /// The boundary schemes the weak methods will integrate over (so the pattern includes them).
 template <int dim>
