@@ -49,12 +49,16 @@ Schema scene_schema(const Registry<AppRunner>::Entry& app) {
 
 namespace {
 
-bool is_run_output(const std::filesystem::directory_entry& e) {
+// An entry an earlier run wrote: stale temporaries always; outputs (VTK, JSON, CSV, charts, the
+// study's runs/) only when the folder holds an xefg run (its summary.json or study.csv), so a
+// user's own data.csv in --out is never taken for ours.
+bool is_run_output(const std::filesystem::directory_entry& e, bool holds_a_run) {
   const std::string name = e.path().filename().string();
   const std::string ext = e.path().extension().string();
+  if (name.find(".tmp.") != std::string::npos) return true;
+  if (!holds_a_run) return false;
   if (e.is_directory()) return name == "runs";
-  return name.find(".tmp.") != std::string::npos || ext == ".vtu" || ext == ".pvd" || ext == ".json" || ext == ".csv" ||
-         ext == ".png";
+  return ext == ".vtu" || ext == ".pvd" || ext == ".json" || ext == ".csv" || ext == ".png";
 }
 
 void collect_non_finite(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
@@ -122,8 +126,10 @@ void prepare_run_folder(const std::filesystem::path& out_dir, bool force) {
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(named + " cannot be created: " + ec.message() + "; choose another --out");
   std::vector<std::filesystem::path> ours, foreign;
+  const bool holds_a_run =
+      std::filesystem::exists(out_dir / "summary.json", ec) || std::filesystem::exists(out_dir / "study.csv", ec);
   for (const auto& e : std::filesystem::directory_iterator(out_dir, ec))
-    (is_run_output(e) ? ours : foreign).push_back(e.path());
+    (is_run_output(e, holds_a_run) ? ours : foreign).push_back(e.path());
   if (ec) throw InputError(named + " cannot be read: " + ec.message());
   if (!foreign.empty() && !force)
     throw InputError(named + " holds files that are not an xefg run's (e.g. '" + foreign.front().filename().string() +

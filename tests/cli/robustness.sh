@@ -69,7 +69,11 @@ PY
     echo "notes" > "$dir/o/my_notes.txt"
     expect 2 "holds files that are not an xefg run's .*--force" "$xefg" run "$q4" --out "$dir/o"
     expect 0 "status ok" "$xefg" run "$q4" --out "$dir/o" --force
-    [ ! -e "$dir/o/my_notes.txt" ] || fail "--force did not clear the folder" ;;
+    [ ! -e "$dir/o/my_notes.txt" ] || fail "--force did not clear the folder"
+    # A folder that holds no xefg run: a user's CSV there is not ours, so it is refused, not cleared.
+    mkdir -p "$dir/data" && echo "x,y" > "$dir/data/measurements.csv"
+    expect 2 "holds files that are not an xefg run's .*measurements.csv" "$xefg" run "$q4" --out "$dir/data"
+    [ -f "$dir/data/measurements.csv" ] || fail "a user's CSV was deleted" ;;
   failed_run_replaces_old_summary)
     expect 0 "status ok" "$xefg" run "$q4" --out "$dir/o"
     expect 1 "status failed" "$xefg" run "$q4" --out "$dir/o" --set method.type=fem-t3 --set bc.method=nitsche \
