@@ -53,7 +53,7 @@ nlohmann::json run_cantilever_scene(const Registries& r, const Parameters& p, co
   o.perturbation = mesh.get_double("perturbation");
   o.seed = static_cast<unsigned>(mesh.get_int("seed"));
   o.error_gauss_points = static_cast<int>(mesh.get_int("error_gauss_points"));
-  o.bc = read_bc(p.section("bc"));
+  o.bc = read_bc(r, p.section("bc"));
   o.solver = read_solver(r, p.section("solver"));
   const bool vtk = p.section("output").get_bool("vtk");
   return run_cantilever(o, vtk ? context.out_dir : std::filesystem::path{}).summary;

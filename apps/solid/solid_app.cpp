@@ -316,7 +316,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
       scene_mesh<dim>(p.section("geometry"), spec.method, context.scene_file.parent_path(), context.show_progress);
   spec.mesh_seconds = clock.lap();
   spec.problem = read_problem<dim>(p, mesh, model);
-  spec.bc = read_bc(p.section("bc"));
+  spec.bc = read_bc(r, p.section("bc"));
   spec.solver = read_solver(r, p.section("solver"));
   if (p.has("exact")) spec.exact = read_exact<dim>(p.section("exact"));
   spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;

@@ -1,17 +1,19 @@
 // Essential (Dirichlet) boundary conditions u_k = g_k(x) on the components k of a mask, on a
-// named boundary group of a mesh, and the four ways of imposing them on a linear system:
-//   direct    nodal values fixed by symmetric elimination (interpolating bases only); the
-//             constrained rows stay as K_dd = s, f_d = s g (s = mean |diag|), keeping SPD
+// named boundary group of a mesh, and the interface of the methods that impose them on a
+// linear system. Methods are registry entries (framework/plugin/registries.hpp): the built-in
+// ones (bc_methods.hpp) are
+//   direct    nodal values fixed by symmetric elimination (interpolating bases only)
+//   transformation  (meshfree) unknowns become nodal values, then direct (LinearSystem::transform)
 //   penalty   β ∫ v·P(u − g) with β = factor · E / h (boundary_terms.hpp)
 //   nitsche   symmetric Nitsche (boundary_terms.hpp)
-//   lagrange  multipliers λ on the boundary facets' own Lagrange basis (the trace space of
-//             the facet mesh): [K Gᵀ; G 0] [u; λ] = [f; q], G_kb = ∫ ψ_k φ_b, q_k = ∫ ψ_k g
-//   transformation  (meshfree) the constrained nodes' unknowns become nodal values, then
-//             direct; LinearSystem::transform maps the solved unknowns back (u = T v)
+//   lagrange  multipliers λ on the boundary facets' own Lagrange basis
+// and a plugin adds its own. Every boundary integral runs on the domain scheme's boundary rule
+// (QuadratureScheme::boundary_rule), so weak terms are consistent with the domain rule.
 // Symmetry planes are the special case g = 0 on the normal component.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,10 +24,6 @@
 
 namespace xefg {
 
-enum class BcMethod { Direct, Penalty, Nitsche, Lagrange, Transformation };
-BcMethod parse_bc_method(const std::string& name);
-std::string to_string(BcMethod method);
-
 template <int dim>
 struct DirichletCondition {
   std::string boundary;  ///< boundary group of the mesh
@@ -33,16 +31,29 @@ struct DirichletCondition {
   VectorFunction<dim> value = [](const Vec<dim>&) { return Vec<dim>::Zero(); };
 };
 
-struct BcOptions {
-  BcMethod method = BcMethod::Direct;
-  double penalty_factor = 1e7;    ///< β h / E for penalty
-  double nitsche_factor = 100.0;  ///< β h / E for Nitsche
-  int quadrature_degree = 4;      ///< boundary rule degree for the weak methods
+template <int dim>
+class EssentialBcMethod;
+struct BcOptions;
+
+/// Builds a BC method for each dimension from the [bc] options (registry factory).
+struct BcMethodFactory {
+  std::function<std::unique_ptr<EssentialBcMethod<2>>(const BcOptions&)> make_2d;
+  std::function<std::unique_ptr<EssentialBcMethod<3>>(const BcOptions&)> make_3d;
 };
 
-/// What the reactions need from the imposition (essential_bc_reactions): for direct and
-/// transformation, the matrix columns and loads of the constrained dofs before elimination
-/// (reaction = K_c ᵀ x − f_c there, owned by the first condition that constrains the dof); for
+struct BcOptions {
+  std::string method = "direct";  ///< a registered method's name
+  double penalty_factor = 1e7;    ///< β h / E for penalty
+  double nitsche_factor = 100.0;  ///< β h / E for Nitsche
+  int quadrature_degree = 4;      ///< boundary rule degree for the weak methods (Gauss rules)
+  /// The method's factory from the BC-method registry (read_bc), so a plugin's method runs;
+  /// empty: the built-in method of that name.
+  BcMethodFactory factory;
+};
+
+/// What the reactions need from the imposition, filled by the method that imposed: for direct
+/// and transformation, the matrix columns and loads of the constrained dofs before elimination
+/// (reaction = K_cᵀ x − f_c, owned by the first condition that constrains the dof); for
 /// Lagrange, ∫_Γc ψ_m of each multiplier m per condition c and component k (reaction
 /// = −Σ_m ∫ψ_m λ_m). Weak methods need nothing stored: their terms are re-integrated.
 struct ReactionData {
@@ -63,29 +74,60 @@ struct LinearSystem {
   ReactionData reactions;
 };
 
-/// Imposes the conditions on `system` (K, f assembled over the field dofs by `assembler`).
-/// `boundary_mesh` supplies the boundary groups (the FE mesh, or an EFG background mesh).
+/// What a BC method sees of the problem. `boundary_mesh` supplies the boundary groups (the FE
+/// mesh, or an EFG background mesh); `domain` is the domain rule, whose boundary_rule() every
+/// boundary integral uses.
 template <int dim>
-void impose_essential_bcs(const std::vector<DirichletCondition<dim>>& conditions, const BcOptions& options,
-                          ElasticModel model, const MaterialMap& material, const Mesh<dim>& boundary_mesh,
-                          const Assembler<dim>& assembler, LinearSystem& system);
+struct BcContext {
+  ElasticModel model;
+  const MaterialMap& material;
+  const Mesh<dim>& boundary_mesh;
+  const QuadratureScheme<dim>& domain;
+  const Assembler<dim>& assembler;
+  int quadrature_degree = 4;
+  /// The domain's rule on a boundary group.
+  [[nodiscard]] std::unique_ptr<QuadratureScheme<dim>> boundary_rule(const std::string& group) const {
+    return domain.boundary_rule(boundary_mesh, group, quadrature_degree);
+  }
+};
 
-/// The support reaction of each condition: the force its boundary exerts on the body, so that
-/// Σ reactions + applied loads = 0 to solver precision for every method. `solution` is the
-/// solved vector of `system` (transformed unknowns and multipliers included), `u` the field
-/// coefficients. The variational reaction: for direct/transformation the residual of the
-/// unconstrained equations at the constrained dofs; for penalty and Nitsche −Σ_I (K_c u − f_c)_I
-/// of the condition's own term (by the partition of unity, its boundary integral); for Lagrange
-/// −∫_Γ λ. A dof on two conditions (a corner) counts for the first.
+/// A way of imposing essential conditions. Stateless between calls: what the reactions need is
+/// stored in the LinearSystem by impose().
 template <int dim>
-std::vector<Vec<dim>> essential_bc_reactions(const std::vector<DirichletCondition<dim>>& conditions,
-                                             const BcOptions& options, ElasticModel model, const MaterialMap& material,
-                                             const Mesh<dim>& boundary_mesh, const Assembler<dim>& assembler,
-                                             const LinearSystem& system, const Vector& solution, const Vector& u);
+class EssentialBcMethod {
+ public:
+  virtual ~EssentialBcMethod() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// The boundary rules whose terms enter K (so that the sparsity pattern includes them).
+  [[nodiscard]] virtual std::vector<std::unique_ptr<QuadratureScheme<dim>>> pattern_schemes(
+      const std::vector<DirichletCondition<dim>>& /*conditions*/, const BcContext<dim>& /*context*/) const {
+    return {};
+  }
+  /// Imposes the conditions on `system` (K, f assembled over the field dofs).
+  virtual void impose(const std::vector<DirichletCondition<dim>>& conditions, const BcContext<dim>& context,
+                      LinearSystem& system) const = 0;
+  /// The support reaction of each condition: the force its boundary exerts on the body, so that
+  /// Σ reactions + applied loads = 0 to solver precision. `solution` is the solved vector of
+  /// `system` (transformed unknowns and multipliers included), `u` the field coefficients.
+  [[nodiscard]] virtual std::vector<Vec<dim>> reactions(const std::vector<DirichletCondition<dim>>& conditions,
+                                                        const BcContext<dim>& context, const LinearSystem& system,
+                                                        const Vector& solution, const Vector& u) const = 0;
+};
 
-/// The boundary schemes the weak methods will integrate over (so the pattern includes them).
+/// The method the options name: their factory, else the built-in of that name (InputError for
+/// an unknown name, listing the built-in ones).
 template <int dim>
-std::vector<FacetGauss<dim>> essential_bc_schemes(const std::vector<DirichletCondition<dim>>& conditions,
-                                                  const BcOptions& options, const Mesh<dim>& boundary_mesh);
+std::unique_ptr<EssentialBcMethod<dim>> make_bc_method(const BcOptions& options);
+
+/// A built-in BC method: name, description (for `xefg list`) and factory.
+struct BuiltinBcMethod {
+  std::string name;
+  std::string description;
+  BcMethodFactory factory;
+};
+const std::vector<BuiltinBcMethod>& builtin_bc_methods();
+
+extern template std::unique_ptr<EssentialBcMethod<2>> make_bc_method<2>(const BcOptions&);
+extern template std::unique_ptr<EssentialBcMethod<3>> make_bc_method<3>(const BcOptions&);
 
 }  // namespace xefg

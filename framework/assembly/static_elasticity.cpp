@@ -17,10 +17,12 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   const auto t0 = clock::now();
   ElasticitySolution out;
   if (options.check_integration && !approximation.is_interpolating()) {
-    std::vector<FacetGauss<dim>> all_boundary;
-    for (const auto& [name, facets] : boundary_mesh.boundaries) all_boundary.emplace_back(boundary_mesh, name, 8);
+    // On the domain's own boundary rules: the constraint is a property of the pair.
+    std::vector<std::unique_ptr<QuadratureScheme<dim>>> all_boundary;
+    for (const auto& [name, facets] : boundary_mesh.boundaries)
+      all_boundary.push_back(domain.boundary_rule(boundary_mesh, name, 8));
     std::vector<const QuadratureScheme<dim>*> ptrs;
-    for (const auto& b : all_boundary) ptrs.push_back(&b);
+    for (const auto& b : all_boundary) ptrs.push_back(b.get());
     const auto report = integration_constraint(approximation, domain, ptrs);
     out.integration_residual = report.max_relative_residual;
     if (report.max_relative_residual > options.max_integration_residual) {
@@ -36,12 +38,15 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
     }
   }
   Assembler<dim> assembler(approximation, dofs, options.n_threads);
-  std::vector<FacetGauss<dim>> traction_schemes;
+  std::vector<std::unique_ptr<QuadratureScheme<dim>>> traction_schemes;
   for (const auto& [name, t] : problem.tractions)
-    traction_schemes.emplace_back(boundary_mesh, name, options.boundary_degree);
-  const auto bc_schemes = essential_bc_schemes(problem.dirichlet, bc, boundary_mesh);
+    traction_schemes.push_back(domain.boundary_rule(boundary_mesh, name, options.boundary_degree));
+  const auto bc_method = make_bc_method<dim>(bc);
+  const BcContext<dim> bc_context{problem.model, problem.material, boundary_mesh,
+                                  domain,        assembler,        bc.quadrature_degree};
+  const auto bc_schemes = bc_method->pattern_schemes(problem.dirichlet, bc_context);
   std::vector<const QuadratureScheme<dim>*> all{&domain};
-  for (const auto& s : bc_schemes) all.push_back(&s);
+  for (const auto& s : bc_schemes) all.push_back(s.get());
   assembler.build_pattern(all);
 
   LinearSystem sys;
@@ -54,8 +59,8 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   if (problem.body_force)
     assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
   for (std::size_t i = 0; i < traction_schemes.size(); ++i)
-    assembler.add(traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second), nullptr,
-                  &sys.f);
+    assembler.add(*traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second),
+                  nullptr, &sys.f);
   if (!problem.point_loads.empty()) {
     ShapeSet<dim> shapes;
     for (const PointLoad<dim>& load : problem.point_loads) {
@@ -67,7 +72,8 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
     }
   }
   const Vector loads = sys.f;
-  impose_essential_bcs(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh, assembler, sys);
+  sys.n_field_dofs = dofs.n_field_dofs();
+  bc_method->impose(problem.dirichlet, bc_context, sys);
   const auto t1 = clock::now();
   out.assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
 
@@ -84,8 +90,7 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   if (sys.transform.rows() > 0) out.u = sys.transform * out.u;
   if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
   out.external_work = loads.dot(out.u);
-  const auto reactions = essential_bc_reactions(problem.dirichlet, bc, problem.model, problem.material, boundary_mesh,
-                                                assembler, sys, x, out.u);
+  const auto reactions = bc_method->reactions(problem.dirichlet, bc_context, sys, x, out.u);
   for (const Vec<dim>& r : reactions) out.reactions.emplace_back(r.data(), r.data() + dim);
   out.load_resultant.assign(dim, 0.0);
   for (Index i = 0; i < loads.size(); ++i) out.load_resultant[static_cast<std::size_t>(i % dim)] += loads[i];

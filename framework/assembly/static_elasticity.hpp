@@ -54,7 +54,7 @@ struct ElasticitySolution {
   double solve_seconds = 0.0;
   double external_work = 0.0;          ///< fᵀu of the loads (before BC modification)
   double integration_residual = -1.0;  ///< integration-constraint residual (−1: not checked)
-  /// Support reaction of each Dirichlet condition (dim entries; essential_bc_reactions) and
+  /// Support reaction of each Dirichlet condition (dim entries; EssentialBcMethod::reactions) and
   /// the resultant of the applied loads, Σ_I f_I per component: they balance to solver precision.
   std::vector<std::vector<double>> reactions;
   std::vector<double> load_resultant;

@@ -66,23 +66,12 @@ void register_framework(Registries& r) {
                     return fem_method(name, static_cast<int>(p.get_int("gauss_points")));
                   });
   }
-  auto name_only = [](std::string n) { return [n] { return n; }; };
   auto solver = [](std::string n) { return [n](const MatrixTraits& traits) { return make_linear_solver(n, traits); }; };
   r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, solver("auto"));
   r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, solver("cholmod"));
   r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, solver("umfpack"));
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
-  r.bc_methods.add("direct", "nodal values fixed by elimination (interpolating bases only)", Schema{},
-                   name_only("direct"));
-  r.bc_methods.add("penalty", "penalty term beta * int v.(u-g), beta = penalty_factor * E / h", Schema{},
-                   name_only("penalty"));
-  r.bc_methods.add("nitsche", "symmetric Nitsche, beta = nitsche_factor * E / h", Schema{}, name_only("nitsche"));
-  r.bc_methods.add(
-      "transformation",
-      "meshfree: boundary unknowns transformed to nodal values, then direct (LS-DYNA IEBT=1 on the constrained nodes)",
-      Schema{}, name_only("transformation"));
-  r.bc_methods.add("lagrange", "Lagrange multipliers on the boundary facets' trace basis (indefinite)", Schema{},
-                   name_only("lagrange"));
+  for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
 }
 
 }  // namespace xefg

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/approx/approximation.hpp"
+#include "framework/assembly/essential_bc.hpp"
 #include "framework/io/parameters.hpp"
 #include "framework/mesh/cell_type.hpp"
 #include "framework/mesh/mesh.hpp"
@@ -63,14 +64,11 @@ using MethodFactory = std::function<MethodInfo(const Registries& registries, con
 /// A linear solver for a matrix with these traits (framework/solvers/linear_solver.hpp).
 using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const MatrixTraits& traits)>;
 
-/// A marker factory for components that are selected by name and read their own keys.
-using NamedOption = std::function<std::string()>;
-
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
-  Registry<NamedOption> bc_methods{"essential-BC method"};
+  Registry<BcMethodFactory> bc_methods{"essential-BC method"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).

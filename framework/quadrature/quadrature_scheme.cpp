@@ -24,6 +24,13 @@ void QuadratureScheme<dim>::cell_support(Index c, const Approximation<dim>& appr
 }
 
 template <int dim>
+std::unique_ptr<QuadratureScheme<dim>> QuadratureScheme<dim>::boundary_rule(const Mesh<dim>& mesh,
+                                                                            const std::string& group,
+                                                                            int degree) const {
+  return std::make_unique<FacetGauss<dim>>(mesh, group, degree);
+}
+
+template <int dim>
 MeshGauss<dim>::MeshGauss(const Mesh<dim>& mesh, int degree)
     : MeshGauss(mesh, reference_rule(mesh.cell_type, degree)) {}
 

@@ -30,6 +30,16 @@ class QuadratureScheme {
   /// Basis functions touched by cell c (for the sparsity pattern), default via support().
   virtual void cell_support(Index c, const Approximation<dim>& approximation, std::vector<Index>& ids) const;
   [[nodiscard]] virtual std::string name() const = 0;
+  /// The rule on the named boundary group of `mesh` that boundary integrals (tractions, weak
+  /// essential-BC terms, multipliers, the integration-constraint check) use with this domain
+  /// rule; one integration cell per facet of the group, points carrying facet, face_s and the
+  /// adjacent cell. Default: Gauss of `degree` on the facets (FacetGauss). A scheme whose
+  /// gradients come from a divergence identity (SCNI) returns the points of that identity,
+  /// so that ∫_Ω ∇̃φ_I = ∮_∂Ω φ_I n holds with the same points and the linear patch test
+  /// holds to round-off whatever the boundary condition method.
+  [[nodiscard]] virtual std::unique_ptr<QuadratureScheme<dim>> boundary_rule(const Mesh<dim>& mesh,
+                                                                             const std::string& group,
+                                                                             int degree) const;
 };
 
 /// Gauss rule of a given polynomial degree on every cell of a mesh.

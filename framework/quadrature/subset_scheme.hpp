@@ -25,6 +25,10 @@ class SubsetScheme final : public QuadratureScheme<dim> {
     base_.cell_support(cells_[static_cast<std::size_t>(c)], approximation, ids);
   }
   [[nodiscard]] std::string name() const override { return base_.name(); }
+  [[nodiscard]] std::unique_ptr<QuadratureScheme<dim>> boundary_rule(const Mesh<dim>& mesh, const std::string& group,
+                                                                     int degree) const override {
+    return base_.boundary_rule(mesh, group, degree);
+  }
 
  private:
   const QuadratureScheme<dim>& base_;

@@ -151,7 +151,7 @@ nlohmann::json ElasticRun<dim>::summary() const {
       {"method", spec_.method.name},
       {"method_options", spec_.method.options},
       {"model", to_string(p.model)},
-      {"bc_method", to_string(spec_.bc.method)},
+      {"bc_method", spec_.bc.method},
       {"solver", s.report.solver},
       {"nodes", mesh_.n_nodes()},
       {"cells", mesh_.n_cells()},

@@ -13,7 +13,8 @@ Schema material_schema(double default_E, double default_nu) {
 
 Schema bc_schema(const Registries& r) {
   Schema s("how essential (displacement) boundary conditions are imposed");
-  s.add_string("method", "direct", "essential-BC method").choices(r.bc_methods.names());
+  // Choices read at validation time, so methods a plugin registers later are offered.
+  s.add_string("method", "direct", "essential-BC method").choices_from(r.bc_methods.names_function());
   s.add_double("penalty_factor", 1e7, "penalty: beta * h / E", "1").greater_than(0.0);
   s.add_double("nitsche_factor", 100.0, "Nitsche: beta * h / E (stable above ~10 for Q4)", "1").greater_than(0.0);
   s.add_int("quadrature_degree", 4, "Gauss degree on the constrained boundary").range(1, 20);
@@ -71,9 +72,10 @@ SolverOptions read_solver(const Registries& r, const Parameters& p) {
   return s;
 }
 
-BcOptions read_bc(const Parameters& p) {
+BcOptions read_bc(const Registries& r, const Parameters& p) {
   BcOptions bc;
-  bc.method = parse_bc_method(p.get_string("method"));
+  bc.method = p.get_string("method");
+  bc.factory = r.bc_methods.get(bc.method).factory;
   bc.penalty_factor = p.get_double("penalty_factor");
   bc.nitsche_factor = p.get_double("nitsche_factor");
   bc.quadrature_degree = static_cast<int>(p.get_int("quadrature_degree"));

@@ -22,7 +22,7 @@ void add_method_section(Schema& s, const Registries& r, const std::string& defau
 bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim);
 
 IsotropicElastic read_material(const Parameters& p);
-BcOptions read_bc(const Parameters& p);
+BcOptions read_bc(const Registries& r, const Parameters& p);
 /// The selected method of a [method] section, built by its registered factory.
 MethodInfo read_method(const Registries& r, const Parameters& method_section);
 /// The [solver] section (type, threads), with the registered solver's factory.

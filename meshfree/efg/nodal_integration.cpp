@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "framework/core/error.hpp"
 #include "framework/mesh/delaunay_neighbours.hpp"
@@ -144,34 +145,57 @@ struct Crossing {
 
 }  // namespace
 
-std::vector<OrientedSegment> NodalIntegration::boundary_of(const Mesh<2>& mesh) {
-  // Faces as sorted vertex pairs; a face seen once is on the boundary.
+namespace {
+
+/// The faces of a 2D mesh that belong to one cell only, oriented with the cell on their left,
+/// sorted by their vertex pair: f(from, to, facet) for each.
+template <class F>
+void for_each_boundary_face(const Mesh<2>& mesh, F&& f) {
   struct Face {
     Index lo, hi, from, to;
+    BoundaryFacet facet;
   };
   std::vector<Face> faces;
   const CellTypeInfo info = cell_info(mesh.cell_type);
   faces.reserve(static_cast<std::size_t>(mesh.n_cells() * info.n_faces));
   for (Index c = 0; c < mesh.n_cells(); ++c) {
     const auto cell = mesh.cell_nodes(c);
-    for (int f = 0; f < info.n_faces; ++f) {
-      const auto local = face_nodes(mesh.cell_type, f);
+    for (int k = 0; k < info.n_faces; ++k) {
+      const auto local = face_nodes(mesh.cell_type, k);
       const Index from = cell[static_cast<std::size_t>(local[0])], to = cell[static_cast<std::size_t>(local[1])];
-      faces.push_back({std::min(from, to), std::max(from, to), from, to});
+      faces.push_back({std::min(from, to), std::max(from, to), from, to, {c, k}});
     }
   }
   std::sort(faces.begin(), faces.end(),
             [](const Face& x, const Face& y) { return x.lo < y.lo || (x.lo == y.lo && x.hi < y.hi); });
-  std::vector<OrientedSegment> out;
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j].lo == faces[i].lo && faces[j].hi == faces[i].hi) ++j;
-    if (j == i + 1)
-      out.push_back(
-          {mesh.nodes[static_cast<std::size_t>(faces[i].from)], mesh.nodes[static_cast<std::size_t>(faces[i].to)]});
+    if (j == i + 1) f(faces[i].from, faces[i].to, faces[i].facet);
     i = j;
   }
+}
+
+}  // namespace
+
+std::vector<OrientedSegment> NodalIntegration::boundary_of(const Mesh<2>& mesh) {
+  std::vector<OrientedSegment> out;
+  for_each_boundary_face(mesh, [&](Index from, Index to, const BoundaryFacet&) {
+    out.push_back({mesh.nodes[static_cast<std::size_t>(from)], mesh.nodes[static_cast<std::size_t>(to)]});
+  });
   return out;
+}
+
+std::vector<BoundaryFacet> NodalIntegration::boundary_facets_of(const Mesh<2>& mesh) {
+  std::vector<BoundaryFacet> out;
+  for_each_boundary_face(mesh, [&](Index, Index, const BoundaryFacet& facet) { out.push_back(facet); });
+  return out;
+}
+
+NodalIntegration::NodalIntegration(const Mesh<2>& mesh, bool smoothed, int edge_gauss_points)
+    : NodalIntegration(mesh.nodes, boundary_of(mesh), smoothed, edge_gauss_points) {
+  source_mesh_ = &mesh;
+  segment_facets_ = boundary_facets_of(mesh);
 }
 
 NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::vector<OrientedSegment>& boundary,
@@ -265,6 +289,7 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
   SegmentBins bins(boundary, lo, hi, mean_length, 4 * (n + boundary.size()));
   std::vector<Index> near;
   std::vector<OrientedSegment> pieces;
+  std::vector<PieceSource> sources;
   std::vector<Crossing> crossings;
   std::vector<std::size_t> crossing_offsets;
   struct Status {
@@ -282,6 +307,7 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
     for (std::size_t k = f0; k < f1; ++k) clo = clo.cwiseMin(poly_v[k]), chi = chi.cwiseMax(poly_v[k]);
     // ∂Ω ∩ V_L.
     pieces.clear();
+    sources.clear();
     double island_area = 0.0;
     bins.near(clo, chi, near);
     for (const Index s : near) {
@@ -301,6 +327,7 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
       if (!(t1 > t0) || (t1 - t0) * (b - a).norm() <= tol) continue;
       const OrientedSegment p{t0 == 0.0 ? a : Vec<2>(a + t0 * (b - a)), t1 == 1.0 ? b : Vec<2>(a + t1 * (b - a))};
       pieces.push_back(p);
+      sources.push_back({s, t0, t1});
       island_area += 0.5 * cross(p.a - xl, p.b - xl);
     }
     // Crossings of ∂Ω with the edges this cell owns.
@@ -380,10 +407,11 @@ NodalIntegration::NodalIntegration(const std::vector<Vec<2>>& nodes, const std::
       for (Index p = se.first_piece; p < se.first_piece + se.n_pieces; ++p)
         cell_segments_.push_back({p, static_cast<std::size_t>(se.owner) != l});
     }
-    for (const auto& p : pieces) {
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
       boundary_pieces_.push_back(static_cast<Index>(segments_.size()));
+      piece_sources_.push_back(sources[k]);
       cell_segments_.push_back({static_cast<Index>(segments_.size()), false});
-      segments_.push_back(p);
+      segments_.push_back(pieces[k]);
     }
     cell_offsets_[l + 1] = static_cast<Index>(cell_segments_.size());
     double area = 0.0;
@@ -432,7 +460,68 @@ class SegmentGauss final : public QuadratureScheme<2> {
   ReferenceRule rule_;
 };
 
+/// Precomputed points, one integration cell per boundary facet (CSR).
+class FacetPointRule final : public QuadratureScheme<2> {
+ public:
+  FacetPointRule(std::vector<Index> offsets, std::vector<QuadraturePoint<2>> points, std::string name)
+      : offsets_(std::move(offsets)), points_(std::move(points)), name_(std::move(name)) {}
+  [[nodiscard]] Index n_cells() const override { return static_cast<Index>(offsets_.size()) - 1; }
+  void cell_points(Index c, std::vector<QuadraturePoint<2>>& out) const override {
+    out.assign(points_.begin() + offsets_[static_cast<std::size_t>(c)],
+               points_.begin() + offsets_[static_cast<std::size_t>(c) + 1]);
+  }
+  [[nodiscard]] std::string name() const override { return name_; }
+
+ private:
+  std::vector<Index> offsets_;
+  std::vector<QuadraturePoint<2>> points_;
+  std::string name_;
+};
+
 }  // namespace
+
+std::unique_ptr<QuadratureScheme<2>> NodalIntegration::boundary_rule(const Mesh<2>& mesh, const std::string& group,
+                                                                     int degree) const {
+  if (&mesh != source_mesh_) return QuadratureScheme<2>::boundary_rule(mesh, group, degree);
+  const auto& facets = mesh.boundary(group);
+  // Input segment of each (cell, face); the ∂Ω pieces of each input segment.
+  std::map<std::pair<Index, int>, Index> segment_of;
+  for (std::size_t s = 0; s < segment_facets_.size(); ++s)
+    segment_of[{segment_facets_[s].cell, segment_facets_[s].face}] = static_cast<Index>(s);
+  std::vector<std::vector<std::size_t>> pieces_of(segment_facets_.size());
+  for (std::size_t k = 0; k < piece_sources_.size(); ++k)
+    pieces_of[static_cast<std::size_t>(piece_sources_[k].segment)].push_back(k);
+  std::vector<Index> offsets{0};
+  std::vector<QuadraturePoint<2>> points;
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto it = segment_of.find({facets[f].cell, facets[f].face});
+    if (it == segment_of.end())
+      throw InputError("boundary group '" + group + "': facet " + std::to_string(f) + " (cell " +
+                       std::to_string(facets[f].cell) + ") is not on the boundary of the mesh");
+    for (const std::size_t k : pieces_of[static_cast<std::size_t>(it->second)]) {
+      const PieceSource& src = piece_sources_[k];
+      const OrientedSegment& piece = segments_[static_cast<std::size_t>(boundary_pieces_[k])];
+      const Vec<2> t = piece.b - piece.a;
+      const double length = t.norm();
+      for (int q = 0; q < edge_rule_.n_points(); ++q) {
+        const double u = 0.5 * (1.0 + edge_rule_.points[static_cast<std::size_t>(q)]);
+        QuadraturePoint<2> p;
+        p.x = piece.a + u * t;
+        p.JxW = 0.5 * edge_rule_.weights[static_cast<std::size_t>(q)] * length;
+        p.normal = Vec<2>(t[1], -t[0]) / length;
+        p.face_s[0] = 2.0 * (src.t0 + u * (src.t1 - src.t0)) - 1.0;
+        double xi[3] = {0, 0, 0};
+        face_to_cell(mesh.cell_type, facets[f].face, p.face_s.data(), xi);
+        p.hint.cell = facets[f].cell;
+        p.hint.xi = Vec<2>(xi[0], xi[1]);
+        p.facet = static_cast<Index>(f);
+        points.push_back(p);
+      }
+    }
+    offsets.push_back(static_cast<Index>(points.size()));
+  }
+  return std::make_unique<FacetPointRule>(std::move(offsets), std::move(points), "voronoi-edge-points(" + group + ")");
+}
 
 std::unique_ptr<QuadratureScheme<2>> NodalIntegration::boundary_scheme() const {
   std::vector<OrientedSegment> segments;

@@ -31,9 +31,14 @@ class NodalIntegration final : public QuadratureScheme<2> {
   /// with Ω on the left, any number of closed loops (outer boundary, holes) in any order.
   NodalIntegration(const std::vector<Vec<2>>& nodes, const std::vector<OrientedSegment>& boundary, bool smoothed,
                    int edge_gauss_points = 2);
+  /// On a mesh's nodes with Ω = the mesh (boundary_of); boundary_rule() then serves the mesh's
+  /// boundary groups with the cells' own edge points. The mesh must outlive the scheme.
+  NodalIntegration(const Mesh<2>& mesh, bool smoothed, int edge_gauss_points = 2);
   /// ∂Ω of a 2D mesh: the cell faces that belong to one cell only (their vertex chords), with
   /// the cell on the left.
   static std::vector<OrientedSegment> boundary_of(const Mesh<2>& mesh);
+  /// The mesh facet of each segment of boundary_of(mesh), in the same order.
+  static std::vector<BoundaryFacet> boundary_facets_of(const Mesh<2>& mesh);
 
   [[nodiscard]] Index n_cells() const override { return static_cast<Index>(nodes_.size()); }
   void cell_points(Index c, std::vector<QuadraturePoint<2>>& out) const override;
@@ -44,6 +49,12 @@ class NodalIntegration final : public QuadratureScheme<2> {
   /// (tractions) on it are consistent with the smoothed gradients, so the linear patch test
   /// holds to round-off.
   [[nodiscard]] std::unique_ptr<QuadratureScheme<2>> boundary_scheme() const;
+  /// For the mesh the scheme was built on: one cell per facet of the group holding the edge
+  /// points of the Voronoi-cell pieces that lie on it (the very points of the smoothed
+  /// gradients; `degree` is not used), with the facet's reference coordinate of each point
+  /// along its chord. Another mesh: Gauss on its facets (the default).
+  [[nodiscard]] std::unique_ptr<QuadratureScheme<2>> boundary_rule(const Mesh<2>& mesh, const std::string& group,
+                                                                   int degree) const override;
   /// Replaces `out` with the boundary of Ω_c as oriented segments (Ω_c on the left).
   void cell_segments(Index c, std::vector<OrientedSegment>& out) const;
   [[nodiscard]] double cell_area(Index c) const { return areas_[static_cast<std::size_t>(c)]; }
@@ -64,6 +75,14 @@ class NodalIntegration final : public QuadratureScheme<2> {
   std::vector<Index> cell_offsets_;        ///< CSR of cell_segments_ by cell
   std::vector<CellSegment> cell_segments_;
   std::vector<Index> boundary_pieces_;  ///< the ∂Ω pieces, indices into segments_
+  /// Per ∂Ω piece: the input boundary segment it lies on and its parameter range [t0, t1] there.
+  struct PieceSource {
+    Index segment;
+    double t0, t1;
+  };
+  std::vector<PieceSource> piece_sources_;
+  const Mesh<2>* source_mesh_ = nullptr;       ///< set by the mesh constructor
+  std::vector<BoundaryFacet> segment_facets_;  ///< mesh facet of each input boundary segment
   std::vector<double> areas_;
   double domain_area_ = 0.0;
   bool smoothed_;

@@ -17,7 +17,7 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
   if (integration == "scni" || integration == "nodal") {
     const bool smoothed = integration == "scni";
     m.make_scheme_2d = [smoothed](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {
-      return std::make_unique<NodalIntegration>(mesh.nodes, NodalIntegration::boundary_of(mesh), smoothed);
+      return std::make_unique<NodalIntegration>(mesh, smoothed);
     };
   } else if (integration == "background") {
     m.make_scheme_2d = [gauss_points, background_size](const Mesh<2>& mesh) -> std::unique_ptr<QuadratureScheme<2>> {

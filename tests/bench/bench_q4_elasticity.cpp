@@ -92,7 +92,9 @@ struct Problem {
                   &raw.f);
     constrained = raw;
     const std::vector<DirichletCondition<2>> bcs{DirichletCondition<2>{"xmin"}};
-    impose_essential_bcs(bcs, BcOptions{}, kModel, material(), mesh, assembler, constrained);
+    const MaterialMap materials(material());
+    const BcContext<2> context{kModel, materials, mesh, domain, assembler};
+    make_bc_method<2>(BcOptions{})->impose(bcs, context, constrained);
   }
 
   static Mesh<2> make_mesh(int n_cells) {

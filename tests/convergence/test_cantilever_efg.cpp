@@ -11,7 +11,7 @@
 namespace xefg::apps {
 namespace {
 
-CantileverResult run_efg(int nx, int ny, BcMethod bc = BcMethod::Lagrange, double dilation = 2.0, int gauss = 4) {
+CantileverResult run_efg(int nx, int ny, std::string bc = "lagrange", double dilation = 2.0, int gauss = 4) {
   CantileverOptions o;
   MlsOptions m;
   m.dilation = dilation;
@@ -42,8 +42,8 @@ TEST(CantileverEfg, EnergyRateBetween20x8And40x16) {
 TEST(CantileverEfg, CoarserCellRulesKeepTheAccuracyAndRateOf4x4) {
   const double ref_coarse = run_efg(20, 8).energy_rel, ref_fine = run_efg(40, 16).energy_rel;
   for (const int gauss : {3, 2}) {
-    const double coarse = run_efg(20, 8, BcMethod::Lagrange, 2.0, gauss).energy_rel;
-    const double fine = run_efg(40, 16, BcMethod::Lagrange, 2.0, gauss).energy_rel;
+    const double coarse = run_efg(20, 8, "lagrange", 2.0, gauss).energy_rel;
+    const double fine = run_efg(40, 16, "lagrange", 2.0, gauss).energy_rel;
     EXPECT_LT(std::abs(coarse / ref_coarse - 1.0), 2e-2) << gauss << "x" << gauss;
     EXPECT_LT(std::abs(fine / ref_fine - 1.0), 2e-2) << gauss << "x" << gauss;
     const double rate = std::log2(coarse / fine);
@@ -53,12 +53,12 @@ TEST(CantileverEfg, CoarserCellRulesKeepTheAccuracyAndRateOf4x4) {
 }
 
 TEST(CantileverEfg, EveryWeakBcMethodIsAccurateAt20x8) {
-  for (const BcMethod m : {BcMethod::Lagrange, BcMethod::Penalty, BcMethod::Nitsche, BcMethod::Transformation})
-    EXPECT_LT(std::abs(1.0 - run_efg(20, 8, m).tip_deflection_ratio), 1e-2) << to_string(m);
+  for (const std::string m : {"lagrange", "penalty", "nitsche", "transformation"})
+    EXPECT_LT(std::abs(1.0 - run_efg(20, 8, m).tip_deflection_ratio), 1e-2) << m;
 }
 
 TEST(CantileverEfg, DirectBcsAreRefusedForANonInterpolatingBasis) {
-  EXPECT_THROW(run_efg(10, 4, BcMethod::Direct), InputError);
+  EXPECT_THROW(run_efg(10, 4, "direct"), InputError);
 }
 
 TEST(CantileverEfg, IsMoreAccurateThanQ4OnTheSameNodes) {

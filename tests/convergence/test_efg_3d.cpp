@@ -54,7 +54,7 @@ Result solve_bar(bool efg, int n) {
   p.dirichlet.push_back({"xmin", ComponentMask<3>::all(), bar_exact});
   p.body_force = [](const Vec<3>&) { return Vec<3>(b, 0.0, 0.0); };
   BcOptions bc;
-  bc.method = efg ? BcMethod::Nitsche : BcMethod::Direct;
+  bc.method = efg ? "nitsche" : "direct";
   const auto domain = MeshGauss<3>::with_points_per_direction(mesh, efg ? 3 : 2);
   const auto s = solve_elasticity<3>(*approx, mesh, domain, dofs, p, bc, SolverOptions{});
   const Field<3> field(*approx, dofs, s.u);
@@ -80,7 +80,7 @@ TEST(Efg3D, LinearPatchTest) {
   for (const char* f : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
     p.dirichlet.push_back({f, ComponentMask<3>::all(), linear});
   BcOptions bc;
-  bc.method = BcMethod::Nitsche;
+  bc.method = "nitsche";
   bc.quadrature_degree = 7;
   const auto s =
       solve_elasticity<3>(*mls, mesh, MeshGauss<3>::with_points_per_direction(mesh, 4), dofs, p, bc, SolverOptions{});

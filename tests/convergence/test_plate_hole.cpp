@@ -20,7 +20,7 @@
 namespace xefg::apps {
 namespace {
 
-nlohmann::json run(const MethodInfo& method, double size, BcMethod bc) {
+nlohmann::json run(const MethodInfo& method, double size, std::string bc) {
   PlateHoleOptions o;
   o.method = method;
   o.mesh_size = size;
@@ -35,20 +35,20 @@ MethodInfo efg() {
 }
 
 TEST(PlateHole, EfgStressConcentrationWithinTwoPercent) {
-  const auto r = run(efg(), 0.25, BcMethod::Lagrange);
+  const auto r = run(efg(), 0.25, "lagrange");
   EXPECT_NEAR(r["stress_concentration_ratio"].get<double>(), 1.0, 0.02);
 }
 
 TEST(PlateHole, EfgEnergyErrorFallsWithRefinement) {
-  const double e1 = run(efg(), 1.0, BcMethod::Nitsche)["errors"]["energy_rel"].get<double>();
-  const double e2 = run(efg(), 0.5, BcMethod::Nitsche)["errors"]["energy_rel"].get<double>();
+  const double e1 = run(efg(), 1.0, "nitsche")["errors"]["energy_rel"].get<double>();
+  const double e2 = run(efg(), 0.5, "nitsche")["errors"]["energy_rel"].get<double>();
   // Measured 1.7 (1.0 → 0.5); asymptotically ≥ 1 for a linear basis.
   EXPECT_GT(std::log2(e1 / e2), 1.0);
 }
 
 TEST(PlateHole, T6EnergyRateAndStressConcentration) {
-  const auto coarse = run(fem_method("fem-t6"), 0.5, BcMethod::Direct);
-  const auto fine = run(fem_method("fem-t6"), 0.25, BcMethod::Direct);
+  const auto coarse = run(fem_method("fem-t6"), 0.5, "direct");
+  const auto fine = run(fem_method("fem-t6"), 0.25, "direct");
   // Measured 1.7: the polygonal hole (chords) limits T6 below its smooth-case rate 2.
   EXPECT_GT(std::log2(coarse["errors"]["energy_rel"].get<double>() / fine["errors"]["energy_rel"].get<double>()), 1.4);
   EXPECT_NEAR(fine["stress_concentration_ratio"].get<double>(), 1.0, 0.03);
@@ -63,7 +63,7 @@ namespace {
 TEST(PlateHole, EfgOnACulledAndClippedBackgroundGrid) {
   MlsOptions m;
   MethodInfo method = efg_method(m, 4, "background", 0.2);
-  const auto r = run(method, 0.25, BcMethod::Nitsche);
+  const auto r = run(method, 0.25, "nitsche");
   EXPECT_EQ(r["integration"].get<std::string>(), "background-grid");
   EXPECT_NEAR(r["stress_concentration_ratio"].get<double>(), 1.0, 0.02);
   EXPECT_LT(r["errors"]["energy_rel"].get<double>(), 1e-2);
@@ -177,8 +177,8 @@ struct Rates {
 // Observed orders from mesh.size 0.5 to 0.25, which doubles n_circ and n_radial of one fixed
 // graded map (quarter_plate_spec: 10 × 15 → 20 × 30 cells per patch).
 Rates quad_rates(const std::string& method) {
-  const auto coarse = run(fem_method(method), 0.5, BcMethod::Direct);
-  const auto fine = run(fem_method(method), 0.25, BcMethod::Direct);
+  const auto coarse = run(fem_method(method), 0.5, "direct");
+  const auto fine = run(fem_method(method), 0.25, "direct");
   auto rate = [&](const char* norm) {
     return std::log2(coarse["errors"][norm].get<double>() / fine["errors"][norm].get<double>());
   };
@@ -199,7 +199,7 @@ TEST(PlateHole, Q9EnergyRateIsTwoAndL2RateThree) {
 }
 
 TEST(PlateHole, Q9StressConcentrationWithinTwoPercent) {
-  const auto r = run(fem_method("fem-q9"), 0.5, BcMethod::Direct);
+  const auto r = run(fem_method("fem-q9"), 0.5, "direct");
   EXPECT_EQ(r["mesh"].get<std::string>(), "coons-quadrilaterals");
   EXPECT_NEAR(r["stress_concentration_ratio"].get<double>(), 1.0, 0.02);  // measured 1.0036
 }

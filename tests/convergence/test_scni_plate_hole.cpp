@@ -18,7 +18,7 @@
 namespace xefg::apps {
 namespace {
 
-nlohmann::json run_scni(double size, BcMethod bc) {
+nlohmann::json run_scni(double size, std::string bc) {
   PlateHoleOptions o;
   MlsOptions m;
   m.dilation = 2.0;
@@ -61,8 +61,8 @@ TEST(ScniPlateHole, VoronoiCellsTileTheQuarterPlateAndSatisfyTheIntegrationConst
 }
 
 TEST(ScniPlateHole, EnergyErrorFallsWithRefinement) {
-  const double e1 = run_scni(1.0, BcMethod::Nitsche)["errors"]["energy_rel"].get<double>();
-  const double e2 = run_scni(0.5, BcMethod::Nitsche)["errors"]["energy_rel"].get<double>();
+  const double e1 = run_scni(1.0, "nitsche")["errors"]["energy_rel"].get<double>();
+  const double e2 = run_scni(0.5, "nitsche")["errors"]["energy_rel"].get<double>();
   const double rate = std::log2(e1 / e2);
   std::cout << "SCNI energy error " << e1 << " (h = 1) -> " << e2 << " (h = 0.5): rate " << rate << "\n";
   // Measured 0.0248 -> 0.0111, rate 1.16 (Gauss 5×5 on the triangles: 0.0120 -> 0.0036).
@@ -74,7 +74,7 @@ TEST(ScniPlateHole, EnergyErrorFallsWithRefinement) {
 }
 
 TEST(ScniPlateHole, StressConcentrationWithinTwoPercent) {
-  const double ratio = run_scni(0.25, BcMethod::Nitsche)["stress_concentration_ratio"].get<double>();
+  const double ratio = run_scni(0.25, "nitsche")["stress_concentration_ratio"].get<double>();
   std::cout << "SCNI sigma_xx(0, a) / 3 sigma_0 = " << ratio << " (h = 0.25)\n";
   // Measured 0.998 at h = 0.25; over h = 1, 0.5, 0.25, 0.125 the point value scatters by up to
   // 2% (1.011, 0.980, 0.998, 0.983): σ at a point is the raw MLS gradient, which SCNI controls

@@ -28,9 +28,9 @@ TEST(ThickCylinder, EnergyErrorConvergesUnderRefinement) {
 
 TEST(ThickCylinder, WeakBcMethodsGiveTheSameCylinder) {
   ThickCylinderOptions o;
-  for (const BcMethod m : {BcMethod::Lagrange, BcMethod::Nitsche}) {
+  for (const std::string m : {"lagrange", "nitsche"}) {
     o.bc.method = m;
-    EXPECT_LT(run_thick_cylinder(o)["errors"]["max_ur_rel"].get<double>(), 1e-3) << to_string(m);
+    EXPECT_LT(run_thick_cylinder(o)["errors"]["max_ur_rel"].get<double>(), 1e-3) << m;
   }
 }
 

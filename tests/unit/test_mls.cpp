@@ -310,7 +310,7 @@ double efg_patch_error(int gauss_points) {
   p.material = IsotropicElastic{200e3, 0.3};
   for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) p.dirichlet.push_back({b, ComponentMask<2>::all(), linear});
   BcOptions bc;
-  bc.method = BcMethod::Lagrange;
+  bc.method = "lagrange";
   bc.quadrature_degree = 8;
   const auto domain = MeshGauss<2>::with_points_per_direction(mesh, gauss_points);
   const auto sol = solve_elasticity<2>(*mls, mesh, domain, dofs, p, bc, SolverOptions{});

@@ -317,7 +317,7 @@ TEST(NodalIntegration, TheSolveRefusesDirectNodalIntegrationWithADiagnostic) {
   p.material = IsotropicElastic{200e3, 0.3};
   p.dirichlet.push_back({"xmin"});
   BcOptions bc;
-  bc.method = BcMethod::Nitsche;
+  bc.method = "nitsche";
   try {
     solve_elasticity<2>(*mls, mesh, dni, dofs, p, bc, SolverOptions{});
     FAIL() << "direct nodal integration was solved silently";

@@ -58,7 +58,7 @@ Vec<dim> linear_traction(ElasticModel model, const IsotropicElastic& m, const Ve
 
 struct PatchCase {
   CellType type;
-  BcMethod method;
+  std::string method;
   bool mixed;  // tractions on the max faces
 };
 
@@ -105,21 +105,21 @@ double patch_error(const PatchCase& pc) {
 class PatchTest2D : public ::testing::TestWithParam<CellType> {};
 
 TEST_P(PatchTest2D, DirichletPatchIsExactOnPerturbedMesh) {
-  EXPECT_LT(patch_error<2>({GetParam(), BcMethod::Direct, false}), 1e-10);
+  EXPECT_LT(patch_error<2>({GetParam(), "direct", false}), 1e-10);
 }
 
 TEST_P(PatchTest2D, MixedTractionPatchIsExactOnPerturbedMesh) {
-  EXPECT_LT(patch_error<2>({GetParam(), BcMethod::Direct, true}), 1e-10);
+  EXPECT_LT(patch_error<2>({GetParam(), "direct", true}), 1e-10);
 }
 
 TEST_P(PatchTest2D, LagrangeAndNitscheBcsAreExactOnThePatch) {
-  EXPECT_LT(patch_error<2>({GetParam(), BcMethod::Lagrange, true}), 1e-10);
-  EXPECT_LT(patch_error<2>({GetParam(), BcMethod::Nitsche, true}), 1e-10);
+  EXPECT_LT(patch_error<2>({GetParam(), "lagrange", true}), 1e-10);
+  EXPECT_LT(patch_error<2>({GetParam(), "nitsche", true}), 1e-10);
 }
 
 TEST_P(PatchTest2D, PenaltyErrorIsOfOrderOneOverThePenalty) {
   // Penalty is inconsistent: the error scales like 1/penalty_factor (1e7 by default).
-  const double e = patch_error<2>({GetParam(), BcMethod::Penalty, true});
+  const double e = patch_error<2>({GetParam(), "penalty", true});
   EXPECT_LT(e, 1e-5);
 }
 
@@ -128,9 +128,9 @@ INSTANTIATE_TEST_SUITE_P(Elements, PatchTest2D,
                          [](const auto& info) { return std::string(cell_info(info.param).name); });
 
 TEST(PatchTest3D, H8DirichletAndMixedPatchesAreExact) {
-  EXPECT_LT(patch_error<3>({CellType::H8, BcMethod::Direct, false}), 1e-10);
-  EXPECT_LT(patch_error<3>({CellType::H8, BcMethod::Direct, true}), 1e-10);
-  EXPECT_LT(patch_error<3>({CellType::H8, BcMethod::Nitsche, true}), 1e-10);
+  EXPECT_LT(patch_error<3>({CellType::H8, "direct", false}), 1e-10);
+  EXPECT_LT(patch_error<3>({CellType::H8, "direct", true}), 1e-10);
+  EXPECT_LT(patch_error<3>({CellType::H8, "nitsche", true}), 1e-10);
 }
 
 TEST(ReferenceElements, PartitionOfUnityAndNodality) {

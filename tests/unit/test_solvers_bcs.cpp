@@ -28,7 +28,7 @@ struct Beam {
     if (fixed) problem.dirichlet.push_back({"xmin"});
     problem.tractions.emplace_back("xmax", [](const Vec<2>&, const Vec<2>&) { return Vec<2>(0.0, -1.0); });
   }
-  ElasticitySolution solve(const std::string& solver, BcMethod method = BcMethod::Direct) const {
+  ElasticitySolution solve(const std::string& solver, std::string method = "direct") const {
     BcOptions bc;
     bc.method = method;
     SolverOptions so;
@@ -48,12 +48,12 @@ TEST(Solvers, CholmodUmfpackAndKluAgree) {
 
 TEST(Solvers, SaddlePointSystemsUseLuAndAgree) {
   const Beam beam(40, 4, true);
-  const auto umf = beam.solve("umfpack", BcMethod::Lagrange);
-  const auto klu = beam.solve("klu", BcMethod::Lagrange);
-  const auto automatic = beam.solve("auto", BcMethod::Lagrange);
+  const auto umf = beam.solve("umfpack", "lagrange");
+  const auto klu = beam.solve("klu", "lagrange");
+  const auto automatic = beam.solve("auto", "lagrange");
   EXPECT_EQ(automatic.report.solver, "umfpack");
   EXPECT_LT((umf.u - klu.u).norm() / umf.u.norm(), 1e-10);
-  EXPECT_THROW(beam.solve("cholmod", BcMethod::Lagrange), InputError);
+  EXPECT_THROW(beam.solve("cholmod", "lagrange"), InputError);
 }
 
 TEST(Solvers, FreeRigidModesGiveADiagnosticNotNaN) {
@@ -90,10 +90,10 @@ TEST(EssentialBcs, AllMethodsAgreeOnTheCantilever) {
   const double direct = apps::run_cantilever(o).tip_deflection_ratio;
   const double discretisation_error = std::abs(1.0 - direct);
   ASSERT_GT(discretisation_error, 1e-3);
-  for (const BcMethod m : {BcMethod::Penalty, BcMethod::Lagrange, BcMethod::Nitsche}) {
+  for (const std::string m : {"penalty", "lagrange", "nitsche"}) {
     o.bc.method = m;
     const double ratio = apps::run_cantilever(o).tip_deflection_ratio;
-    EXPECT_LT(std::abs(ratio - direct), 0.5 * discretisation_error) << to_string(m);
+    EXPECT_LT(std::abs(ratio - direct), 0.5 * discretisation_error) << m;
   }
 }
 

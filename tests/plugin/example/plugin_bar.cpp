@@ -32,7 +32,7 @@ nlohmann::json run_bar(const xefg::Registries& r, const xefg::Parameters& p, con
   spec.problem.dirichlet.push_back({"xmin", x_only});
   spec.problem.dirichlet.push_back({"ymin", y_only});
   spec.problem.tractions.emplace_back("xmax", [stress](const Vec<2>&, const Vec<2>&) { return Vec<2>(stress, 0.0); });
-  spec.bc = read_bc(p.section("bc"));
+  spec.bc = read_bc(r, p.section("bc"));
   spec.solver = read_solver(r, p.section("solver"));
   spec.probes = {{"tip", Vec<2>(length, 0.5)}};
   if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "bar.vtu";
