@@ -55,3 +55,12 @@ ${PROJECT_SOURCE_DIR}/apps/cantilever/fem-q4.toml --out ${CMAKE_BINARY_DIR}/plug
 --set solver.type=plugin-umfpack && grep '\"solver\": \"plugin-umfpack\"' ${CMAKE_BINARY_DIR}/plugin-out-solver/summary.json")
 set_tests_properties(plugin.solver PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "\"solver\": \"plugin-umfpack\"")
+
+# An essential-BC method a plugin registers runs in a built-in app, chosen by name in [bc]; its
+# reactions balance the load like the built-in Nitsche's.
+add_test(NAME plugin.bc_method COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so run \
+${PROJECT_SOURCE_DIR}/apps/cantilever/efg.toml --out ${CMAKE_BINARY_DIR}/plugin-out-bc --force \
+--set bc.method=plugin-nitsche && grep -q '\"status\": \"ok\"' ${CMAKE_BINARY_DIR}/plugin-out-bc/summary.json \
+&& grep '\"bc_method\"' ${CMAKE_BINARY_DIR}/plugin-out-bc/summary.json")
+set_tests_properties(plugin.bc_method PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "\"bc_method\": \"plugin-nitsche\"")

@@ -180,6 +180,14 @@ TEST(SolidScenes, LinearFieldThroughTheSceneIsReproducedOnADistortedMesh) {
       EXPECT_LT(s["errors"]["energy_rel"].get<double>(), 1e-10) << method << " " << bc;
     }
   }
+  // EFG with SCNI: multipliers and Nitsche on SCNI's own boundary points are exact too
+  // (penalty's O(1/beta) and the transformation's inconsistency: tests/unit/test_efg_bc_patch.cpp).
+  for (const char* bc : {"lagrange", "nitsche"}) {
+    const auto s = run(source_dir / "tests/scenes/solid/patch_distorted.toml",
+                       {"method.type=efg", "method.integration=scni", std::string("bc.method=") + bc});
+    EXPECT_LT(s["errors"]["l2_rel"].get<double>(), 1e-10) << "efg-scni " << bc;
+    EXPECT_LT(s["errors"]["energy_rel"].get<double>(), 1e-10) << "efg-scni " << bc;
+  }
 }
 
 TEST(SolidScenes, BimaterialBarIsExactAcrossTheInterface) {

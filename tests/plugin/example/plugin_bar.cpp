@@ -60,6 +60,38 @@ class RenamedSolver final : public xefg::LinearSolver {
   std::unique_ptr<xefg::LinearSolver> inner_;
 };
 
+// A plugin's own essential-BC method: the built-in Nitsche under another name, enough to show
+// that a BC method a plugin registers is chosen by name in any app's [bc] section.
+template <int dim>
+class RenamedBc final : public xefg::EssentialBcMethod<dim> {
+ public:
+  explicit RenamedBc(const xefg::BcOptions& options) {
+    xefg::BcOptions nitsche = options;
+    nitsche.method = "nitsche";
+    nitsche.factory = {};
+    inner_ = xefg::make_bc_method<dim>(nitsche);
+  }
+  [[nodiscard]] std::string name() const override { return "plugin-nitsche"; }
+  [[nodiscard]] std::vector<std::unique_ptr<xefg::QuadratureScheme<dim>>> pattern_schemes(
+      const std::vector<xefg::DirichletCondition<dim>>& conditions,
+      const xefg::BcContext<dim>& context) const override {
+    return inner_->pattern_schemes(conditions, context);
+  }
+  void impose(const std::vector<xefg::DirichletCondition<dim>>& conditions, const xefg::BcContext<dim>& context,
+              xefg::LinearSystem& system) const override {
+    inner_->impose(conditions, context, system);
+  }
+  [[nodiscard]] std::vector<xefg::Vec<dim>> reactions(const std::vector<xefg::DirichletCondition<dim>>& conditions,
+                                                      const xefg::BcContext<dim>& context,
+                                                      const xefg::LinearSystem& system, const xefg::Vector& solution,
+                                                      const xefg::Vector& u) const override {
+    return inner_->reactions(conditions, context, system, solution, u);
+  }
+
+ private:
+  std::unique_ptr<xefg::EssentialBcMethod<dim>> inner_;
+};
+
 }  // namespace
 
 extern "C" int xefg_plugin_abi_version() {
@@ -71,6 +103,10 @@ extern "C" void xefg_plugin_register(xefg::Registries* registries) {
                           xefg::Schema{}, [](const xefg::MatrixTraits& traits) {
                             return std::make_unique<RenamedSolver>(xefg::make_linear_solver("umfpack", traits));
                           });
+  registries->bc_methods.add(
+      "plugin-nitsche", "Nitsche under a plugin's name (example of a plugin BC method)", xefg::Schema{},
+      xefg::BcMethodFactory{[](const xefg::BcOptions& o) { return std::make_unique<RenamedBc<2>>(o); },
+                            [](const xefg::BcOptions& o) { return std::make_unique<RenamedBc<3>>(o); }});
   xefg::Schema s("bar under axial tension (plugin example)");
   s.add_double("length", 10.0, "bar length", "m").positive();
   s.add_double("E", 200e9, "Young's modulus", "Pa").positive();
