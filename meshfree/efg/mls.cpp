@@ -214,13 +214,20 @@ void Mls<dim>::fail(const Vec<dim>& x, std::span<const Index> ids, const std::st
   throw NumericalError(os.str());
 }
 
+// One group evaluation in named stages that share the group's state: each stage is inlined
+// into evaluate_fixed, so the split compiles to one function (BM_MlsEvaluate* unchanged).
+//   1 find_candidates        nodes whose support meets the points' bounding box (one search)
+//   2 weigh                  w and ∇w at every (point, candidate) pair (tensor or radial)
+//   3 drop_unseen            candidates no point sees leave; rows compacted in place
+//   4 scaled_basis_at_nodes  p_I and p_I p_Iᵀ in the group's shifted, scaled coordinates
+//   5 moments                A = Σ w p pᵀ and ∂A, lanes over the neighbours
+//   6 solve_moment_systems   γ = A⁻¹ p(x), ∂γ, lanes over the points (mls_point_algebra.hpp)
+//   7 shape_functions        φ_I = γ·p_I w_I and ∇φ_I, lanes over the neighbours
 template <int dim>
 template <int M, KernelType T, int L>
-[[gnu::always_inline]] inline void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids,
-                                                            std::vector<double>& values,
-                                                            std::vector<Vec<dim>>& grads) const {
-  constexpr int n_products = M * (M + 1) / 2;  // p_r p_c, r ≤ c
-  using Lanes = simd::Pack<L>;                 // L neighbours per SIMD step
+struct Mls<dim>::GroupEvaluation {
+  static constexpr int n_products = M * (M + 1) / 2;  // p_r p_c, r ≤ c
+  using Lanes = simd::Pack<L>;                        // L neighbours per SIMD step
   // Structure of arrays over the neighbours, so that the sums over them run in registers.
   struct Scratch {
     std::vector<double> w;                                             // [q · stride + i], zero-padded rows
@@ -236,33 +243,59 @@ template <int M, KernelType T, int L>
     std::vector<double> moment, xi, gamma, dgamma;  // per point, point-minor (see below)
     std::vector<Index> at_point;                    // the supporting nodes of one point (diagnostics)
   };
-  thread_local Scratch tls;
-  Scratch& sc = tls;  // one TLS look-up per call (the library is PIC)
-  const std::size_t nq = x.size();
-  // Candidates: nodes whose support meets the bounding box of the points (one search).
-  Vec<dim> lo = x[0], hi = x[0];
-  for (const auto& xq : x) lo = lo.cwiseMin(xq), hi = hi.cwiseMax(xq);
-  ids.clear();
-  const Vec<dim> reach = Vec<dim>::Constant(max_radius_);
-  search_->for_each_in_box(lo - reach, hi + reach, [&](Index I) {
-    const Vec<dim>& xi = nodes_[static_cast<std::size_t>(I)];
-    const Vec<dim> gap = (lo - xi).cwiseMax(xi - hi).cwiseMax(0.0);
-    const Vec<dim>& r = radii_[static_cast<std::size_t>(I)];
-    if (options_.rectangular ? (gap.array() < r.array()).all() : gap.norm() < r.maxCoeff()) ids.push_back(I);
-  });
-  // Ascending ids: the canonical order (the assembler's kept scatter offsets are per sorted
-  // cell support). The cell list yields them sorted on lexicographically numbered nodes.
-  if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
-  // Weights at every (point, candidate) pair, then the candidates no point sees are dropped
-  // (in-place compaction: row q moves from stride ncp to stride nsp ≤ ncp, forwards).
-  const std::size_t nc = ids.size();
-  // Rows of the weight arrays padded with zeros to a multiple of 4 (the widest SIMD step), so
-  // the moment sums need no remainder loop.
-  const std::size_t ncp = round_up_to_4(nc);
-  sc.w.resize(nq * ncp);
-  for (auto& v : sc.dw) v.resize(nq * ncp);
-  sc.used.assign(nc, 0);
-  if (options_.rectangular) {
+  static Scratch& scratch() {
+    thread_local Scratch tls;  // one TLS look-up per group (the library is PIC)
+    return tls;
+  }
+
+  const Mls& mls;
+  std::span<const Vec<dim>> x;
+  std::vector<Index>& ids;  ///< candidates, then the union of the supports
+  Scratch& sc;
+  std::size_t nq;               ///< points
+  std::size_t nc = 0, ncp = 0;  ///< candidates, padded to a multiple of 4
+  std::size_t ns = 0, nsp = 0;  ///< supporting nodes, padded
+  Vec<dim> lo, hi, centre;      ///< the points' bounding box and its centre
+  double inv_s = 1.0;           ///< 1 / the basis scale
+
+  GroupEvaluation(const Mls& m, std::span<const Vec<dim>> points, std::vector<Index>& out_ids)
+      : mls(m), x(points), ids(out_ids), sc(scratch()), nq(points.size()) {}
+
+  [[gnu::always_inline]] void find_candidates() {
+    // Candidates: nodes whose support meets the bounding box of the points (one search).
+    lo = x[0];
+    hi = x[0];
+    for (const auto& xq : x) lo = lo.cwiseMin(xq), hi = hi.cwiseMax(xq);
+    ids.clear();
+    const Vec<dim> reach = Vec<dim>::Constant(mls.max_radius_);
+    mls.search_->for_each_in_box(lo - reach, hi + reach, [&](Index I) {
+      const Vec<dim>& xi = mls.nodes_[static_cast<std::size_t>(I)];
+      const Vec<dim> gap = (lo - xi).cwiseMax(xi - hi).cwiseMax(0.0);
+      const Vec<dim>& r = mls.radii_[static_cast<std::size_t>(I)];
+      if (mls.options_.rectangular ? (gap.array() < r.array()).all() : gap.norm() < r.maxCoeff()) ids.push_back(I);
+    });
+    // Ascending ids: the canonical order (the assembler's kept scatter offsets are per sorted
+    // cell support). The cell list yields them sorted on lexicographically numbered nodes.
+    if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
+  }
+
+  [[gnu::always_inline]] void weigh() {
+    // Weights at every (point, candidate) pair, then the candidates no point sees are dropped
+    // (in-place compaction: row q moves from stride ncp to stride nsp ≤ ncp, forwards).
+    nc = ids.size();
+    // Rows of the weight arrays padded with zeros to a multiple of 4 (the widest SIMD step), so
+    // the moment sums need no remainder loop.
+    ncp = round_up_to_4(nc);
+    sc.w.resize(nq * ncp);
+    for (auto& v : sc.dw) v.resize(nq * ncp);
+    sc.used.assign(nc, 0);
+    if (mls.options_.rectangular)
+      tensor_weights();
+    else
+      radial_weights();
+  }
+
+  [[gnu::always_inline]] void tensor_weights() {
     // Tensor product: the 1D factors depend on one coordinate of the point only, so they are
     // computed once per distinct coordinate (a g × g Gauss cell has g per direction, not g²).
     sc.slot.resize(nq);
@@ -292,8 +325,8 @@ template <int M, KernelType T, int L>
       xn.resize(nc);
       inv.resize(nc);
       for (std::size_t i = 0; i < nc; ++i) {
-        xn[i] = nodes_[static_cast<std::size_t>(ids[i])][k];
-        inv[i] = inv_radii_[static_cast<std::size_t>(ids[i])][k];
+        xn[i] = mls.nodes_[static_cast<std::size_t>(ids[i])][k];
+        inv[i] = mls.inv_radii_[static_cast<std::size_t>(ids[i])][k];
       }
       sc.factor[k].resize(u.size() * nc);
       sc.dfactor[k].resize(u.size() * nc);
@@ -340,12 +373,14 @@ template <int M, KernelType T, int L>
       for (; i < nc; ++i) weigh(std::type_identity<double>{}, i);
     }
     for (std::size_t i = 0; i < nc; ++i) sc.used[i] = static_cast<char>(sc.weight_sum[i] > 0.0);
-  } else {
+  }
+
+  [[gnu::always_inline]] void radial_weights() {
     for (std::size_t q = 0; q < nq; ++q)
       for (std::size_t i = 0; i < nc; ++i) {
         double w = 0.0;
         Vec<dim> dw = Vec<dim>::Zero();
-        if (weight_of<T>(ids[i], x[q], w, dw)) {
+        if (mls.template weight_of<T>(ids[i], x[q], w, dw)) {
           sc.used[i] = 1;
         } else {
           w = 0.0;
@@ -355,145 +390,177 @@ template <int M, KernelType T, int L>
         for (int k = 0; k < dim; ++k) sc.dw[k][q * ncp + i] = dw[k];
       }
   }
-  std::size_t ns = 0;
-  for (std::size_t i = 0; i < nc; ++i)
-    if (sc.used[i]) ids[ns++] = ids[i];
-  ids.resize(ns);
-  const std::size_t nsp = round_up_to_4(ns);
-  for (std::size_t q = 0; q < nq; ++q) {  // row q from stride ncp to nsp ≤ ncp: forwards, in place
-    std::size_t j = 0;
-    if (ns < nc) {
-      for (std::size_t i = 0; i < nc; ++i)
-        if (sc.used[i]) {
-          sc.w[q * nsp + j] = sc.w[q * ncp + i];
-          for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = sc.dw[k][q * ncp + i];
-          ++j;
-        }
-    } else {
-      j = ns;
-    }
-    for (; j < nsp; ++j) {
-      sc.w[q * nsp + j] = 0.0;
-      for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = 0.0;
-    }
-  }
-  values.resize(nq * ns);
-  grads.resize(nq * ns);
-  double* const grad_base = grads.empty() ? nullptr : grads.data()->data();
-  // The basis is centred at the middle c of the group's bounding box (the point itself for a
-  // single point) and scaled by the largest support radius of the group: p_I = p((x_I − c)/s)
-  // and its products are computed once per group, not once per point. MLS is invariant under
-  // this affine change of the basis (φ_I depends only on the span of p).
-  double scale = 0.0;
-  for (std::size_t i = 0; i < ns; ++i) scale = std::max(scale, radii_[static_cast<std::size_t>(ids[i])].maxCoeff());
-  const double inv_s = scale > 0.0 ? 1.0 / scale : 1.0;
-  const Vec<dim> centre = 0.5 * (lo + hi);
-  for (auto& v : sc.p) v.resize(ns);
-  for (auto& v : sc.pp) v.assign(nsp, 0.0);
-  for (std::size_t i = 0; i < ns; ++i) {
-    const Vec<dim> xi = (nodes_[static_cast<std::size_t>(ids[i])] - centre) * inv_s;
-    std::array<double, dim> xi_k;
-    for (int k = 0; k < dim; ++k) xi_k[k] = xi[k];
-    std::array<double, M> p;
-    mls_algebra::basis_terms<dim, M, double>(xi_k, p);
-    for (int r = 0, rc = 0; r < M; ++r) {
-      sc.p[r][i] = p[r];
-      for (int c = r; c < M; ++c, ++rc) sc.pp[rc][i] = p[r] * p[c];
-    }
-  }
-  // Three passes over the points: the moment sums (lanes over neighbours), the per-point
-  // algebra (lanes over points, mls_point_algebra.hpp), the shape functions (lanes over
-  // neighbours). Between them the data are point-minor: [quantity · nq + q].
-  sc.moment.resize(static_cast<std::size_t>((dim + 1) * n_products) * nq);
-  sc.xi.resize(dim * nq);
-  sc.gamma.resize(M * nq);
-  sc.dgamma.resize(static_cast<std::size_t>(dim * M) * nq);
-  const std::array<const double*, dim + 1> weights = [&] {
-    std::array<const double*, dim + 1> rows{sc.w.data()};
-    for (int k = 0; k < dim; ++k) rows[1 + k] = sc.dw[k].data();
-    return rows;
-  }();
-  {
-    std::size_t q = 0;
-    for (; q + 4 <= nq; q += 4) moment_sums<dim, n_products, L, 4>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
-    for (; q + 2 <= nq; q += 2) moment_sums<dim, n_products, L, 2>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
-    for (; q < nq; ++q) moment_sums<dim, n_products, L, 1>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
-  }
-  for (std::size_t q = 0; q < nq; ++q)
-    for (int k = 0; k < dim; ++k) sc.xi[k * nq + q] = (x[q][k] - centre[k]) * inv_s;
-  // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ), two points per step. A is symmetric positive
-  // semi-definite; the pivot ratio min D / max D of its LDLᵀ is the conditioning check.
-  {
-    auto fail_if_lane = [&](int lane, std::size_t q) {  // lane ≥ 0: that point failed
-      if (lane < 0) return;
-      const std::size_t at = q + static_cast<std::size_t>(lane);
-      sc.at_point.clear();
-      for (std::size_t i = 0; i < ns; ++i)
-        if (sc.w[at * nsp + i] > 0.0) sc.at_point.push_back(ids[i]);
-      fail(x[at], sc.at_point, static_cast<int>(sc.at_point.size()) < M ? "singular" : "singular or ill-conditioned");
-    };
-    const double rcond = options_.min_rcond;
-    std::size_t q = 0;
-    for (; q + 2 <= nq; q += 2)
-      fail_if_lane(mls_algebra::solve_points<dim, M, simd::Pack<2>>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
-                                                                    sc.gamma.data(), sc.dgamma.data()),
-                   q);
-    for (; q < nq; ++q)
-      fail_if_lane(mls_algebra::solve_points<dim, M, double>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
-                                                             sc.gamma.data(), sc.dgamma.data()),
-                   q);
-  }
-  for (std::size_t q = 0; q < nq; ++q) {
-    const double* wq = sc.w.data() + q * nsp;
-    std::array<const double*, dim> dwq;
-    for (int k = 0; k < dim; ++k) dwq[k] = sc.dw[k].data() + q * nsp;
-    std::array<double, M> gamma;
-    std::array<std::array<double, M>, dim> dgamma;  // [k][r] = ∂γ_r/∂x_k
-    for (int r = 0; r < M; ++r) {
-      gamma[r] = sc.gamma[r * nq + q];
-      for (int k = 0; k < dim; ++k) dgamma[k][r] = sc.dgamma[(k * M + r) * nq + q];
-    }
-    // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
-    double* vq = values.data() + q * ns;
-    // L neighbours at once, then one at a time (V = Pack<L> or double).
-    auto shapes = [&]<class V>(std::type_identity<V>, std::size_t i) {
-      constexpr int lanes = simd::lanes_of<V>;
-      V p0, w, gp;
-      simd::load_as(p0, sc.p[0].data() + i);
-      simd::load_as(w, wq + i);
-      gp = gamma[0] * p0;
-      std::array<V, dim> dgp, g;
-      for (int k = 0; k < dim; ++k) dgp[k] = dgamma[k][0] * p0;
-      for (int r = 1; r < M; ++r) {
-        V pr;
-        simd::load_as(pr, sc.p[r].data() + i);
-        gp += gamma[r] * pr;
-        for (int k = 0; k < dim; ++k) dgp[k] += dgamma[k][r] * pr;
-      }
-      simd::store_as(vq + i, V(gp * w));
-      for (int k = 0; k < dim; ++k) {
-        V dw;
-        simd::load_as(dw, dwq[k] + i);
-        g[k] = dgp[k] * w + gp * dw;
-      }
-      static_assert(sizeof(Vec<dim>) == dim * sizeof(double), "gradients stored as contiguous doubles");
-      double* out = grad_base + (q * ns + i) * dim;  // (x, y), (x, y), ...
-      if constexpr (lanes == 1) {
-        for (int k = 0; k < dim; ++k) out[k] = g[k];
-      } else if constexpr (dim == 2) {
-        V first, second;
-        simd::interleave<lanes>(g[0], g[1], first, second);
-        simd::store<lanes>(out, first);
-        simd::store<lanes>(out + lanes, second);
+
+  [[gnu::always_inline]] void drop_unseen() {
+    ns = 0;
+    for (std::size_t i = 0; i < nc; ++i)
+      if (sc.used[i]) ids[ns++] = ids[i];
+    ids.resize(ns);
+    nsp = round_up_to_4(ns);
+    for (std::size_t q = 0; q < nq; ++q) {  // row q from stride ncp to nsp ≤ ncp: forwards, in place
+      std::size_t j = 0;
+      if (ns < nc) {
+        for (std::size_t i = 0; i < nc; ++i)
+          if (sc.used[i]) {
+            sc.w[q * nsp + j] = sc.w[q * ncp + i];
+            for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = sc.dw[k][q * ncp + i];
+            ++j;
+          }
       } else {
-        for (int j = 0; j < lanes; ++j)
-          for (int k = 0; k < dim; ++k) out[j * dim + k] = g[k][j];
+        j = ns;
       }
-    };
-    std::size_t i = 0;
-    for (; i + L <= ns; i += L) shapes(std::type_identity<Lanes>{}, i);
-    for (; i < ns; ++i) shapes(std::type_identity<double>{}, i);
+      for (; j < nsp; ++j) {
+        sc.w[q * nsp + j] = 0.0;
+        for (int k = 0; k < dim; ++k) sc.dw[k][q * nsp + j] = 0.0;
+      }
+    }
   }
+
+  [[gnu::always_inline]] void scaled_basis_at_nodes() {
+    // The basis is centred at the middle c of the group's bounding box (the point itself for a
+    // single point) and scaled by the largest support radius of the group: p_I = p((x_I − c)/s)
+    // and its products are computed once per group, not once per point. MLS is invariant under
+    // this affine change of the basis (φ_I depends only on the span of p).
+    double scale = 0.0;
+    for (std::size_t i = 0; i < ns; ++i)
+      scale = std::max(scale, mls.radii_[static_cast<std::size_t>(ids[i])].maxCoeff());
+    inv_s = scale > 0.0 ? 1.0 / scale : 1.0;
+    centre = 0.5 * (lo + hi);
+    for (auto& v : sc.p) v.resize(ns);
+    for (auto& v : sc.pp) v.assign(nsp, 0.0);
+    for (std::size_t i = 0; i < ns; ++i) {
+      const Vec<dim> xi = (mls.nodes_[static_cast<std::size_t>(ids[i])] - centre) * inv_s;
+      std::array<double, dim> xi_k;
+      for (int k = 0; k < dim; ++k) xi_k[k] = xi[k];
+      std::array<double, M> p;
+      mls_algebra::basis_terms<dim, M, double>(xi_k, p);
+      for (int r = 0, rc = 0; r < M; ++r) {
+        sc.p[r][i] = p[r];
+        for (int c = r; c < M; ++c, ++rc) sc.pp[rc][i] = p[r] * p[c];
+      }
+    }
+  }
+
+  [[gnu::always_inline]] void moments() {
+    // Three passes over the points: the moment sums (lanes over neighbours), the per-point
+    // algebra (lanes over points, mls_point_algebra.hpp), the shape functions (lanes over
+    // neighbours). Between them the data are point-minor: [quantity · nq + q].
+    sc.moment.resize(static_cast<std::size_t>((dim + 1) * n_products) * nq);
+    sc.xi.resize(dim * nq);
+    sc.gamma.resize(M * nq);
+    sc.dgamma.resize(static_cast<std::size_t>(dim * M) * nq);
+    const std::array<const double*, dim + 1> weights = [&] {
+      std::array<const double*, dim + 1> rows{sc.w.data()};
+      for (int k = 0; k < dim; ++k) rows[1 + k] = sc.dw[k].data();
+      return rows;
+    }();
+    {
+      std::size_t q = 0;
+      for (; q + 4 <= nq; q += 4) moment_sums<dim, n_products, L, 4>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
+      for (; q + 2 <= nq; q += 2) moment_sums<dim, n_products, L, 2>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
+      for (; q < nq; ++q) moment_sums<dim, n_products, L, 1>(weights, nsp, sc.pp, q, sc.moment.data(), nq);
+    }
+    for (std::size_t q = 0; q < nq; ++q)
+      for (int k = 0; k < dim; ++k) sc.xi[k * nq + q] = (x[q][k] - centre[k]) * inv_s;
+  }
+
+  [[gnu::always_inline]] void solve_moment_systems() {
+    // γ = A⁻¹ p(x), ∂γ = A⁻¹(∂p − ∂A γ), two points per step. A is symmetric positive
+    // semi-definite; the pivot ratio min D / max D of its LDLᵀ is the conditioning check.
+    {
+      auto fail_if_lane = [&](int lane, std::size_t q) {  // lane ≥ 0: that point failed
+        if (lane < 0) return;
+        const std::size_t at = q + static_cast<std::size_t>(lane);
+        sc.at_point.clear();
+        for (std::size_t i = 0; i < ns; ++i)
+          if (sc.w[at * nsp + i] > 0.0) sc.at_point.push_back(ids[i]);
+        mls.fail(x[at], sc.at_point,
+                 static_cast<int>(sc.at_point.size()) < M ? "singular" : "singular or ill-conditioned");
+      };
+      const double rcond = mls.options_.min_rcond;
+      std::size_t q = 0;
+      for (; q + 2 <= nq; q += 2)
+        fail_if_lane(mls_algebra::solve_points<dim, M, simd::Pack<2>>(sc.moment.data(), sc.xi.data(), nq, q, inv_s,
+                                                                      rcond, sc.gamma.data(), sc.dgamma.data()),
+                     q);
+      for (; q < nq; ++q)
+        fail_if_lane(mls_algebra::solve_points<dim, M, double>(sc.moment.data(), sc.xi.data(), nq, q, inv_s, rcond,
+                                                               sc.gamma.data(), sc.dgamma.data()),
+                     q);
+    }
+  }
+
+  [[gnu::always_inline]] void shape_functions(std::vector<double>& values, std::vector<Vec<dim>>& grads) {
+    values.resize(nq * ns);
+    grads.resize(nq * ns);
+    double* const grad_base = grads.empty() ? nullptr : grads.data()->data();
+    for (std::size_t q = 0; q < nq; ++q) {
+      const double* wq = sc.w.data() + q * nsp;
+      std::array<const double*, dim> dwq;
+      for (int k = 0; k < dim; ++k) dwq[k] = sc.dw[k].data() + q * nsp;
+      std::array<double, M> gamma;
+      std::array<std::array<double, M>, dim> dgamma;  // [k][r] = ∂γ_r/∂x_k
+      for (int r = 0; r < M; ++r) {
+        gamma[r] = sc.gamma[r * nq + q];
+        for (int k = 0; k < dim; ++k) dgamma[k][r] = sc.dgamma[(k * M + r) * nq + q];
+      }
+      // φ_I = γ·p_I w_I, ∇φ_I = (∂γ·p_I) w_I + (γ·p_I) ∇w_I, the gradient as one dim-vector.
+      double* vq = values.data() + q * ns;
+      // L neighbours at once, then one at a time (V = Pack<L> or double).
+      auto shapes = [&]<class V>(std::type_identity<V>, std::size_t i) {
+        constexpr int lanes = simd::lanes_of<V>;
+        V p0, w, gp;
+        simd::load_as(p0, sc.p[0].data() + i);
+        simd::load_as(w, wq + i);
+        gp = gamma[0] * p0;
+        std::array<V, dim> dgp, g;
+        for (int k = 0; k < dim; ++k) dgp[k] = dgamma[k][0] * p0;
+        for (int r = 1; r < M; ++r) {
+          V pr;
+          simd::load_as(pr, sc.p[r].data() + i);
+          gp += gamma[r] * pr;
+          for (int k = 0; k < dim; ++k) dgp[k] += dgamma[k][r] * pr;
+        }
+        simd::store_as(vq + i, V(gp * w));
+        for (int k = 0; k < dim; ++k) {
+          V dw;
+          simd::load_as(dw, dwq[k] + i);
+          g[k] = dgp[k] * w + gp * dw;
+        }
+        static_assert(sizeof(Vec<dim>) == dim * sizeof(double), "gradients stored as contiguous doubles");
+        double* out = grad_base + (q * ns + i) * dim;  // (x, y), (x, y), ...
+        if constexpr (lanes == 1) {
+          for (int k = 0; k < dim; ++k) out[k] = g[k];
+        } else if constexpr (dim == 2) {
+          V first, second;
+          simd::interleave<lanes>(g[0], g[1], first, second);
+          simd::store<lanes>(out, first);
+          simd::store<lanes>(out + lanes, second);
+        } else {
+          for (int j = 0; j < lanes; ++j)
+            for (int k = 0; k < dim; ++k) out[j * dim + k] = g[k][j];
+        }
+      };
+      std::size_t i = 0;
+      for (; i + L <= ns; i += L) shapes(std::type_identity<Lanes>{}, i);
+      for (; i < ns; ++i) shapes(std::type_identity<double>{}, i);
+    }
+  }
+};
+
+template <int dim>
+template <int M, KernelType T, int L>
+[[gnu::always_inline]] inline void Mls<dim>::evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids,
+                                                            std::vector<double>& values,
+                                                            std::vector<Vec<dim>>& grads) const {
+  GroupEvaluation<M, T, L> group(*this, x, ids);
+  group.find_candidates();
+  group.weigh();
+  group.drop_unseen();
+  group.scaled_basis_at_nodes();
+  group.moments();
+  group.solve_moment_systems();
+  group.shape_functions(values, grads);
 }
 
 template <int dim>

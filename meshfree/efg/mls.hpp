@@ -61,6 +61,8 @@ class Mls final : public Approximation<dim> {
   /// values/grads point-major (ShapeTable layout). evaluate_at_width runs it at L = 4 (AVX2,
   /// simd::run_wide) or L = 2.
   template <int M, KernelType T, int L>
+  struct GroupEvaluation;  ///< the stages of evaluate_fixed (mls.cpp)
+  template <int M, KernelType T, int L>
   inline void evaluate_fixed(std::span<const Vec<dim>> x, std::vector<Index>& ids, std::vector<double>& values,
                              std::vector<Vec<dim>>& grads) const;
   template <int M, KernelType T>
