@@ -20,11 +20,6 @@
 namespace xefg {
 namespace {
 
-int n_basis_terms(int dim, int order) {
-  if (order == 1) return dim + 1;
-  return dim == 2 ? 6 : 10;
-}
-
 // One 1D factor of a tensor-product (rectangular-support) weight at the signed offset d:
 // w_k = w(min(|d| ρ⁻¹, 1)) and dw_k = ∂w_k/∂x. Branch-free: q clamped to 1 gives w = ∂w = 0
 // outside the support for all three kernels (each vanishes with its derivative at q = 1).
@@ -130,8 +125,9 @@ Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const Ml
     : nodes_(std::move(nodes)),
       radii_(std::move(radii)),
       options_(options),
-      basis_size_(n_basis_terms(dim, options.basis_order)) {
-  if (options.basis_order < 1 || options.basis_order > 2) throw InputError("MLS: basis_order must be 1 or 2");
+      basis_size_(xefg::basis_size(dim, options.basis_order)) {
+  if (options.basis_order < 1 || options.basis_order > max_mls_basis_order)
+    throw InputError("MLS: basis_order must be in [1, " + std::to_string(max_mls_basis_order) + "]");
   if (nodes_.empty() || nodes_.size() != radii_.size()) throw Error("MLS: need one support radius per node");
   for (const auto& r : radii_) {
     if (!(r.minCoeff() > 0.0)) throw InputError("MLS: support radii must be > 0");
@@ -207,8 +203,7 @@ void Mls<dim>::fail(const Vec<dim>& x, std::span<const Index> ids, const std::st
   }
   std::ostringstream os;
   os << "MLS moment matrix is " << why << " at x = " << point_text<dim>(x) << ": " << ids.size()
-     << " neighbour(s) for a " << (options_.basis_order == 1 ? "linear" : "quadratic") << " basis of " << basis_size_
-     << " terms";
+     << " neighbour(s) for a " << basis_name(options_.basis_order) << " basis of " << basis_size_ << " terms";
   if (!ids.empty()) os << ", support radii in [" << rmin << ", " << rmax << "]";
   os << ". Increase the dilation (now " << options_.dilation << ") or add nodes near this point.";
   throw NumericalError(os.str());
@@ -578,11 +573,8 @@ void Mls<dim>::evaluate_any(std::span<const Vec<dim>> x, std::vector<Index>& ids
                             std::vector<Vec<dim>>& grads) const {
   with_kernel(options_.kernel, [&](auto t) {
     constexpr KernelType T = decltype(t)::value;
-    if (options_.basis_order == 1) {
-      evaluate_at_width<dim + 1, T>(x, ids, values, grads);
-    } else {
-      evaluate_at_width<dim == 2 ? 6 : 10, T>(x, ids, values, grads);
-    }
+    with_basis(options_.basis_order,
+               [&](auto b) { evaluate_at_width<decltype(b)::template size<dim>, T>(x, ids, values, grads); });
   });
 }
 

@@ -11,39 +11,23 @@
 #include <cstddef>
 
 #include "framework/core/simd.hpp"
+#include "meshfree/efg/mls_basis.hpp"
 #include "meshfree/efg/small_spd_solver.hpp"
 
 namespace xefg::mls_algebra {
 
-/// The M basis terms at the scaled coordinates ξ: 1, ξ_k, then (quadratic, M > dim + 1)
-/// ξ_k ξ_l for k ≤ l.
+/// The M basis terms at the scaled coordinates ξ, of the basis policy with M terms
+/// (mls_basis.hpp).
 template <int dim, int M, class V>
 [[gnu::always_inline]] inline void basis_terms(const std::array<V, dim>& xi, std::array<V, M>& p) {
-  simd::splat_as(p[0], 1.0);
-  for (int k = 0; k < dim; ++k) p[1 + k] = xi[k];
-  if constexpr (M > dim + 1) {
-    int m = dim + 1;
-    for (int k = 0; k < dim; ++k)
-      for (int l = k; l < dim; ++l) p[m++] = xi[k] * xi[l];
-  }
+  BasisOfSize<dim, M>::type::template terms<dim, V>(xi, p);
 }
 
 /// ∂p/∂x_j = (∂p/∂ξ_j) s⁻¹ of the basis in the scaled coordinates ξ = (x − c) s⁻¹.
 template <int dim, int M, class V>
 [[gnu::always_inline]] inline void basis_gradient(const std::array<V, dim>& xi, double inv_s,
                                                   std::array<std::array<V, M>, dim>& dp) {
-  for (int j = 0; j < dim; ++j) {
-    for (auto& v : dp[j]) simd::splat_as(v, 0.0);
-    simd::splat_as(dp[j][1 + j], inv_s);
-    if constexpr (M > dim + 1) {
-      int m = dim + 1;
-      for (int k = 0; k < dim; ++k)
-        for (int l = k; l < dim; ++l, ++m) {
-          if (j == k) dp[j][m] += xi[l] * inv_s;
-          if (j == l) dp[j][m] += xi[k] * inv_s;
-        }
-    }
-  }
+  BasisOfSize<dim, M>::type::template gradient<dim, V>(xi, inv_s, dp);
 }
 
 /// γ and ∂γ at the simd::lanes_of<V> points q0, q0 + 1, … from their moments, all arrays point-minor

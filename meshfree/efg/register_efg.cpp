@@ -2,6 +2,7 @@
 
 #include "framework/core/error.hpp"
 #include "meshfree/efg/background_grid.hpp"
+#include "meshfree/efg/mls_basis.hpp"
 #include "meshfree/efg/nodal_integration.hpp"
 
 namespace xefg {
@@ -54,7 +55,11 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
 
 void register_meshfree(Registries& r) {
   Schema s("element-free Galerkin: MLS shape functions on the nodes, Gauss on background cells");
-  s.add_int("basis_order", 1, "MLS basis order: 1 linear, 2 quadratic").range(1, 2);
+  std::string orders;
+  for_each_basis(MlsBases{}, [&](auto b) {
+    orders += (orders.empty() ? "" : ", ") + std::to_string(decltype(b)::order) + " " + std::string(decltype(b)::name);
+  });
+  s.add_int("basis_order", 1, "MLS basis order: " + orders).range(1, max_mls_basis_order);
   s.add_double("dilation", 2.0, "support radius / nodal spacing (LS-DYNA DX, DY)", "1").range(1.0, 6.0);
   s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
   s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});

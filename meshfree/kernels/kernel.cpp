@@ -1,26 +1,38 @@
 #include "meshfree/kernels/kernel.hpp"
 
-#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
 
 namespace xefg {
 
-namespace {
-constexpr std::array<EnumName<KernelType>, 3> kernel_table{{{KernelType::CubicSpline, "cubic_spline"},
-                                                            {KernelType::QuarticSpline, "quartic_spline"},
-                                                            {KernelType::WendlandC2, "wendland_c2"}}};
-}  // namespace
-
 KernelType parse_kernel(const std::string& name) {
-  return parse_enum(kernel_table, name, "kernel");
+  KernelType found{};
+  bool known = false;
+  for_each_kernel(Kernels{}, [&](auto k) {
+    if (decltype(k)::name == name) found = decltype(k)::type, known = true;
+  });
+  if (!known) throw InputError(unknown_name_message("kernel", name, kernel_names()));
+  return found;
 }
 
 std::string to_string(KernelType type) {
-  return enum_name(kernel_table, type);
+  std::string name;
+  for_each_kernel(Kernels{}, [&](auto k) {
+    if (decltype(k)::type == type) name = decltype(k)::name;
+  });
+  return name;
 }
 
 std::vector<std::string> kernel_names() {
-  return enum_names(kernel_table);
+  std::vector<std::string> names;
+  for_each_kernel(Kernels{}, [&](auto k) { names.emplace_back(decltype(k)::name); });
+  return names;
+}
+
+std::vector<KernelType> kernel_types() {
+  std::vector<KernelType> types;
+  for_each_kernel(Kernels{}, [&](auto k) { types.push_back(decltype(k)::type); });
+  return types;
 }
 
 }  // namespace xefg

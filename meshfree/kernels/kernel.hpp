@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -17,10 +18,6 @@ namespace xefg {
 
 enum class KernelType { CubicSpline, QuarticSpline, WendlandC2 };
 
-KernelType parse_kernel(const std::string& name);
-std::string to_string(KernelType type);
-std::vector<std::string> kernel_names();
-
 /// w and dw/dq; V = double, or a SIMD pack of lanes (simd::Pack<L>: L points at once).
 template <class V>
 struct KernelValues {
@@ -29,36 +26,113 @@ struct KernelValues {
 };
 using KernelValue = KernelValues<double>;
 
-/// The kernel known at compile time (inlined in hot loops); q ∈ [0, 1) is the caller's check.
-template <KernelType type, class V = double>
-[[gnu::always_inline]] inline KernelValues<V> kernel_value_of(const V& q) {
-  using simd::positive_part;
-  if constexpr (type == KernelType::CubicSpline) {
+// Kernel policies: the type tag, the scene name, whether the formula runs on SIMD packs
+// (polynomials do; a weight that needs exp or pow sets packs = false and is evaluated lane by
+// lane) and w, dw/dq for q ∈ [0, 1) (the caller's check).
+
+struct CubicSplineKernel {
+  static constexpr KernelType type = KernelType::CubicSpline;
+  static constexpr std::string_view name = "cubic_spline";
+  static constexpr bool packs = true;
+  template <class V>
+  [[gnu::always_inline]] static KernelValues<V> value(const V& q) {
     // As truncated powers (de Boor, A Practical Guide to Splines, ch. IX): with s = 1 − q and
     // t = max(½ − q, 0), w = 2 s³ − 8 t³ (= 1 − 6q² + 6q³ for q ≤ ½). No select: GCC turned the
     // two-piece select into a branch, which mispredicts (q is data).
-    const V s = 1.0 - q, t = positive_part(V(0.5 - q));
+    const V s = 1.0 - q, t = simd::positive_part(V(0.5 - q));
     return {2.0 * s * s * s - 8.0 * t * t * t, -6.0 * s * s + 24.0 * t * t};
-  } else if constexpr (type == KernelType::QuarticSpline) {
+  }
+};
+
+struct QuarticSplineKernel {
+  static constexpr KernelType type = KernelType::QuarticSpline;
+  static constexpr std::string_view name = "quartic_spline";
+  static constexpr bool packs = true;
+  template <class V>
+  [[gnu::always_inline]] static KernelValues<V> value(const V& q) {
     return {1.0 - 6.0 * q * q + 8.0 * q * q * q - 3.0 * q * q * q * q, -12.0 * q + 24.0 * q * q - 12.0 * q * q * q};
-  } else {
+  }
+};
+
+struct WendlandC2Kernel {
+  static constexpr KernelType type = KernelType::WendlandC2;
+  static constexpr std::string_view name = "wendland_c2";
+  static constexpr bool packs = true;
+  template <class V>
+  [[gnu::always_inline]] static KernelValues<V> value(const V& q) {
     const V s = 1.0 - q;
     const V s3 = s * s * s;
     return {s3 * s * (1.0 + 4.0 * q), -20.0 * q * s3};
+  }
+};
+
+template <class... K>
+struct KernelList {};
+/// Every kernel. Parsing, the names offered in scenes, the run-time dispatch (with_kernel) and
+/// the kernel tests all iterate this list: a new kernel is a policy above, its KernelType
+/// value and an entry here (the tests' independent reference then asks for its formula).
+using Kernels = KernelList<CubicSplineKernel, QuarticSplineKernel, WendlandC2Kernel>;
+
+/// From the list: a scene name to its type (InputError naming the known ones), and back.
+KernelType parse_kernel(const std::string& name);
+std::string to_string(KernelType type);
+std::vector<std::string> kernel_names();
+/// Every kernel type, in list order (what tests loop over).
+std::vector<KernelType> kernel_types();
+
+/// Calls f(policy{}) for every kernel of the list, in order.
+template <class F, class... K>
+constexpr void for_each_kernel(KernelList<K...>, F&& f) {
+  (f(K{}), ...);
+}
+
+template <KernelType wanted, class List>
+struct KernelPolicyOf;  // undefined: a KernelType without a policy in the list
+template <KernelType wanted, class K, class... Rest>
+struct KernelPolicyOf<wanted, KernelList<K, Rest...>> {
+  using type = typename std::conditional_t<K::type == wanted, std::type_identity<K>,
+                                           KernelPolicyOf<wanted, KernelList<Rest...>>>::type;
+};
+/// The policy of a kernel type.
+template <KernelType wanted>
+using KernelPolicy = typename KernelPolicyOf<wanted, Kernels>::type;
+
+/// w and dw/dq of a policy at q: on packs directly when the policy allows, else lane by lane.
+template <class Kernel, class V = double>
+[[gnu::always_inline]] inline KernelValues<V> kernel_eval(const V& q) {
+  if constexpr (Kernel::packs || simd::lanes_of<V> == 1) {
+    return Kernel::template value<V>(q);
+  } else {
+    KernelValues<V> out;
+    for (int j = 0; j < simd::lanes_of<V>; ++j) {
+      const KernelValue one = Kernel::template value<double>(q[j]);
+      out.w[j] = one.w;
+      out.dw_dq[j] = one.dw_dq;
+    }
+    return out;
+  }
+}
+
+/// The kernel known at compile time (inlined in hot loops); q ∈ [0, 1) is the caller's check.
+template <KernelType type, class V = double>
+[[gnu::always_inline]] inline KernelValues<V> kernel_value_of(const V& q) {
+  return kernel_eval<KernelPolicy<type>, V>(q);
+}
+
+template <class F, class K, class... Rest>
+decltype(auto) with_kernel_in(KernelList<K, Rest...>, KernelType type, F& f) {
+  if constexpr (sizeof...(Rest) == 0) {
+    return f(std::integral_constant<KernelType, K::type>{});  // parse_kernel admits listed types only
+  } else {
+    if (type == K::type) return f(std::integral_constant<KernelType, K::type>{});
+    return with_kernel_in(KernelList<Rest...>{}, type, f);
   }
 }
 
 /// Calls f(std::integral_constant<KernelType, type>{}) for the runtime kernel type.
 template <class F>
 decltype(auto) with_kernel(KernelType type, F&& f) {
-  switch (type) {
-    case KernelType::QuarticSpline:
-      return f(std::integral_constant<KernelType, KernelType::QuarticSpline>{});
-    case KernelType::WendlandC2:
-      return f(std::integral_constant<KernelType, KernelType::WendlandC2>{});
-    default:
-      return f(std::integral_constant<KernelType, KernelType::CubicSpline>{});
-  }
+  return with_kernel_in(Kernels{}, type, f);
 }
 
 inline KernelValue kernel_value(KernelType type, double q) {

@@ -6,6 +6,8 @@
 //   φ_I = γᵀ p_I w_I,  ∂φ_I = ∂γᵀ p_I w_I + γᵀ p_I ∂w_I,  p_I = p(x_I − c).
 #pragma once
 
+#include <stdexcept>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
@@ -34,12 +36,15 @@ inline double weight_1d(KernelType type, double q, double& dw_dq) {
       dw_dq = -20.0 * q * std::pow(1.0 - q, 3);
       return std::pow(1.0 - q, 4) * (1.0 + 4.0 * q);
   }
-  return 0.0;
+  // A kernel in the list without a formula here: the reference cannot vouch for it.
+  throw std::logic_error("mls_reference: no reference formula for kernel " + to_string(type));
 }
 
 /// Monomials of y up to `order` (1 or 2), and their gradients at y.
 template <int dim>
 Eigen::VectorXd basis(const Vec<dim>& y, int order, std::vector<Vec<dim>>* grad = nullptr) {
+  if (order < 1 || order > 2)
+    throw std::logic_error("mls_reference: no reference basis of order " + std::to_string(order));
   std::vector<double> p{1.0};
   std::vector<Vec<dim>> g{Vec<dim>::Zero()};
   for (int k = 0; k < dim; ++k) {

@@ -115,7 +115,7 @@ void check_group_evaluation(const MlsOptions& o, double perturbation) {
 
 TEST(Assembler, MlsPerCellEqualsMlsPerPoint) {
   for (const bool rectangular : {true, false})
-    for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+    for (const KernelType kernel : kernel_types()) {
       MlsOptions o;
       o.rectangular = rectangular;
       o.kernel = kernel;

@@ -12,6 +12,7 @@
 #include "framework/field/field.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
+#include "meshfree/efg/mls_basis.hpp"
 #include "meshfree/efg/mls_point_algebra.hpp"
 #include "meshfree/kernels/kernel.hpp"
 #include "simd_widths.hpp"
@@ -92,11 +93,13 @@ TEST(Kernels, MatchTheirDefinitionsInScalarAndSimdForm) {
                                : 4.0 / 3.0 - 4.0 * q + 4.0 * q * q - 4.0 / 3.0 * q * q * q);
       case KernelType::QuarticSpline:
         return 1.0 - 6.0 * q * q + 8.0 * q * q * q - 3.0 * q * q * q * q;
-      default:
+      case KernelType::WendlandC2:
         return std::pow(1.0 - q, 4) * (1.0 + 4.0 * q);
     }
+    ADD_FAILURE() << "no textbook formula for kernel " << to_string(type) << ": add it here";
+    return 0.0;
   };
-  for (const KernelType type : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+  for (const KernelType type : kernel_types()) {
     with_kernel(type, [&](auto t) {
       constexpr KernelType T = decltype(t)::value;
       for (double q = 0.0; q < 1.0; q += 0.0371) {
@@ -121,16 +124,44 @@ TEST(Kernels, MatchTheirDefinitionsInScalarAndSimdForm) {
   }
 }
 
+// A policy whose formula does not run on packs (exp) is evaluated lane by lane.
+struct TruncatedGaussianKernel {
+  static constexpr bool packs = false;
+  template <class V>
+  static KernelValues<V> value(const V& q) {
+    static_assert(std::is_same_v<V, double>, "lane by lane: scalars only");
+    const double e = std::exp(-4.0 * q * q);
+    return {e, -8.0 * q * e};
+  }
+};
+
+TEST(Kernels, APolicyThatCannotRunOnPacksIsEvaluatedLaneByLane) {
+  simd::Pack<2> qs;
+  qs[0] = 0.3;
+  qs[1] = 0.8;
+  const auto pair = kernel_eval<TruncatedGaussianKernel, simd::Pack<2>>(qs);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_DOUBLE_EQ(pair.w[j], std::exp(-4.0 * qs[j] * qs[j]));
+    EXPECT_DOUBLE_EQ(pair.dw_dq[j], -8.0 * qs[j] * std::exp(-4.0 * qs[j] * qs[j]));
+  }
+}
+
+TEST(Kernels, NamesParseBackToTheirTypes) {
+  for (const KernelType t : kernel_types()) EXPECT_EQ(parse_kernel(to_string(t)), t);
+  EXPECT_EQ(kernel_names().size(), kernel_types().size());
+  EXPECT_THROW(parse_kernel("cubic"), InputError);
+}
+
 TEST(Mls, ReproducesLinearAndQuadraticBasesIn2D) {
-  for (const int order : {1, 2})
+  for (const int order : mls_basis_orders())
     for (const bool rectangular : {true, false})
-      for (const KernelType k : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2}) {
+      for (const KernelType k : kernel_types()) {
         check_reproduction<2>(options_for(order, rectangular, k));
       }
 }
 
 TEST(Mls, ReproducesLinearAndQuadraticBasesIn3D) {
-  for (const int order : {1, 2}) check_reproduction<3>(options_for(order));
+  for (const int order : mls_basis_orders()) check_reproduction<3>(options_for(order));
 }
 
 TEST(Mls, GradientsMatchFiniteDifferences) {
@@ -208,7 +239,7 @@ void check_group_matches_points(const MlsOptions& o) {
 
 TEST(Mls, GroupEvaluationMatchesPointByPointAtBothSimdWidths) {
   for_each_simd_width([] {
-    for (const int order : {1, 2})
+    for (const int order : mls_basis_orders())
       for (const bool rectangular : {true, false}) {
         check_group_matches_points<2>(options_for(order, rectangular));
         check_group_matches_points<3>(options_for(order, rectangular));

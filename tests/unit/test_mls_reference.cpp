@@ -6,6 +6,7 @@
 #include <random>
 
 #include "meshfree/efg/mls.hpp"
+#include "meshfree/efg/mls_basis.hpp"
 #include "tests/unit/mls_reference.hpp"
 #include "tests/unit/simd_widths.hpp"
 
@@ -44,8 +45,8 @@ template <int dim>
 void check_all_options() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> inside(0.05, 0.95);
-  for (const int order : {1, 2})
-    for (const KernelType kernel : {KernelType::CubicSpline, KernelType::QuarticSpline, KernelType::WendlandC2})
+  for (const int order : mls_basis_orders())
+    for (const KernelType kernel : kernel_types())
       for (const bool rectangular : {true, false}) {
         const double dilation = order == 1 ? 2.0 : 2.8;
         const Cloud<dim> c = cloud<dim>(dim == 2 ? 7 : 5, dilation, 3);
