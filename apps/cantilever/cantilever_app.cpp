@@ -6,7 +6,10 @@
 //               reference values in shared/references/elasticity.md). Exact displacements at
 //               x = 0, exact traction at x = L. Reports L2 and energy errors, the strain energy
 //               and the seed paper's Fig. 5 quantity, tip deflection computed / exact.
+#include <memory>
+
 #include "apps/cantilever/cantilever.hpp"
+#include "apps/cantilever/cantilever_exact.hpp"
 #include "apps/register_apps.hpp"
 #include "framework/run/scene_sections.hpp"
 
@@ -62,6 +65,21 @@ nlohmann::json run_cantilever_scene(const Registries& r, const Parameters& p, co
 }  // namespace
 
 void register_cantilever(Registries& r) {
+  // The same closed form for solid scenes: [exact] type = "timoshenko-cantilever".
+  Schema e("Timoshenko cantilever with a parabolic end shear, x in [0, L], y in [-D/2, D/2] (cantilever_exact.hpp)");
+  e.add_double("length", 48.0, "beam length L", "m").positive();
+  e.add_double("depth", 12.0, "beam depth D", "m").positive();
+  e.add_double("load", 1000.0, "end shear resultant P", "N");
+  r.exact_solutions.add(
+      "timoshenko-cantilever", "Timoshenko & Goodier's cantilever under end shear (compiled)", std::move(e),
+      ExactSolutionFactory{
+          [](const Parameters& p, const IsotropicElastic& m, ElasticModel model) {
+            const CantileverGeometry g{p.get_double("length"), p.get_double("depth"), p.get_double("load")};
+            const auto exact = std::make_shared<const CantileverExact>(g, m, model);
+            return ExactSolution<2>{[exact](const Vec<2>& x) { return exact->displacement(x); },
+                                    [exact](const Vec<2>& x) { return exact->gradient(x); }};
+          },
+          nullptr});
   // The schema's method selector reads r.methods lazily, so methods added later (plugins,
   // meshfree modules) are selectable too.
   r.apps.add("cantilever", "Timoshenko cantilever with end shear (exact solution)", cantilever_schema(r),

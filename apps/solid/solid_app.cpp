@@ -20,6 +20,7 @@
 #include "framework/geometry/scene_geometry.hpp"
 #include "framework/io/expression.hpp"
 #include "framework/run/elastic_run.hpp"
+#include "framework/run/scene_expressions.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
@@ -66,14 +67,10 @@ Schema solid_schema(const Registries& r) {
   body.add_double("density", 0.0, "mass density", "kg/m^3").non_negative();
   body.add_list("gravity", {}, "gravitational acceleration", "m/s^2");
   s.add_section("body_force", body, "body force");
-  Schema exact("exact solution, for error norms");
-  exact.required_string_list("displacement", "exact u components (expressions)").length_range(2, 3).expression();
-  exact
-      .optional_string_list("gradient",
-                            "exact du_i/dx_j, row-major (dim*dim expressions); absent: 4th-order central differences")
-      .length_range(4, 9)
-      .expression();
-  s.add_section("exact", exact, "exact solution").optional();
+  // Any registered exact solution; expressions unless the section names another type.
+  s.add_selector_section("exact", "type", r.exact_solutions.alternatives(), "exact solution, for error norms")
+      .default_selection("expression")
+      .optional();  // after: absent stays absent, a section without `type` takes expressions
   Schema probe("a point where u and the stress are reported");
   probe.required_string("name", "probe name");
   probe.required_list("at", "the point", "m").length_range(2, 3);
@@ -90,23 +87,6 @@ Vec<dim> vec_of(const Parameters& p, const std::string& key) {
   Vec<dim> out;
   for (int k = 0; k < dim; ++k) out[k] = v[static_cast<std::size_t>(k)];
   return out;
-}
-
-Expression expression_of(const Parameters& p, const std::string& key) {
-  return {p.get_string(key), p.where(key) + ": key '" + p.key_path(key) + "'"};
-}
-
-template <int dim>
-VectorExpression<dim> vector_expression(const Parameters& p, const std::string& key, std::size_t offset = 0,
-                                        std::size_t n = dim) {
-  const auto& v = p.get_string_list(key);
-  if (v.size() != n) p.fail(key, "needs " + std::to_string(n) + " entries for this " + std::to_string(dim) + "D model");
-  VectorExpression<dim> e;
-  for (int k = 0; k < dim; ++k) {
-    const std::size_t i = offset + static_cast<std::size_t>(k);
-    e.components.emplace_back(v[i], p.where(key) + ": key '" + p.key_path(key) + "[" + std::to_string(i) + "]'");
-  }
-  return e;
 }
 
 // A boundary name the mesh knows, or an InputError at the key with the nearest known name.
@@ -276,36 +256,6 @@ ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, 
   return problem;
 }
 
-// u from expressions; ∇u from expressions or from 4th-order central differences of u
-// (f' = (f(x−2h) − 8f(x−h) + 8f(x+h) − f(x+2h)) / 12h, exact for cubics; h = 1e-3 (1 + |x|)).
-template <int dim>
-ExactSolution<dim> read_exact(const Parameters& e) {
-  ExactSolution<dim> exact;
-  const auto u = vector_expression<dim>(e, "displacement");
-  exact.displacement = [u](const Vec<dim>& x) { return u.at(x); };
-  if (e.has("gradient")) {
-    std::vector<VectorExpression<dim>> rows;
-    for (int i = 0; i < dim; ++i)
-      rows.push_back(vector_expression<dim>(e, "gradient", static_cast<std::size_t>(i * dim), dim * dim));
-    exact.gradient = [rows](const Vec<dim>& x) {
-      Mat<dim> g;
-      for (int i = 0; i < dim; ++i) g.row(i) = rows[static_cast<std::size_t>(i)].at(x).transpose();
-      return g;
-    };
-  } else {
-    exact.gradient = [u](const Vec<dim>& x) {
-      Mat<dim> g;
-      const double h = 1e-3 * (1.0 + x.norm());
-      for (int j = 0; j < dim; ++j) {
-        const Vec<dim> e = Vec<dim>::Unit(j) * h;
-        g.col(j) = (u.at(x - 2 * e) - 8.0 * u.at(x - e) + 8.0 * u.at(x + e) - u.at(x + 2 * e)) / (12.0 * h);
-      }
-      return g;
-    };
-  }
-  return exact;
-}
-
 template <int dim>
 nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunContext& context, ElasticModel model) {
   Stopwatch clock;
@@ -318,7 +268,19 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   spec.problem = read_problem<dim>(p, mesh, model);
   spec.bc = read_bc(r, p.section("bc"));
   spec.solver = read_solver(r, p.section("solver"));
-  if (p.has("exact")) spec.exact = read_exact<dim>(p.section("exact"));
+  if (p.has("exact")) {
+    const Parameters& e = p.section("exact");
+    const ExactSolutionFactory& f = r.exact_solutions.get(e.selected()).factory;
+    const auto& make = [&f]() -> const auto& {
+      if constexpr (dim == 2)
+        return f.make_2d;
+      else
+        return f.make_3d;
+    }
+    ();
+    if (!make) e.fail("type", "the exact solution '" + e.selected() + "' has no " + std::to_string(dim) + "D form");
+    spec.exact = make(e, spec.problem.material.first(), model);
+  }
   spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
   for (const Parameters& q : p.table_array("probe"))
     spec.probes.emplace_back(q.get_string("name"), vec_of<dim>(q, "at"));

@@ -219,8 +219,7 @@ ParamBuilder& ParamBuilder::optional() {
   ParamSpec& s = mutable_spec();
   s.required = false;
   s.default_value.reset();
-  s.fill_defaults = false;
-  s.default_selection.reset();
+  s.fill_defaults = false;  // a default selection, if any, still serves a present section
   return *this;
 }
 

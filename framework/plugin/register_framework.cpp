@@ -1,4 +1,5 @@
 #include "framework/plugin/registries.hpp"
+#include "framework/run/expression_exact.hpp"
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/core/error.hpp"
@@ -72,6 +73,7 @@ void register_framework(Registries& r) {
   r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, solver("umfpack"));
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
   for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
+  register_expression_exact(r);
 }
 
 }  // namespace xefg

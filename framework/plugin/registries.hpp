@@ -11,6 +11,7 @@
 
 #include "framework/approx/approximation.hpp"
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/field/error_norms.hpp"
 #include "framework/io/parameters.hpp"
 #include "framework/mesh/cell_type.hpp"
 #include "framework/mesh/mesh.hpp"
@@ -64,11 +65,21 @@ using MethodFactory = std::function<MethodInfo(const Registries& registries, con
 /// A linear solver for a matrix with these traits (framework/solvers/linear_solver.hpp).
 using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const MatrixTraits& traits)>;
 
+/// A closed-form solution a scene names ([exact] type = ...), built from its section's keys and
+/// the scene's material and model: compiled, so its error norms cost what a dedicated app's do.
+struct ExactSolutionFactory {
+  std::function<ExactSolution<2>(const Parameters& section, const IsotropicElastic& material, ElasticModel model)>
+      make_2d;
+  std::function<ExactSolution<3>(const Parameters& section, const IsotropicElastic& material, ElasticModel model)>
+      make_3d;
+};
+
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
+  Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -78,6 +89,7 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.methods);
   f(r.solvers);
   f(r.bc_methods);
+  f(r.exact_solutions);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods).

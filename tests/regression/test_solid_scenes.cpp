@@ -140,6 +140,21 @@ TEST(SolidScenes, CantileverSceneReproducesTheCantileverApp) {
   }
 }
 
+TEST(SolidScenes, ExpressionAndCompiledExactSolutionsGiveTheSameErrors) {
+  // [exact] type = "timoshenko-cantilever" (C++, registered by the cantilever app) against the
+  // same solution as muParser expressions with their gradient, and without it (4th-order
+  // central differences: O(h^4) with h = 1e-3 (1 + |x|), about 1e-10 of the gradient here).
+  for (const char* method : {"fem-q4", "fem-q9"}) {
+    const std::string set = std::string("method.type=") + method;
+    const auto compiled = run(source_dir / "apps/solid/cantilever.toml", {set});
+    const auto expressions = run(source_dir / "tests/scenes/solid/cantilever_expressions.toml", {set});
+    for (const char* e : {"l2_rel", "energy_rel"}) {
+      const double a = compiled["errors"][e].get<double>(), b = expressions["errors"][e].get<double>();
+      EXPECT_LT(std::abs(a - b), 1e-10 * std::max(std::abs(a), 1e-3)) << method << " " << e;
+    }
+  }
+}
+
 TEST(SolidScenes, ThickCylinderSceneReproducesTheThickCylinderApp) {
   for (const char* method : {"fem-q4", "fem-q9"}) {
     const std::string set = std::string("method.type=") + method;
