@@ -128,14 +128,8 @@ TEST(SolidScenes, CantileverSceneReproducesTheCantileverApp) {
     }
     const auto app = run(source_dir / "apps/cantilever/fem-q4.toml", app_sets);
     const auto solid = run(source_dir / "apps/solid/cantilever.toml", solid_sets);
-    // To 1e-10 relative; an error below 1e-3 of the solution to 1e-13 of the solution instead:
-    // the two runs differ by round-off of the solve (the exact solution from muParser against
-    // C++, the Lagrange system's κ ε), which is relative to u, not to the error (EFG's l2_rel
-    // 6.1e-4 agrees to 6e-14 absolute, 1e-10 relative).
-    for (const char* e : {"l2_rel", "energy_rel"}) {
-      const double a = app["errors"][e].get<double>(), b = solid["errors"][e].get<double>();
-      EXPECT_LT(std::abs(a - b), 1e-10 * std::max(std::abs(a), 1e-3)) << method << " " << e;
-    }
+    for (const char* e : {"l2_rel", "energy_rel"})
+      EXPECT_LT(rel(solid["errors"][e].get<double>(), app["errors"][e].get<double>()), 1e-10) << method << " " << e;
     EXPECT_LT(rel(solid["probes"]["tip"]["displacement"][1].get<double>(), app["tip_deflection"].get<double>()), 1e-10);
   }
 }
