@@ -76,6 +76,19 @@ std::vector<double> observed_rates(const std::vector<double>& h, const std::vect
   return r;
 }
 
+double time_to_target(const std::vector<std::pair<double, double>>& pts, double target) {
+  if (!pts.empty() && pts.front().second <= target) return pts.front().first;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const auto [t0, e0] = pts[i];
+    const auto [t1, e1] = pts[i + 1];
+    if (e0 >= target && e1 <= target && e0 > e1) {
+      const double f = std::log(e0 / target) / std::log(e0 / e1);
+      return std::exp(std::log(t0) + f * (std::log(t1) - std::log(t0)));
+    }
+  }
+  return std::nan("");
+}
+
 std::string chart_python() {
   if (const char* p = std::getenv("PYTHON"); p && *p) return p;
   if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
@@ -314,17 +327,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
           const double compute = r.get("timings.compute_s");
           pts.emplace_back(std::isnan(compute) ? r.get("timings.total_s") : compute, r.get(y_keys[0]));
         }
-      double t_target = std::nan("");
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        const auto [t0, e0] = pts[i];
-        const auto [t1, e1] = pts[i + 1];
-        if (e0 >= target && e1 <= target && e0 > e1) {
-          const double f = std::log(e0 / target) / std::log(e0 / e1);
-          t_target = std::exp(std::log(t0) + f * (std::log(t1) - std::log(t0)));
-          break;
-        }
-      }
-      if (!pts.empty() && pts.front().second <= target) t_target = pts.front().first;
+      const double t_target = time_to_target(pts, target);
       rates_json[var.label]["time_to_target_s"] = std::isnan(t_target) ? nlohmann::json() : nlohmann::json(t_target);
       result.time_to_target.emplace_back(var.label, t_target);
     }

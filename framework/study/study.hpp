@@ -51,6 +51,11 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
 /// Observed rates −log(e_i / e_{i+1}) / log(h_{i+1} / h_i) between successive entries.
 std::vector<double> observed_rates(const std::vector<double>& h, const std::vector<double>& error);
 
+/// The cost at which the error first reaches `target`, log-log interpolated between the two
+/// bracketing levels of (cost, error) pairs in level order (exact for e = C·t^(−q)); the first
+/// cost if the first level already reaches it; NaN if no decreasing pair brackets it.
+double time_to_target(const std::vector<std::pair<double, double>>& cost_error, double target);
+
 /// The Python interpreter for charts: $PYTHON, else Debian's /usr/bin/python3, else python3.
 std::string chart_python();
 
