@@ -52,10 +52,7 @@ TEST(CantileverEfg, CoarserCellRulesKeepTheAccuracyAndRateOf4x4) {
   }
 }
 
-TEST(CantileverEfg, EveryWeakBcMethodIsAccurateAt20x8) {
-  for (const std::string m : {"lagrange", "penalty", "nitsche", "transformation"})
-    EXPECT_LT(std::abs(1.0 - run_efg(20, 8, m).tip_deflection_ratio), 1e-2) << m;
-}
+// Each weak BC method's accuracy at 20×8: tests/regression/test_efg_options.cpp.
 
 TEST(CantileverEfg, DirectBcsAreRefusedForANonInterpolatingBasis) {
   EXPECT_THROW(run_efg(10, 4, "direct"), InputError);
