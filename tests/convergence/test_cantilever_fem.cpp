@@ -75,18 +75,28 @@ TEST(CantileverFem, PlaneStressReferenceValues) {
   EXPECT_LT(r.strain_energy, 4.474667);  // Galerkin: the discrete solution is too stiff
 }
 
-TEST(CantileverFem, DistortedMeshesDegradeQ4MoreThanQ9) {
+TEST(CantileverFem, DistortedMeshesDegradeQ4AndQ9AndQ9StaysFarAhead) {
   // The seed paper's Fig. 6 effect for FEM: 20×8 with interior nodes perturbed by 40 % of the
-  // spacing. The energy error grows for every element; we require it to grow measurably
-  // (> 10 %) for Q4 and the tip ratio to stay a valid approximation (> 0.8).
+  // spacing. The energy error grows for both elements (measured 1.50× for each: distortion
+  // costs the same fraction of each element's error); the tip ratio stays a valid
+  // approximation (> 0.8, measured 0.963 for Q4); and the quadratic element keeps its
+  // order-of-magnitude lead (second against first order: measured 0.0027 against 0.196).
   CantileverOptions o;
   o.nx = 20;
   o.ny = 8;
-  const double regular = run_cantilever(o).energy_rel;
-  o.perturbation = 0.4;
-  const auto distorted = run_cantilever(o);
-  EXPECT_GT(distorted.energy_rel, 1.1 * regular);
-  EXPECT_GT(distorted.tip_deflection_ratio, 0.8);
+  double distorted_energy[2] = {0.0, 0.0};
+  int i = 0;
+  for (const char* method : {"fem-q4", "fem-q9"}) {
+    o.method = method;
+    o.perturbation = 0.0;
+    const double regular = run_cantilever(o).energy_rel;
+    o.perturbation = 0.4;
+    const auto distorted = run_cantilever(o);
+    EXPECT_GT(distorted.energy_rel, 1.1 * regular) << method;
+    EXPECT_GT(distorted.tip_deflection_ratio, 0.8) << method;
+    distorted_energy[i++] = distorted.energy_rel;
+  }
+  EXPECT_LT(distorted_energy[1], 0.05 * distorted_energy[0]);
 }
 
 }  // namespace

@@ -96,7 +96,10 @@ TEST(Efg3D, LinearPatchTest) {
 TEST(Efg3D, GravityBarConvergesAndBeatsH8OnTheSameNodes) {
   const Result efg1 = solve_bar(true, 1), efg2 = solve_bar(true, 2);
   const Result h8 = solve_bar(false, 2);
-  EXPECT_GT(std::log2(efg1.energy_rel / efg2.energy_rel), 0.9);  // linear basis: rate ≥ 1
+  // Linear basis: first order at least; the smooth bar superconverges (measured 1.44-1.72).
+  const double rate = std::log2(efg1.energy_rel / efg2.energy_rel);
+  EXPECT_GT(rate, 1.0);
+  EXPECT_LT(rate, 2.0);
   EXPECT_LT(efg2.energy_rel, h8.energy_rel);
   EXPECT_LT(efg2.energy_rel, 0.05);
 }

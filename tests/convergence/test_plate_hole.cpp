@@ -42,15 +42,19 @@ TEST(PlateHole, EfgStressConcentrationWithinTwoPercent) {
 TEST(PlateHole, EfgEnergyErrorFallsWithRefinement) {
   const double e1 = run(efg(), 1.0, "nitsche")["errors"]["energy_rel"].get<double>();
   const double e2 = run(efg(), 0.5, "nitsche")["errors"]["energy_rel"].get<double>();
-  // Measured 1.7 (1.0 → 0.5); asymptotically ≥ 1 for a linear basis.
+  // Measured 1.7 (1.0 → 0.5); at least 1 for a linear basis, below the quadratic 2.
   EXPECT_GT(std::log2(e1 / e2), 1.0);
+  EXPECT_LT(std::log2(e1 / e2), 2.0);
 }
 
 TEST(PlateHole, T6EnergyRateAndStressConcentration) {
   const auto coarse = run(fem_method("fem-t6"), 0.5, "direct");
   const auto fine = run(fem_method("fem-t6"), 0.25, "direct");
   // Measured 1.7: the polygonal hole (chords) limits T6 below its smooth-case rate 2.
-  EXPECT_GT(std::log2(coarse["errors"]["energy_rel"].get<double>() / fine["errors"]["energy_rel"].get<double>()), 1.4);
+  const double rate =
+      std::log2(coarse["errors"]["energy_rel"].get<double>() / fine["errors"]["energy_rel"].get<double>());
+  EXPECT_GT(rate, 1.4);
+  EXPECT_LT(rate, 2.2);
   EXPECT_NEAR(fine["stress_concentration_ratio"].get<double>(), 1.0, 0.03);
 }
 

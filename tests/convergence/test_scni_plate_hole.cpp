@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <vector>
 
 #include "apps/plate_hole/plate_hole.hpp"
 #include "framework/mesh/polygon_mesher.hpp"
@@ -60,17 +61,29 @@ TEST(ScniPlateHole, VoronoiCellsTileTheQuarterPlateAndSatisfyTheIntegrationConst
   EXPECT_LT(residual, 1e-13);
 }
 
-TEST(ScniPlateHole, EnergyErrorFallsWithRefinement) {
-  const double e1 = run_scni(1.0, "nitsche")["errors"]["energy_rel"].get<double>();
-  const double e2 = run_scni(0.5, "nitsche")["errors"]["energy_rel"].get<double>();
-  const double rate = std::log2(e1 / e2);
-  std::cout << "SCNI energy error " << e1 << " (h = 1) -> " << e2 << " (h = 0.5): rate " << rate << "\n";
-  // Measured 0.0248 -> 0.0111, rate 1.16 (Gauss 5×5 on the triangles: 0.0120 -> 0.0036).
-  // Linear MLS gives ≥ 1 asymptotically; SCNI's energy error (raw MLS gradients, which SCNI
-  // samples only through their cell averages) does not fall monotonically with h (measured
-  // rates 0.3 and 0.8 on the next two halvings), so the bound is set below the measured 1.16.
-  EXPECT_GT(rate, 0.9);
-  EXPECT_LT(e2, 0.015);
+TEST(ScniPlateHole, ErrorsConvergeAtEveryRefinementStep) {
+  // Four levels h = 1, 1/2, 1/4, 1/8 (178 to 9695 nodes). L2: rate 2 at every step for a
+  // linear basis (measured 1.94, 1.74, 1.94). Energy, with the raw MLS gradients at the error
+  // rule's points: SCNI constrains gradients only through their Voronoi-cell averages, so the
+  // raw gradient keeps a mesh-dependent O(h) oscillation and the per-step rate scatters
+  // (measured 1.16, 0.31, 0.84); over the three halvings it is first order (8x in theory,
+  // measured 5.0x), so the overall reduction is bounded, not each step.
+  std::vector<double> l2, energy;
+  for (const double h : {1.0, 0.5, 0.25, 0.125}) {
+    const auto r = run_scni(h, "nitsche");
+    l2.push_back(r["errors"]["l2_rel"].get<double>());
+    energy.push_back(r["errors"]["energy_rel"].get<double>());
+  }
+  for (std::size_t i = 0; i + 1 < l2.size(); ++i) {
+    const double rate = std::log2(l2[i] / l2[i + 1]);
+    std::cout << "SCNI L2 rate " << rate << ", energy rate " << std::log2(energy[i] / energy[i + 1]) << "\n";
+    EXPECT_GT(rate, 1.6) << "step " << i;
+    EXPECT_LT(rate, 2.3) << "step " << i;
+    EXPECT_LT(energy[i + 1], energy[i]) << "step " << i;
+  }
+  const double overall = std::log2(energy.front() / energy.back()) / 3.0;
+  EXPECT_GT(overall, 0.7);
+  EXPECT_LT(overall, 1.3);
 }
 
 TEST(ScniPlateHole, StressConcentrationWithinTwoPercent) {

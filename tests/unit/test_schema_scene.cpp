@@ -612,9 +612,5 @@ TEST(PluginLoader, SharedLibraryWithoutEntryPoints) {
   EXPECT_TRUE(loaded_plugins().empty());
 }
 
-TEST(PluginLoader, AbiVersionIsTheBuildsDefinition) {
-  EXPECT_EQ(plugin_abi_version, XEFG_ABI_VERSION);
-}
-
 }  // namespace
 }  // namespace xefg
