@@ -38,7 +38,7 @@ VoigtMatrix IsotropicElastic::stiffness(ElasticModel model) const {
   }
   const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
   const double mu = shear_modulus();
-  const int n_normal = model == ElasticModel::PlaneStrain ? 2 : (model == ElasticModel::Axisymmetric ? 3 : 3);
+  const int n_normal = model == ElasticModel::PlaneStrain ? 2 : 3;  // axisymmetric and 3D: three normal strains
   for (int i = 0; i < n_normal; ++i) {
     for (int j = 0; j < n_normal; ++j) D(i, j) = lambda;
     D(i, i) += 2.0 * mu;
