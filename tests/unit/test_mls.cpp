@@ -358,7 +358,10 @@ TEST(EfgPatch, GaussErrorIsSmallAndFallsWithTheOrder) {
   const double e2 = efg_patch_error(2), e4 = efg_patch_error(4), e8 = efg_patch_error(8);
   EXPECT_LT(e4, 1e-3);
   EXPECT_LT(e4, e2);
-  EXPECT_LT(e8, e4);
+  // No floor: the multipliers integrate on the domain's boundary rule, so what is left is the
+  // Gauss error of the rational, piecewise MLS integrand, which keeps falling with the order
+  // (it saturated near 4e-4 while the boundary terms used a rule of their own).
+  EXPECT_LT(e8, 0.3 * e4);
   EXPECT_GT(e2, 1e-10);  // MLS is rational: Gauss integration is never exact
 }
 
