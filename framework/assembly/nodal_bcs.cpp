@@ -10,7 +10,8 @@
 // test with the v that vanish there, i.e. they are collocation multipliers at the boundary
 // nodes; the partial one keeps T sparse. Neither passes the linear patch test exactly with a
 // non-interpolating basis: the test functions do not vanish on Γ_u between the nodes, so the
-// equations miss ∫_Γu v·σn (tests/unit/test_bc_methods.cpp measures and bounds it).
+// equations miss ∫_Γu v·σn (tests/unit/test_efg_bc_patch.cpp bounds it and checks the
+// collocation equivalence).
 #include <algorithm>
 #include <cmath>
 #include <map>
