@@ -5,48 +5,55 @@
 #include <sundials/sundials_context.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 
+#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
-#include "framework/core/suggest.hpp"
 
 namespace xefg {
 
 namespace {
 
-struct MethodEntry {
-  ExplicitMethod method;
-  const char* name;
-  ARKODE_ERKTableID table;
-};
-constexpr MethodEntry method_table[] = {
-    {ExplicitMethod::HeunEuler, "heun_euler", ARKODE_HEUN_EULER_2_1_2},
-    {ExplicitMethod::BogackiShampine, "bogacki_shampine", ARKODE_BOGACKI_SHAMPINE_4_2_3},
-    {ExplicitMethod::Zonneveld, "zonneveld", ARKODE_ZONNEVELD_5_3_4},
-    {ExplicitMethod::DormandPrince, "dormand_prince", ARKODE_DORMAND_PRINCE_7_4_5},
-    {ExplicitMethod::Leapfrog, "leapfrog", ARKODE_HEUN_EULER_2_1_2},  // not ARKODE: the table is unused
-};
+constexpr std::array<EnumName<ExplicitMethod>, 5> method_names{{
+    {ExplicitMethod::HeunEuler, "heun_euler"},
+    {ExplicitMethod::BogackiShampine, "bogacki_shampine"},
+    {ExplicitMethod::Zonneveld, "zonneveld"},
+    {ExplicitMethod::DormandPrince, "dormand_prince"},
+    {ExplicitMethod::Leapfrog, "leapfrog"},
+}};
+
+/// ARKODE's Butcher table for an ERKStep method (the leapfrog is not one).
+ARKODE_ERKTableID arkode_table(ExplicitMethod method) {
+  switch (method) {
+    case ExplicitMethod::HeunEuler:
+      return ARKODE_HEUN_EULER_2_1_2;
+    case ExplicitMethod::BogackiShampine:
+      return ARKODE_BOGACKI_SHAMPINE_4_2_3;
+    case ExplicitMethod::Zonneveld:
+      return ARKODE_ZONNEVELD_5_3_4;
+    case ExplicitMethod::DormandPrince:
+      return ARKODE_DORMAND_PRINCE_7_4_5;
+    case ExplicitMethod::Leapfrog:
+      break;
+  }
+  throw Error("ArkodeExplicit: the leapfrog is not an ARKODE table");
+}
 
 }  // namespace
 
 ExplicitMethod parse_explicit_method(const std::string& name) {
-  for (const auto& m : method_table)
-    if (name == m.name) return m.method;
-  throw InputError(unknown_name_message("explicit method", name, explicit_method_names()));
+  return parse_enum(method_names, name, "explicit method");
 }
 
 std::string to_string(ExplicitMethod method) {
-  for (const auto& m : method_table)
-    if (m.method == method) return m.name;
-  return "?";
+  return enum_name(method_names, method);
 }
 
 std::vector<std::string> explicit_method_names() {
-  std::vector<std::string> names;
-  for (const auto& m : method_table) names.emplace_back(m.name);
-  return names;
+  return enum_names(method_names);
 }
 
 struct ArkodeExplicit::Impl {
@@ -109,8 +116,7 @@ ArkodeExplicit::ArkodeExplicit(ExplicitSystem& system, std::span<double> state, 
   m.memory = ERKStepCreate(&Impl::rhs, t0, m.y, m.context);
   if (m.memory == nullptr) throw Error("ARKODE: ERKStepCreate failed");
   m.check(ERKStepSetUserData(m.memory, &m), "SetUserData");
-  for (const auto& entry : method_table)
-    if (entry.method == options.method) m.check(ERKStepSetTableNum(m.memory, entry.table), "SetTableNum");
+  m.check(ERKStepSetTableNum(m.memory, arkode_table(options.method)), "SetTableNum");
   if (options.atol.size() == state.size()) {
     m.atol = N_VNew_Serial(n, m.context);
     std::copy(options.atol.begin(), options.atol.end(), N_VGetArrayPointer(m.atol));

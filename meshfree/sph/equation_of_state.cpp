@@ -1,10 +1,11 @@
 #include "meshfree/sph/equation_of_state.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
-#include "framework/core/suggest.hpp"
 
 namespace xefg {
 
@@ -63,23 +64,17 @@ double EquationOfState::sound_speed(double rho, double e) const {
   return std::max(std::sqrt(std::max(c2, 0.0)), 0.1 * c0);
 }
 
+namespace {
+constexpr std::array<EnumName<EosType>, 3> eos_names{
+    {{EosType::Tait, "tait"}, {EosType::Linear, "linear"}, {EosType::MieGruneisen, "mie_gruneisen"}}};
+}  // namespace
+
 EosType parse_eos(const std::string& name) {
-  if (name == "tait") return EosType::Tait;
-  if (name == "linear") return EosType::Linear;
-  if (name == "mie_gruneisen") return EosType::MieGruneisen;
-  throw InputError(unknown_name_message("equation of state", name, {"linear", "mie_gruneisen", "tait"}));
+  return parse_enum(eos_names, name, "equation of state");
 }
 
 std::string to_string(EosType type) {
-  switch (type) {
-    case EosType::Tait:
-      return "tait";
-    case EosType::Linear:
-      return "linear";
-    case EosType::MieGruneisen:
-      return "mie_gruneisen";
-  }
-  return "?";
+  return enum_name(eos_names, type);
 }
 
 }  // namespace xefg
