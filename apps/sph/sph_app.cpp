@@ -46,6 +46,12 @@ Schema sph_schema() {
   s.add_double("artificial_stress", 0.0, "Monaghan's artificial stress epsilon (Gray et al. 2001; 0.3 typical, 0: off)")
       .range(0.0, 1.0);
   s.add_double("artificial_stress_exponent", 4.0, "exponent n of f_ij = W(r)/W(d0)").range(1.0, 12.0);
+  s.add_string("solid_formulation", "updated_lagrangian",
+               "solids: updated_lagrangian (hypo-elastic Jaumann rate, plasticity) or total_lagrangian (Saint "
+               "Venant-Kirchhoff on reference bonds, elastic)")
+      .choices(solid_formulation_names());
+  s.add_double("hourglass", 0.0, "total Lagrangian: Ganzenmueller (2015) hourglass penalty alpha (0: off)")
+      .range(0.0, 100.0);
   s.add_list("periodic", {0.0, 0.0, 0.0}, "1 makes an axis periodic over [periodic_lo, periodic_hi)").length(3);
   s.add_list("periodic_lo", {0.0, 0.0, 0.0}, "lower corner of the periodic box", "m").length(3);
   s.add_list("periodic_hi", {1.0, 1.0, 1.0}, "upper corner of the periodic box", "m").length(3);
@@ -57,7 +63,7 @@ Schema sph_schema() {
 
 Schema material_schema_sph() {
   Schema m("an equation of state; particles name it by index (0-based)");
-  m.add_string("eos", "tait", "equation of state").choices({"tait", "linear", "mie_gruneisen"});
+  m.add_string("eos", "tait", "equation of state").choices(equation_of_state_names());
   m.add_double("rho0", 1000.0, "reference density", "kg/m^3").positive();
   m.add_double("c0", 10.0, "reference sound speed", "m/s").positive();
   m.add_double("gamma", 7.0, "Tait exponent").positive();
@@ -288,6 +294,8 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   }
   o.artificial_stress = s.get_double("artificial_stress");
   o.artificial_stress_exponent = s.get_double("artificial_stress_exponent");
+  o.solid_formulation = parse_solid_formulation(s.get_string("solid_formulation"));
+  o.hourglass = s.get_double("hourglass");
   o.materials.clear();
   for (const Parameters& m : p.table_array("material")) {
     SphMaterial material;

@@ -77,4 +77,8 @@ std::string to_string(EosType type) {
   return enum_name(eos_names, type);
 }
 
+std::vector<std::string> equation_of_state_names() {
+  return enum_names(eos_names);
+}
+
 }  // namespace xefg

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace xefg {
 
@@ -32,6 +33,7 @@ struct EquationOfState {
 };
 
 EosType parse_eos(const std::string& name);
+std::vector<std::string> equation_of_state_names();
 std::string to_string(EosType type);
 
 }  // namespace xefg

@@ -11,7 +11,22 @@ constexpr std::array<EnumName<MomentumForm>, 4> form_names{{{MomentumForm::Stand
                                                             {MomentumForm::Symmetric, "symmetric"},
                                                             {MomentumForm::Normalised, "normalised"},
                                                             {MomentumForm::Fluid, "fluid"}}};
+constexpr std::array<EnumName<SolidFormulation>, 2> formulation_names{
+    {{SolidFormulation::UpdatedLagrangian, "updated_lagrangian"},
+     {SolidFormulation::TotalLagrangian, "total_lagrangian"}}};
 }  // namespace
+
+SolidFormulation parse_solid_formulation(const std::string& name) {
+  return parse_enum(formulation_names, name, "solid formulation");
+}
+
+std::string to_string(SolidFormulation formulation) {
+  return enum_name(formulation_names, formulation);
+}
+
+std::vector<std::string> solid_formulation_names() {
+  return enum_names(formulation_names);
+}
 
 MomentumForm parse_momentum_form(const std::string& name) {
   return parse_enum(form_names, name, "momentum form");

@@ -26,6 +26,19 @@ MomentumForm parse_momentum_form(const std::string& name);
 std::string to_string(MomentumForm form);
 std::vector<std::string> momentum_form_names();
 
+/// How a solid's stress follows its motion:
+///   updated_lagrangian: hypo-elastic deviatoric stress (Jaumann rate) from the SPH velocity
+///     gradient on the current neighbours, pressure from the equation of state; plasticity;
+///   total_lagrangian: Saint Venant–Kirchhoff stress from the deformation gradient on bonds
+///     fixed in the reference configuration (ReferenceBonds), with the corrected reference
+///     gradient; a_i = Σ_j V0_j (P_i L0_i + P_j L0_j) ∇W0_ij / ρ0_i (Vignjevic et al. 2000). No
+///     tensile instability, exact at free surfaces for linear fields; elastic only (a scene
+///     with a yield stress is refused).
+enum class SolidFormulation { UpdatedLagrangian, TotalLagrangian };
+SolidFormulation parse_solid_formulation(const std::string& name);
+std::string to_string(SolidFormulation formulation);
+std::vector<std::string> solid_formulation_names();
+
 /// continuity (7a): dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) (v_i − v_j)·∇W_ij; summation: ρ_i = Σ_j m_j W_ij
 /// (including i itself).
 enum class DensityUpdate { Continuity, Summation };
@@ -78,6 +91,11 @@ struct SphOptions {
   /// f_ij = W(r_ij)/W(d₀). ε = 0: off.
   double artificial_stress = 0.0;
   double artificial_stress_exponent = 4.0;
+  SolidFormulation solid_formulation = SolidFormulation::UpdatedLagrangian;
+  /// Total Lagrangian: Ganzenmüller's (2015) hourglass penalty α, a pair force
+  /// ½ α V0_i V0_j W0_ij E / |X_ij|² (δ_ij^i + δ_ji^j) x_ij/|x_ij| on the error of each bond
+  /// against F's prediction, δ_ij^i = (F_i X_ij − x_ij)·x_ij/|x_ij|, E Young's modulus. 0: off.
+  double hourglass = 0.0;
   std::vector<SphMaterial> materials{SphMaterial{}};  ///< by particle material id
   /// Periodic axes of the domain [periodic_lo, periodic_hi) (the first dim entries used).
   std::vector<WallPlane> walls;

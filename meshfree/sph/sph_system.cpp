@@ -7,6 +7,7 @@
 
 #include "framework/core/error.hpp"
 #include "framework/materials/j2_plasticity.hpp"
+#include "framework/materials/saint_venant_kirchhoff.hpp"
 #include "meshfree/kernels/sph_kernel.hpp"
 
 namespace xefg {
@@ -88,6 +89,51 @@ SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int t
       throw InputError("SPH: the periodic box has no extent along axis " + std::to_string(k));
   }
   list_.set_periodic(box_);
+  if (options_.solid_formulation == SolidFormulation::TotalLagrangian && options_.has_solids()) {
+    for (const SphMaterial& m : options_.materials)
+      if (m.is_solid() && m.yield_stress > 0.0)
+        throw InputError("SPH: the total Lagrangian solid formulation is elastic; a material has yield_stress " +
+                         std::to_string(m.yield_stress) + " Pa (use updated_lagrangian for plasticity)");
+    if (box_.any()) throw InputError("SPH: the total Lagrangian solid formulation does not take periodic axes");
+    total_lagrangian_ = true;
+    const StateView<dim, const double> s = particles_.state();
+    reference_x_.resize(n);
+    reference_h_.resize(n);
+    reference_volume_.resize(n);
+    for (Index i = 0; i < particles_.n(); ++i) {
+      const auto o = static_cast<std::size_t>(particles_.original_index(i));
+      reference_x_[o] = s.x(i);
+      reference_h_[o] = s.h(i);
+      reference_volume_[o] = particles_.mass(i) / s.rho(i);
+    }
+    deformation_.assign(n, Mat<dim>::Identity());
+    piola_.assign(n, Mat<dim>::Zero());
+  }
+}
+
+template <int dim>
+void SphSystem<dim>::ensure_bonds() {
+  if (!total_lagrangian_) return;
+  const Index n = particles_.n();
+  bool same = static_cast<Index>(bond_order_.size()) == n;
+  for (Index i = 0; same && i < n; ++i) same = bond_order_[static_cast<std::size_t>(i)] == particles_.original_index(i);
+  if (same) return;
+  const auto count = static_cast<std::size_t>(n);
+  std::vector<double> x0(static_cast<std::size_t>(dim) * count), h0(count), v0(count);
+  std::vector<int> group(count, -1);
+  bond_order_.resize(count);
+  for (Index i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const auto o = static_cast<std::size_t>(particles_.original_index(i));
+    bond_order_[u] = particles_.original_index(i);
+    for (int k = 0; k < dim; ++k)
+      x0[static_cast<std::size_t>(dim) * u + static_cast<std::size_t>(k)] = reference_x_[o][k];
+    h0[u] = reference_h_[o];
+    v0[u] = reference_volume_[o];
+    const int material = particles_.material(i);
+    if (options_.materials[static_cast<std::size_t>(material)].is_solid()) group[u] = material;
+  }
+  bonds_.build(x0, h0, v0, group, options_.kernel, pool_);
 }
 
 template <int dim>
@@ -114,9 +160,30 @@ void SphSystem<dim>::derive(const double* y) {
   const bool summation = options_.density == DensityUpdate::Summation;
   const bool shepard = options_.form == MomentumForm::Normalised;
   const bool correct = options_.kernel_correction || (options_.velocity_gradient_correction && !stress_.empty());
+  ensure_bonds();
   pool_.run([&](int t) {
     for (Index i = list_.block_first(t); i < list_.block_first(t + 1); ++i) {
       const auto ui = static_cast<std::size_t>(i);
+      if (total_lagrangian_ && bonds_.member(i)) {
+        // P = F S(F) (Saint Venant–Kirchhoff), ρ = ρ0 / J, σ = P Fᵀ / J for pairs with other bodies.
+        const SphMaterial& material = options_.materials[static_cast<std::size_t>(particles_.material(i))];
+        const double bulk = material.eos.rho0 * material.eos.c0 * material.eos.c0;
+        const LameParameters lame = LameParameters::from_bulk_shear(bulk, material.shear_modulus);
+        const Mat<dim> F = bonds_.deformation_gradient(i, y + particles_.layout().x());
+        const Mat<dim> P = F * svk_second_piola<dim>(F, lame);
+        const double J = F.determinant(), rho0 = particles_.mass(i) / bonds_.volume(i);
+        deformation_[ui] = F;
+        piola_[ui] = P * bonds_.correction(i);
+        density_[ui] = rho0 / J;
+        const Mat<dim> sigma = P * F.transpose() / J;
+        double trace = sigma.trace();
+        if constexpr (dim == 2) trace += svk_plane_strain_szz(F, lame) / J;
+        pressure_[ui] = -trace / 3.0;
+        sound_[ui] = std::sqrt((bulk + 4.0 * material.shear_modulus / 3.0) / rho0);
+        stress_[ui] = sigma;
+        artificial_[ui].setZero();
+        continue;
+      }
       double rho = s.rho(i);
       if (summation || shepard || correct) {
         const Vec<dim> xi = s.x(i);
@@ -184,7 +251,7 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
     laminar = laminar || m.viscosity > 0.0, nu_max = std::max(nu_max, m.viscosity);
   const bool correct_grad_v = with_stress && options_.velocity_gradient_correction && !correct;
   const double artificial = options_.artificial_stress, artificial_n = options_.artificial_stress_exponent;
-  const double spacing = options_.spacing;
+  const double spacing = options_.spacing, hourglass = options_.hourglass;
   const double h_lo = options_.h_min * options_.h0(), h_hi = options_.h_max * options_.h0();
   Vec<dim> g;
   for (int k = 0; k < dim; ++k) g[k] = options_.gravity[k];
@@ -206,7 +273,10 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
       const double mu_i = material_i.viscosity * rho_i;
       Vec<dim> acc = Vec<dim>::Zero();
       double div = 0.0, de = 0.0, diffusion = 0.0, mu_max = 0.0;
+      const bool member_i = total_lagrangian_ && bonds_.member(i);
+      const int body_i = member_i ? bonds_.body(i) : -2;
       for (const Index j : list_.of(i)) {
+        if (member_i && bonds_.body(j) == body_i) continue;  // one body: its bonds below
         const auto uj = static_cast<std::size_t>(j);
         const Vec<dim> rij = box_.separation(xi, s.x(j));
         const double r2 = rij.squaredNorm(), cutoff = kappa * std::max(hi, s.h(j));
@@ -274,23 +344,51 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         if (delta > 0.0 && fluid_i && kinds[uj] == ParticleKind::Fluid)
           diffusion += (rho_j - rho_i) * (-kv.f) * (m_j / rho_j) * r2 / (r2 + eta2) * hij;
       }
+      if (member_i) {
+        // Total Lagrangian: a_i = Σ_j m_j (P_i L0_i + P_j L0_j) ∇W0_ij / (ρ0_i ρ0_j) − Π_ij ∇W0_ij,
+        // plus Ganzenmüller's hourglass penalty; the energy pairs with it as in (7c).
+        const double volume_i = bonds_.volume(i), rho0_i = mass[ui] / volume_i;
+        const double bulk = material_i.eos.rho0 * material_i.eos.c0 * material_i.eos.c0;
+        const double young = LameParameters::from_bulk_shear(bulk, material_i.shear_modulus).young();
+        const Mat<dim>& F_i = deformation_[ui];
+        for (const auto& b : bonds_.of(i)) {
+          const auto uj = static_cast<std::size_t>(b.j);
+          const double m_j = mass[uj], volume_j = bonds_.volume(b.j);
+          const Vec<dim> grad0 = b.f * b.X;
+          Vec<dim> term = (piola_[ui] + piola_[uj]) * grad0 / (rho0_i * (m_j / volume_j));
+          const Vec<dim> xij = xi - s.x(b.j), vij = vi - s.v(b.j);
+          const double r2 = xij.squaredNorm(), hij = 0.5 * (hi + s.h(b.j)), vr = vij.dot(xij);
+          const double mu = hij * vr / (r2 + 0.01 * hij * hij);
+          mu_max = std::max(mu_max, std::abs(mu));
+          if (vr < 0.0)
+            term -= (-alpha * 0.5 * (c_i + sound_[uj]) * mu + beta * mu * mu) / (0.5 * (rho_i + density_[uj])) * grad0;
+          if (hourglass > 0.0 && r2 > 0.0) {
+            const double r = std::sqrt(r2);
+            const double error = ((F_i + deformation_[uj]) * b.X - 2.0 * xij).dot(xij) / r;  // δ^i_ij + δ^j_ji
+            term += 0.5 * hourglass * volume_i * volume_j * b.w / b.X.squaredNorm() * young * error / r /
+                    (mass[ui] * m_j) * xij;
+          }
+          acc += m_j * term;
+          de -= 0.5 * m_j * vij.dot(term);
+        }
+      }
       if constexpr (form == MomentumForm::Normalised) {
         acc /= shepard_[ui];
         de /= shepard_[ui];
       }
       double drho = rho_i * div;
       if (delta > 0.0) drho += 2.0 * delta * c0_i * diffusion;
-      if (options_.density == DensityUpdate::Summation) drho = 0.0;
+      if (options_.density == DensityUpdate::Summation || member_i) drho = 0.0;  // TL: ρ = ρ0 / J
       d.rho(i) = drho;
       d.e(i) = de;
       double dh = 0.0;
-      if (options_.variable_h && kinds[ui] != ParticleKind::Boundary) {
+      if (options_.variable_h && kinds[ui] != ParticleKind::Boundary && !member_i) {
         // dh/dt = −h/(dim ρ) dρ/dt with the continuity rate dρ/dt = ρ ∇·v, also under summation
         dh = -hi / dim * div;
         if ((hi <= h_lo && dh < 0.0) || (hi >= h_hi && dh > 0.0)) dh = 0.0;
       }
       d.h(i) = dh;
-      if (with_stress && material_i.is_solid()) {
+      if (with_stress && material_i.is_solid() && !member_i) {
         // Hypo-elastic Jaumann rate: dS/dt = 2G (ε̇ − ⅓ tr ε̇ I) + W S − S W (plane strain in 2D)
         if (correct_grad_v) grad_v = grad_v * correction_[ui].transpose();  // exact for linear v
         const Mat<dim> rate = 0.5 * (grad_v + grad_v.transpose()), spin = 0.5 * (grad_v - grad_v.transpose());
@@ -477,7 +575,10 @@ double SphSystem<dim>::bytes_per_particle() const {
   const double state = static_cast<double>(particles_.state_array().size() * sizeof(double));
   const double fixed = n * (sizeof(double) + sizeof(ParticleKind) + 2 * sizeof(int));
   const double derived = n * (4 * sizeof(double) + sizeof(Mat<dim>));
-  return (state + fixed + derived + static_cast<double>(list_.memory_bytes())) / n;
+  const double reference = total_lagrangian_ ? static_cast<double>(bonds_.memory_bytes()) +
+                                                   n * (2 * sizeof(Mat<dim>) + sizeof(Vec<dim>) + 3 * sizeof(double))
+                                             : 0.0;
+  return (state + fixed + derived + reference + static_cast<double>(list_.memory_bytes())) / n;
 }
 
 template class SphSystem<2>;

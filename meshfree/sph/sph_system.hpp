@@ -21,6 +21,7 @@
 #include "framework/time/explicit_integrator.hpp"
 #include "meshfree/sph/neighbour_list.hpp"
 #include "meshfree/sph/particle_set.hpp"
+#include "meshfree/sph/reference_bonds.hpp"
 #include "meshfree/sph/sph_options.hpp"
 
 namespace xefg {
@@ -97,6 +98,8 @@ class SphSystem final : public ExplicitSystem {
   template <KernelType kernel>
   void derive(const double* y);
   void build_list(const double* y);
+  /// Total Lagrangian: (re)builds the bonds when the particle order differs from theirs.
+  void ensure_bonds();
 
   ParticleSet<dim>& particles_;
   SphOptions options_;
@@ -106,6 +109,14 @@ class SphSystem final : public ExplicitSystem {
   std::vector<double> pressure_, sound_, density_, shepard_;
   std::vector<Mat<dim>> correction_;
   std::vector<Mat<dim>> stress_, artificial_;  ///< σ = −p I + S and Monaghan's R, solids only
+  // Total-Lagrangian solids: the reference configuration by original particle index (so a
+  // reorder or a restart finds it), the bonds in the current order, F_i and P_i L0_i.
+  bool total_lagrangian_ = false;
+  std::vector<Vec<dim>> reference_x_;
+  std::vector<double> reference_h_, reference_volume_;
+  ReferenceBonds<dim> bonds_;
+  std::vector<Index> bond_order_;
+  std::vector<Mat<dim>> deformation_, piola_;
   std::vector<double> thread_dt_;
   std::vector<Index> thread_limiting_;
   Index limiting_particle_ = -1;

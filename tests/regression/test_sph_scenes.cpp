@@ -101,10 +101,13 @@ TEST(SphScenes, EveryOptionHoldsTheHydrostaticColumn) {
       {"material[0].eos=mie_gruneisen"},
   };
   for (const auto& option : options) {
-    std::vector<std::string> sets{"time.end=0.6", "output.vtk=false"};
+    // Half the tank's width (probe at its middle): the same column at 60 % of the cost.
+    std::vector<std::string> sets{"time.end=0.6", "output.vtk=false", "block[0].box=[0,0,0.5,0.5]",
+                                  "block[1].box=[0,0,0.5,0.7]", "probe[1].at=[0.25,0.25]"};
     sets.insert(sets.end(), option.begin(), option.end());
     const auto summary = run(source_dir / "apps/sph/hydrostatic.toml", sets);
     const std::string what = option.empty() ? "defaults" : option.front();
+    EXPECT_EQ(summary["status"], "ok") << what;
     if (summary["status"] != "ok") continue;
     const auto probes = read_csv(last_run_folder / "probes.csv");
     double sum = 0.0;
@@ -266,6 +269,29 @@ TEST(SphScenes, ReachingHmaxStopsWithTheParticleNamed) {
   EXPECT_NE(error.find("step "), std::string::npos) << error;
   EXPECT_TRUE(std::filesystem::exists(last_run_folder / "particles.pvd"));
   EXPECT_TRUE(std::filesystem::exists(last_run_folder / "energy.csv"));
+}
+
+// Gray, Monaghan & Swift's (2001) cantilever plate, total Lagrangian at 16 particles through
+// the thickness: the tip's vertical velocity changes sign at T/4 and 3T/4, so T = 2 (t2 − t1)
+// (the initial transient does not enter). Measured 0.2627 s against the thin-plate 0.2541 s
+// (+3.4 %; 8 layers +9.3 %, 4 layers +32 %: it converges); the energy drift is 1e-5 of the
+// largest kinetic energy with the scene's light artificial viscosity.
+TEST(SphScenes, OscillatingPlatePeriodWithinFivePercentOfThinPlateTheory) {
+  const auto summary = run(source_dir / "apps/sph/oscillating-plate.toml", {"output.vtk=false", "time.end=0.21"});
+  ASSERT_EQ(summary["status"], "ok");
+  const auto track = read_csv(last_run_folder / "track.csv");
+  const auto& t = track.at("t_s");
+  const auto& v = track.at("tip_vy_m_s");
+  std::vector<double> crossings;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if ((v[k - 1] > 0.0) != (v[k] > 0.0))
+      crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * v[k - 1] / (v[k - 1] - v[k]));
+  ASSERT_GE(crossings.size(), 2U);
+  const double period = 2.0 * (crossings[1] - crossings[0]);
+  std::cerr << "plate period " << period << " s\n";
+  EXPECT_NEAR(period / 0.2541, 1.0, 0.05);
+  EXPECT_LT(summary["energy_drift_rel"].get<double>(), 1e-3);
+  EXPECT_EQ(summary["diagnostics"]["clumped_pairs"], 0);
 }
 
 // Gray, Monaghan & Swift 2001: without artificial stress the rings clump and break up, with it

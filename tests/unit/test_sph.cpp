@@ -16,6 +16,7 @@
 #include "meshfree/sph/kernel_interpolant.hpp"
 #include "meshfree/sph/neighbour_list.hpp"
 #include "meshfree/sph/sph_system.hpp"
+#include "tests/unit/sph_balance.hpp"
 
 namespace xefg {
 namespace {
@@ -234,19 +235,10 @@ void check_conservation(MomentumForm form, bool solid) {
   SphSystem<2> system(particles, o, 2);
   std::vector<double> ydot(particles.state_array().size());
   system.rhs(0.0, particles.state_array().data(), ydot.data());
-  const StateView<2, const double> s = particles.state();
-  const StateView<2, const double> d{ydot.data(), particles.layout()};
-  Vec<2> momentum = Vec<2>::Zero(), scale = Vec<2>::Zero();
-  double power = 0.0, power_scale = 0.0;
-  for (Index i = 0; i < particles.n(); ++i) {
-    momentum += particles.mass(i) * d.v(i);
-    scale += particles.mass(i) * d.v(i).cwiseAbs();
-    power += particles.mass(i) * (s.v(i).dot(d.v(i)) + d.e(i));
-    power_scale += particles.mass(i) * (std::abs(s.v(i).dot(d.v(i))) + std::abs(d.e(i)));
-  }
+  const SphBalance b = sph_balance(particles, ydot);
   const std::string what = to_string(form) + (solid ? " solid" : " fluid");
-  EXPECT_LT(momentum.norm(), 1e-12 * scale.norm()) << what;
-  EXPECT_LT(std::abs(power), 1e-12 * power_scale) << what;
+  EXPECT_LT(b.momentum, 1e-12 * b.momentum_scale) << what;
+  EXPECT_LT(std::abs(b.power), 1e-12 * b.power_scale) << what;
 }
 
 TEST(SphSystem, ConservesMomentumAndEnergyPairByPair) {
