@@ -27,3 +27,12 @@ add_test(NAME bench.mls_efg_smoke
                  --benchmark_min_time=0.01)
 set_tests_properties(bench.mls_efg_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# SPH: one right-hand side evaluation (fluid; total-Lagrangian solid) and the neighbour-list
+# rebuild, 1e4 / 1e5 / 1e6 particles, 1 and 2 threads.
+add_executable(xefg_bench_sph bench_sph.cpp)
+target_link_libraries(xefg_bench_sph PRIVATE xefg_meshfree benchmark::benchmark)
+
+# Smoke test: the 1e4-particle sizes, minimal run time; fails only if the program errors.
+add_test(NAME bench.sph_smoke COMMAND xefg_bench_sph "--benchmark_filter=side:100/" --benchmark_min_time=0.01)
+set_tests_properties(bench.sph_smoke PROPERTIES LABELS bench TIMEOUT 120 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
