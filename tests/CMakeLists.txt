@@ -50,7 +50,7 @@ endforeach()
 file(GLOB xefg_app_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*/*.toml)
 list(FILTER xefg_app_scenes EXCLUDE REGEX "study[^/]*\\.toml$")
 # The regression tests run these (SphScenes) with the same settings: no second run here.
-# taylor-green is a documented failure case (its header), run by hand.
+# taylor-green, oscillating-plate: their regression tests run them.
 list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/sph/(dam-break|rubber-rings|shear-wave|taylor-green|taylor-bar|oscillating-plate)\\.toml$")
 foreach(scene IN LISTS xefg_app_scenes)
   get_filename_component(app_dir ${scene} DIRECTORY)

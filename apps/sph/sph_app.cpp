@@ -50,6 +50,9 @@ Schema sph_schema() {
                "solids: updated_lagrangian (hypo-elastic Jaumann rate, plasticity) or total_lagrangian (Saint "
                "Venant-Kirchhoff on reference bonds, elastic)")
       .choices(solid_formulation_names());
+  s.add_double("shifting", 0.0,
+               "particle shifting D (Sun et al. 2017 delta+-SPH as a velocity; 4 typical, 0: off; fluids)")
+      .range(0.0, 20.0);
   s.add_double("hourglass", 0.0, "total Lagrangian: Ganzenmueller (2015) hourglass penalty alpha (0: off)")
       .range(0.0, 100.0);
   s.add_list("periodic", {0.0, 0.0, 0.0}, "1 makes an axis periodic over [periodic_lo, periodic_hi)").length(3);
@@ -296,6 +299,7 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   o.artificial_stress_exponent = s.get_double("artificial_stress_exponent");
   o.solid_formulation = parse_solid_formulation(s.get_string("solid_formulation"));
   o.hourglass = s.get_double("hourglass");
+  o.shifting = s.get_double("shifting");
   o.materials.clear();
   for (const Parameters& m : p.table_array("material")) {
     SphMaterial material;

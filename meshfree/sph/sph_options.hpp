@@ -96,6 +96,13 @@ struct SphOptions {
   /// ½ α V0_i V0_j W0_ij E / |X_ij|² (δ_ij^i + δ_ji^j) x_ij/|x_ij| on the error of each bond
   /// against F's prediction, δ_ij^i = (F_i X_ij − x_ij)·x_ij/|x_ij|, E Young's modulus. 0: off.
   double hourglass = 0.0;
+  /// Particle shifting against the disordering of the lattice (Sun, Colagrossi, Marrone & Zhang
+  /// 2017, δ⁺-SPH, written as a velocity so it is step-independent): fluid particles move with
+  /// v + u_s, u_s = −D U h Σ_j V_j (1 + 0.2 (W_ij/W(d₀))⁴) ∇W_ij, U the largest fluid speed;
+  /// off at particles whose kernel sum Σ V_j W_ij is below 0.9 (free surfaces). The fields are
+  /// not corrected for the shift (its ALE terms are second order at low Mach number). D = 4 is
+  /// Sun et al.'s CFL · Ma · (2h)² per step; 0: off.
+  double shifting = 0.0;
   std::vector<SphMaterial> materials{SphMaterial{}};  ///< by particle material id
   /// Periodic axes of the domain [periodic_lo, periodic_hi) (the first dim entries used).
   std::vector<WallPlane> walls;

@@ -231,6 +231,11 @@ void SphSystem<dim>::derive(const double* y) {
       }
     }
   });
+  if (options_.shifting > 0.0) {
+    shifting_speed_ = 0.0;
+    for (Index i = 0; i < particles_.n(); ++i)
+      if (particles_.kind(i) == ParticleKind::Fluid) shifting_speed_ = std::max(shifting_speed_, s.v(i).norm());
+  }
   timings_.particle_pass += seconds_since(start);
 }
 
@@ -251,7 +256,7 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
     laminar = laminar || m.viscosity > 0.0, nu_max = std::max(nu_max, m.viscosity);
   const bool correct_grad_v = with_stress && options_.velocity_gradient_correction && !correct;
   const double artificial = options_.artificial_stress, artificial_n = options_.artificial_stress_exponent;
-  const double spacing = options_.spacing, hourglass = options_.hourglass;
+  const double spacing = options_.spacing, hourglass = options_.hourglass, shifting = options_.shifting;
   const double h_lo = options_.h_min * options_.h0(), h_hi = options_.h_max * options_.h0();
   Vec<dim> g;
   for (int k = 0; k < dim; ++k) g[k] = options_.gravity[k];
@@ -271,8 +276,8 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
       Mat<dim> sigma_i = Mat<dim>::Zero(), r_i = Mat<dim>::Zero(), grad_v = Mat<dim>::Zero();
       if (with_stress) sigma_i = stress_[ui] / (rho_i * rho_i), r_i = artificial_[ui];
       const double mu_i = material_i.viscosity * rho_i;
-      Vec<dim> acc = Vec<dim>::Zero();
-      double div = 0.0, de = 0.0, diffusion = 0.0, mu_max = 0.0;
+      Vec<dim> acc = Vec<dim>::Zero(), shift = Vec<dim>::Zero();
+      double div = 0.0, de = 0.0, diffusion = 0.0, mu_max = 0.0, coverage = 0.0;
       const bool member_i = total_lagrangian_ && bonds_.member(i);
       const int body_i = member_i ? bonds_.body(i) : -2;
       for (const Index j : list_.of(i)) {
@@ -289,6 +294,11 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         const Vec<dim> vij = vi - s.v(j);
         const double vr = vij.dot(rij), rho_j = density_[uj], m_j = mass[uj];
         const double eta2 = 0.01 * hij * hij;
+        if (shifting > 0.0 && fluid_i) {  // Σ_j V_j (1 + R (W_ij / W(d₀))⁴) ∇W_ij and Σ_j V_j W_ij
+          const double volume_j = m_j / rho_j, f = kv.w / W(spacing, hij).w;
+          shift += volume_j * (1.0 + 0.2 * f * f * f * f) * (kv.f * rij);
+          coverage += volume_j * kv.w;
+        }
         const double mu = hij * vr / (r2 + eta2);
         mu_max = std::max(mu_max, std::abs(mu));
         double viscous = 0.0;
@@ -407,6 +417,10 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
       } else {
         acc += g;
         d.x(i) = vi;
+        // Particle shifting (Sun et al. 2017's δ⁺-SPH as a velocity): u_s = −D U h Σ_j (…)∇W_ij,
+        // U the largest fluid speed, off where the support is incomplete (a free surface).
+        if (shifting > 0.0 && fluid_i && coverage + mass[ui] / rho_i * W(0.0, hi).w >= 0.9)
+          d.x(i) -= shifting * shifting_speed_ * hi * shift;
         d.v(i) = acc;
         const double a = acc.norm();
         double dt_i = std::min(hi / (c_i + mu_max), a > 0.0 ? std::sqrt(hi / a) : dt_min);

@@ -117,6 +117,7 @@ class SphSystem final : public ExplicitSystem {
   ReferenceBonds<dim> bonds_;
   std::vector<Index> bond_order_;
   std::vector<Mat<dim>> deformation_, piola_;
+  double shifting_speed_ = 0.0;  ///< the largest fluid speed at the last derive (shifting)
   std::vector<double> thread_dt_;
   std::vector<Index> thread_limiting_;
   Index limiting_particle_ = -1;

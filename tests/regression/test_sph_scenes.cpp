@@ -271,6 +271,33 @@ TEST(SphScenes, ReachingHmaxStopsWithTheParticleNamed) {
   EXPECT_TRUE(std::filesystem::exists(last_run_folder / "energy.csv"));
 }
 
+// Taylor–Green vortex at Re = 100 on 50 × 50 periodic particles (taylor-green.toml, shifting
+// D = 4): the velocity decays as exp(−8π² t / Re), so ln K falls at 16π²/Re; the least-squares
+// rate over 0.2 … 1 s, halved, against 8π²/Re = 0.7896 1/s. Measured 0.7880 (−0.2 %) with
+// shifting and 3.10 (3.9 times) without: the test checks both, so the remedy is what passes.
+TEST(SphScenes, TaylorGreenDecaysAtTheViscousRateWithShifting) {
+  const auto rate = [](const std::vector<std::string>& sets) {
+    const auto summary = run(source_dir / "apps/sph/taylor-green.toml", sets);
+    EXPECT_EQ(summary["status"], "ok");
+    const auto energy = read_csv(last_run_folder / "energy.csv");
+    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < energy.at("t_s").size(); ++k) {
+      const double t = energy.at("t_s")[k];
+      if (t < 0.2 - 1e-9) continue;
+      const double l = std::log(energy.at("kinetic_J")[k]);
+      st += t, sl += l, stt += t * t, stl += t * l, ++n;
+    }
+    EXPECT_GE(n, 8);  // frames every 0.05 s
+    return -0.5 * (n * stl - st * sl) / (n * stt - st * st);
+  };
+  const double exact = 8.0 * M_PI * M_PI / 100.0;
+  const double shifted = rate({"output.vtk=false"});
+  std::cerr << "Taylor-Green velocity decay rate " << shifted << " 1/s (exact " << exact << ")\n";
+  EXPECT_NEAR(shifted / exact, 1.0, 0.05);
+  EXPECT_GT(rate({"output.vtk=false", "time.end=0.6", "sph.shifting=0"}) / exact, 1.5);  // the failure it cures
+}
+
 // Gray, Monaghan & Swift's (2001) cantilever plate, total Lagrangian at 16 particles through
 // the thickness: the tip's vertical velocity changes sign at T/4 and 3T/4, so T = 2 (t2 − t1)
 // (the initial transient does not enter). Measured 0.2627 s against the thin-plate 0.2541 s
