@@ -362,6 +362,27 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   r.front.enabled = f.get_bool("enabled");
   r.front.y_max = f.get_double("y_max");
   r.front.min_neighbours = static_cast<int>(f.get_int("min_neighbours"));
+  const Parameters& d = p.section("domain");
+  const auto& lo = d.get_list("lo");
+  const auto& hi = d.get_list("hi");
+  if (!lo.empty() || !hi.empty()) {
+    if (lo.size() != dim) d.fail("lo", "needs " + std::to_string(dim) + " coordinates");
+    if (hi.size() != dim) d.fail("hi", "needs " + std::to_string(dim) + " coordinates");
+    for (int k = 0; k < dim; ++k) {
+      r.domain_lo[k] = lo[static_cast<std::size_t>(k)], r.domain_hi[k] = hi[static_cast<std::size_t>(k)];
+      if (!(r.domain_hi[k] > r.domain_lo[k])) d.fail("hi", "must exceed lo in every coordinate");
+    }
+    r.bounded = true;
+    for (Index i = 0; i < b.particles.n(); ++i) {
+      const Vec<dim> x = b.particles.state().x(i);
+      if ((x.array() < r.domain_lo.array()).any() || (x.array() > r.domain_hi.array()).any()) {
+        std::ostringstream where;
+        where << x.transpose();
+        d.fail("lo", "with hi leaves out particle " + std::to_string(i) + " at (" + where.str() +
+                         ") m: every block must start inside the domain");
+      }
+    }
+  }
   // Absolute tolerances: rtol times each block's scale (d0, 0.1 c0, 0.01 rho0, 0.01 c0^2, h0).
   double c0 = 0.0, rho0 = 0.0;
   double shear = 0.0;
@@ -411,6 +432,10 @@ void register_sph(Registries& r) {
   front.add_int("min_neighbours", 4, "only particles with at least this many neighbours count (no spray)")
       .non_negative();
   s.add_section("front", front, "surge-front tracking");
+  Schema domain("the domain: a moving particle outside [lo, hi] stops the run (named, with a checkpoint)");
+  domain.add_list("lo", {}, "lower corner (dimension entries; empty: unbounded)", "m");
+  domain.add_list("hi", {}, "upper corner", "m");
+  s.add_section("domain", domain, "the domain particles must stay in");
   Schema output("output");
   output.add_bool("vtk", true, "write particles.pvd with one .vtp frame per output interval");
   s.add_section("output", output, "output");

@@ -415,6 +415,19 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
         throw NumericalError("SPH: particle " + std::to_string(particles.original_index(bad)) +
                              " has a non-finite state at step " + std::to_string(steps) + ", t = " + std::to_string(t) +
                              " s (output up to the previous frame is written)");
+      if (run.bounded)
+        for (Index i = 0; i < particles.n(); ++i) {
+          const Vec<dim> x = particles.state().x(i);
+          if (particles.kind(i) == ParticleKind::Boundary ||
+              ((x.array() >= run.domain_lo.array()).all() && (x.array() <= run.domain_hi.array()).all()))
+            continue;
+          output(t);
+          std::ostringstream where;
+          where << x.transpose();
+          throw NumericalError("SPH: particle " + std::to_string(particles.original_index(i)) +
+                               " left the domain at step " + std::to_string(steps) + ", t = " + std::to_string(t) +
+                               " s, at x = (" + where.str() + ") m (this state is written as the last frame)");
+        }
       // Projections after the step (plastic return, wall contact): ARKODE must see the projected
       // state; the leapfrog reads it anyway.
       bool projected = plastic && system.return_to_yield() > 0;

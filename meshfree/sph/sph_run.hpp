@@ -2,12 +2,11 @@
 // time, reordering particles by cell every few steps; every output interval it writes a .vtp
 // particle file (particles.pvd), the probe pressures (Shepard interpolation, probes.csv), the
 // surge front (front.csv: t_s,x_m) and the energy balance (energy.csv), and prints progress.
-// A non-finite state stops the run with the particle and step named, after writing the last
-// finite output. Every checkpoint_every steps it writes checkpoint.bin (state, counters, the
-// tables so far); restart continues from it and equals the uninterrupted run bit for bit (same
-// thread count): at a checkpoint both restart the integrator from the saved state. The
-// returned summary holds particles, steps, threads, particle_steps_per_s,
-// pair_interactions_per_s, energy_drift_rel, the diagnostics and the timings.
+// A non-finite state, or a moving particle leaving the domain, stops the run with the particle
+// and step named, after writing the last finite output. Every checkpoint_every steps it writes checkpoint.bin (state,
+// counters, the tables so far); restart continues from it and equals the uninterrupted run bit for bit (same thread
+// count): at a checkpoint both restart the integrator from the saved state. The returned summary holds particles,
+// steps, threads, particle_steps_per_s, pair_interactions_per_s, energy_drift_rel, the diagnostics and the timings.
 #pragma once
 
 #include <filesystem>
@@ -57,6 +56,9 @@ struct SphRunOptions {
   double fragment_link = 1.5;    ///< particles closer than this · d₀ belong to one fragment
   long checkpoint_every = 0;     ///< steps between checkpoints (checkpoint.bin; 0: none)
   long max_steps = 0;            ///< stop after this many steps in all (0: run to end_time)
+  /// A moving particle outside [domain_lo, domain_hi] stops the run (when bounded).
+  bool bounded = false;
+  Vec<dim> domain_lo = Vec<dim>::Zero(), domain_hi = Vec<dim>::Zero();
 };
 
 template <int dim>

@@ -202,6 +202,26 @@ TEST(SphScenes, ATimeStepTheCflLimitForbidsStopsWithTheParticleNamed) {
   EXPECT_GT(continued["steps"].get<int>(), 100);
 }
 
+// The free expansion in a domain just wider than the block: the first particle out stops the run
+// with its index and step, its frame written and a checkpoint left; a block that starts outside
+// the domain is refused before the run.
+TEST(SphScenes, AParticleLeavingTheDomainStopsWithTheParticleNamed) {
+  const auto failed = run(source_dir / "apps/sph/expansion.toml",
+                          {"domain.lo=[-0.6,-0.6]", "domain.hi=[0.6,0.6]", "output.vtk=false"}, false);
+  EXPECT_EQ(failed["status"], "failed");
+  const std::string error = failed.value("error", "");
+  for (const char* part : {"particle ", "left the domain at step", "checkpoint written"})
+    EXPECT_NE(error.find(part), std::string::npos) << part << " in: " << error;
+  EXPECT_TRUE(std::filesystem::exists(last_run_folder / "checkpoint.bin"));
+  EXPECT_TRUE(std::filesystem::exists(last_run_folder / "energy.csv"));
+  try {
+    run(source_dir / "apps/sph/expansion.toml", {"domain.lo=[-0.4,-0.6]", "domain.hi=[0.6,0.6]"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("every block must start inside the domain"), std::string::npos) << e.what();
+  }
+}
+
 // A fluid box that reaches into the tank wall is refused before the run, naming both blocks.
 TEST(SphScenes, OverlappingBlocksAreABadScene) {
   try {
