@@ -37,6 +37,10 @@ Schema sph_schema() {
   s.add_double("alpha", 0.02, "Monaghan artificial viscosity, linear coefficient").non_negative();
   s.add_double("beta", 0.0, "Monaghan artificial viscosity, quadratic coefficient").non_negative();
   s.add_double("delta", 0.0, "delta-SPH density diffusion coefficient (Molteni & Colagrossi 2009)").range(0.0, 1.0);
+  s.add_string("delta_form", "fourtakas",
+               "delta-SPH term: molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019, the "
+               "hydrostatic part removed)")
+      .choices(delta_form_names());
   s.add_bool("kernel_correction", false, "Bonet & Lok kernel-gradient correction");
   s.add_bool("velocity_gradient_correction", false,
              "solids: corrected kernel gradients in the velocity gradient only (exact for linear velocity)");
@@ -272,6 +276,7 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   o.alpha = s.get_double("alpha");
   o.beta = s.get_double("beta");
   o.delta = s.get_double("delta");
+  o.delta_form = parse_delta_form(s.get_string("delta_form"));
   o.kernel_correction = s.get_bool("kernel_correction");
   o.velocity_gradient_correction = s.get_bool("velocity_gradient_correction");
   const auto& g = s.get_list("gravity");

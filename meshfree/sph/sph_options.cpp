@@ -14,7 +14,15 @@ constexpr std::array<EnumName<MomentumForm>, 4> form_names{{{MomentumForm::Stand
 constexpr std::array<EnumName<SolidFormulation>, 2> formulation_names{
     {{SolidFormulation::UpdatedLagrangian, "updated_lagrangian"},
      {SolidFormulation::TotalLagrangian, "total_lagrangian"}}};
+constexpr std::array<EnumName<DeltaForm>, 2> delta_names{
+    {{DeltaForm::Molteni, "molteni"}, {DeltaForm::Fourtakas, "fourtakas"}}};
 }  // namespace
+
+DeltaForm parse_delta_form(const std::string& name) { return parse_enum(delta_names, name, "delta-SPH form"); }
+
+std::string to_string(DeltaForm form) { return enum_name(delta_names, form); }
+
+std::vector<std::string> delta_form_names() { return enum_names(delta_names); }
 
 SolidFormulation parse_solid_formulation(const std::string& name) {
   return parse_enum(formulation_names, name, "solid formulation");

@@ -26,6 +26,14 @@ MomentumForm parse_momentum_form(const std::string& name);
 std::string to_string(MomentumForm form);
 std::vector<std::string> momentum_form_names();
 
+/// The δ-SPH density diffusion term: molteni (Molteni & Colagrossi 2009: Σ (ρ_j − ρ_i) …),
+/// or fourtakas (Fourtakas, Dominguez, Vacondio & Rogers 2019: the hydrostatic difference
+/// ρ0 g·(x_j − x_i)/c0² removed, so a column at rest under gravity keeps its pressure).
+enum class DeltaForm { Molteni, Fourtakas };
+DeltaForm parse_delta_form(const std::string& name);
+std::string to_string(DeltaForm form);
+std::vector<std::string> delta_form_names();
+
 /// How a solid's stress follows its motion:
 ///   updated_lagrangian: hypo-elastic deviatoric stress (Jaumann rate) from the SPH velocity
 ///     gradient on the current neighbours, pressure from the equation of state; plasticity;
@@ -76,7 +84,8 @@ struct SphOptions {
   double h_max = 2.0;              ///< HMAX: h ≤ h_max · h₀
   double alpha = 0.02;             ///< artificial viscosity, linear term
   double beta = 0.0;               ///< artificial viscosity, quadratic term
-  double delta = 0.0;              ///< δ-SPH density diffusion (Molteni & Colagrossi 2009); 0.1 typical
+  double delta = 0.0;              ///< δ-SPH density diffusion coefficient; 0.1 typical
+  DeltaForm delta_form = DeltaForm::Fourtakas;
   bool kernel_correction = false;  ///< Bonet & Lok 1999 gradient correction, ½(L_i + L_j)∇W
   /// Solids: the velocity gradient (not the forces) through the corrected gradient L_i ∇W, exact
   /// for linear velocity fields, so particles at a free surface feel their full strain rate

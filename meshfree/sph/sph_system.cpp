@@ -256,6 +256,7 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
     laminar = laminar || m.viscosity > 0.0, nu_max = std::max(nu_max, m.viscosity);
   const bool correct_grad_v = with_stress && options_.velocity_gradient_correction && !correct;
   const double artificial = options_.artificial_stress, artificial_n = options_.artificial_stress_exponent;
+  const double hydrostatic = options_.delta_form == DeltaForm::Fourtakas ? 1.0 : 0.0;
   const double spacing = options_.spacing, hourglass = options_.hourglass, shifting = options_.shifting;
   const double h_lo = options_.h_min * options_.h0(), h_hi = options_.h_max * options_.h0();
   Vec<dim> g;
@@ -352,7 +353,10 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         de -= 0.5 * m_j * vij.dot(term);
         div += m_j / rho_j * vij.dot(grad);
         if (delta > 0.0 && fluid_i && kinds[uj] == ParticleKind::Fluid)
-          diffusion += (rho_j - rho_i) * (-kv.f) * (m_j / rho_j) * r2 / (r2 + eta2) * hij;
+          // Fourtakas et al. 2019: less the hydrostatic difference ρ0 g·(x_j − x_i) / c0², so a
+          // column at rest under gravity has no diffusive flux (Molteni & Colagrossi's has one).
+          diffusion += (rho_j - rho_i - hydrostatic * material_i.eos.rho0 * g.dot(-rij) / (c0_i * c0_i)) *
+                       (-kv.f) * (m_j / rho_j) * r2 / (r2 + eta2) * hij;
       }
       if (member_i) {
         // Total Lagrangian: a_i = Σ_j m_j (P_i L0_i + P_j L0_j) ∇W0_ij / (ρ0_i ρ0_j) − Π_ij ∇W0_ij,

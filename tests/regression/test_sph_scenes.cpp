@@ -57,24 +57,37 @@ TEST(SphScenes, DamBreakFrontFollowsDualSphysics) {
   EXPECT_LT(summary["energy_drift_rel"].get<double>(), 1e-5);
 }
 
-// Probes at y = 0.1, 0.25, 0.4 m in 0.5 m of water. The column keeps a slow oscillation of
-// about 3 % (period about 3 s, from the release of the dynamic boundary particles); the mean
-// over 1.5 ... 3 s is within 2 % (measured +0.24 %, +0.70 %, -1.6 %).
-TEST(SphScenes, HydrostaticPressureMatchesRhoGDepth) {
-  run(source_dir / "apps/sph/hydrostatic.toml", {"time.end=3", "output.vtk=false"});
-  const auto probes = read_csv(last_run_folder / "probes.csv");
-  const auto& t = probes.at("t_s");
-  for (const double y : {0.1, 0.25, 0.4}) {
-    std::ostringstream name;
-    name << "p_y" << y << "_Pa";
-    const auto& p = probes.at(name.str());
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= 1.5) sum += p[k], ++count;
-    const double exact = 1000.0 * 9.81 * (0.5 - y);
-    EXPECT_NEAR(sum / count / exact, 1.0, 0.02) << "y = " << y;
-  }
+// Probes at y = 0.1, 0.25, 0.4 m in 0.5 m of water, over 3 ... 6 s (leapfrog): each within 2 %
+// of rho0 g (H - y) on average and settled, its spread below 2 % of it. Measured +1.8 %, +1.1 %,
+// +1.1 %, spreads 0.1 ... 0.9 %. With Molteni & Colagrossi's delta-SPH the column drifts instead
+// (-5.4 % at y = 0.1 by 6 s): the test runs both and needs the difference.
+TEST(SphScenes, HydrostaticPressureMatchesRhoGDepthAfterSettling) {
+  const auto check = [](const std::vector<std::string>& extra, double tolerance) {
+    std::vector<std::string> sets{"time.end=6", "output.vtk=false", "time.method=leapfrog"};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    run(source_dir / "apps/sph/hydrostatic.toml", sets);
+    const auto probes = read_csv(last_run_folder / "probes.csv");
+    const auto& t = probes.at("t_s");
+    double worst = 0.0;
+    for (const double y : {0.1, 0.25, 0.4}) {
+      std::ostringstream name;
+      name << "p_y" << y << "_Pa";
+      const auto& p = probes.at(name.str());
+      const double exact = 1000.0 * 9.81 * (0.5 - y);
+      double sum = 0.0, lo = 1e300, hi = -1e300;
+      int count = 0;
+      for (std::size_t k = 0; k < t.size(); ++k)
+        if (t[k] >= 3.0) sum += p[k], ++count, lo = std::min(lo, p[k]), hi = std::max(hi, p[k]);
+      worst = std::max(worst, std::abs(sum / count / exact - 1.0));
+      if (tolerance > 0.0) {
+        EXPECT_NEAR(sum / count / exact, 1.0, tolerance) << "y = " << y;
+        EXPECT_LT((hi - lo) / exact, tolerance) << "y = " << y << ": not settled";
+      }
+    }
+    return worst;
+  };
+  check({}, 0.02);
+  EXPECT_GT(check({"sph.delta_form=molteni"}, 0.0), 0.03);  // the drift the Fourtakas form removes
 }
 
 // Every kernel, momentum form, correction and time integrator holds the still column: the
@@ -99,11 +112,17 @@ TEST(SphScenes, EveryOptionHoldsTheHydrostaticColumn) {
       {"time.method=dormand_prince"},
       {"time.method=leapfrog"},
       {"material[0].eos=mie_gruneisen"},
+      {"sph.delta_form=molteni"},
   };
   for (const auto& option : options) {
     // Half the tank's width (probe at its middle): the same column at 60 % of the cost.
-    std::vector<std::string> sets{"time.end=0.6", "output.vtk=false", "block[0].box=[0,0,0.5,0.5]",
-                                  "block[1].box=[0,0,0.5,0.7]", "probe[1].at=[0.25,0.25]"};
+    // and the dam break's h = sqrt(2) d0.
+    std::vector<std::string> sets{"time.end=0.6",
+                                  "output.vtk=false",
+                                  "block[0].box=[0,0,0.5,0.5]",
+                                  "block[1].box=[0,0,0.5,0.7]",
+                                  "probe[1].at=[0.25,0.25]",
+                                  "sph.cslh=1.4142135623731"};
     sets.insert(sets.end(), option.begin(), option.end());
     const auto summary = run(source_dir / "apps/sph/hydrostatic.toml", sets);
     const std::string what = option.empty() ? "defaults" : option.front();
@@ -117,7 +136,13 @@ TEST(SphScenes, EveryOptionHoldsTheHydrostaticColumn) {
     std::cerr << what << ": mean p = " << sum / count << " Pa\n";
     EXPECT_NEAR(sum / count / 2452.5, 1.0, 0.03) << what;
     if (what != "sph.form=normalised") {
-      EXPECT_LT(summary["energy_drift_rel"].get<double>(), 0.05) << what;
+      // The still tank's kinetic energy is spurious (about 1e-4 J), so the drift is measured
+      // against the potential energy (613 J): measured below 1e-8 of it.
+      const auto energy = read_csv(last_run_folder / "energy.csv");
+      double drift = 0.0;
+      for (const double total : energy.at("total_J"))
+        drift = std::max(drift, std::abs(total - energy.at("total_J")[0]));
+      EXPECT_LT(drift / std::abs(energy.at("potential_J")[0]), 1e-6) << what;
     }
   }
 }
