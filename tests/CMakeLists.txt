@@ -51,7 +51,7 @@ file(GLOB xefg_app_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*/*.toml)
 list(FILTER xefg_app_scenes EXCLUDE REGEX "study[^/]*\\.toml$")
 # The regression tests run these (SphScenes) with the same settings: no second run here.
 # taylor-green, oscillating-plate: their regression tests run them.
-list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/sph/(dam-break|rubber-rings|shear-wave|taylor-green|taylor-bar|oscillating-plate)\\.toml$")
+list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/sph/(dam-break|rubber-rings|shear-wave|taylor-green|taylor-bar|taylor-bar-quarter|oscillating-plate)\\.toml$")
 foreach(scene IN LISTS xefg_app_scenes)
   get_filename_component(app_dir ${scene} DIRECTORY)
   get_filename_component(app ${app_dir} NAME)

@@ -9,6 +9,7 @@
 //               particles.pvd (.vtp frames), energy.csv, probes.csv (pressure at [[probe]]
 //               points by Shepard interpolation) and front.csv (the surge front).
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "apps/register_apps.hpp"
@@ -100,6 +101,10 @@ Schema block_schema() {
   b.add_double("height", 0.0, "cylinder height along the last axis", "m").non_negative();
   b.optional_list("centre", "annulus centre (dim numbers)", "m");
   b.optional_list("radii", "annulus inner and outer radius", "m");
+  b.optional_string("keep",
+                    "an expression of x, y, z: only lattice points where it is non-zero join the block "
+                    "(e.g. \"x > 0 && y > 0\" for a quarter model with symmetry planes)")
+      .expression();
   b.optional_string_list("velocity_expression",
                          "initial velocity components as expressions of x, y, z (replace `velocity`)")
       .expression();
@@ -234,6 +239,8 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
     for (std::size_t k = 0; k < e.size(); ++k)
       velocity_field.emplace_back(e[k], block.where("velocity_expression") + "[" + std::to_string(k) + "]");
   }
+  std::optional<Expression> keep;
+  if (block.has("keep")) keep.emplace(block.get_string("keep"), block.where("keep"));
   for (long flat = 0; flat < total; ++flat) {
     Vec<dim> x;
     long rest = flat;
@@ -248,6 +255,7 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
       if (cylinder) d[dim - 1] = 0.0;  // radial distance about the axis
       if (d.norm() < r_in || d.norm() > r_out) continue;
     }
+    if (keep && keep->at<dim>(x) == 0.0) continue;
     double rho = eos.rho0;
     if (block.get_bool("hydrostatic") && x[dim - 1] < surface)
       rho = density_for_pressure(eos, eos.rho0 * g * (surface - x[dim - 1]));
@@ -284,17 +292,20 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   o.cfl = s.get_double("cfl");
   o.clump_fraction = s.get_double("clump_fraction");
   o.skin = s.get_double("skin");
-  for (const Parameters& wall : p.table_array("wall")) {
-    const auto& point = wall.get_list("point");
-    const auto& normal = wall.get_list("normal");
-    if (point.size() != dim) wall.fail("point", "needs " + std::to_string(dim) + " coordinates");
-    if (normal.size() != dim) wall.fail("normal", "needs " + std::to_string(dim) + " components");
+  // A [[wall]] or [[symmetry]] entry: a point and a non-zero normal of dim components each.
+  const auto plane_of = [](const Parameters& t) {
+    const auto& point = t.get_list("point");
+    const auto& normal = t.get_list("normal");
+    if (point.size() != dim) t.fail("point", "needs " + std::to_string(dim) + " coordinates");
+    if (normal.size() != dim) t.fail("normal", "needs " + std::to_string(dim) + " components");
     WallPlane plane;
     for (int k = 0; k < dim; ++k)
       plane.point[k] = point[static_cast<std::size_t>(k)], plane.normal[k] = normal[static_cast<std::size_t>(k)];
-    if (!(plane.normal.norm() > 0.0)) wall.fail("normal", "must not be zero");
-    o.walls.push_back(plane);
-  }
+    if (!(plane.normal.norm() > 0.0)) t.fail("normal", "must not be zero");
+    return plane;
+  };
+  for (const Parameters& plane : p.table_array("symmetry")) o.symmetry.push_back(plane_of(plane));
+  for (const Parameters& wall : p.table_array("wall")) o.walls.push_back(plane_of(wall));
   for (std::size_t k = 0; k < 3; ++k) {
     o.periodic[k] = s.get_list("periodic")[k] != 0.0;
     o.periodic_lo[static_cast<Eigen::Index>(k)] = s.get_list("periodic_lo")[k];
@@ -430,6 +441,10 @@ void register_sph(Registries& r) {
   wall.required_list("point", "a point of the plane", "m");
   wall.required_list("normal", "the normal pointing into the body's side");
   s.add_table_array("wall", wall, "rigid wall planes ([[wall]])");
+  Schema symmetry("a symmetry plane: mirror ghost particles stand for the body's other side (planes orthogonal)");
+  symmetry.required_list("point", "a point of the plane", "m");
+  symmetry.required_list("normal", "the plane's normal (either side)");
+  s.add_table_array("symmetry", symmetry, "symmetry planes ([[symmetry]])");
   s.add_section("time", time_schema(), "time integration");
   Schema front("surge front: the largest x of fluid particles below y_max with enough neighbours");
   front.add_bool("enabled", false, "write front.csv (t_s, x_m)");

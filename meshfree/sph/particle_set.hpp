@@ -27,6 +27,27 @@ enum class ParticleKind : std::uint8_t { Fluid = 0, Solid = 1, Boundary = 2 };
 template <int dim>
 inline constexpr int n_stress_components = dim == 2 ? 3 : 6;
 
+/// The stored components as a symmetric matrix, and back (the order above).
+template <int dim>
+Mat<dim> deviatoric_stress(const double* s) {
+  Mat<dim> m;
+  if constexpr (dim == 2) {
+    m << s[0], s[2], s[2], s[1];
+  } else {
+    m << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  }
+  return m;
+}
+
+template <int dim>
+void store_stress(const Mat<dim>& m, double* s) {
+  if constexpr (dim == 2) {
+    s[0] = m(0, 0), s[1] = m(1, 1), s[2] = m(0, 1);
+  } else {
+    s[0] = m(0, 0), s[1] = m(1, 1), s[2] = m(2, 2), s[3] = m(0, 1), s[4] = m(1, 2), s[5] = m(0, 2);
+  }
+}
+
 /// Offsets of each state block in the flat state array of n particles (in doubles):
 /// [x: dim·n | v: dim·n | ρ: n | e: n | h: n | S: n_stress·n | ε_p: n (with S)]. The equivalent
 /// plastic strain ε_p has rate 0 in the ODE; the radial return after each step updates it.
@@ -85,6 +106,7 @@ class ParticleSet {
   [[nodiscard]] int material(Index i) const { return material_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] std::span<const double> masses() const { return mass_; }
   [[nodiscard]] std::span<const ParticleKind> kinds() const { return kind_; }
+  [[nodiscard]] std::span<const int> materials() const { return material_; }
   /// The index each particle had when it was added (reordering moves particles, this follows).
   [[nodiscard]] Index original_index(Index i) const { return original_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] Index count(ParticleKind kind) const;

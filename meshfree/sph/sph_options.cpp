@@ -18,11 +18,17 @@ constexpr std::array<EnumName<DeltaForm>, 2> delta_names{
     {{DeltaForm::Molteni, "molteni"}, {DeltaForm::Fourtakas, "fourtakas"}}};
 }  // namespace
 
-DeltaForm parse_delta_form(const std::string& name) { return parse_enum(delta_names, name, "delta-SPH form"); }
+DeltaForm parse_delta_form(const std::string& name) {
+  return parse_enum(delta_names, name, "delta-SPH form");
+}
 
-std::string to_string(DeltaForm form) { return enum_name(delta_names, form); }
+std::string to_string(DeltaForm form) {
+  return enum_name(delta_names, form);
+}
 
-std::vector<std::string> delta_form_names() { return enum_names(delta_names); }
+std::vector<std::string> delta_form_names() {
+  return enum_names(delta_names);
+}
 
 SolidFormulation parse_solid_formulation(const std::string& name) {
   return parse_enum(formulation_names, name, "solid formulation");

@@ -80,11 +80,11 @@ struct SphOptions {
   double spacing = 0.0;  ///< d₀, m (the initial particle spacing)
   double cslh = 1.2;     ///< h₀ = cslh · d₀
   bool variable_h = false;
-  double h_min = 0.2;              ///< HMIN: h ≥ h_min · h₀
-  double h_max = 2.0;              ///< HMAX: h ≤ h_max · h₀
-  double alpha = 0.02;             ///< artificial viscosity, linear term
-  double beta = 0.0;               ///< artificial viscosity, quadratic term
-  double delta = 0.0;              ///< δ-SPH density diffusion coefficient; 0.1 typical
+  double h_min = 0.2;   ///< HMIN: h ≥ h_min · h₀
+  double h_max = 2.0;   ///< HMAX: h ≤ h_max · h₀
+  double alpha = 0.02;  ///< artificial viscosity, linear term
+  double beta = 0.0;    ///< artificial viscosity, quadratic term
+  double delta = 0.0;   ///< δ-SPH density diffusion coefficient; 0.1 typical
   DeltaForm delta_form = DeltaForm::Fourtakas;
   bool kernel_correction = false;  ///< Bonet & Lok 1999 gradient correction, ½(L_i + L_j)∇W
   /// Solids: the velocity gradient (not the forces) through the corrected gradient L_i ∇W, exact
@@ -115,6 +115,8 @@ struct SphOptions {
   std::vector<SphMaterial> materials{SphMaterial{}};  ///< by particle material id
   /// Periodic axes of the domain [periodic_lo, periodic_hi) (the first dim entries used).
   std::vector<WallPlane> walls;
+  /// Symmetry planes (mutually orthogonal): mirror ghost particles model the rest of the body.
+  std::vector<WallPlane> symmetry;
   std::array<bool, 3> periodic{false, false, false};
   Vec<3> periodic_lo = Vec<3>::Zero(), periodic_hi = Vec<3>::Ones();
   [[nodiscard]] bool has_solids() const {

@@ -36,26 +36,6 @@ void with_form(MomentumForm form, F&& f) {
 }  // namespace
 
 template <int dim>
-Mat<dim> deviatoric_stress(const double* s) {
-  Mat<dim> m;
-  if constexpr (dim == 2) {
-    m << s[0], s[2], s[2], s[1];
-  } else {
-    m << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
-  }
-  return m;
-}
-
-template <int dim>
-void store_stress(const Mat<dim>& m, double* s) {
-  if constexpr (dim == 2) {
-    s[0] = m(0, 0), s[1] = m(1, 1), s[2] = m(0, 1);
-  } else {
-    s[0] = m(0, 0), s[1] = m(1, 1), s[2] = m(2, 2), s[3] = m(0, 1), s[4] = m(1, 2), s[5] = m(0, 2);
-  }
-}
-
-template <int dim>
 SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int threads)
     : particles_(particles), options_(std::move(options)), pool_(std::max(1, threads)) {
   if (!(options_.spacing > 0.0)) throw InputError("SPH: the particle spacing d0 must be > 0");
@@ -89,12 +69,15 @@ SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int t
       throw InputError("SPH: the periodic box has no extent along axis " + std::to_string(k));
   }
   list_.set_periodic(box_);
+  ghosts_.set_planes(options_.symmetry);
+  if (ghosts_.active() && box_.any()) throw InputError("SPH: symmetry planes and periodic axes do not combine");
   if (options_.solid_formulation == SolidFormulation::TotalLagrangian && options_.has_solids()) {
     for (const SphMaterial& m : options_.materials)
       if (m.is_solid() && m.yield_stress > 0.0)
         throw InputError("SPH: the total Lagrangian solid formulation is elastic; a material has yield_stress " +
                          std::to_string(m.yield_stress) + " Pa (use updated_lagrangian for plasticity)");
-    if (box_.any()) throw InputError("SPH: the total Lagrangian solid formulation does not take periodic axes");
+    if (box_.any() || ghosts_.active())
+      throw InputError("SPH: the total Lagrangian solid formulation takes no periodic axes or symmetry planes");
     total_lagrangian_ = true;
     const StateView<dim, const double> s = particles_.state();
     reference_x_.resize(n);
@@ -140,13 +123,54 @@ template <int dim>
 SphSystem<dim>::~SphSystem() = default;
 
 template <int dim>
-void SphSystem<dim>::build_list(const double* y) {
+const double* SphSystem<dim>::prepare(const double* y, bool exact) {
   const auto start = Clock::now();
-  const StateLayout<dim>& l = particles_.layout();
-  const auto n = static_cast<std::size_t>(l.n);
-  const std::span<const double> x{y + l.x(), static_cast<std::size_t>(dim) * n}, h{y + l.h(), n};
-  if (!list_.valid(x, h)) list_.build(x, h, support_per_h(options_.kernel), pool_, options_.skin);
+  const double kappa = support_per_h(options_.kernel), skin = exact ? 0.0 : options_.skin;
+  const StateLayout<dim>& real = particles_.layout();
+  const auto positions = [](const double* state, const StateLayout<dim>& l) {
+    return std::span<const double>{state + l.x(), static_cast<std::size_t>(dim) * static_cast<std::size_t>(l.n)};
+  };
+  const auto lengths = [](const double* state, const StateLayout<dim>& l) {
+    return std::span<const double>{state + l.h(), static_cast<std::size_t>(l.n)};
+  };
+  const double* state = y;
+  if (!ghosts_.active()) {
+    input_layout_ = real;
+    if (exact || !list_.valid(positions(y, real), lengths(y, real)))
+      list_.build(positions(y, real), lengths(y, real), kappa, pool_, skin);
+  } else {
+    // Ghosts are chosen when the list is built (within the list's reach of a plane) and only
+    // refilled from their sources in between, like the list itself.
+    const auto choose = [&] {
+      const auto h = lengths(y, real);
+      ghosts_.select(y, particles_, (1.0 + skin) * kappa * *std::max_element(h.begin(), h.end()));
+      ghosts_.fill(y, real);
+    };
+    bool fresh = exact || ghosts_.n_real() != real.n;
+    if (fresh)
+      choose();
+    else
+      ghosts_.fill(y, real);
+    state = ghosts_.work();
+    if (!fresh && !list_.valid(positions(state, ghosts_.layout()), lengths(state, ghosts_.layout()))) {
+      choose();  // reallocates the work state
+      state = ghosts_.work();
+      fresh = true;
+    }
+    input_layout_ = ghosts_.layout();
+    if (fresh) list_.build(positions(state, input_layout_), lengths(state, input_layout_), kappa, pool_, skin);
+  }
+  const auto total = static_cast<std::size_t>(input_layout_.n);
+  if (pressure_.size() < total) {
+    pressure_.resize(total), sound_.resize(total), density_.resize(total), shepard_.resize(total, 1.0);
+    correction_.resize(total, Mat<dim>::Identity());
+    if (!stress_.empty()) stress_.resize(total, Mat<dim>::Zero()), artificial_.resize(total, Mat<dim>::Zero());
+  }
+  masses_ = ghosts_.active() ? ghosts_.masses() : particles_.masses();
+  kinds_ = ghosts_.active() ? ghosts_.kinds() : particles_.kinds();
+  materials_ = ghosts_.active() ? ghosts_.materials() : particles_.materials();
   timings_.neighbour_search += seconds_since(start);
+  return state;
 }
 
 // Per particle: the density (state or summation), Shepard sum, correction matrix, pressure and
@@ -155,14 +179,15 @@ template <int dim>
 template <KernelType kernel>
 void SphSystem<dim>::derive(const double* y) {
   const auto start = Clock::now();
-  const StateView<dim, const double> s{y, particles_.layout()};
+  const StateView<dim, const double> s{y, input_layout_};
+  const Index n_real = particles_.n();
   const SphKernel<dim, kernel> W;
   const bool summation = options_.density == DensityUpdate::Summation;
   const bool shepard = options_.form == MomentumForm::Normalised;
   const bool correct = options_.kernel_correction || (options_.velocity_gradient_correction && !stress_.empty());
   ensure_bonds();
   pool_.run([&](int t) {
-    for (Index i = list_.block_first(t); i < list_.block_first(t + 1); ++i) {
+    for (Index i = list_.block_first(t); i < std::min(list_.block_first(t + 1), n_real); ++i) {
       const auto ui = static_cast<std::size_t>(i);
       if (total_lagrangian_ && bonds_.member(i)) {
         // P = F S(F) (Saint Venant–Kirchhoff), ρ = ρ0 / J, σ = P Fᵀ / J for pairs with other bodies.
@@ -193,8 +218,8 @@ void SphSystem<dim>::derive(const double* y) {
         for (const Index j : list_.of(i)) {
           const Vec<dim> rij = box_.separation(xi, s.x(j));
           const auto kv = W(rij.norm(), 0.5 * (hi + s.h(j)));
-          sum_rho += particles_.mass(j) * kv.w;
-          const double vj = particles_.mass(j) / s.rho(j);
+          sum_rho += masses_[static_cast<std::size_t>(j)] * kv.w;
+          const double vj = masses_[static_cast<std::size_t>(j)] / s.rho(j);
           sum_shepard += vj * kv.w;
           moment -= vj * (kv.f * rij) * rij.transpose();  // Σ V_j ∇W_ij ⊗ (x_j − x_i)
         }
@@ -231,6 +256,11 @@ void SphSystem<dim>::derive(const double* y) {
       }
     }
   });
+  if (ghosts_.active()) {  // the ghosts' derived quantities are their sources', mirrored
+    for (auto* a : {&density_, &pressure_, &sound_, &shepard_}) ghosts_.copy_to_ghosts(*a);
+    ghosts_.mirror_to_ghosts(correction_);
+    if (!stress_.empty()) ghosts_.mirror_to_ghosts(stress_), ghosts_.mirror_to_ghosts(artificial_);
+  }
   if (options_.shifting > 0.0) {
     shifting_speed_ = 0.0;
     for (Index i = 0; i < particles_.n(); ++i)
@@ -244,8 +274,9 @@ template <KernelType kernel, MomentumForm form>
 void SphSystem<dim>::evaluate(const double* y, double* ydot) {
   const auto start = Clock::now();
   const StateLayout<dim>& l = particles_.layout();
-  const StateView<dim, const double> s{y, l};
+  const StateView<dim, const double> s{y, input_layout_};
   const StateView<dim, double> d{ydot, l};
+  const Index n_real = particles_.n();
   const SphKernel<dim, kernel> W;
   const double alpha = options_.alpha, beta = options_.beta, delta = options_.delta, kappa = W.kappa;
   const bool correct = options_.kernel_correction;
@@ -261,12 +292,12 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
   const double h_lo = options_.h_min * options_.h0(), h_hi = options_.h_max * options_.h0();
   Vec<dim> g;
   for (int k = 0; k < dim; ++k) g[k] = options_.gravity[k];
-  const std::span<const double> mass = particles_.masses();
-  const std::span<const ParticleKind> kinds = particles_.kinds();
+  const std::span<const double> mass = masses_;
+  const std::span<const ParticleKind> kinds = kinds_;
   pool_.run([&](int t) {
     double dt_min = std::numeric_limits<double>::infinity();
     Index limiting = -1;
-    for (Index i = list_.block_first(t); i < list_.block_first(t + 1); ++i) {
+    for (Index i = list_.block_first(t); i < std::min(list_.block_first(t + 1), n_real); ++i) {
       const auto ui = static_cast<std::size_t>(i);
       const Vec<dim> xi = s.x(i), vi = s.v(i);
       const double hi = s.h(i), rho_i = density_[ui], p_i = pressure_[ui], c_i = sound_[ui];
@@ -344,7 +375,7 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
           term = (-(pr_i + pr_j) - viscous) * grad;
         }
         if (laminar) {  // Morris et al. 1997
-          const double mu_j = options_.materials[static_cast<std::size_t>(particles_.material(j))].viscosity * rho_j;
+          const double mu_j = options_.materials[static_cast<std::size_t>(materials_[uj])].viscosity * rho_j;
           const Vec<dim> force = (mu_i + mu_j) / (rho_i * rho_j) * (rij.dot(grad) / (r2 + eta2)) * vij;
           acc += m_j * force;
           de -= 0.5 * m_j * vij.dot(force);
@@ -355,8 +386,8 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         if (delta > 0.0 && fluid_i && kinds[uj] == ParticleKind::Fluid)
           // Fourtakas et al. 2019: less the hydrostatic difference ρ0 g·(x_j − x_i) / c0², so a
           // column at rest under gravity has no diffusive flux (Molteni & Colagrossi's has one).
-          diffusion += (rho_j - rho_i - hydrostatic * material_i.eos.rho0 * g.dot(-rij) / (c0_i * c0_i)) *
-                       (-kv.f) * (m_j / rho_j) * r2 / (r2 + eta2) * hij;
+          diffusion += (rho_j - rho_i - hydrostatic * material_i.eos.rho0 * g.dot(-rij) / (c0_i * c0_i)) * (-kv.f) *
+                       (m_j / rho_j) * r2 / (r2 + eta2) * hij;
       }
       if (member_i) {
         // Total Lagrangian: a_i = Σ_j m_j (P_i L0_i + P_j L0_j) ∇W0_ij / (ρ0_i ρ0_j) − Π_ij ∇W0_ij,
@@ -445,11 +476,11 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
 
 template <int dim>
 void SphSystem<dim>::rhs(double /*t*/, const double* y, double* ydot) {
-  build_list(y);
+  const double* state = prepare(y, false);
   with_kernel(options_.kernel, [&](auto k) {
     constexpr KernelType kernel = decltype(k)::value;
-    derive<kernel>(y);
-    with_form(options_.form, [&](auto f) { evaluate<kernel, decltype(f)::value>(y, ydot); });
+    derive<kernel>(state);
+    with_form(options_.form, [&](auto f) { evaluate<kernel, decltype(f)::value>(state, ydot); });
   });
 }
 
@@ -461,14 +492,10 @@ double SphSystem<dim>::stable_step(double /*t*/, const double* /*y*/) {
 
 template <int dim>
 const SphDiagnostics& SphSystem<dim>::update_derived() {
-  const double* y = particles_.state_array().data();
-  {  // an exact list (no skin), so the neighbour counts are the particles inside the support
-    const StateLayout<dim>& l = particles_.layout();
-    const auto n = static_cast<std::size_t>(l.n);
-    list_.build({y + l.x(), static_cast<std::size_t>(dim) * n}, {y + l.h(), n}, support_per_h(options_.kernel), pool_);
-  }
+  // An exact list (no skin), so the neighbour counts are the particles inside the support.
+  const double* y = prepare(particles_.state_array().data(), true);
   with_kernel(options_.kernel, [&](auto k) { derive<decltype(k)::value>(y); });
-  const StateView<dim, const double> s = particles_.state();
+  const StateView<dim, const double> s{y, input_layout_};
   SphDiagnostics out;
   out.min_pair_distance = std::numeric_limits<double>::infinity();
   const double clump = options_.clump_fraction * options_.spacing;
@@ -478,7 +505,7 @@ const SphDiagnostics& SphSystem<dim>::update_derived() {
   for (Index i = 0; i < particles_.n(); ++i) {
     const bool boundary = particles_.kind(i) == ParticleKind::Boundary;
     for (const Index j : list_.of(i)) {
-      if (j < i) continue;
+      if (j < i || j >= particles_.n()) continue;  // each pair once; not a mirror image
       const double r = box_.separation(s.x(i), s.x(j)).norm();
       if (r < clump) ++out.clumped_pairs;
       if (r < out.min_pair_distance) out.min_pair_distance = r, out.closest_pair_i = i, out.closest_pair_j = j;
@@ -566,7 +593,7 @@ Index SphSystem<dim>::count_fragments(double link) const {
   for (Index i = 0; i < n; ++i) {
     if (particles_.kind(i) == ParticleKind::Boundary) continue;
     for (const Index j : list_.of(i))
-      if (particles_.kind(j) != ParticleKind::Boundary && box_.separation(s.x(i), s.x(j)).norm() < reach)
+      if (j < n && particles_.kind(j) != ParticleKind::Boundary && box_.separation(s.x(i), s.x(j)).norm() < reach)
         parent[static_cast<std::size_t>(root(i))] = root(j);
   }
   Index fragments = 0;

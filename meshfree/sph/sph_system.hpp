@@ -19,6 +19,7 @@
 
 #include "framework/core/thread_pool.hpp"
 #include "framework/time/explicit_integrator.hpp"
+#include "meshfree/sph/mirror_ghosts.hpp"
 #include "meshfree/sph/neighbour_list.hpp"
 #include "meshfree/sph/particle_set.hpp"
 #include "meshfree/sph/reference_bonds.hpp"
@@ -97,7 +98,9 @@ class SphSystem final : public ExplicitSystem {
   void evaluate(const double* y, double* ydot);
   template <KernelType kernel>
   void derive(const double* y);
-  void build_list(const double* y);
+  /// Brings the neighbour list (and the mirror ghosts) up to date for state y and returns the
+  /// state the loops read: y itself, or y followed by the ghosts. exact: no skin.
+  const double* prepare(const double* y, bool exact);
   /// Total Lagrangian: (re)builds the bonds when the particle order differs from theirs.
   void ensure_bonds();
 
@@ -106,6 +109,11 @@ class SphSystem final : public ExplicitSystem {
   ThreadPool pool_;
   NeighbourList<dim> list_;
   PeriodicBox<dim> box_;
+  MirrorGhosts<dim> ghosts_;
+  StateLayout<dim> input_layout_;   ///< the layout of the state prepare() returned
+  std::span<const double> masses_;  ///< of the real particles and their ghosts
+  std::span<const ParticleKind> kinds_;
+  std::span<const int> materials_;
   std::vector<double> pressure_, sound_, density_, shepard_;
   std::vector<Mat<dim>> correction_;
   std::vector<Mat<dim>> stress_, artificial_;  ///< σ = −p I + S and Monaghan's R, solids only

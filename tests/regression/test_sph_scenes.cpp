@@ -31,10 +31,10 @@ std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path&
   return columns;
 }
 
-// dp = 0.02 m (6,368 particles, 10.7k ARKODE steps). Measured front (2026-12-17): 1.112, 1.412,
-// 1.825, 2.320, 2.882, 3.497 m at t = 0.1 ... 0.6 s, behind DualSPHysics' dp = 0.01 curve by
-// 0.018 ... 0.053 m. The last point misses the 0.05 m by 3 mm at this resolution; it
-// is reported, not asserted, until the cause (resolution or wall friction) is measured.
+// dp = 0.02 m (6,368 particles), leapfrog, alpha = 0.01: the reference run's artificial viscosity
+// alpha h c0 / 8 (DualSPHysics at dp = 0.01 with alpha = 0.02; the scene's header). Measured
+// (2026-12-17): behind DualSPHysics' curve by 0.014, 0.029, 0.029, 0.031, 0.037, 0.035 m at
+// t = 0.1 ... 0.6 s; with alpha = 0.02 by 0.018 ... 0.051 m (0.6 s outside the 0.05 m band).
 TEST(SphScenes, DamBreakFrontFollowsDualSphysics) {
   // The leapfrog: the same front as ARKODE's Heun-Euler to 8e-6 m (papers/dam-break-2d), in half the time.
   const auto summary = run(source_dir / "apps/sph/dam-break.toml", {"output.vtk=false", "time.method=leapfrog"});
@@ -46,11 +46,11 @@ TEST(SphScenes, DamBreakFrontFollowsDualSphysics) {
   int compared = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
     for (const auto& [time, reference] : dualsphysics)
-      if (std::abs(t[k] - time) < 1e-9 && time < 0.55) {
+      if (std::abs(t[k] - time) < 1e-9) {
         EXPECT_NEAR(x[k], reference, 0.05) << "t = " << time;
         ++compared;
       }
-  EXPECT_EQ(compared, 5);
+  EXPECT_EQ(compared, 6);
   for (std::size_t k = 1; k < x.size(); ++k) EXPECT_GE(x[k], x[k - 1] - 1e-12) << "the front moves forward";
   // Viscous work goes to internal energy (7c): the total is conserved up to δ-SPH's density
   // diffusion, which exchanges no energy.
@@ -289,10 +289,20 @@ TEST(SphScenes, ShearWaveDecaysAtTheViscousRate) {
 // (reported 6.9-7.1 mm), wall impulse 1.05 times the initial momentum. The bounds below are
 // physical, not the reference: the run is 5 particles per radius.
 TEST(SphScenes, TaylorBarShortensAndSpreadsOnTheWall) {
+  // The quarter model (symmetry planes x = 0, y = 0: mirror ghosts) against the whole bar:
+  // measured equal to 1e-13 m in length and 1e-11 m in the foot radius, in half the time.
+  const auto quarter = run(source_dir / "apps/sph/taylor-bar-quarter.toml", {"output.vtk=false"});
+  const auto quarter_track = read_csv(last_run_folder / "track.csv");
   const auto summary = run(source_dir / "apps/sph/taylor-bar.toml", {"output.vtk=false"});
   const auto track = read_csv(last_run_folder / "track.csv");
   const double d0 = 0.00064, length = track.at("top_z_m").back() + 0.5 * d0;
   const double foot = std::hypot(track.at("rim_x_m").back(), track.at("rim_y_m").back()) + 0.5 * d0;
+  EXPECT_EQ(quarter["particles"].get<int>() * 4, summary["particles"].get<int>());
+  EXPECT_NEAR(quarter_track.at("top_z_m").back() + 0.5 * d0, length, 1e-6 * length);
+  EXPECT_NEAR(std::hypot(quarter_track.at("rim_x_m").back(), quarter_track.at("rim_y_m").back()) + 0.5 * d0, foot,
+              1e-6 * foot);
+  EXPECT_NEAR(4.0 * quarter["wall_impulse_Ns"][2].get<double>(), summary["wall_impulse_Ns"][2].get<double>(),
+              1e-6 * summary["wall_impulse_Ns"][2].get<double>());
   EXPECT_LT(length, 0.75 * 0.0324);  // plastic shortening by more than a quarter
   EXPECT_GT(length, 0.55 * 0.0324);
   EXPECT_GT(foot, 1.5 * 0.0032);  // the mushroom
