@@ -356,10 +356,12 @@ TEST(SphScenes, TaylorGreenDecaysAtTheViscousRateWithShifting) {
 // Gray, Monaghan & Swift's (2001) cantilever plate, total Lagrangian at 16 particles through
 // the thickness: the tip's vertical velocity changes sign at T/4 and 3T/4, so T = 2 (t2 − t1)
 // (the initial transient does not enter). Measured 0.2627 s against the thin-plate 0.2541 s
-// (+3.4 %; 8 layers +9.3 %, 4 layers +32 %: it converges); the energy drift is 1e-5 of the
-// largest kinetic energy with the scene's light artificial viscosity.
+// (+3.4 %; 8 layers +9.3 %, 4 layers +32 %: it converges). Run inviscid (alpha = 0; the scene's
+// 0.02 moves the period by 0.01 %), it is the inviscid elastic case: total energy
+// (kinetic + the stress work in e) drifts by 5.5e-4 of the largest kinetic energy, bound 1e-3.
 TEST(SphScenes, OscillatingPlatePeriodWithinFivePercentOfThinPlateTheory) {
-  const auto summary = run(source_dir / "apps/sph/oscillating-plate.toml", {"output.vtk=false", "time.end=0.21"});
+  const auto summary =
+      run(source_dir / "apps/sph/oscillating-plate.toml", {"output.vtk=false", "time.end=0.21", "sph.alpha=0"});
   ASSERT_EQ(summary["status"], "ok");
   const auto track = read_csv(last_run_folder / "track.csv");
   const auto& t = track.at("t_s");

@@ -6,6 +6,7 @@
 // of unity that reproduces linear fields in the interior.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -21,33 +22,32 @@
 namespace xefg {
 namespace {
 
-// ∫ W dV and ∫ |r| ∂W/∂h... by a midpoint rule on a Cartesian grid over [−R, R]^d.
+// ∫ W dV and ∫ ∂W/∂h dV in radial form, S_d ∫_0^R f(r) r^(d−1) dr (S = 2, 2π, 4π), by
+// composite 5-point Gauss–Legendre on 1,200 panels: the kernels are piecewise polynomials, so
+// only the few panels across a breakpoint carry any error.
 template <int dim, KernelType type>
 void check_kernel(double h) {
   const SphKernel<dim, type> W;
   const double radius = W.radius(h);
-  const int n = dim == 3 ? 80 : (dim == 2 ? 400 : 4000);
-  const double dx = 2.0 * radius / n;
+  constexpr std::array<double, 5> node{0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                       0.9061798459386640};
+  constexpr std::array<double, 5> weight{0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                                         0.2369268850561891};
+  const double sphere = dim == 1 ? 2.0 : (dim == 2 ? 2.0 * M_PI : 4.0 * M_PI);
+  const int panels = 1200;
+  const double width = radius / panels;
   double integral = 0.0, dh_integral = 0.0;
-  std::array<int, 3> idx{0, 0, 0};
-  const long total = static_cast<long>(std::pow(n, dim));
-  for (long flat = 0; flat < total; ++flat) {
-    long rest = flat;
-    double r2 = 0.0;
-    for (int k = 0; k < dim; ++k) {
-      idx[static_cast<std::size_t>(k)] = static_cast<int>(rest % n);
-      rest /= n;
-      const double x = -radius + (idx[static_cast<std::size_t>(k)] + 0.5) * dx;
-      r2 += x * x;
+  for (int p = 0; p < panels; ++p)
+    for (std::size_t g = 0; g < node.size(); ++g) {
+      const double r = (p + 0.5 + 0.5 * node[g]) * width, jacobian = 0.5 * width * weight[g] * std::pow(r, dim - 1);
+      const auto v = W(r, h);
+      integral += sphere * v.w * jacobian;
+      dh_integral += sphere * v.dw_dh * jacobian;
     }
-    const auto v = W(std::sqrt(r2), h);
-    integral += v.w * std::pow(dx, dim);
-    dh_integral += v.dw_dh * std::pow(dx, dim);
-  }
-  const double tolerance = dim == 3 ? 2e-4 : 1e-6;
+  const double tolerance = 1e-6;
   EXPECT_NEAR(integral, 1.0, tolerance) << to_string(type) << " dim " << dim;
   // d/dh ∫ W dV = 0
-  EXPECT_NEAR(dh_integral * h, 0.0, 10 * tolerance) << to_string(type) << " dim " << dim;
+  EXPECT_NEAR(dh_integral * h, 0.0, tolerance) << to_string(type) << " dim " << dim;
   // F = (1/r) ∂W/∂r and ∂W/∂h against central differences of W
   for (double q = 0.05; q < 0.99; q += 0.0913) {
     const double r = q * radius, e = 1e-6 * radius;
