@@ -14,6 +14,7 @@ void register_builtin(Registries& r) {
   register_griffith(r);
   register_inclusion(r);
   register_sph(r);
+  register_l_shape(r);
 }
 
 }  // namespace xefg::apps

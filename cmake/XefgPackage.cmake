@@ -2,7 +2,7 @@
 # (plugins) can do find_package(xefg) and link xefg::framework.
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
-install(TARGETS xefg_framework xefg_meshfree xefg_enrichment EXPORT xefgTargets
+install(TARGETS xefg_framework xefg_meshfree xefg_enrichment xefg_adaptivity EXPORT xefgTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -14,6 +14,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_I
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshfree/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/meshfree
   FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/enrichment/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/enrichment
+  FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/adaptivity/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/adaptivity
   FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT xefgTargets NAMESPACE xefg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/xefg)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/xefgConfig.cmake.in

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j 2
-# -O1: sanitizer builds need no -O3, and compile far faster on two cores.
+# -O1 -g1: sanitizer builds need no -O3, and line tables (not full debug info) keep the
+# stack traces readable while compiling far faster on two cores.
 BUILD_DIR=build-asan BUILD_TYPE=Debug TARGETS=xefg_unit_tests bash scripts/build.sh -DXEFG_SANITIZE=ON \
-  -DXEFG_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+  -DXEFG_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -L unit --output-on-failure -j 2

@@ -14,6 +14,7 @@
 #include <array>
 #include <optional>
 
+#include "adaptivity/loop/adaptive_run.hpp"
 #include "apps/register_apps.hpp"
 #include "enrichment/crack/crack_growth.hpp"
 #include "framework/core/error.hpp"
@@ -57,6 +58,9 @@ Schema solid_schema(const Registries& r) {
       .length_range(2, 3)
       .expression();
   s.add_table_array("traction", traction, "tractions");
+  Schema exact_traction("the exact solution's traction sigma(u_exact) n on a named boundary (needs [exact])");
+  exact_traction.required_string("boundary", "boundary name");
+  s.add_table_array("exact_traction", exact_traction, "tractions from the exact solution");
   Schema pressure("normal pressure on a named boundary (positive pushes into the body: t = -p n)");
   pressure.required_string("boundary", "boundary name");
   pressure.required_string("p", "pressure (number or expression) [Pa]").expression();
@@ -75,6 +79,22 @@ Schema solid_schema(const Registries& r) {
   s.add_selector_section("exact", "type", r.exact_solutions.alternatives(), "exact solution, for error norms")
       .default_selection("expression")
       .optional();  // after: absent stays absent, a section without `type` takes expressions
+  Schema adaptivity("adaptive refinement (adaptivity/): solve, estimate (ZZ recovery), mark, bisect, solve again");
+  adaptivity.add_string("strategy", "none", "none, uniform (every cell) or h (marked cells)")
+      .choices({"none", "uniform", "h"});
+  adaptivity.add_string("estimator", "recovery", "the error estimator (Zienkiewicz-Zhu recovery)")
+      .choices({"recovery"});
+  adaptivity.add_string("marking", "dorfler", "dorfler (bulk: theta of the estimate squared) or maximum")
+      .choices(marking_names());
+  adaptivity.add_double("theta", 0.3, "marking fraction in (0, 1]").range_exclusive_min(0.0, 1.0);
+  adaptivity.add_double("target", 0.0, "stop at this relative estimate (0: run the cycles)").non_negative();
+  adaptivity.add_int("max_cycles", 8, "solves in all").range(1, 100);
+  adaptivity.add_int("max_nodes", 1000000, "node budget: stop before a refinement exceeds it").range(10, 100000000);
+  adaptivity
+      .add_double("exact_energy", 0.0, "exact strain energy U (0: unknown); the true error is then sqrt((U - U_h) / U)",
+                  "J")
+      .non_negative();
+  s.add_section("adaptivity", adaptivity, "adaptive refinement");
   s.add_table_array("crack", crack_schema(),
                     "a crack (2D): X-FEM / X-EFG enrichment of the method, K_I, K_II and J at its tips")
       .length_range(0, 1);
@@ -276,26 +296,66 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   const Mesh<dim> mesh =
       scene_mesh<dim>(p.section("geometry"), spec.method, context.scene_file.parent_path(), context.show_progress);
   spec.mesh_seconds = clock.lap();
-  spec.problem = read_problem<dim>(p, mesh, model);
-  spec.bc = read_bc(r, p.section("bc"));
-  spec.solver = read_solver(r, p.section("solver"));
-  if (p.has("exact")) {
-    const Parameters& e = p.section("exact");
-    const ExactSolutionFactory& f = r.exact_solutions.get(e.selected()).factory;
-    const auto& make = [&f]() -> const auto& {
-      if constexpr (dim == 2)
-        return f.make_2d;
-      else
-        return f.make_3d;
+  const MethodInfo method = spec.method;
+  const double mesh_seconds = spec.mesh_seconds;
+  // Everything the run needs that depends on the mesh (the adaptive loop rebuilds it per mesh).
+  const auto spec_for = [&](const Mesh<dim>& m) {
+    ElasticRunSpec<dim> spec;
+    spec.method = method;
+    spec.mesh_seconds = mesh_seconds;
+    spec.problem = read_problem<dim>(p, m, model);
+    spec.bc = read_bc(r, p.section("bc"));
+    spec.solver = read_solver(r, p.section("solver"));
+    if (p.has("exact")) {
+      const Parameters& e = p.section("exact");
+      const ExactSolutionFactory& f = r.exact_solutions.get(e.selected()).factory;
+      const auto& make = [&f]() -> const auto& {
+        if constexpr (dim == 2)
+          return f.make_2d;
+        else
+          return f.make_3d;
+      }
+      ();
+      if (!make) e.fail("type", "the exact solution '" + e.selected() + "' has no " + std::to_string(dim) + "D form");
+      spec.exact = make(e, spec.problem.material.first(), model);
     }
-    ();
-    if (!make) e.fail("type", "the exact solution '" + e.selected() + "' has no " + std::to_string(dim) + "D form");
-    spec.exact = make(e, spec.problem.material.first(), model);
+    for (const Parameters& t : p.table_array("exact_traction")) {
+      if (!spec.exact) t.fail("boundary", "an exact traction needs the [exact] section");
+      const VoigtMatrix D = spec.problem.material.first().stiffness(model);
+      spec.problem.tractions.emplace_back(
+          known_boundary(t, m), [exact = *spec.exact, D, model](const Vec<dim>& x, const Vec<dim>& n) {
+            const VoigtVector sigma = D * voigt_strain<dim>(model, exact.displacement(x), exact.gradient(x), x);
+            return Vec<dim>(stress_tensor<dim>(model, sigma) * n);
+          });
+    }
+    spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
+    for (const Parameters& q : p.table_array("probe"))
+      spec.probes.emplace_back(q.get_string("name"), vec_of<dim>(q, "at"));
+    if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "solid.vtu";
+    return spec;
+  };
+  spec = spec_for(mesh);
+  const Parameters& adaptivity = p.section("adaptivity");
+  if (adaptivity.get_string("strategy") != "none") {
+    if (!p.table_array("crack").empty()) adaptivity.fail("strategy", "adaptivity does not take a [[crack]] yet");
+    if constexpr (dim == 2) {
+      AdaptivityOptions a;
+      a.strategy = adaptivity.get_string("strategy");
+      a.marking = parse_marking(adaptivity.get_string("marking"));
+      a.theta = adaptivity.get_double("theta");
+      a.target = adaptivity.get_double("target");
+      a.max_cycles = static_cast<int>(adaptivity.get_int("max_cycles"));
+      a.max_nodes = adaptivity.get_int("max_nodes");
+      if (adaptivity.get_double("exact_energy") > 0.0) a.exact_energy = adaptivity.get_double("exact_energy");
+      AdaptiveResult result = run_adaptive(mesh, spec_for, a, model, context.out_dir);
+      nlohmann::json summary = result.last;
+      summary["geometry"] = p.section("geometry").selected();
+      summary["timings"]["mesh_s"] = mesh_seconds;
+      return summary;
+    } else {
+      adaptivity.fail("strategy", "adaptivity is 2D (triangle meshes); this scene's model is 3D");
+    }
   }
-  spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
-  for (const Parameters& q : p.table_array("probe"))
-    spec.probes.emplace_back(q.get_string("name"), vec_of<dim>(q, "at"));
-  if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "solid.vtu";
   // A crack enriches the method's approximation and cuts its cells (enrichment/crack); with
   // growth_steps, the crack grows and each step solves again.
   std::optional<CrackSetup> crack;

@@ -55,6 +55,21 @@ VoigtMatrix IsotropicElastic::stiffness(ElasticModel model) const {
   return D;
 }
 
+template <int dim>
+Mat<dim> stress_tensor(ElasticModel model, const VoigtVector& s) {
+  Mat<dim> m;
+  if constexpr (dim == 2) {
+    const double shear = model == ElasticModel::Axisymmetric ? s[3] : s[2];
+    m << s[0], shear, shear, s[1];
+  } else {
+    m << s[0], s[5], s[4], s[5], s[1], s[3], s[4], s[3], s[2];
+  }
+  return m;
+}
+
+template Mat<2> stress_tensor<2>(ElasticModel, const VoigtVector&);
+template Mat<3> stress_tensor<3>(ElasticModel, const VoigtVector&);
+
 double measure_factor(ElasticModel model, double r) {
   return model == ElasticModel::Axisymmetric ? 2.0 * std::numbers::pi * r : 1.0;
 }

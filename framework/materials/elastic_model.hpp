@@ -38,6 +38,12 @@ struct IsotropicElastic {
   [[nodiscard]] double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
 
+/// The stress tensor of a Voigt stress vector (σ = D ε in the order above): in plane models
+/// [[σ_xx, σ_xy], [σ_xy, σ_yy]], axisymmetric [[σ_rr, σ_rz], [σ_rz, σ_zz]] (σ_θθ has no normal
+/// in the plane), 3D the full tensor. So a traction is stress_tensor(model, σ) n.
+template <int dim>
+Mat<dim> stress_tensor(ElasticModel model, const VoigtVector& stress);
+
 /// Integration-measure factor of the model at x: 2π r for axisymmetry, 1 otherwise.
 double measure_factor(ElasticModel model, double r);
 

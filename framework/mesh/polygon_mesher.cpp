@@ -416,6 +416,19 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
       }
     }
   }
+  // Each polygon corner as a one-node set "<edge ending there>_<edge starting there>" (as the
+  // structured meshes' xmin_ymin), for point constraints; unnamed or equal neighbours give none.
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& vs = loop_vertices[l];
+    const auto& names = loops[l].edge_names;
+    for (std::size_t k = 0; k < vs.size(); ++k) {
+      const std::string& before = names[(k + vs.size() - 1) % vs.size()];
+      const std::string& after = names[k];
+      const auto node = node_of.find(vs[k]);
+      if (before.empty() || after.empty() || before == after || node == node_of.end()) continue;
+      mesh.node_sets[before + "_" + after] = {node->second};
+    }
+  }
   for (auto& [name, nset] : mesh.node_sets) {
     std::sort(nset.begin(), nset.end());
     nset.erase(std::unique(nset.begin(), nset.end()), nset.end());

@@ -54,7 +54,9 @@ struct PolygonMeshOptions {
 /// Meshes the domain. Boundary group and node set names are the edge names: the group holds
 /// every (cell, local face) whose face, in face_nodes order, lies on an input edge of that
 /// name (input edges are split into several facets); the node set holds all nodes on those
-/// edges (midpoints included for T6), sorted and unique. Throws InputError for invalid input:
+/// edges (midpoints included for T6), sorted and unique. Each loop corner between two
+/// differently named edges is also a one-node set "<edge ending there>_<edge starting there>"
+/// (e.g. "left_bottom"), for point constraints. Throws InputError for invalid input:
 /// fewer than 3 vertices, non-finite coordinates, repeated consecutive vertices,
 /// self-intersecting or touching loops, holes outside the outer loop or nested, edge_names of
 /// the wrong size, max_edge_length <= 0, min_angle_deg outside [0, 34], a non-positive size

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/cantilever/cantilever_exact.hpp"
+#include "apps/l_shape/l_shape_exact.hpp"
 #include "apps/plate_hole/kirsch_exact.hpp"
 #include "apps/thick_cylinder/thick_cylinder.hpp"
 #include "framework/materials/elastic_model.hpp"
@@ -22,6 +23,7 @@ namespace {
 using apps::CantileverExact;
 using apps::CantileverGeometry;
 using apps::KirschExact;
+using apps::LShapeExact;
 
 constexpr double pi = std::numbers::pi;
 const std::vector<ElasticModel> planar_models{ElasticModel::PlaneStress, ElasticModel::PlaneStrain};
@@ -599,6 +601,73 @@ TEST(MaterialMatrices, StiffnessInvertsTheTextbookCompliance) {
       expect_matrix_near(VoigtMatrix(product), Matrix::Identity(D.rows(), D.cols()), 100.0 * round_off,
                          to_string(model) + " nu=" + std::to_string(nu));
     }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// L-shaped panel, mode-I corner field (shared/references/adaptivity.md)
+
+/// Points of the L away from the corner (the field is smooth there; FD steps stay inside).
+std::vector<Vec<2>> l_shape_points() {
+  return {{-0.7, 0.6}, {0.5, 0.4}, {-0.3, -0.8}, {0.9, 0.9}, {-0.9, -0.2}, {0.2, 0.05}, {-0.05, -0.3}, {-0.5, 0.0}};
+}
+
+TEST(ExactSolutions, LShapeExponentIsTheModeIRootOfTheReference) {
+  EXPECT_NEAR(LShapeExact::exponent(), 0.544483736782464, 1e-14);
+  const double l = LShapeExact::exponent();
+  EXPECT_NEAR(std::sin(1.5 * pi * l), l, 1e-15);  // sin(3πλ/2) = λ
+}
+
+TEST(ExactSolutions, LShapeStrainOfDisplacementIsHookeOfStressAndInEquilibrium) {
+  const IsotropicElastic m{1.0, 0.3};
+  for (ElasticModel model : planar_models) {
+    const LShapeExact exact(1.0, m, model);
+    const auto u = [&exact](const Vec<2>& x) { return exact.displacement(x); };
+    const auto sigma = [&exact](const Vec<2>& x) { return exact.stress(x); };
+    for (const Vec<2>& x : l_shape_points()) {
+      const double scale = exact.stress(x).cwiseAbs().maxCoeff(), h = fd_step;
+      const Vec<3> from_u = engineering_strain(central_difference<2>(u, x, h));
+      const Vec<3> from_sigma = hooke_strain(exact.stress(x), 1.0, 0.3, model);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(from_u[i], from_sigma[i], fd_tol * scale) << to_string(model) << i;
+      EXPECT_LT(stress_divergence(sigma, x, h).norm(), fd_tol * scale / x.norm()) << x.transpose();
+    }
+  }
+}
+
+TEST(ExactSolutions, LShapeNotchFacesAreTractionFree) {
+  const LShapeExact exact(1.0, IsotropicElastic{1.0, 0.3}, ElasticModel::PlaneStrain);
+  for (double t = 0.05; t <= 1.0; t += 0.05) {
+    const double scale = exact.stress(Vec<2>(t, 0.0)).cwiseAbs().maxCoeff();
+    EXPECT_LT(exact.traction(Vec<2>(t, 0.0), Vec<2>(0.0, -1.0)).norm(), round_off * scale) << "y = 0, x = " << t;
+    EXPECT_LT(exact.traction(Vec<2>(0.0, -t), Vec<2>(1.0, 0.0)).norm(), round_off * scale) << "x = 0, y = " << -t;
+  }
+}
+
+// U = ½ ∮ t · u ds over the four outer edges (the notch faces carry no traction), by 3-point
+// Gauss on 400 panels per edge (the field is smooth at distance ≥ 1 from the corner): the
+// reference's strain energies for E = 1, ν = 0.3, A = 1.
+TEST(ExactSolutions, LShapeStrainEnergyIsTheReferences) {
+  struct Edge {
+    Vec<2> a, b, n;
+  };
+  const std::vector<Edge> outer{
+      {{-1, -1}, {0, -1}, {0, -1}}, {{1, 0}, {1, 1}, {1, 0}}, {{1, 1}, {-1, 1}, {0, 1}}, {{-1, 1}, {-1, -1}, {-1, 0}}};
+  for (const auto& [model, reference] :
+       {std::pair{ElasticModel::PlaneStrain, 4.154544227396}, std::pair{ElasticModel::PlaneStress, 4.884754673127}}) {
+    const LShapeExact exact(1.0, IsotropicElastic{1.0, 0.3}, model);
+    double work = 0.0;
+    for (const Edge& e : outer) {
+      const double length = (e.b - e.a).norm();
+      const int panels = 400;
+      for (int k = 0; k < panels; ++k)
+        work += gauss3(
+            [&](double s) {
+              const Vec<2> x = e.a + s / length * (e.b - e.a);
+              return exact.traction(x, e.n).dot(exact.displacement(x));
+            },
+            k * length / panels, (k + 1) * length / panels);
+    }
+    EXPECT_NEAR(0.5 * work, reference, 1e-10) << to_string(model);
   }
 }
 

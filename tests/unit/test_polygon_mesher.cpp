@@ -223,7 +223,15 @@ TEST(PolygonMesher, BoundaryGroupsAndNodeSets) {
   const Mesh<2> m = mesh_polygon({sq, {}}, o);
   expect_valid(m);
   EXPECT_EQ(m.boundaries.size(), 4u);
-  EXPECT_EQ(m.node_sets.size(), 4u);
+  // One node set per edge, and one per corner named "<edge ending there>_<edge starting there>".
+  EXPECT_EQ(m.node_sets.size(), 8u);
+  const std::vector<std::pair<std::string, V2>> corners{
+      {"left_bottom", V2(0, 0)}, {"bottom_right", V2(1, 0)}, {"right_top", V2(1, 1)}, {"top_left", V2(0, 1)}};
+  for (const auto& [name, at] : corners) {
+    ASSERT_TRUE(m.node_sets.count(name)) << name;
+    ASSERT_EQ(m.node_sets.at(name).size(), 1u) << name;
+    EXPECT_EQ(m.nodes[static_cast<std::size_t>(m.node_sets.at(name).front())], at) << name;
+  }
   const std::vector<V2> outward = {V2(0, -1), V2(1, 0), V2(0, 1), V2(-1, 0)};
   for (int e = 0; e < 4; ++e) {
     const std::string& name = sq.edge_names[static_cast<std::size_t>(e)];

@@ -1,0 +1,58 @@
+// The adaptive loop of a 2D static elasticity run on a triangle mesh (FEM T3/T6, or EFG on the
+// mesh's nodes with the mesh as its background): solve → estimate (ZZ recovery) → mark
+// (Dörfler or maximum, or every cell for uniform refinement) → refine (longest-edge bisection:
+// for EFG this inserts nodes at the split edges' midpoints) → solve again, until the relative
+// estimate reaches the target, the node budget is spent, or the cycles run out. Each cycle is a
+// row of cycles.csv (nodes, dofs, estimate, true error when known, effectivity, time per phase).
+// Invariant: the spec built for a mesh refers to that mesh only (it is rebuilt per cycle).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "adaptivity/mark/marking.hpp"
+#include "framework/run/elastic_run.hpp"
+
+namespace xefg {
+
+struct AdaptivityOptions {
+  std::string strategy = "h";  ///< "uniform" (every cell) or "h" (marked cells)
+  Marking marking = Marking::Dorfler;
+  double theta = 0.3;           ///< Dörfler fraction of Σ η² (or the maximum strategy's fraction)
+  double target = 0.0;          ///< stop when the relative estimate is at most this (0: never)
+  int max_cycles = 8;           ///< solves in all
+  Index max_nodes = 1'000'000;  ///< stop before a refinement would exceed this many nodes
+  /// The exact strain energy U: the true error is then the energy difference √((U − U_h)/U),
+  /// exact for a Galerkin projection; otherwise the exact solution's quadrature error (if any).
+  std::optional<double> exact_energy;
+};
+
+struct AdaptiveCycle {
+  int cycle = 0;
+  Index nodes = 0, cells = 0, dofs = 0;
+  double estimate = 0.0;      ///< relative η / √(‖u_h‖² + η²)
+  double true_error = -1.0;   ///< relative energy-norm error (−1: unknown)
+  double effectivity = -1.0;  ///< estimate / true error
+  /// The exact solution's energy-norm error by Gauss quadrature on the cells (−1: no exact
+  /// solution); it under-counts in the cells at a singularity.
+  double quadrature_error = -1.0;
+  double solve_s = 0.0, estimate_s = 0.0, refine_s = 0.0;
+};
+
+struct AdaptiveResult {
+  std::vector<AdaptiveCycle> cycles;
+  nlohmann::json last;  ///< the last solve's summary
+  std::string stop;     ///< "target", "budget" or "cycles"
+};
+
+/// Runs the loop from `mesh`; spec_of builds the run for each mesh. Writes cycles.csv into
+/// out_dir (unless empty). InputError for an unknown strategy or θ outside (0, 1].
+AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(const Mesh<2>&)>& spec_of,
+                            const AdaptivityOptions& options, ElasticModel model, const std::filesystem::path& out_dir);
+
+}  // namespace xefg

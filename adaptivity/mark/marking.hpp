@@ -1,0 +1,20 @@
+// Marking strategies for adaptive refinement, on cell indicators η_K²: Dörfler's bulk criterion
+// (Dörfler 1996: the fewest cells, largest first, whose η² sum reaches θ Σ η²) and the maximum
+// strategy (every cell with η_K ≥ θ max η). θ ∈ (0, 1]; otherwise InputError.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace xefg {
+
+enum class Marking { Dorfler, Maximum };
+Marking parse_marking(const std::string& name);
+std::string to_string(Marking marking);
+std::vector<std::string> marking_names();
+
+/// One flag per cell.
+std::vector<char> mark_cells(std::span<const double> eta2, Marking marking, double theta);
+
+}  // namespace xefg
