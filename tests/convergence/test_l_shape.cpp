@@ -39,15 +39,15 @@ std::vector<Level> uniform_levels(const std::vector<std::string>& method) {
   return levels;
 }
 
-/// The least-squares slope of −ln e against ln N over the last three levels.
-double rate(const std::vector<Level>& levels) {
+/// The least-squares slope of −ln e against ln N over the last `count` levels.
+double rate(const std::vector<Level>& levels, std::size_t count = 3) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const std::size_t first = levels.size() - 3;
+  const std::size_t first = levels.size() - count;
   for (std::size_t k = first; k < levels.size(); ++k) {
     const double x = std::log(levels[k].dofs), y = -std::log(levels[k].error);
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
-  const double n = 3.0;
+  const auto n = static_cast<double>(count);
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
@@ -107,6 +107,18 @@ TEST(LShapeAdaptive, FemT3DorflerRecoversTheOptimalRate) {
     EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
     EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
   }
+}
+
+// H-adaptive FEM T6, the same marking: rate ≥ 0.9 over the last six cycles (optimal 1.0; the
+// three-cycle rate wanders between 0.92 and 1.05 from cycle 13 on, so six are fitted). The P1
+// recovery over-estimates a quadratic field's error (effectivity about 2.9), which a P2
+// recovery would fix; reported, not asserted.
+TEST(LShapeAdaptive, FemT6DorflerRecoversTheQuadraticRate) {
+  const AdaptiveRun a = adaptive({"method.type=fem-t6", "adaptivity.max_cycles=24"});
+  ASSERT_GE(a.levels.size(), 12U);
+  const double r = rate(a.levels, 6);
+  std::cerr << "T6 adaptive rate " << r << "\n";
+  EXPECT_GE(r, 0.9);
 }
 
 // H-adaptive EFG linear (nodes inserted at the bisected edges' midpoints, each support from its
