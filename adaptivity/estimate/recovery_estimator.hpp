@@ -1,11 +1,15 @@
 // The Zienkiewicz–Zhu recovery estimator (Zienkiewicz & Zhu 1987) for any 2D elasticity field
 // on a triangle mesh (FEM T3/T6, or EFG with the mesh as its background): the stress σ_h of the
-// field is projected onto the continuous piecewise-linear space of the mesh's corner nodes
-// (lumped L2 projection: σ*_v = ∫ N_v σ_h / ∫ N_v), and the indicator of cell K is
+// field is projected onto the continuous piecewise-polynomial space P_k of the mesh's straight
+// triangles (corners, plus the edges for k = 2), and the indicator of cell K is
 // η_K² = ∫_K (σ* − σ_h)ᵀ D⁻¹ (σ* − σ_h), the estimate of the energy-norm error ‖u − u_h‖_E².
+// Projections: "consistent" (the global L2 projection M σ* = ∫ N σ_h, one CHOLMOD factor for
+// the stress components; reproduces any P_k stress exactly) or "lumped" (k = 1 only:
+// σ*_v = ∫ N_v σ_h / ∫ N_v, a nodal average that is exact for a constant stress only).
 // Invariant: the scheme's cell c is mesh cell c (Gauss on the mesh cells).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "framework/field/field.hpp"
@@ -18,6 +22,7 @@ namespace xefg {
 
 struct ErrorEstimate {
   std::vector<double> cell_eta2;  ///< η_K² per mesh cell
+  std::vector<double> node_eta2;  ///< per mesh node: a third of each adjacent cell's η_K²
   double total2 = 0.0;            ///< Σ η_K²
   double energy2 = 0.0;           ///< ‖u_h‖_E² = ∫ σ_hᵀ D⁻¹ σ_h
   /// The relative estimate η / √(‖u_h‖² + η²) (the exact energy norm's estimate in the
@@ -25,7 +30,16 @@ struct ErrorEstimate {
   [[nodiscard]] double relative() const;
 };
 
+struct RecoveryOptions {
+  /// k of the recovered space P_k: 1 or 2; 0 takes the mesh's own order (T3: 1, T6: 2). EFG on
+  /// a T3 background recovers into P1 whatever its basis: measured on the adaptive L-shape, a P2
+  /// recovery of EFG stresses is nearly the EFG stress itself (effectivity 0.1–0.2).
+  int degree = 0;
+  std::string projection = "consistent";  ///< "consistent" or "lumped" (k = 1)
+};
+
+/// InputError for a non-triangle mesh, a degree other than 0, 1 or 2, or a lumped P2 projection.
 ErrorEstimate recovery_estimate(const Mesh<2>& mesh, const Field<2>& field, const QuadratureScheme<2>& scheme,
-                                ElasticModel model, const MaterialMap& material);
+                                ElasticModel model, const MaterialMap& material, const RecoveryOptions& options = {});
 
 }  // namespace xefg

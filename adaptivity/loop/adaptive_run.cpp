@@ -1,6 +1,7 @@
 #include "adaptivity/loop/adaptive_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "adaptivity/estimate/recovery_estimator.hpp"
@@ -8,20 +9,54 @@
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/csv_writer.hpp"
+#include "framework/io/field_output.hpp"
+#include "framework/io/vtk_output.hpp"
 
 namespace xefg {
+
+namespace {
+/// The cycle's field with the indicator η_K² per cell ("indicator", and "indicator_density"
+/// η_K² / |K|), per node ("node_indicator") and the cells marked for refinement ("marked").
+void write_cycle_vtu(const ElasticRun<2>& run, const Mesh<2>& mesh, const ErrorEstimate& estimate,
+                     const std::vector<char>& marked, ElasticModel model, int cycle, PvdSeries& series) {
+  const auto& spec = run.spec();
+  VtkGrid grid = elasticity_grid<2>(mesh, run.field(), model, spec.problem.material, &run.error_scheme(),
+                                    spec.exact ? &*spec.exact : nullptr);
+  VtkDataArray indicator{"indicator", 1, estimate.cell_eta2}, density{"indicator_density", 1, {}},
+      mark{"marked", 1, {}};
+  for (Index c = 0; c < mesh.n_cells(); ++c) {
+    const auto n = mesh.cell_nodes(c);
+    const Vec<2> a = mesh.nodes[static_cast<std::size_t>(n[0])], b = mesh.nodes[static_cast<std::size_t>(n[1])],
+                 p = mesh.nodes[static_cast<std::size_t>(n[2])];
+    const double area = 0.5 * std::abs((b - a)[0] * (p - a)[1] - (b - a)[1] * (p - a)[0]);
+    density.values.push_back(estimate.cell_eta2[static_cast<std::size_t>(c)] / area);
+    mark.values.push_back(marked[static_cast<std::size_t>(c)] ? 1.0 : 0.0);
+  }
+  grid.cell_data.push_back(std::move(indicator));
+  grid.cell_data.push_back(std::move(density));
+  grid.cell_data.push_back(std::move(mark));
+  grid.point_data.push_back({"node_indicator", 1, estimate.node_eta2});
+  char name[32];
+  std::snprintf(name, sizeof name, "cycle_%03d.vtu", cycle);
+  const auto path = series.path().parent_path() / name;
+  write_vtu(path, grid);
+  series.add(cycle, path);
+  series.write();
+}
+}  // namespace
 
 AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(const Mesh<2>&)>& spec_of,
                             const AdaptivityOptions& options, ElasticModel model,
                             const std::filesystem::path& out_dir) {
-  if (options.strategy != "uniform" && options.strategy != "h")
-    throw InputError("adaptivity: strategy '" + options.strategy + "' is not one of uniform, h");
+  if (options.strategy != "uniform" && options.strategy != "h" && options.strategy != "r")
+    throw InputError("adaptivity: strategy '" + options.strategy + "' is not one of uniform, h, r");
   if (!(options.theta > 0.0 && options.theta <= 1.0))
     throw InputError("adaptivity: theta = " + std::to_string(options.theta) + " is not in (0, 1]");
   if (options.max_cycles < 1) throw InputError("adaptivity: max_cycles must be at least 1");
   AdaptiveResult result;
   CsvTable table({"cycle", "nodes", "cells", "dofs", "estimate", "true_error", "effectivity", "quadrature_error",
-                  "solve_s", "estimate_s", "refine_s"});
+                  "solve_s", "estimate_s", "refine_s", "energy_difference_error"});
+  PvdSeries series(out_dir / "adaptivity.pvd");
   auto meshes = std::make_unique<Mesh<2>>(std::move(mesh));
   std::unique_ptr<Mesh<2>> previous;  // outlives the run that refers to it
   for (int cycle = 0;; ++cycle) {
@@ -30,8 +65,8 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     Stopwatch clock;
     const ElasticRun<2> run(*meshes, spec_of(*meshes));
     row.solve_s = clock.lap();
-    const ErrorEstimate estimate =
-        recovery_estimate(*meshes, run.field(), run.error_scheme(), model, run.spec().problem.material);
+    const ErrorEstimate estimate = recovery_estimate(*meshes, run.field(), run.error_scheme(), model,
+                                                     run.spec().problem.material, options.recovery);
     row.estimate_s = clock.lap();
     row.nodes = meshes->n_nodes(), row.cells = meshes->n_cells();
     result.last = run.summary();
@@ -40,30 +75,39 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     if (run.spec().exact) row.quadrature_error = run.errors().energy_rel;
     if (options.exact_energy) {
       const double u = *options.exact_energy;
-      row.true_error = std::sqrt(std::max(u - run.errors().strain_energy, 0.0) / u);
-    } else if (run.spec().exact) {
-      row.true_error = run.errors().energy_rel;
+      row.energy_difference_error = std::sqrt(std::max(u - run.errors().strain_energy, 0.0) / u);
     }
+    // The energy difference is the error of a Galerkin projection (FEM, exactly integrated);
+    // EFG's Gauss quadrature perturbs the projection (the difference even turns negative below
+    // about 0.1 %), so its error is integrated, by the graded rule at a singular corner.
+    if (options.exact_energy && !run.spec().method.mesh_free)
+      row.true_error = row.energy_difference_error;
+    else if (run.spec().exact)
+      row.true_error = run.errors().energy_rel;
     if (row.true_error > 0.0) row.effectivity = row.estimate / row.true_error;
+    const bool last = (options.target > 0.0 && row.estimate <= options.target) || cycle + 1 >= options.max_cycles;
+    std::vector<char> marked(static_cast<std::size_t>(meshes->n_cells()), 0);
+    if (!last && options.strategy == "h") marked = mark_cells(estimate.cell_eta2, options.marking, options.theta);
+    if (!last && options.strategy == "uniform") std::fill(marked.begin(), marked.end(), 1);
+    if (!run.spec().vtu.empty() && !out_dir.empty())
+      write_cycle_vtu(run, *meshes, estimate, marked, model, cycle, series);
+    row.estimate_s += clock.lap();
     const auto finish = [&](const std::string& why) {
       result.stop = why;
       result.cycles.push_back(row);
       table.add_row_values({static_cast<double>(row.cycle), static_cast<double>(row.nodes),
                             static_cast<double>(row.cells), static_cast<double>(row.dofs), row.estimate, row.true_error,
-                            row.effectivity, row.quadrature_error, row.solve_s, row.estimate_s, row.refine_s});
+                            row.effectivity, row.quadrature_error, row.solve_s, row.estimate_s, row.refine_s,
+                            row.energy_difference_error});
+      if (!out_dir.empty()) table.write(out_dir / "cycles.csv");  // current after every cycle
     };
-    if (options.target > 0.0 && row.estimate <= options.target) {
-      finish("target");
+    if (last) {
+      finish(options.target > 0.0 && row.estimate <= options.target ? "target" : "cycles");
       break;
     }
-    if (cycle + 1 >= options.max_cycles) {
-      finish("cycles");
-      break;
-    }
-    std::vector<char> marked = options.strategy == "uniform"
-                                   ? std::vector<char>(static_cast<std::size_t>(meshes->n_cells()), 1)
-                                   : mark_cells(estimate.cell_eta2, options.marking, options.theta);
-    auto refined = std::make_unique<Mesh<2>>(refine_longest_edge(*meshes, marked));
+    auto refined = std::make_unique<Mesh<2>>(options.strategy == "r"
+                                                 ? relocate_nodes(*meshes, estimate.cell_eta2, options.relocation)
+                                                 : refine_longest_edge(*meshes, marked));
     row.refine_s = clock.lap();
     if (refined->n_nodes() > options.max_nodes) {
       finish("budget");
@@ -73,7 +117,6 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     previous = std::move(meshes);
     meshes = std::move(refined);
   }
-  if (!out_dir.empty()) table.write(out_dir / "cycles.csv");
   result.last["adaptivity"] = {{"strategy", options.strategy},
                                {"marking", to_string(options.marking)},
                                {"theta", options.theta},

@@ -1,9 +1,12 @@
 // The adaptive loop of a 2D static elasticity run on a triangle mesh (FEM T3/T6, or EFG on the
 // mesh's nodes with the mesh as its background): solve → estimate (ZZ recovery) → mark
 // (Dörfler or maximum, or every cell for uniform refinement) → refine (longest-edge bisection:
-// for EFG this inserts nodes at the split edges' midpoints) → solve again, until the relative
-// estimate reaches the target, the node budget is spent, or the cycles run out. Each cycle is a
-// row of cycles.csv (nodes, dofs, estimate, true error when known, effectivity, time per phase).
+// for EFG this inserts nodes at the split edges' midpoints) or, for strategy "r", relocate the
+// same nodes towards the error → solve again, until the relative estimate reaches the target,
+// the node budget is spent, or the cycles run out. Each cycle is a row of cycles.csv (nodes,
+// dofs, estimate, true error when known, effectivity, time per phase) and, when the spec writes
+// VTK, a cycle_NNN.vtu of adaptivity.pvd (the field, the indicator per cell and node, the
+// marked cells).
 // Invariant: the spec built for a mesh refers to that mesh only (it is rebuilt per cycle).
 #pragma once
 
@@ -15,21 +18,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adaptivity/estimate/recovery_estimator.hpp"
 #include "adaptivity/mark/marking.hpp"
+#include "adaptivity/refine/error_relocation.hpp"
 #include "framework/run/elastic_run.hpp"
 
 namespace xefg {
 
 struct AdaptivityOptions {
-  std::string strategy = "h";  ///< "uniform" (every cell) or "h" (marked cells)
+  std::string strategy = "h";  ///< "uniform" (every cell), "h" (marked cells) or "r" (relocation)
   Marking marking = Marking::Dorfler;
   double theta = 0.3;           ///< Dörfler fraction of Σ η² (or the maximum strategy's fraction)
   double target = 0.0;          ///< stop when the relative estimate is at most this (0: never)
   int max_cycles = 8;           ///< solves in all
   Index max_nodes = 1'000'000;  ///< stop before a refinement would exceed this many nodes
-  /// The exact strain energy U: the true error is then the energy difference √((U − U_h)/U),
-  /// exact for a Galerkin projection; otherwise the exact solution's quadrature error (if any).
+  /// The exact strain energy U: the true error of FEM is then the energy difference
+  /// √((U − U_h)/U), exact for a Galerkin projection; otherwise (EFG, or U unknown) the exact
+  /// solution's integrated error (if any).
   std::optional<double> exact_energy;
+  RecoveryOptions recovery;      ///< the ZZ estimator's recovered space
+  RelocationOptions relocation;  ///< strategy "r"
 };
 
 struct AdaptiveCycle {
@@ -38,9 +46,11 @@ struct AdaptiveCycle {
   double estimate = 0.0;      ///< relative η / √(‖u_h‖² + η²)
   double true_error = -1.0;   ///< relative energy-norm error (−1: unknown)
   double effectivity = -1.0;  ///< estimate / true error
-  /// The exact solution's energy-norm error by Gauss quadrature on the cells (−1: no exact
-  /// solution); it under-counts in the cells at a singularity.
+  /// The exact solution's energy-norm error integrated on the cells (−1: no exact solution),
+  /// by the graded rule in cells at the exact solution's singular points; the true error for EFG.
   double quadrature_error = -1.0;
+  /// √((U − U_h)/U) from the exact energy (−1: not given); the true error for FEM.
+  double energy_difference_error = -1.0;
   double solve_s = 0.0, estimate_s = 0.0, refine_s = 0.0;
 };
 

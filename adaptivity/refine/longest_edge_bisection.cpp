@@ -4,23 +4,12 @@
 #include <array>
 #include <unordered_map>
 
+#include "adaptivity/refine/triangle_edges.hpp"
 #include "framework/core/error.hpp"
 
 namespace xefg {
 
 namespace {
-
-using Edge = std::pair<Index, Index>;  ///< (min, max) node indices
-
-Edge edge_of(Index a, Index b) {
-  return a < b ? Edge{a, b} : Edge{b, a};
-}
-
-struct EdgeHash {
-  std::size_t operator()(const Edge& e) const {
-    return std::hash<Index>{}(e.first) * 0x9e3779b97f4a7c15ULL ^ std::hash<Index>{}(e.second);
-  }
-};
 
 /// The index (0, 1, 2) of the longest edge (k, k+1) of triangle t; ties go to the edge with
 /// the smaller (min, max) node pair, so the choice depends on the triangle alone.
@@ -49,11 +38,7 @@ Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked) {
     throw Error("refine_longest_edge: one mark per cell expected");
   const Index n_cells = mesh.n_cells();
   // Corner triangles and, per undirected corner edge, the boundary group it belongs to.
-  std::vector<std::array<Index, 3>> tri(static_cast<std::size_t>(n_cells));
-  for (Index c = 0; c < n_cells; ++c) {
-    const auto nodes = mesh.cell_nodes(c);
-    tri[static_cast<std::size_t>(c)] = {nodes[0], nodes[1], nodes[2]};
-  }
+  std::vector<std::array<Index, 3>> tri = corner_triangles(mesh);
   std::unordered_map<Edge, std::string, EdgeHash> boundary_of;
   for (const auto& [name, facets] : mesh.boundaries)
     for (const BoundaryFacet& f : facets) {

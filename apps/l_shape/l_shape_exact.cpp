@@ -65,7 +65,8 @@ ExactSolution<2> LShapeExact::as_exact_solution() const {
             Mat<2> g;
             g << e[0], 0.5 * e[2], 0.5 * e[2], e[1];
             return g;
-          }};
+          },
+          {Vec<2>::Zero()}};  // the re-entrant corner
 }
 
 }  // namespace xefg::apps

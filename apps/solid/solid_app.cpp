@@ -80,15 +80,28 @@ Schema solid_schema(const Registries& r) {
       .default_selection("expression")
       .optional();  // after: absent stays absent, a section without `type` takes expressions
   Schema adaptivity("adaptive refinement (adaptivity/): solve, estimate (ZZ recovery), mark, bisect, solve again");
-  adaptivity.add_string("strategy", "none", "none, uniform (every cell) or h (marked cells)")
-      .choices({"none", "uniform", "h"});
+  adaptivity
+      .add_string("strategy", "none",
+                  "none, uniform (every cell), h (marked cells bisected) or r (the same nodes moved to the error)")
+      .choices({"none", "uniform", "h", "r"});
   adaptivity.add_string("estimator", "recovery", "the error estimator (Zienkiewicz-Zhu recovery)")
       .choices({"recovery"});
+  adaptivity
+      .add_int("recovery_degree", 0,
+               "degree k of the recovered stress space P_k on the mesh (0: the mesh's order, T3 1, T6 2)")
+      .range(0, 2);
+  adaptivity
+      .add_string("recovery_projection", "consistent",
+                  "consistent (global L2 projection, exact for P_k stresses) or lumped (P1 nodal average)")
+      .choices({"consistent", "lumped"});
   adaptivity.add_string("marking", "dorfler", "dorfler (bulk: theta of the estimate squared) or maximum")
       .choices(marking_names());
   adaptivity.add_double("theta", 0.3, "marking fraction in (0, 1]").range_exclusive_min(0.0, 1.0);
   adaptivity.add_double("target", 0.0, "stop at this relative estimate (0: run the cycles)").non_negative();
   adaptivity.add_int("max_cycles", 8, "solves in all").range(1, 100);
+  adaptivity.add_int("sweeps", 200, "r: smoothing sweeps per relocation").range(1, 1000);
+  adaptivity.add_double("relaxation", 0.5, "r: fraction of the way to the weighted centroid per sweep")
+      .range_exclusive_min(0.0, 1.0);
   adaptivity.add_int("max_nodes", 1000000, "node budget: stop before a refinement exceeds it").range(10, 100000000);
   adaptivity
       .add_double("exact_energy", 0.0, "exact strain energy U (0: unknown); the true error is then sqrt((U - U_h) / U)",
@@ -347,6 +360,11 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
       a.max_cycles = static_cast<int>(adaptivity.get_int("max_cycles"));
       a.max_nodes = adaptivity.get_int("max_nodes");
       if (adaptivity.get_double("exact_energy") > 0.0) a.exact_energy = adaptivity.get_double("exact_energy");
+      a.recovery.degree = static_cast<int>(adaptivity.get_int("recovery_degree"));
+      a.recovery.projection = adaptivity.get_string("recovery_projection");
+      a.relocation.order = method.order;
+      a.relocation.sweeps = static_cast<int>(adaptivity.get_int("sweeps"));
+      a.relocation.relaxation = adaptivity.get_double("relaxation");
       AdaptiveResult result = run_adaptive(mesh, spec_for, a, model, context.out_dir);
       nlohmann::json summary = result.last;
       summary["geometry"] = p.section("geometry").selected();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "framework/field/field.hpp"
 #include "framework/materials/elastic_model.hpp"
@@ -18,6 +19,9 @@ template <int dim>
 struct ExactSolution {
   std::function<Vec<dim>(const Vec<dim>&)> displacement;
   std::function<Mat<dim>(const Vec<dim>&)> gradient;  ///< ∂u_i/∂x_j
+  /// Points where the stress is singular (a re-entrant corner): the error norms integrate the
+  /// cells with a corner there by a graded rule (framework/quadrature/singular_vertex_gauss).
+  std::vector<Vec<dim>> singular_points = {};
 };
 
 struct ErrorNorms {

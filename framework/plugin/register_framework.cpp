@@ -21,14 +21,15 @@ struct FeKind {
   const char* description;
   CellType type;
   int default_points;
+  int order;
 };
 
 constexpr FeKind fe_kinds[] = {
-    {"fem-t3", "linear triangles (T3), 1-point rule", CellType::T3, 1},
-    {"fem-t6", "quadratic triangles (T6), 3-point rule", CellType::T6, 2},
-    {"fem-q4", "bilinear quadrilaterals (Q4), 2x2 Gauss", CellType::Q4, 2},
-    {"fem-q9", "biquadratic quadrilaterals (Q9), 3x3 Gauss", CellType::Q9, 3},
-    {"fem-h8", "trilinear hexahedra (H8), 2x2x2 Gauss", CellType::H8, 2},
+    {"fem-t3", "linear triangles (T3), 1-point rule", CellType::T3, 1, 1},
+    {"fem-t6", "quadratic triangles (T6), 3-point rule", CellType::T6, 2, 2},
+    {"fem-q4", "bilinear quadrilaterals (Q4), 2x2 Gauss", CellType::Q4, 2, 1},
+    {"fem-q9", "biquadratic quadrilaterals (Q9), 3x3 Gauss", CellType::Q9, 3, 2},
+    {"fem-h8", "trilinear hexahedra (H8), 2x2x2 Gauss", CellType::H8, 2, 1},
 };
 
 }  // namespace
@@ -40,6 +41,7 @@ MethodInfo fem_method(const std::string& name, int gauss_points) {
     m.name = name;
     m.cell_type = k.type;
     m.gauss_points = gauss_points > 0 ? gauss_points : k.default_points;
+    m.order = k.order;
     // One dimension each: the cell type decides (H8 is 3D, the others 2D).
     const int points = m.gauss_points;
     if (cell_info(k.type).ref_dim == 2) {

@@ -45,6 +45,9 @@ struct MethodInfo {
   std::string name;
   CellType cell_type = CellType::Q4;
   int gauss_points = 2;
+  /// The complete polynomial degree the approximation reproduces (T3/Q4/H8 and EFG linear: 1;
+  /// T6/Q9 and EFG quadratic: 2): sets, e.g., the degree of a recovered stress.
+  int order = 1;
   ApproximationMaker<2> make_2d;
   ApproximationMaker<3> make_3d;
   /// The method's own domain integration on its mesh (Gauss on the cells, SCNI, a background

@@ -6,6 +6,7 @@
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/field_output.hpp"
+#include "framework/quadrature/singular_vertex_gauss.hpp"
 
 namespace xefg {
 
@@ -70,7 +71,10 @@ ElasticRun<dim>::ElasticRun(const Mesh<dim>& mesh, ElasticRunSpec<dim> spec) : m
   Stopwatch total, phase;
   d_.approximation = make_approximation<dim>(spec_.method, mesh_);
   d_.domain = domain_scheme<dim>(spec_.method, mesh_);
-  d_.errors = std::make_unique<MeshGauss<dim>>(mesh_, spec_.error_degree);
+  if (spec_.exact && !spec_.exact->singular_points.empty())
+    d_.errors = std::make_unique<SingularVertexGauss<dim>>(mesh_, spec_.error_degree, spec_.exact->singular_points);
+  else
+    d_.errors = std::make_unique<MeshGauss<dim>>(mesh_, spec_.error_degree);
   if (spec_.decorate) spec_.decorate(mesh_, spec_.error_degree, d_);
   dofs_ = std::make_unique<DofMap>(d_.approximation->n_basis(), dim);
   setup_s_ = phase.lap() + spec_.mesh_seconds;

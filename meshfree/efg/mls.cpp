@@ -142,6 +142,7 @@ Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const Ml
 template <int dim>
 std::unique_ptr<Mls<dim>> Mls<dim>::on_mesh_nodes(const Mesh<dim>& mesh, const MlsOptions& options) {
   std::vector<Vec<dim>> spacing(mesh.nodes.size(), Vec<dim>::Zero());
+  std::vector<int> count(mesh.nodes.size(), 0);
   for (Index c = 0; c < mesh.n_cells(); ++c) {
     const auto nodes = mesh.cell_nodes(c);
     Vec<dim> lo = mesh.nodes[static_cast<std::size_t>(nodes[0])], hi = lo;
@@ -150,10 +151,14 @@ std::unique_ptr<Mls<dim>> Mls<dim>::on_mesh_nodes(const Mesh<dim>& mesh, const M
       hi = hi.cwiseMax(mesh.nodes[static_cast<std::size_t>(n)]);
     // Quadratic cells carry mid-nodes: the nodal spacing is half the cell extent.
     const Vec<dim> extent = (hi - lo) / static_cast<double>(cell_info(mesh.cell_type).order);
-    for (const Index n : nodes)
-      spacing[static_cast<std::size_t>(n)] = spacing[static_cast<std::size_t>(n)].cwiseMax(extent);
+    for (const Index n : nodes) {
+      auto& s = spacing[static_cast<std::size_t>(n)];
+      s = options.mean_spacing ? Vec<dim>(s + extent) : Vec<dim>(s.cwiseMax(extent));
+      count[static_cast<std::size_t>(n)] += 1;
+    }
   }
-  for (auto& s : spacing) s *= options.dilation;
+  for (std::size_t i = 0; i < spacing.size(); ++i)
+    spacing[i] *= options.dilation / (options.mean_spacing ? std::max(count[i], 1) : 1);
   return std::make_unique<Mls<dim>>(mesh.nodes, std::move(spacing), options);
 }
 
@@ -185,12 +190,18 @@ bool Mls<dim>::weight(Index I, const Vec<dim>& x, double& w, Vec<dim>& dw) const
 
 template <int dim>
 void Mls<dim>::support(const Vec<dim>& x, const PointHint<dim>&, std::vector<Index>& ids) const {
+  // The closed support, widened by a relative 1e-12: a superset of the nodes whose weight the
+  // (scalar or SIMD) evaluation finds positive, also where a point lies on a support's edge up
+  // to round-off (dyadic node coordinates after bisection make such ties common).
   ids.clear();
-  double w;
-  Vec<dim> dw;
+  constexpr double widen = 1.0 + 1e-12;
   const Vec<dim> reach = Vec<dim>::Constant(max_radius_);
   search_->for_each_in_box(x - reach, x + reach, [&](Index I) {
-    if (weight(I, x, w, dw)) ids.push_back(I);
+    const Vec<dim> d = x - nodes_[static_cast<std::size_t>(I)];
+    const Vec<dim>& r = radii_[static_cast<std::size_t>(I)];
+    const bool inside =
+        options_.rectangular ? (d.cwiseAbs().array() <= widen * r.array()).all() : d.norm() <= widen * r.maxCoeff();
+    if (inside) ids.push_back(I);
   });
 }
 

@@ -25,6 +25,11 @@ struct MlsOptions {
   KernelType kernel = KernelType::CubicSpline;
   bool rectangular = true;   ///< tensor-product support (else circular/spherical)
   double min_rcond = 1e-12;  ///< smallest accepted reciprocal condition of A (scaled basis)
+  /// on_mesh_nodes' nodal spacing per direction: the largest extent of the node's cells (every
+  /// adjacent cell inside the support), or their mean (graded meshes: a node between a coarse
+  /// and a fine zone does not reach over the fine one; on the adaptive L-shape's EFG quadratic
+  /// the matrix has 1.6× fewer entries per row and assembles 5–10× faster).
+  bool mean_spacing = false;
 };
 
 template <int dim>
@@ -33,7 +38,8 @@ class Mls final : public Approximation<dim> {
   /// nodes and per-node, per-direction support radii (rectangular: half-widths; circular:
   /// the radius is radii[I].maxCoeff()).
   Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const MlsOptions& options);
-  /// Nodes of a mesh, radii = dilation × the largest extent of the node's cells per direction.
+  /// Nodes of a mesh, radii = dilation × the largest (or mean) extent of the node's cells per
+  /// direction.
   static std::unique_ptr<Mls> on_mesh_nodes(const Mesh<dim>& mesh, const MlsOptions& options);
 
   [[nodiscard]] Index n_basis() const override { return static_cast<Index>(nodes_.size()); }

@@ -12,6 +12,7 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
   m.name = "efg";
   m.cell_type = CellType::Q4;
   m.gauss_points = gauss_points;
+  m.order = o.basis_order;
   m.mesh_free = true;
   m.make_2d = [o](const Mesh<2>& mesh) -> std::unique_ptr<Approximation<2>> { return Mls<2>::on_mesh_nodes(mesh, o); };
   m.make_3d = [o](const Mesh<3>& mesh) -> std::unique_ptr<Approximation<3>> { return Mls<3>::on_mesh_nodes(mesh, o); };
@@ -46,9 +47,13 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
     throw InputError("unknown EFG integration '" + integration + "'; known: background, gauss, nodal, scni");
   }
   if (!m.make_scheme_3d) m.make_3d = nullptr;  // nodal and background-grid integration are 2D
-  m.options = {{"basis_order", o.basis_order},  {"dilation", o.dilation},
-               {"kernel", to_string(o.kernel)}, {"support", o.rectangular ? "rectangular" : "circular"},
-               {"gauss_points", gauss_points},  {"integration", integration}};
+  m.options = {{"basis_order", o.basis_order},
+               {"dilation", o.dilation},
+               {"kernel", to_string(o.kernel)},
+               {"support", o.rectangular ? "rectangular" : "circular"},
+               {"gauss_points", gauss_points},
+               {"integration", integration},
+               {"spacing", o.mean_spacing ? "mean" : "largest"}};
   if (integration == "background") m.options["background_size"] = background_size;
   return m;
 }
@@ -63,6 +68,10 @@ void register_meshfree(Registries& r) {
   s.add_double("dilation", 2.0, "support radius / nodal spacing (LS-DYNA DX, DY)", "1").range(1.0, 6.0);
   s.add_string("kernel", "cubic_spline", "weight function").choices(kernel_names());
   s.add_string("support", "rectangular", "support shape").choices({"rectangular", "circular"});
+  s.add_string("spacing", "largest",
+               "nodal spacing per direction for the supports: the largest or the mean extent of the node's cells "
+               "(mean: graded meshes, e.g. adaptive refinement)")
+      .choices({"largest", "mean"});
   s.add_int("gauss_points", 4, "Gauss points per direction per background cell").range(1, 12);
   s.add_string("integration", "gauss",
                "domain integration: Gauss on the node cells, Gauss on a background grid "
@@ -79,6 +88,7 @@ void register_meshfree(Registries& r) {
                   o.dilation = p.get_double("dilation");
                   o.kernel = parse_kernel(p.get_string("kernel"));
                   o.rectangular = p.get_string("support") == "rectangular";
+                  o.mean_spacing = p.get_string("spacing") == "mean";
                   return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"),
                                     p.get_double("background_size"));
                 });

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "framework/core/error.hpp"
+#include "framework/io/vtk_output.hpp"
 #include "tests/regression/scene_runner.hpp"
 
 namespace xefg::apps {
@@ -67,13 +69,13 @@ TEST(LShapeUniform, EfgLinearConvergesAtTheSingularRate) {
 
 /// An adaptive run's cycles (from cycles.csv) and summary.
 struct AdaptiveRun {
-  std::vector<Level> levels;
-  std::vector<double> effectivity;
+  std::vector<Level> levels;  ///< dofs and the true error (FEM: energy difference; EFG: integrated)
+  std::vector<double> effectivity, nodes, energy_difference, quadrature_error;
   nlohmann::json summary;
 };
 
-AdaptiveRun adaptive(const std::vector<std::string>& extra) {
-  std::vector<std::string> sets{"geometry.size=0.5", "output.vtk=false", "adaptivity.strategy=h",
+AdaptiveRun adaptive(const std::vector<std::string>& extra, const std::string& size = "0.5") {
+  std::vector<std::string> sets{"geometry.size=" + size, "output.vtk=false", "adaptivity.strategy=h",
                                 "adaptivity.exact_energy=4.154544227396"};
   sets.insert(sets.end(), extra.begin(), extra.end());
   AdaptiveRun out;
@@ -81,15 +83,24 @@ AdaptiveRun adaptive(const std::vector<std::string>& extra) {
   std::ifstream in(last_run_folder / "cycles.csv");
   std::string line;
   std::getline(in, line);
+  std::map<std::string, std::size_t> column;
+  {
+    std::stringstream header(line);
+    for (std::string name; std::getline(header, name, ',');) column.emplace(name, column.size());
+  }
   while (std::getline(in, line)) {
     std::stringstream row(line);
     std::vector<double> cells;
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
-    // cycle, nodes, cells, dofs, estimate, true_error, effectivity, ...
-    out.levels.push_back({cells.at(3), cells.at(5)});
-    out.effectivity.push_back(cells.at(6));
-    std::cerr << "cycle " << cells.at(0) << ": dofs " << cells.at(3) << ", estimate " << cells.at(4) << ", error "
-              << cells.at(5) << ", effectivity " << cells.at(6) << "\n";
+    const auto at = [&](const char* name) { return cells.at(column.at(name)); };
+    out.levels.push_back({at("dofs"), at("true_error")});
+    out.effectivity.push_back(at("effectivity"));
+    out.nodes.push_back(at("nodes"));
+    out.energy_difference.push_back(at("energy_difference_error"));
+    out.quadrature_error.push_back(at("quadrature_error"));
+    std::cerr << "cycle " << at("cycle") << ": dofs " << at("dofs") << ", estimate " << at("estimate") << ", error "
+              << at("true_error") << ", effectivity " << at("effectivity") << ", energy difference "
+              << at("energy_difference_error") << "\n";
   }
   return out;
 }
@@ -110,9 +121,9 @@ TEST(LShapeAdaptive, FemT3DorflerRecoversTheOptimalRate) {
 }
 
 // H-adaptive FEM T6, the same marking: rate ≥ 0.9 over the last six cycles (optimal 1.0; the
-// three-cycle rate wanders between 0.92 and 1.05 from cycle 13 on, so six are fitted). The P1
-// recovery over-estimates a quadratic field's error (effectivity about 2.9), which a P2
-// recovery would fix; reported, not asserted.
+// three-cycle rate wanders between 0.92 and 1.05 from cycle 13 on, so six are fitted). The
+// consistent P2 recovery under-estimates a quadratic field's error (effectivity about 0.70, as
+// GetFEM's ZZ on P2: 0.62–0.70); reported, not asserted.
 TEST(LShapeAdaptive, FemT6DorflerRecoversTheQuadraticRate) {
   const AdaptiveRun a = adaptive({"method.type=fem-t6", "adaptivity.max_cycles=24"});
   ASSERT_GE(a.levels.size(), 12U);
@@ -122,16 +133,79 @@ TEST(LShapeAdaptive, FemT6DorflerRecoversTheQuadraticRate) {
 }
 
 // H-adaptive EFG linear (nodes inserted at the bisected edges' midpoints, each support from its
-// own local spacing): rate ≥ 0.45 over the last three cycles. Measured about 1.0 from 400 to
-// 2,300 dofs, with the Gauss-quadrature error agreeing with the energy difference to 2 %; the
-// ZZ estimate (P1 recovery on the background) over-estimates EFG's error there (effectivity
-// 1.25 → 1.7), so it is reported, not asserted (an MLS recovery is the planned remedy).
+// own local spacing): rate ≥ 0.45 over the last three cycles (measured 0.8–1.0 from 500 to
+// 1,000 dofs: EFG's smooth shape functions converge faster than h in the graded zone), and the
+// ZZ estimate (consistent P1 recovery on the background) has an effectivity in [0.7, 1.5] over
+// the last three cycles (measured 0.87–0.90). EFG's error is integrated (graded Duffy rule in
+// the corner cells), as its Gauss quadrature perturbs the energy identity.
 TEST(LShapeAdaptive, EfgLinearDorflerBeatsTheUniformRate) {
-  const AdaptiveRun a = adaptive({"method.type=efg", "bc.method=transformation", "adaptivity.max_cycles=16"});
+  const AdaptiveRun a =
+      adaptive({"method.type=efg", "method.spacing=mean", "bc.method=transformation", "adaptivity.max_cycles=24"});
   ASSERT_GE(a.levels.size(), 6U);
   const double r = rate(a.levels);
   std::cerr << "EFG linear adaptive rate " << r << "\n";
   EXPECT_GE(r, 0.45);
+  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
+    EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
+    EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
+  }
+}
+
+// Strategy "uniform" bisects every cell each cycle (the cells double): the rate is the singular
+// one, in [0.22, 0.32] over the last three cycles (measured 0.26 to 30k dofs), with a ZZ
+// effectivity of about 0.7 (GetFEM's ZZ: 0.76 on uniform P1).
+TEST(LShapeAdaptive, UniformStrategyConvergesAtTheSingularRate) {
+  const AdaptiveRun a = adaptive({"method.type=fem-t3", "adaptivity.strategy=uniform", "adaptivity.max_cycles=9"});
+  ASSERT_EQ(a.levels.size(), 9U);
+  for (std::size_t k = 1; k < a.levels.size(); ++k) EXPECT_GT(a.levels[k].dofs, 1.8 * a.levels[k - 1].dofs);
+  const double r = rate(a.levels);
+  std::cerr << "T3 uniform-strategy rate " << r << "\n";
+  EXPECT_GE(r, 0.22);
+  EXPECT_LE(r, 0.32);
+}
+
+// Maximum marking (θ = 0.5: cells with η_K ≥ 0.5 max η) also recovers the optimal T3 rate:
+// ≥ 0.45 over the last three cycles.
+TEST(LShapeAdaptive, MaximumMarkingRecoversTheOptimalRate) {
+  const AdaptiveRun a = adaptive(
+      {"method.type=fem-t3", "adaptivity.marking=maximum", "adaptivity.theta=0.5", "adaptivity.max_cycles=16"});
+  const double r = rate(a.levels);
+  std::cerr << "T3 maximum-marking rate " << r << "\n";
+  EXPECT_GE(r, 0.45);
+}
+
+// The graded Duffy rule in the corner cells integrates the singular error exactly enough that,
+// for a Galerkin projection (T3), it equals the energy difference to 5e-5 relative at every
+// cycle (measured at most 1.3e-5: the regular Gauss cells next to the corner cells); plain
+// Gauss there under-counts by a few % (the reference's 0.861 against 0.889).
+TEST(LShapeAdaptive, TheIntegratedErrorAtTheCornerEqualsTheEnergyDifference) {
+  const AdaptiveRun a = adaptive({"method.type=fem-t3", "adaptivity.max_cycles=8"});
+  for (std::size_t k = 0; k < a.levels.size(); ++k)
+    EXPECT_NEAR(a.quadrature_error[k] / a.energy_difference[k], 1.0, 5e-5) << "cycle " << k;
+}
+
+// R at a fixed node count (806 nodes from size 0.1): nodes moved to equidistribute the ZZ
+// indicator, three relocations. The energy error falls from the uniform node set's by a factor
+// ≥ 2 for T3 (measured 2.4) and ≥ 3 for EFG linear (measured 4.3); the node count is fixed and
+// every node of the last cycle's ParaView file lies in the L.
+TEST(LShapeRelocation, MovingTheNodesToTheErrorLowersItAtAFixedNodeCount) {
+  for (const auto& [method, factor] : std::vector<std::pair<std::vector<std::string>, double>>{
+           {{"method.type=fem-t3"}, 2.0},
+           {{"method.type=efg", "method.spacing=mean", "bc.method=transformation"}, 3.0}}) {
+    std::vector<std::string> sets{"adaptivity.strategy=r", "adaptivity.max_cycles=4", "output.vtk=true"};
+    sets.insert(sets.end(), method.begin(), method.end());
+    const AdaptiveRun a = adaptive(sets, "0.1");
+    ASSERT_EQ(a.levels.size(), 4U);
+    for (const double n : a.nodes) EXPECT_EQ(n, a.nodes.front());
+    EXPECT_LT(a.levels.back().error * factor, a.levels.front().error) << method.front();
+    const VtkGrid last = read_vtu(last_run_folder / "cycle_003.vtu");
+    EXPECT_EQ(static_cast<double>(last.n_points()), a.nodes.back());
+    for (const auto& p : last.points) {
+      const bool in_square = std::abs(p[0]) <= 1 + 1e-12 && std::abs(p[1]) <= 1 + 1e-12;
+      EXPECT_TRUE(in_square && !(p[0] > 1e-12 && p[1] < -1e-12)) << p[0] << ", " << p[1];
+    }
+    EXPECT_TRUE(std::filesystem::exists(last_run_folder / "adaptivity.pvd"));
+  }
 }
 
 // The node budget stops the loop with the reached estimate (stop "budget"); theta = 0 is refused.
