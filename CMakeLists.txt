@@ -23,7 +23,11 @@ option(XEFG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(XEFG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan's vptr check (dynamic types at member calls) made the Eigen-heavy MLS and SPH kernels
+  # take 250 s each to compile at -O1 (80 s without it, the same as ASan alone); every other
+  # UBSan check stays on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -89,9 +89,11 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     std::vector<char> marked(static_cast<std::size_t>(meshes->n_cells()), 0);
     if (!last && options.strategy == "h") marked = mark_cells(estimate.cell_eta2, options.marking, options.theta);
     if (!last && options.strategy == "uniform") std::fill(marked.begin(), marked.end(), 1);
-    if (!run.spec().vtu.empty() && !out_dir.empty())
-      write_cycle_vtu(run, *meshes, estimate, marked, model, cycle, series);
     row.estimate_s += clock.lap();
+    if (!run.spec().vtu.empty() && !out_dir.empty()) {
+      write_cycle_vtu(run, *meshes, estimate, marked, model, cycle, series);
+      clock.lap();  // output is no part of the cycle's cost
+    }
     const auto finish = [&](const std::string& why) {
       result.stop = why;
       result.cycles.push_back(row);
