@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "adaptivity/estimate/recovery_estimator.hpp"
+#include "adaptivity/estimate/residual_estimator.hpp"
 #include "adaptivity/refine/longest_edge_bisection.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
@@ -53,6 +54,8 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
   if (!(options.theta > 0.0 && options.theta <= 1.0))
     throw InputError("adaptivity: theta = " + std::to_string(options.theta) + " is not in (0, 1]");
   if (options.max_cycles < 1) throw InputError("adaptivity: max_cycles must be at least 1");
+  if (options.estimator != "recovery" && options.estimator != "residual")
+    throw InputError("adaptivity: estimator '" + options.estimator + "' is not one of recovery, residual");
   AdaptiveResult result;
   CsvTable table({"cycle", "nodes", "cells", "dofs", "estimate", "true_error", "effectivity", "quadrature_error",
                   "solve_s", "estimate_s", "refine_s", "energy_difference_error"});
@@ -65,8 +68,13 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     Stopwatch clock;
     const ElasticRun<2> run(*meshes, spec_of(*meshes));
     row.solve_s = clock.lap();
-    const ErrorEstimate estimate = recovery_estimate(*meshes, run.field(), run.error_scheme(), model,
-                                                     run.spec().problem.material, options.recovery);
+    if (options.estimator == "residual" && run.spec().method.mesh_free)
+      throw InputError("adaptivity: the residual estimator is for Lagrange FE; method '" + run.spec().method.name +
+                       "' takes estimator = \"recovery\"");
+    const ErrorEstimate estimate = options.estimator == "residual"
+                                       ? residual_estimate(*meshes, run.field(), run.error_scheme(), run.spec().problem)
+                                       : recovery_estimate(*meshes, run.field(), run.error_scheme(), model,
+                                                           run.spec().problem.material, options.recovery);
     row.estimate_s = clock.lap();
     row.nodes = meshes->n_nodes(), row.cells = meshes->n_cells();
     result.last = run.summary();
@@ -120,6 +128,7 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     meshes = std::move(refined);
   }
   result.last["adaptivity"] = {{"strategy", options.strategy},
+                               {"estimator", options.estimator},
                                {"marking", to_string(options.marking)},
                                {"theta", options.theta},
                                {"cycles", result.cycles.size()},

@@ -1,5 +1,6 @@
 // The adaptive loop of a 2D static elasticity run on a triangle mesh (FEM T3/T6, or EFG on the
-// mesh's nodes with the mesh as its background): solve → estimate (ZZ recovery) → mark
+// mesh's nodes with the mesh as its background): solve → estimate (ZZ recovery, or the explicit
+// residual estimator for FEM) → mark
 // (Dörfler or maximum, or every cell for uniform refinement) → refine (longest-edge bisection:
 // for EFG this inserts nodes at the split edges' midpoints) or, for strategy "r", relocate the
 // same nodes towards the error → solve again, until the relative estimate reaches the target,
@@ -36,7 +37,8 @@ struct AdaptivityOptions {
   /// √((U − U_h)/U), exact for a Galerkin projection; otherwise (EFG, or U unknown) the exact
   /// solution's integrated error (if any).
   std::optional<double> exact_energy;
-  RecoveryOptions recovery;      ///< the ZZ estimator's recovered space
+  std::string estimator = "recovery";  ///< "recovery" (ZZ, any method) or "residual" (FEM)
+  RecoveryOptions recovery;            ///< the ZZ estimator's recovered space
   RelocationOptions relocation;  ///< strategy "r"
 };
 
@@ -61,7 +63,8 @@ struct AdaptiveResult {
 };
 
 /// Runs the loop from `mesh`; spec_of builds the run for each mesh. Writes cycles.csv into
-/// out_dir (unless empty). InputError for an unknown strategy or θ outside (0, 1].
+/// out_dir (unless empty). InputError for an unknown strategy or estimator, θ outside (0, 1], or
+/// the residual estimator on a meshfree method.
 AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(const Mesh<2>&)>& spec_of,
                             const AdaptivityOptions& options, ElasticModel model, const std::filesystem::path& out_dir);
 

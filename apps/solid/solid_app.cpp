@@ -84,8 +84,11 @@ Schema solid_schema(const Registries& r) {
       .add_string("strategy", "none",
                   "none, uniform (every cell), h (marked cells bisected) or r (the same nodes moved to the error)")
       .choices({"none", "uniform", "h", "r"});
-  adaptivity.add_string("estimator", "recovery", "the error estimator (Zienkiewicz-Zhu recovery)")
-      .choices({"recovery"});
+  adaptivity
+      .add_string("estimator", "recovery",
+                  "recovery (Zienkiewicz-Zhu, any method) or residual (explicit: cell residual, traction jumps and "
+                  "Neumann residuals; FEM only, not calibrated)")
+      .choices({"recovery", "residual"});
   adaptivity
       .add_int("recovery_degree", 0,
                "degree k of the recovered stress space P_k on the mesh (0: the mesh's order, T3 1, T6 2)")
@@ -354,6 +357,10 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
     if constexpr (dim == 2) {
       AdaptivityOptions a;
       a.strategy = adaptivity.get_string("strategy");
+      a.estimator = adaptivity.get_string("estimator");
+      if (a.estimator == "residual" && method.mesh_free)
+        adaptivity.fail("estimator",
+                        "the residual estimator is for Lagrange FE; method '" + method.name + "' takes \"recovery\"");
       a.marking = parse_marking(adaptivity.get_string("marking"));
       a.theta = adaptivity.get_double("theta");
       a.target = adaptivity.get_double("target");

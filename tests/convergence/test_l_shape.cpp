@@ -5,6 +5,7 @@
 // (plane strain, E = 1, ν = 0.3, A = 1): no quadrature of the singular error is involved.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -205,6 +206,30 @@ TEST(LShapeRelocation, MovingTheNodesToTheErrorLowersItAtAFixedNodeCount) {
       EXPECT_TRUE(in_square && !(p[0] > 1e-12 && p[1] < -1e-12)) << p[0] << ", " << p[1];
     }
     EXPECT_TRUE(std::filesystem::exists(last_run_folder / "adaptivity.pvd"));
+  }
+}
+
+// The explicit residual estimator drives the same Dörfler loop for T3 and T6 to the optimal
+// rates (≥ 0.45 and ≥ 0.9 over the last cycles; measured 0.505 and 1.04). It is not
+// calibrated: its effectivity is a mesh- and ν-dependent constant (measured 2.5–2.6 for T3,
+// 5.4–6.7 for T6, reported), which the test only requires to be steady for T3 (within 25 %
+// over the last three cycles). EFG is refused by name.
+TEST(LShapeAdaptive, ResidualEstimatorDrivesFemToTheOptimalRates) {
+  const AdaptiveRun t3 = adaptive({"method.type=fem-t3", "adaptivity.estimator=residual", "adaptivity.max_cycles=14"});
+  std::cerr << "T3 residual-driven rate " << rate(t3.levels) << "\n";
+  EXPECT_GE(rate(t3.levels), 0.45);
+  const auto last = t3.effectivity.end() - 3;
+  const auto [lo, hi] = std::minmax_element(last, t3.effectivity.end());
+  EXPECT_LT(*hi / *lo, 1.25);
+  const AdaptiveRun t6 = adaptive({"method.type=fem-t6", "adaptivity.estimator=residual", "adaptivity.max_cycles=24"});
+  std::cerr << "T6 residual-driven rate " << rate(t6.levels, 6) << "\n";
+  EXPECT_GE(rate(t6.levels, 6), 0.9);
+  try {
+    run(source_dir / "apps/solid/l-shape.toml",
+        {"adaptivity.strategy=h", "adaptivity.estimator=residual", "method.type=efg", "bc.method=transformation"});
+    ADD_FAILURE() << "EFG with the residual estimator ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimator"), std::string::npos) << e.what();
   }
 }
 
