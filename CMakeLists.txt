@@ -23,11 +23,13 @@ option(XEFG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(XEFG_SANITIZE)
-  # UBSan's vptr check (dynamic types at member calls) made the Eigen-heavy MLS and SPH kernels
-  # take 250 s each to compile at -O1 (80 s without it, the same as ASan alone); every other
-  # UBSan check stays on.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  # Four UBSan checks made the Eigen-heavy MLS and SPH kernels take 180-250 s each to compile at
+  # -O1 (79 s without them, the same as ASan alone; dropping any one or two of them saves
+  # little): alignment, null and object-size, which ASan's shadow memory and SEGV reports cover
+  # for this code, and vptr. The other UBSan checks (overflow, shift, bounds, float casts,
+  # return, enum/bool values, division, pointer overflow) stay on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null,object-size,vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

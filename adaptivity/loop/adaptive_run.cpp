@@ -117,7 +117,7 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     }
     auto refined = std::make_unique<Mesh<2>>(options.strategy == "r"
                                                  ? relocate_nodes(*meshes, estimate.cell_eta2, options.relocation)
-                                                 : refine_longest_edge(*meshes, marked));
+                                                 : refine_longest_edge(*meshes, marked, options.project_boundary));
     row.refine_s = clock.lap();
     if (refined->n_nodes() > options.max_nodes) {
       finish("budget");

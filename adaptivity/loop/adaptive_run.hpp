@@ -22,6 +22,7 @@
 #include "adaptivity/estimate/recovery_estimator.hpp"
 #include "adaptivity/mark/marking.hpp"
 #include "adaptivity/refine/error_relocation.hpp"
+#include "adaptivity/refine/longest_edge_bisection.hpp"
 #include "framework/run/elastic_run.hpp"
 
 namespace xefg {
@@ -37,9 +38,10 @@ struct AdaptivityOptions {
   /// √((U − U_h)/U), exact for a Galerkin projection; otherwise (EFG, or U unknown) the exact
   /// solution's integrated error (if any).
   std::optional<double> exact_energy;
-  std::string estimator = "recovery";  ///< "recovery" (ZZ, any method) or "residual" (FEM)
-  RecoveryOptions recovery;            ///< the ZZ estimator's recovered space
-  RelocationOptions relocation;  ///< strategy "r"
+  std::string estimator = "recovery";   ///< "recovery" (ZZ, any method) or "residual" (FEM)
+  RecoveryOptions recovery;             ///< the ZZ estimator's recovered space
+  RelocationOptions relocation;         ///< strategy "r"
+  BoundaryProjection project_boundary;  ///< new boundary nodes onto curved boundaries (empty: none)
 };
 
 struct AdaptiveCycle {

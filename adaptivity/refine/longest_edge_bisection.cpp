@@ -29,7 +29,7 @@ int longest_edge(const std::array<Index, 3>& t, const std::vector<Vec<2>>& x) {
 
 }  // namespace
 
-Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked) {
+Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked, const BoundaryProjection& project) {
   const bool quadratic = mesh.cell_type == CellType::T6;
   if (mesh.cell_type != CellType::T3 && !quadratic)
     throw InputError("longest-edge bisection refines triangles (T3, T6), not " +
@@ -91,7 +91,12 @@ Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked) {
     if (it == midpoint.end()) return -1;
     if (it->second < 0) {
       it->second = static_cast<Index>(x.size());
-      x.push_back(0.5 * (x[static_cast<std::size_t>(a)] + x[static_cast<std::size_t>(b)]));
+      Vec<2> m = 0.5 * (x[static_cast<std::size_t>(a)] + x[static_cast<std::size_t>(b)]);
+      if (project) {
+        const auto group = boundary_of.find(edge_of(a, b));
+        if (group != boundary_of.end()) m = project(group->second, m);
+      }
+      x.push_back(m);
     }
     return it->second;
   };
@@ -145,7 +150,12 @@ Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked) {
       for (int f = 0; f < 3; ++f) {
         const Index a = t[static_cast<std::size_t>(f)], b = t[static_cast<std::size_t>((f + 1) % 3)];
         auto [it, inserted] = midside.try_emplace(edge_of(a, b), out.n_nodes());
-        if (inserted) out.nodes.push_back(0.5 * (x[static_cast<std::size_t>(a)] + x[static_cast<std::size_t>(b)]));
+        if (inserted) {
+          Vec<2> m = 0.5 * (x[static_cast<std::size_t>(a)] + x[static_cast<std::size_t>(b)]);
+          const auto group = boundary.find(edge_of(a, b));
+          if (project && group != boundary.end()) m = project(group->second, m);
+          out.nodes.push_back(m);
+        }
         out.connectivity.push_back(it->second);
       }
     for (int f = 0; f < 3; ++f) {

@@ -9,14 +9,20 @@
 // edges; single-node sets (corners) are kept; edge node sets are rebuilt from the boundaries.
 #pragma once
 
+#include <functional>
 #include <span>
+#include <string>
 
 #include "framework/mesh/mesh.hpp"
 
 namespace xefg {
 
+/// Moves a new boundary node (the midpoint of a split edge of the named boundary group) onto the
+/// true boundary curve (framework/geometry/scene_geometry: scene_boundary_projection).
+using BoundaryProjection = std::function<Vec<2>(const std::string& boundary, const Vec<2>& midpoint)>;
+
 /// The refined mesh: the cells with marked[c] != 0 are bisected (and as many more as conformity
-/// needs). Straight edges: a new node is its edge's midpoint.
-Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked);
+/// needs). A new node is its edge's midpoint, moved by `project` (if given) on boundary edges.
+Mesh<2> refine_longest_edge(const Mesh<2>& mesh, std::span<const char> marked, const BoundaryProjection& project = {});
 
 }  // namespace xefg

@@ -370,6 +370,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
       a.recovery.degree = static_cast<int>(adaptivity.get_int("recovery_degree"));
       a.recovery.projection = adaptivity.get_string("recovery_projection");
       a.relocation.order = method.order;
+      a.project_boundary = scene_boundary_projection(p.section("geometry"));
       a.relocation.sweeps = static_cast<int>(adaptivity.get_int("sweeps"));
       a.relocation.relaxation = adaptivity.get_double("relaxation");
       AdaptiveResult result = run_adaptive(mesh, spec_for, a, model, context.out_dir);

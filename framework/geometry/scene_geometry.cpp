@@ -1,6 +1,7 @@
 #include "framework/geometry/scene_geometry.hpp"
 
 #include <cstdio>
+#include <map>
 
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
@@ -183,6 +184,42 @@ Mesh<dim> scene_mesh(const Parameters& g, const MethodInfo& method, const std::f
   } catch (const InputError& e) {
     throw InputError(g.where("file") + ": " + e.what());
   }
+}
+
+std::function<Vec<2>(const std::string&, const Vec<2>&)> scene_boundary_projection(const Parameters& g) {
+  struct Circle {
+    Vec<2> center;
+    double radius;
+    bool straight = false;  ///< the boundary also has a straight edge, or a second circle
+  };
+  std::map<std::string, Circle> circles;
+  if (g.selected() == "polygon") {
+    const auto& loops = g.table_array("loop");
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      Vec<2> from = point2(loops[l].get_list("start"));
+      std::string loop_name = loops[l].get_string("name");
+      if (loop_name.empty()) loop_name = l == 0 ? "outer" : "hole" + std::to_string(l);
+      for (const Parameters& ep : loops[l].table_array("edge")) {
+        const Vec<2> to = point2(ep.get_list("to"));
+        const std::string name = ep.get_string("name").empty() ? loop_name : ep.get_string("name");
+        if (!ep.has("center")) {
+          circles[name].straight = true;
+        } else {
+          const Vec<2> c = point2(ep.get_list("center"));
+          const auto [it, fresh] = circles.try_emplace(name, Circle{c, (from - c).norm()});
+          if (!fresh && (it->second.center - c).norm() > 1e-12 * it->second.radius) it->second.straight = true;
+        }
+        from = to;
+      }
+    }
+  }
+  std::erase_if(circles, [](const auto& entry) { return entry.second.straight; });
+  return [circles](const std::string& boundary, const Vec<2>& x) -> Vec<2> {
+    const auto it = circles.find(boundary);
+    if (it == circles.end()) return x;
+    const Vec<2> d = x - it->second.center;
+    return it->second.center + it->second.radius * d / d.norm();
+  };
 }
 
 template Mesh<2> scene_mesh<2>(const Parameters&, const MethodInfo&, const std::filesystem::path&, bool);

@@ -6,6 +6,9 @@
 // (nodes and background cells) and hexahedra in 3D (boxes keep quads in 2D, as LS-DYNA's EFG).
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "framework/io/parameters.hpp"
 #include "framework/mesh/mesh.hpp"
 #include "framework/plugin/registries.hpp"
@@ -20,6 +23,12 @@ void add_geometry_section(Schema& scene);
 template <int dim>
 Mesh<dim> scene_mesh(const Parameters& geometry, const MethodInfo& method, const std::filesystem::path& scene_dir,
                      bool show_progress);
+
+/// The polygon geometry's circular arcs as a projection for mesh refinement: a point of a
+/// boundary whose edges are all arcs of one circle is moved radially onto it; any other boundary
+/// (straight edges, a box or a Gmsh geometry) keeps the point.
+std::function<Vec<2>(const std::string& boundary, const Vec<2>& x)> scene_boundary_projection(
+    const Parameters& geometry);
 
 extern template Mesh<2> scene_mesh<2>(const Parameters&, const MethodInfo&, const std::filesystem::path&, bool);
 extern template Mesh<3> scene_mesh<3>(const Parameters&, const MethodInfo&, const std::filesystem::path&, bool);

@@ -81,28 +81,17 @@ AdaptiveRun adaptive(const std::vector<std::string>& extra, const std::string& s
   sets.insert(sets.end(), extra.begin(), extra.end());
   AdaptiveRun out;
   out.summary = run(source_dir / "apps/solid/l-shape.toml", sets);
-  std::ifstream in(last_run_folder / "cycles.csv");
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, std::size_t> column;
-  {
-    std::stringstream header(line);
-    for (std::string name; std::getline(header, name, ',');) column.emplace(name, column.size());
+  auto c = read_csv_columns(last_run_folder / "cycles.csv");
+  for (std::size_t k = 0; k < c["cycle"].size(); ++k) {
+    out.levels.push_back({c["dofs"][k], c["true_error"][k]});
+    std::cerr << "cycle " << c["cycle"][k] << ": dofs " << c["dofs"][k] << ", estimate " << c["estimate"][k]
+              << ", error " << c["true_error"][k] << ", effectivity " << c["effectivity"][k] << ", energy difference "
+              << c["energy_difference_error"][k] << "\n";
   }
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> cells;
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
-    const auto at = [&](const char* name) { return cells.at(column.at(name)); };
-    out.levels.push_back({at("dofs"), at("true_error")});
-    out.effectivity.push_back(at("effectivity"));
-    out.nodes.push_back(at("nodes"));
-    out.energy_difference.push_back(at("energy_difference_error"));
-    out.quadrature_error.push_back(at("quadrature_error"));
-    std::cerr << "cycle " << at("cycle") << ": dofs " << at("dofs") << ", estimate " << at("estimate") << ", error "
-              << at("true_error") << ", effectivity " << at("effectivity") << ", energy difference "
-              << at("energy_difference_error") << "\n";
-  }
+  out.effectivity = c["effectivity"];
+  out.nodes = c["nodes"];
+  out.energy_difference = c["energy_difference_error"];
+  out.quadrature_error = c["quadrature_error"];
   return out;
 }
 

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,6 +61,23 @@ inline nlohmann::json run_restart(const std::filesystem::path& scene_file, const
   nlohmann::json summary = run_scene(test_registries(), scene, folder, false, false, sets, true);
   EXPECT_EQ(summary["status"], "ok") << scene_file << ": " << summary.value("error", "");
   return summary;
+}
+
+/// A numeric CSV file (a run's cycles.csv, study.csv) as its columns by header name.
+inline std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::size_t k = 0;
+    for (std::string cell; std::getline(row, cell, ','); ++k) columns[names.at(k)].push_back(std::stod(cell));
+  }
+  return columns;
 }
 
 }  // namespace xefg::apps
