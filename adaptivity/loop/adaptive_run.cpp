@@ -58,7 +58,8 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     throw InputError("adaptivity: estimator '" + options.estimator + "' is not one of recovery, residual");
   AdaptiveResult result;
   CsvTable table({"cycle", "nodes", "cells", "dofs", "estimate", "true_error", "effectivity", "quadrature_error",
-                  "solve_s", "estimate_s", "refine_s", "energy_difference_error"});
+                  "solve_s", "estimate_s", "refine_s", "energy_difference_error", "setup_time", "assembly_time",
+                  "linear_solve_time", "post_time"});
   PvdSeries series(out_dir / "adaptivity.pvd");
   auto meshes = std::make_unique<Mesh<2>>(std::move(mesh));
   std::unique_ptr<Mesh<2>> previous;  // outlives the run that refers to it
@@ -71,14 +72,24 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     if (options.estimator == "residual" && run.spec().method.mesh_free)
       throw InputError("adaptivity: the residual estimator is for Lagrange FE; method '" + run.spec().method.name +
                        "' takes estimator = \"recovery\"");
+    // The estimate's integrands are polynomials of degree 2k on a degree-k Lagrange mesh (the
+    // recovered P_k minus σ_h, squared), so a degree-2k rule is exact for FEM; EFG's rational
+    // shape functions get two degrees more. (The error scheme's degree is for the exact error.)
+    const MeshGauss<2> estimate_scheme(*meshes,
+                                       2 * cell_info(meshes->cell_type).order + (run.spec().method.mesh_free ? 2 : 0));
     const ErrorEstimate estimate = options.estimator == "residual"
-                                       ? residual_estimate(*meshes, run.field(), run.error_scheme(), run.spec().problem)
-                                       : recovery_estimate(*meshes, run.field(), run.error_scheme(), model,
+                                       ? residual_estimate(*meshes, run.field(), estimate_scheme, run.spec().problem)
+                                       : recovery_estimate(*meshes, run.field(), estimate_scheme, model,
                                                            run.spec().problem.material, options.recovery);
     row.estimate_s = clock.lap();
     row.nodes = meshes->n_nodes(), row.cells = meshes->n_cells();
     result.last = run.summary();
     row.dofs = result.last["dofs"].get<Index>();
+    const auto& t = result.last["timings"];
+    row.setup_time = t.value("setup_s", 0.0) - run.spec().mesh_seconds;
+    row.assembly_time = t.value("assembly_s", 0.0);
+    row.linear_solve_time = t.value("solve_s", 0.0);
+    row.post_time = t.value("post_s", 0.0);
     row.estimate = estimate.relative();
     if (run.spec().exact) row.quadrature_error = run.errors().energy_rel;
     if (options.exact_energy) {
@@ -108,7 +119,8 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
       table.add_row_values({static_cast<double>(row.cycle), static_cast<double>(row.nodes),
                             static_cast<double>(row.cells), static_cast<double>(row.dofs), row.estimate, row.true_error,
                             row.effectivity, row.quadrature_error, row.solve_s, row.estimate_s, row.refine_s,
-                            row.energy_difference_error});
+                            row.energy_difference_error, row.setup_time, row.assembly_time, row.linear_solve_time,
+                            row.post_time});
       if (!out_dir.empty()) table.write(out_dir / "cycles.csv");  // current after every cycle
     };
     if (last) {

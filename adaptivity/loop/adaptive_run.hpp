@@ -56,6 +56,10 @@ struct AdaptiveCycle {
   /// √((U − U_h)/U) from the exact energy (−1: not given); the true error for FEM.
   double energy_difference_error = -1.0;
   double solve_s = 0.0, estimate_s = 0.0, refine_s = 0.0;
+  /// Parts of solve_s: the rebuild (approximation: supports and search; integration schemes),
+  /// the assembly (pattern, integration, loads, BCs), the linear solve, and post-processing
+  /// (errors, integration-constraint check, output).
+  double setup_time = 0.0, assembly_time = 0.0, linear_solve_time = 0.0, post_time = 0.0;
 };
 
 struct AdaptiveResult {

@@ -2,8 +2,8 @@
 """Work-precision figure and table of the adaptive L-shape runs (papers/adaptive-efg-l-shape).
 
 Reads OUT/<run>/cycles.csv (written by xefg's adaptive loop), plots the true relative energy
-error against dofs and against the cumulative time (solve + estimate + refine over all cycles so
-far), and prints a markdown table: cycles, last dofs, last error, the rate in dofs over the last
+error against dofs and against the cumulative time (rebuild + assembly + linear solve + estimate
++ refine over all cycles so far; the exact error's evaluation and the output excluded), and prints a markdown table: cycles, last dofs, last error, the rate in dofs over the last
 three cycles, dofs and seconds to reach 1 % (first cycle at or below), and the last effectivity.
 Usage: plot_work_precision.py OUT   (writes OUT/work_precision.png and OUT/table.md)
 """
@@ -34,7 +34,9 @@ def read(path):
         rows = list(csv.DictReader(f))
     out, t = [], 0.0
     for r in rows:
-        t += sum(float(v) for k, v in r.items() if k.endswith("_s"))
+        # The method's cost: rebuild + assembly + linear solve + estimate + refine; the exact
+        # error's evaluation and the output (post_time) are not part of it.
+        t += sum(float(r[k]) for k in ("setup_time", "assembly_time", "linear_solve_time", "estimate_s", "refine_s"))
         out.append({"dofs": float(r["dofs"]), "error": float(r["true_error"]), "time": t,
                     "effectivity": float(r["effectivity"])})
     return out
@@ -69,7 +71,7 @@ def main():
             label, len(c), last["dofs"], last["error"], rate(c), "%d" % hit["dofs"] if hit else "—",
             "%.2f" % hit["time"] if hit else "—", last["effectivity"]))
     ax_dofs.set_xlabel("dofs")
-    ax_time.set_xlabel("cumulative time [s] (solve + estimate + refine)")
+    ax_time.set_xlabel("cumulative time [s] (rebuild + assembly + solve + estimate + refine)")
     for ax in (ax_dofs, ax_time):
         ax.set_ylabel("relative energy-norm error")
         ax.axhline(0.01, color="0.6", lw=0.8)

@@ -123,8 +123,8 @@ TEST(LShapeAdaptive, FemT6DorflerRecoversTheQuadraticRate) {
 }
 
 // H-adaptive EFG linear (nodes inserted at the bisected edges' midpoints, each support from its
-// own local spacing): rate ≥ 0.45 over the last three cycles (measured 0.8–1.0 from 500 to
-// 1,000 dofs: EFG's smooth shape functions converge faster than h in the graded zone), and the
+// own local spacing): rate ≥ 0.45 over the last three cycles (measured 0.81 from 560 to
+// 760 dofs: EFG's smooth shape functions converge faster than h in the graded zone), and the
 // ZZ estimate (consistent P1 recovery on the background) has an effectivity in [0.7, 1.5] over
 // the last three cycles (measured 0.87–0.90). EFG's error is integrated (graded Duffy rule in
 // the corner cells), as its Gauss quadrature perturbs the energy identity.
@@ -176,7 +176,7 @@ TEST(LShapeAdaptive, TheIntegratedErrorAtTheCornerEqualsTheEnergyDifference) {
 
 // R at a fixed node count (806 nodes from size 0.1): nodes moved to equidistribute the ZZ
 // indicator, three relocations. The energy error falls from the uniform node set's by a factor
-// ≥ 2 for T3 (measured 2.4) and ≥ 3 for EFG linear (measured 4.3); the node count is fixed and
+// ≥ 2 for T3 (measured 2.3) and ≥ 3 for EFG linear (measured 4.2); the node count is fixed and
 // every node of the last cycle's ParaView file lies in the L.
 TEST(LShapeRelocation, MovingTheNodesToTheErrorLowersItAtAFixedNodeCount) {
   for (const auto& [method, factor] : std::vector<std::pair<std::vector<std::string>, double>>{

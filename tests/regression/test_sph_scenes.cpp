@@ -14,23 +14,6 @@
 namespace xefg::apps {
 namespace {
 
-/// Columns of a CSV file written by the run, by header name.
-std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::size_t k = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++k) columns[names.at(k)].push_back(std::stod(cell));
-  }
-  return columns;
-}
-
 // dp = 0.02 m (6,368 particles), leapfrog, alpha = 0.01: the reference run's artificial viscosity
 // alpha h c0 / 8 (DualSPHysics at dp = 0.01 with alpha = 0.02; the scene's header). Measured
 // (2026-12-17): behind DualSPHysics' curve by 0.014, 0.029, 0.029, 0.031, 0.037, 0.035 m at
@@ -38,7 +21,7 @@ std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path&
 TEST(SphScenes, DamBreakFrontFollowsDualSphysics) {
   // The leapfrog: the same front as ARKODE's Heun-Euler to 8e-6 m (papers/dam-break-2d), in half the time.
   const auto summary = run(source_dir / "apps/sph/dam-break.toml", {"output.vtk=false", "time.method=leapfrog"});
-  const auto front = read_csv(last_run_folder / "front.csv");
+  const auto front = read_csv_columns(last_run_folder / "front.csv");
   const std::map<double, double> dualsphysics{{0.1, 1.130}, {0.2, 1.443}, {0.3, 1.859},
                                               {0.4, 2.360}, {0.5, 2.928}, {0.6, 3.550}};
   const auto& t = front.at("t_s");
@@ -66,7 +49,7 @@ TEST(SphScenes, HydrostaticPressureMatchesRhoGDepthAfterSettling) {
     std::vector<std::string> sets{"time.end=6", "output.vtk=false", "time.method=leapfrog"};
     sets.insert(sets.end(), extra.begin(), extra.end());
     run(source_dir / "apps/sph/hydrostatic.toml", sets);
-    const auto probes = read_csv(last_run_folder / "probes.csv");
+    const auto probes = read_csv_columns(last_run_folder / "probes.csv");
     const auto& t = probes.at("t_s");
     double worst = 0.0;
     for (const double y : {0.1, 0.25, 0.4}) {
@@ -128,7 +111,7 @@ TEST(SphScenes, EveryOptionHoldsTheHydrostaticColumn) {
     const std::string what = option.empty() ? "defaults" : option.front();
     EXPECT_EQ(summary["status"], "ok") << what;
     if (summary["status"] != "ok") continue;
-    const auto probes = read_csv(last_run_folder / "probes.csv");
+    const auto probes = read_csv_columns(last_run_folder / "probes.csv");
     double sum = 0.0;
     int count = 0;
     for (std::size_t k = 0; k < probes.at("t_s").size(); ++k)
@@ -138,7 +121,7 @@ TEST(SphScenes, EveryOptionHoldsTheHydrostaticColumn) {
     if (what != "sph.form=normalised") {
       // The still tank's kinetic energy is spurious (about 1e-4 J), so the drift is measured
       // against the potential energy (613 J): measured below 1e-8 of it.
-      const auto energy = read_csv(last_run_folder / "energy.csv");
+      const auto energy = read_csv_columns(last_run_folder / "energy.csv");
       double drift = 0.0;
       for (const double total : energy.at("total_J"))
         drift = std::max(drift, std::abs(total - energy.at("total_J")[0]));
@@ -169,7 +152,7 @@ TEST(SphScenes, ExpansionDensityFollowsTheExactDilution) {
   const double exact = 0.01 * 0.01 * (1000.0 / (1.8 * 1.8) - 1000.0);
   for (const char* density : {"sph.density=continuity", "sph.density=summation"}) {
     run(source_dir / "apps/sph/expansion.toml", {"output.vtk=false", density});
-    const auto probes = read_csv(last_run_folder / "probes.csv");
+    const auto probes = read_csv_columns(last_run_folder / "probes.csv");
     EXPECT_NEAR(probes.at("centre_Pa").back() / exact, 1.0, 0.02) << density;
   }
 }
@@ -266,7 +249,7 @@ TEST(SphScenes, ShearWaveDecaysAtTheViscousRate) {
   // Also with a background pressure: uniform, it adds no force on the sheared lattice.
   for (const char* background : {"material[0].background_pressure=0", "material[0].background_pressure=5"}) {
     run(source_dir / "apps/sph/shear-wave.toml", {"output.vtk=false", background});
-    const auto energy = read_csv(last_run_folder / "energy.csv");
+    const auto energy = read_csv_columns(last_run_folder / "energy.csv");
     const auto& t = energy.at("t_s");
     const auto& k = energy.at("kinetic_J");
     double st = 0, sy = 0, stt = 0, sty = 0;
@@ -292,9 +275,9 @@ TEST(SphScenes, TaylorBarShortensAndSpreadsOnTheWall) {
   // The quarter model (symmetry planes x = 0, y = 0: mirror ghosts) against the whole bar:
   // measured equal to 1e-13 m in length and 1e-11 m in the foot radius, in half the time.
   const auto quarter = run(source_dir / "apps/sph/taylor-bar-quarter.toml", {"output.vtk=false"});
-  const auto quarter_track = read_csv(last_run_folder / "track.csv");
+  const auto quarter_track = read_csv_columns(last_run_folder / "track.csv");
   const auto summary = run(source_dir / "apps/sph/taylor-bar.toml", {"output.vtk=false"});
-  const auto track = read_csv(last_run_folder / "track.csv");
+  const auto track = read_csv_columns(last_run_folder / "track.csv");
   const double d0 = 0.00064, length = track.at("top_z_m").back() + 0.5 * d0;
   const double foot = std::hypot(track.at("rim_x_m").back(), track.at("rim_y_m").back()) + 0.5 * d0;
   EXPECT_EQ(quarter["particles"].get<int>() * 4, summary["particles"].get<int>());
@@ -334,7 +317,7 @@ TEST(SphScenes, TaylorGreenDecaysAtTheViscousRateWithShifting) {
   const auto rate = [](const std::vector<std::string>& sets) {
     const auto summary = run(source_dir / "apps/sph/taylor-green.toml", sets);
     EXPECT_EQ(summary["status"], "ok");
-    const auto energy = read_csv(last_run_folder / "energy.csv");
+    const auto energy = read_csv_columns(last_run_folder / "energy.csv");
     double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0;
     int n = 0;
     for (std::size_t k = 0; k < energy.at("t_s").size(); ++k) {
@@ -363,7 +346,7 @@ TEST(SphScenes, OscillatingPlatePeriodWithinFivePercentOfThinPlateTheory) {
   const auto summary =
       run(source_dir / "apps/sph/oscillating-plate.toml", {"output.vtk=false", "time.end=0.21", "sph.alpha=0"});
   ASSERT_EQ(summary["status"], "ok");
-  const auto track = read_csv(last_run_folder / "track.csv");
+  const auto track = read_csv_columns(last_run_folder / "track.csv");
   const auto& t = track.at("t_s");
   const auto& v = track.at("tip_vy_m_s");
   std::vector<double> crossings;
@@ -384,7 +367,7 @@ TEST(SphScenes, OscillatingPlatePeriodWithinFivePercentOfThinPlateTheory) {
 // pairs, the rings stuck together (far side at x = -0.021 m) without.
 TEST(SphScenes, RubberRingsFragmentWithoutArtificialStressAndBounceWithIt) {
   const auto with = run(source_dir / "apps/sph/rubber-rings.toml", {"output.vtk=false"});
-  const auto track = read_csv(last_run_folder / "track.csv");
+  const auto track = read_csv_columns(last_run_folder / "track.csv");
   EXPECT_EQ(with["fragments"], 2);
   EXPECT_EQ(with["diagnostics"]["clumped_pairs"], 0);
   EXPECT_LT(track.at("left_x_m").back(), -0.08);  // back beyond its start: it rebounded
