@@ -37,7 +37,9 @@ Mesh<2> triangle_mesh(const PlateHoleOptions& o, double h, double h_hole) {
   mo.max_edge_length = h;
   mo.quadratic = !o.method.mesh_free && o.method.cell_type == CellType::T6;
   mo.size_field = refinement_size_field(polygon, refine);
-  return mesh_polygon(polygon, mo);
+  Mesh<2> mesh = mesh_polygon(polygon, mo);
+  snap_to_arcs(mesh, arc_projection(d));
+  return mesh;
 }
 
 }  // namespace

@@ -11,7 +11,9 @@
 // nodes; the partial one keeps T sparse. Neither passes the linear patch test exactly with a
 // non-interpolating basis: the test functions do not vanish on Γ_u between the nodes, so the
 // equations miss ∫_Γu v·σn (tests/unit/test_efg_bc_patch.cpp bounds it and checks the
-// collocation equivalence).
+// collocation equivalence). Where Γu carries a large traction the miss does not vanish with h:
+// on the Kirsch plate's symmetry lines (σ_xx = 3σ at the hole) EFG linear stays at 0.5–0.9 %
+// energy error under uniform refinement, while Nitsche converges (0.33 → 0.16 %, measured).
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -146,6 +147,49 @@ PolygonDomain discretise(const CurvedPolygon& domain, double max_size, const std
   out.outer = discretise_loop(domain.outer, size_at);
   for (const auto& h : domain.holes) out.holes.push_back(discretise_loop(h, size_at));
   return out;
+}
+
+ArcProjection arc_projection(const CurvedPolygon& domain) {
+  struct Circle {
+    Vec<2> center;
+    double radius;
+    bool straight = false;  ///< the boundary also has a straight edge, or a second circle
+  };
+  std::map<std::string, Circle> circles;
+  // Unnamed loops take the mesher's names ("outer", "hole<k>").
+  const auto add_loop = [&](const CurveLoop& loop, const std::string& fallback) {
+    const std::string& loop_name = loop.name.empty() ? fallback : loop.name;
+    Vec<2> from = loop.start;
+    for (const CurveEdge& e : loop.edges) {
+      const std::string& name = e.name.empty() ? loop_name : e.name;
+      if (!e.center) {
+        circles[name].straight = true;
+      } else {
+        const auto [it, fresh] = circles.try_emplace(name, Circle{*e.center, (from - *e.center).norm()});
+        if (!fresh && (it->second.center - *e.center).norm() > 1e-12 * it->second.radius) it->second.straight = true;
+      }
+      from = e.to;
+    }
+  };
+  add_loop(domain.outer, "outer");
+  for (std::size_t k = 0; k < domain.holes.size(); ++k) add_loop(domain.holes[k], "hole" + std::to_string(k));
+  std::erase_if(circles, [](const auto& entry) { return entry.second.straight; });
+  return [circles](const std::string& boundary, const Vec<2>& x) -> Vec<2> {
+    const auto it = circles.find(boundary);
+    if (it == circles.end()) return x;
+    const Vec<2> d = x - it->second.center;
+    return it->second.center + it->second.radius * d / d.norm();
+  };
+}
+
+void snap_to_arcs(Mesh<2>& mesh, const ArcProjection& project) {
+  for (const auto& entry : mesh.boundaries) {
+    const std::string& name = entry.first;
+    for (const Index node : mesh.boundary_nodes(name)) {
+      auto& x = mesh.nodes[static_cast<std::size_t>(node)];
+      x = project(name, x);
+    }
+  }
 }
 
 }  // namespace xefg

@@ -5,6 +5,7 @@
 // loop's start); a loop with one arc edge back to its start is a full circle.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,5 +53,17 @@ PolygonDomain discretise(const CurvedPolygon& domain, double max_size,
 /// naming an unknown boundary (with the known names).
 std::function<double(const Vec<2>&)> refinement_size_field(const PolygonDomain& domain,
                                                            const std::vector<SizeRefinement>& refinements);
+
+/// The domain's circular arcs as a projection: a point of a boundary whose edges are all arcs of
+/// one circle is moved radially onto it; a point of any other boundary (one with a straight edge,
+/// or arcs of two circles) is returned unchanged.
+using ArcProjection = std::function<Vec<2>(const std::string& boundary, const Vec<2>& x)>;
+ArcProjection arc_projection(const CurvedPolygon& domain);
+
+/// Moves every node of the mesh's boundary groups onto their arcs (after mesh_polygon, whose
+/// Steiner points and T6 midpoints lie on the chords): the boundary is then interpolated, not
+/// a polygon, and T6 cells on an arc become curved (isoparametric). A move is at most the
+/// chord's sagitta, c^2 / (8 r) for a chord c.
+void snap_to_arcs(Mesh<2>& mesh, const ArcProjection& project);
 
 }  // namespace xefg

@@ -1,7 +1,6 @@
 #include "framework/geometry/scene_geometry.hpp"
 
 #include <cstdio>
-#include <map>
 
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
@@ -93,12 +92,8 @@ Mesh<dim> box_mesh(const Parameters& g, const MethodInfo& method) {
   return structured_mesh(b);
 }
 
-Mesh<2> polygon_mesh(const Parameters& g, const MethodInfo& method) {
-  const CellType cell = wanted_cell<2>(g, method, false);
-  if (cell != CellType::T3 && cell != CellType::T6)
-    g.fail("type", "a polygon is meshed with triangles, but method '" + method.name + "' needs " +
-                       std::string(cell_info(cell).name) +
-                       " cells; use fem-t3, fem-t6 or a meshfree method, or geometry.type = \"gmsh\" for quads");
+// The polygon section's loops (unnamed loops: "outer", "hole<l>").
+CurvedPolygon curved_polygon(const Parameters& g) {
   CurvedPolygon domain;
   const auto& loops = g.table_array("loop");
   for (std::size_t l = 0; l < loops.size(); ++l) {
@@ -118,6 +113,16 @@ Mesh<2> polygon_mesh(const Parameters& g, const MethodInfo& method) {
     }
     (l == 0 ? domain.outer : domain.holes.emplace_back()) = std::move(loop);
   }
+  return domain;
+}
+
+Mesh<2> polygon_mesh(const Parameters& g, const MethodInfo& method) {
+  const CellType cell = wanted_cell<2>(g, method, false);
+  if (cell != CellType::T3 && cell != CellType::T6)
+    g.fail("type", "a polygon is meshed with triangles, but method '" + method.name + "' needs " +
+                       std::string(cell_info(cell).name) +
+                       " cells; use fem-t3, fem-t6 or a meshfree method, or geometry.type = \"gmsh\" for quads");
+  const CurvedPolygon domain = curved_polygon(g);
   std::vector<SizeRefinement> refinements;
   for (const Parameters& rp : g.table_array("refine")) {
     SizeRefinement r;
@@ -138,7 +143,9 @@ Mesh<2> polygon_mesh(const Parameters& g, const MethodInfo& method) {
     o.quadratic = cell == CellType::T6;
     o.size_field = refinement_size_field(polygon, refinements);
     o.max_vertices = static_cast<std::size_t>(g.get_int("max_nodes"));
-    return mesh_polygon(polygon, o);
+    Mesh<2> mesh = mesh_polygon(polygon, o);
+    snap_to_arcs(mesh, arc_projection(domain));
+    return mesh;
   } catch (const InputError& e) {
     throw InputError(g.where() + ": [" + g.path() + "]: " + e.what());
   }
@@ -187,39 +194,8 @@ Mesh<dim> scene_mesh(const Parameters& g, const MethodInfo& method, const std::f
 }
 
 std::function<Vec<2>(const std::string&, const Vec<2>&)> scene_boundary_projection(const Parameters& g) {
-  struct Circle {
-    Vec<2> center;
-    double radius;
-    bool straight = false;  ///< the boundary also has a straight edge, or a second circle
-  };
-  std::map<std::string, Circle> circles;
-  if (g.selected() == "polygon") {
-    const auto& loops = g.table_array("loop");
-    for (std::size_t l = 0; l < loops.size(); ++l) {
-      Vec<2> from = point2(loops[l].get_list("start"));
-      std::string loop_name = loops[l].get_string("name");
-      if (loop_name.empty()) loop_name = l == 0 ? "outer" : "hole" + std::to_string(l);
-      for (const Parameters& ep : loops[l].table_array("edge")) {
-        const Vec<2> to = point2(ep.get_list("to"));
-        const std::string name = ep.get_string("name").empty() ? loop_name : ep.get_string("name");
-        if (!ep.has("center")) {
-          circles[name].straight = true;
-        } else {
-          const Vec<2> c = point2(ep.get_list("center"));
-          const auto [it, fresh] = circles.try_emplace(name, Circle{c, (from - c).norm()});
-          if (!fresh && (it->second.center - c).norm() > 1e-12 * it->second.radius) it->second.straight = true;
-        }
-        from = to;
-      }
-    }
-  }
-  std::erase_if(circles, [](const auto& entry) { return entry.second.straight; });
-  return [circles](const std::string& boundary, const Vec<2>& x) -> Vec<2> {
-    const auto it = circles.find(boundary);
-    if (it == circles.end()) return x;
-    const Vec<2> d = x - it->second.center;
-    return it->second.center + it->second.radius * d / d.norm();
-  };
+  if (g.selected() == "polygon") return arc_projection(curved_polygon(g));
+  return [](const std::string&, const Vec<2>& x) { return x; };
 }
 
 template Mesh<2> scene_mesh<2>(const Parameters&, const MethodInfo&, const std::filesystem::path&, bool);

@@ -1,8 +1,8 @@
-// H-adaptive FEM T3 on the Kirsch plate (apps/solid/kirsch.toml, a smooth problem with a curved
-// boundary): new nodes on the hole land on the circle (the scene's arc projects them), the
-// Dörfler loop converges at the optimal 0.5 in dofs (≥ 0.45 over the last three cycles), and the
-// ZZ estimate's effectivity lies in [0.7, 1.5] over the last three cycles (measured 0.947). The
-// error is the exact solution's, integrated on the cells.
+// H-adaptive FEM T3 and EFG linear on the Kirsch plate (apps/solid/kirsch.toml, a smooth problem
+// with a curved boundary): every node of the hole lies on the circle (the mesher's and the new
+// ones), the Dörfler loop converges at the optimal 0.5 in dofs (≥ 0.45), and the ZZ estimate's
+// effectivity lies in [0.7, 1.5] over the last three cycles. The error is the exact solution's,
+// integrated on the cells.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,40 +11,61 @@
 
 #include "framework/io/vtk_output.hpp"
 #include "tests/regression/scene_runner.hpp"
+#include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
 namespace {
+
+void expect_calibrated(const std::vector<double>& effectivity) {
+  for (std::size_t k = effectivity.size() - 3; k < effectivity.size(); ++k) {
+    EXPECT_GE(effectivity[k], 0.7) << "cycle " << k;
+    EXPECT_LE(effectivity[k], 1.5) << "cycle " << k;
+  }
+}
 
 TEST(KirschAdaptive, T3DorflerConvergesOptimallyWithACalibratedEstimateAndNodesOnTheHole) {
   run(source_dir / "apps/solid/kirsch.toml", {"geometry.size=2.0", "method.type=fem-t3", "adaptivity.strategy=h",
                                               "adaptivity.max_cycles=12", "output.vtk=true"});
   auto columns = read_csv_columns(last_run_folder / "cycles.csv");
-  const std::vector<double> dofs = columns["dofs"], error = columns["true_error"], effectivity = columns["effectivity"];
-  ASSERT_EQ(dofs.size(), 12U);
-  const std::size_t n = dofs.size();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = n - 3; k < n; ++k) {
-    const double x = std::log(dofs[k]), y = -std::log(error[k]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  const double rate = (3 * sxy - sx * sy) / (3 * sxx - sx * sx);
-  std::cerr << "Kirsch T3 adaptive rate " << rate << "\n";
+  ASSERT_EQ(columns["dofs"].size(), 12U);
+  const double rate = test::rate_in_dofs(columns["dofs"], columns["true_error"], 3);
+  std::cerr << "Kirsch T3 adaptive rate " << rate << "\n";  // measured 0.504, effectivity 0.947
   EXPECT_GE(rate, 0.45);
-  for (std::size_t k = n - 3; k < n; ++k) {
-    EXPECT_GE(effectivity[k], 0.7) << "cycle " << k;
-    EXPECT_LE(effectivity[k], 1.5) << "cycle " << k;
-  }
-  // Bisection keeps the node indices and appends the new nodes: none of those is inside the hole
-  // (the mesher's own boundary nodes lie on the arc's chords), and some are on the circle.
-  const VtkGrid first = read_vtu(last_run_folder / "cycle_000.vtu");
-  const VtkGrid last = read_vtu(last_run_folder / "cycle_011.vtu");
-  int on_circle = 0;
-  for (std::size_t i = first.n_points(); i < last.n_points(); ++i) {
-    const double r = std::hypot(last.points[i][0], last.points[i][1]);
-    EXPECT_GE(r, 1.0 - 1e-12) << last.points[i][0] << ", " << last.points[i][1];
-    on_circle += std::abs(r - 1.0) < 1e-12;
-  }
-  EXPECT_GT(on_circle, 4) << "new hole nodes are on the circle";
+  expect_calibrated(columns["effectivity"]);
+  // Bisection keeps the node indices and appends the new nodes: none is inside the hole, and the
+  // hole's nodes (the mesher's, snapped to the arc, and the new ones) are on the circle: more
+  // of them after refinement.
+  const auto on_circle = [](const VtkGrid& grid) {
+    int count = 0;
+    for (const auto& x : grid.points) {
+      const double r = std::hypot(x[0], x[1]);
+      EXPECT_GE(r, 1.0 - 1e-12) << x[0] << ", " << x[1];
+      count += std::abs(r - 1.0) < 1e-12;
+    }
+    return count;
+  };
+  const int first = on_circle(read_vtu(last_run_folder / "cycle_000.vtu"));
+  EXPECT_GT(first, 12) << "the mesher's hole nodes are on the circle";
+  EXPECT_GT(on_circle(read_vtu(last_run_folder / "cycle_011.vtu")), first + 4) << "new hole nodes are on the circle";
+}
+
+TEST(KirschAdaptive, EfgLinearWithNitscheConvergesWithACalibratedEstimate) {
+  // The symmetry lines take Nitsche's method: the transformation method (collocation at the
+  // nodes) misses the term of the boundary's traction between the nodes and does not converge
+  // here (errors 0.5-0.9 % under uniform refinement, measured), see the note in
+  // framework/assembly/nodal_bcs.cpp.
+  run(source_dir / "apps/solid/kirsch.toml",
+      {"geometry.size=2.0", "method.type=efg", "method.spacing=mean", "bc.method=nitsche", "adaptivity.strategy=h",
+       "adaptivity.max_cycles=12", "output.vtk=false"});
+  auto columns = read_csv_columns(last_run_folder / "cycles.csv");
+  ASSERT_EQ(columns["dofs"].size(), 12U);
+  // Measured: 0.52 over the last six cycles (0.42-0.56 over three: the error steps unevenly),
+  // 0.45 % -> 0.17 % in all; effectivity 0.83-0.85.
+  const double rate = test::rate_in_dofs(columns["dofs"], columns["true_error"], 6);
+  std::cerr << "Kirsch EFG linear adaptive rate " << rate << "\n";
+  EXPECT_GE(rate, 0.45);
+  EXPECT_LT(columns["true_error"].back(), 0.5 * columns["true_error"].front());
+  expect_calibrated(columns["effectivity"]);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "framework/core/error.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "tests/regression/scene_runner.hpp"
+#include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
 namespace {
@@ -44,14 +45,9 @@ std::vector<Level> uniform_levels(const std::vector<std::string>& method) {
 
 /// The least-squares slope of −ln e against ln N over the last `count` levels.
 double rate(const std::vector<Level>& levels, std::size_t count = 3) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const std::size_t first = levels.size() - count;
-  for (std::size_t k = first; k < levels.size(); ++k) {
-    const double x = std::log(levels[k].dofs), y = -std::log(levels[k].error);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  const auto n = static_cast<double>(count);
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::vector<double> dofs, error;
+  for (const Level& l : levels) dofs.push_back(l.dofs), error.push_back(l.error);
+  return test::rate_in_dofs(dofs, error, count);
 }
 
 TEST(LShapeUniform, FemT3ConvergesAtTheSingularRate) {

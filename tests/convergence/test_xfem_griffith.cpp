@@ -13,6 +13,7 @@
 #include "apps/griffith/griffith.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "meshfree/register_meshfree.hpp"
+#include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
 namespace {
@@ -30,13 +31,9 @@ nlohmann::json griffith(int nx, const std::string& tip, double K_II = 0.0, doubl
 
 // Least-squares slope of log(error) against log(h).
 double rate(const std::vector<int>& nx, const std::vector<double>& error) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(nx.size());
-  for (std::size_t i = 0; i < nx.size(); ++i) {
-    const double x = std::log(1.0 / nx[i]), y = std::log(error[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::vector<double> h;
+  for (const int n : nx) h.push_back(1.0 / n);
+  return test::log_log_slope(h, error);
 }
 
 class Griffith : public ::testing::Test {

@@ -8,18 +8,15 @@
 #include <vector>
 
 #include "apps/inclusion/inclusion.hpp"
+#include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
 namespace {
 
 double rate(const std::vector<int>& n, const std::vector<double>& e) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const double x = std::log(2.0 / n[i]), y = std::log(e[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  const double m = static_cast<double>(n.size());
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+  std::vector<double> h;
+  for (const int k : n) h.push_back(2.0 / k);
+  return test::log_log_slope(h, e);
 }
 
 TEST(InclusionExact, DisplacementAndTractionAreContinuousAtTheInterface) {

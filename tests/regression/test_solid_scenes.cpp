@@ -45,24 +45,29 @@ TEST(SolidScenes, BracketReactionBalancesTheLoadWithT6AndEfgForEveryBcMethod) {
   for (const char* bc : {"lagrange", "nitsche", "penalty", "transformation"}) {
     const auto efg = run(source_dir / "apps/solid/bracket-efg.toml", {std::string("bc.method=") + bc});
     expect_balanced(efg, 1e-8, std::string("EFG ") + bc);
-    // EFG and T6 on the same part agree on the strain energy (measured 0.05-1.6 %; penalty's
-    // boundary layer costs the most).
-    EXPECT_LT(rel(efg["strain_energy"].get<double>(), t6["strain_energy"].get<double>()), 0.02) << bc;
+    // EFG and T6 on the same part agree on the strain energy. T6's edges on the arcs are curved
+    // (isoparametric), EFG's cells are straight: measured 0.44-0.46 % for the consistent methods
+    // and 2.02 % for penalty, whose boundary layer costs the most.
+    const double bound = std::string(bc) == "penalty" ? 0.025 : 0.006;
+    EXPECT_LT(rel(efg["strain_energy"].get<double>(), t6["strain_energy"].get<double>()), bound) << bc;
   }
 }
 
 TEST(SolidScenes, GmshBracketConvergesToThePolygonBracketsEnergy) {
-  // Different meshers give different meshes: the strain energies differ by the discretisation
-  // error (measured 0.46 % at size 0.1 and 0.13 % at 0.05), and the difference shrinks.
-  const auto diff = [](double size) {
-    const std::string set = "geometry.size=" + std::to_string(size);
-    const double polygon = run(source_dir / "apps/solid/bracket-t6.toml", {set})["strain_energy"].get<double>();
-    const double gmsh = run(source_dir / "apps/solid/bracket-gmsh.toml", {set})["strain_energy"].get<double>();
-    return rel(gmsh, polygon);
+  // Different meshers give different meshes of the same part (both with nodes on the arcs): each
+  // mesher's T6 strain energy converges (the change from size 0.05 to 0.025 is under half the
+  // change from 0.1 to 0.05; measured 0.16 and 0.22), and the two converge to one energy
+  // (measured 5.1e-6 apart at 0.025; 5.1e-5 at 0.1).
+  const auto energies = [](const char* scene) {
+    std::vector<double> e;
+    for (const char* size : {"0.1", "0.05", "0.025"})
+      e.push_back(run(source_dir / "apps/solid" / scene, {std::string("geometry.size=") + size})["strain_energy"]
+                      .get<double>());
+    return e;
   };
-  const double coarse = diff(0.1), fine = diff(0.05);
-  EXPECT_LT(fine, 2.5e-3);
-  EXPECT_LT(fine, 0.5 * coarse);
+  const std::vector<double> polygon = energies("bracket-t6.toml"), gmsh = energies("bracket-gmsh.toml");
+  for (const auto& e : {polygon, gmsh}) EXPECT_LT(std::abs(e[2] - e[1]), 0.5 * std::abs(e[1] - e[0]));
+  EXPECT_LT(rel(gmsh[2], polygon[2]), 2e-5);
 }
 
 TEST(SolidScenes, GmshBracketRunsWithEvery2dMethod) {

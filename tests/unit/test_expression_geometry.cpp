@@ -141,6 +141,46 @@ TEST(CurvedPolygon, MeshedBracketHasTheExactArea) {
   }
 }
 
+TEST(CurvedPolygon, SnappedMeshHasEveryArcNodeOnItsCircleAndStraightEdgesUntouched) {
+  // A quarter annulus between a straight outer square and an arc of radius 1 about the origin,
+  // meshed in T6 with 3 chords given: the mesher puts Steiner points and midpoints on the
+  // chords; snapping moves every node of the arc onto the circle (at most the sagitta) and no
+  // other node.
+  CurvedPolygon d;
+  d.outer.start = Vec<2>(1, 0);
+  d.outer.edges = {{Vec<2>(3, 0), "bottom", {}, false, 0},
+                   {Vec<2>(3, 3), "right", {}, false, 0},
+                   {Vec<2>(0, 3), "top", {}, false, 0},
+                   {Vec<2>(0, 1), "left", {}, false, 0},
+                   {Vec<2>(1, 0), "arc", Vec<2>(0, 0), true, 3}};
+  PolygonMeshOptions o;
+  o.max_edge_length = 0.2;
+  o.quadratic = true;
+  const Mesh<2> meshed = mesh_polygon(discretise(d, 1.0), o);  // 1.0: the chords stay 3 … 4
+  Mesh<2> snapped = meshed;
+  snap_to_arcs(snapped, arc_projection(d));
+  const std::vector<Index> arc = meshed.boundary_nodes("arc");
+  std::vector<char> on_arc(meshed.nodes.size(), 0);
+  int moved = 0;
+  const double sagitta = 1.0 - std::cos(std::numbers::pi / 12.0);  // 3 chords over 90°
+  for (const Index i : arc) {
+    const auto k = static_cast<std::size_t>(i);
+    on_arc[k] = 1;
+    EXPECT_NEAR(snapped.nodes[k].norm(), 1.0, 1e-14);
+    const double move = (snapped.nodes[k] - meshed.nodes[k]).norm();
+    EXPECT_LE(move, sagitta * (1 + 1e-12));
+    moved += move > 1e-6;
+  }
+  EXPECT_GT(moved, 5) << "the mesher's chord nodes were moved";
+  for (std::size_t k = 0; k < meshed.nodes.size(); ++k) {
+    if (!on_arc[k]) {
+      EXPECT_EQ(snapped.nodes[k], meshed.nodes[k]);
+    }
+  }
+  // A boundary with a straight edge is not an arc: the projection keeps its points.
+  EXPECT_EQ(arc_projection(d)("bottom", Vec<2>(2.0, 0.1)), Vec<2>(2.0, 0.1));
+}
+
 TEST(CurvedPolygon, SizeFieldGrowsFromTheNamedEdge) {
   PolygonDomain p;
   p.outer.vertices = {Vec<2>(0, 0), Vec<2>(1, 0), Vec<2>(1, 1), Vec<2>(0, 1)};
