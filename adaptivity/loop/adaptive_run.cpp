@@ -57,9 +57,24 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
   if (options.estimator != "recovery" && options.estimator != "residual")
     throw InputError("adaptivity: estimator '" + options.estimator + "' is not one of recovery, residual");
   AdaptiveResult result;
-  CsvTable table({"cycle", "nodes", "cells", "dofs", "estimate", "true_error", "effectivity", "quadrature_error",
-                  "solve_s", "estimate_s", "refine_s", "energy_difference_error", "setup_time", "assembly_time",
-                  "linear_solve_time", "post_time"});
+  std::vector<std::string> columns{"cycle",
+                                   "nodes",
+                                   "cells",
+                                   "dofs",
+                                   "estimate",
+                                   "true_error",
+                                   "effectivity",
+                                   "quadrature_error",
+                                   "solve_s",
+                                   "estimate_s",
+                                   "refine_s",
+                                   "energy_difference_error",
+                                   "setup_time",
+                                   "assembly_time",
+                                   "linear_solve_time",
+                                   "post_time"};
+  columns.insert(columns.end(), options.cycle_quantity_names.begin(), options.cycle_quantity_names.end());
+  CsvTable table(columns);
   PvdSeries series(out_dir / "adaptivity.pvd");
   auto meshes = std::make_unique<Mesh<2>>(std::move(mesh));
   std::unique_ptr<Mesh<2>> previous;  // outlives the run that refers to it
@@ -104,11 +119,20 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     else if (run.spec().exact)
       row.true_error = run.errors().energy_rel;
     if (row.true_error > 0.0) row.effectivity = row.estimate / row.true_error;
+    double quantities_s = 0.0;  // post-processing: no part of the cycle's cost
+    if (options.cycle_quantities) {
+      Stopwatch quantities_clock;
+      row.quantities = options.cycle_quantities(run);
+      quantities_s = quantities_clock.elapsed();
+      if (row.quantities.size() != options.cycle_quantity_names.size())
+        throw Error("adaptivity: cycle_quantities gave " + std::to_string(row.quantities.size()) + " values for " +
+                    std::to_string(options.cycle_quantity_names.size()) + " names");
+    }
     const bool last = (options.target > 0.0 && row.estimate <= options.target) || cycle + 1 >= options.max_cycles;
     std::vector<char> marked(static_cast<std::size_t>(meshes->n_cells()), 0);
     if (!last && options.strategy == "h") marked = mark_cells(estimate.cell_eta2, options.marking, options.theta);
     if (!last && options.strategy == "uniform") std::fill(marked.begin(), marked.end(), 1);
-    row.estimate_s += clock.lap();
+    row.estimate_s += clock.lap() - quantities_s;
     if (!run.spec().vtu.empty() && !out_dir.empty()) {
       write_cycle_vtu(run, *meshes, estimate, marked, model, cycle, series);
       clock.lap();  // output is no part of the cycle's cost
@@ -116,11 +140,24 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     const auto finish = [&](const std::string& why) {
       result.stop = why;
       result.cycles.push_back(row);
-      table.add_row_values({static_cast<double>(row.cycle), static_cast<double>(row.nodes),
-                            static_cast<double>(row.cells), static_cast<double>(row.dofs), row.estimate, row.true_error,
-                            row.effectivity, row.quadrature_error, row.solve_s, row.estimate_s, row.refine_s,
-                            row.energy_difference_error, row.setup_time, row.assembly_time, row.linear_solve_time,
-                            row.post_time});
+      std::vector<double> values{static_cast<double>(row.cycle),
+                                 static_cast<double>(row.nodes),
+                                 static_cast<double>(row.cells),
+                                 static_cast<double>(row.dofs),
+                                 row.estimate,
+                                 row.true_error,
+                                 row.effectivity,
+                                 row.quadrature_error,
+                                 row.solve_s,
+                                 row.estimate_s,
+                                 row.refine_s,
+                                 row.energy_difference_error,
+                                 row.setup_time,
+                                 row.assembly_time,
+                                 row.linear_solve_time,
+                                 row.post_time};
+      values.insert(values.end(), row.quantities.begin(), row.quantities.end());
+      table.add_row_values(values);
       if (!out_dir.empty()) table.write(out_dir / "cycles.csv");  // current after every cycle
     };
     if (last) {

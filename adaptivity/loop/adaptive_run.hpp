@@ -42,6 +42,10 @@ struct AdaptivityOptions {
   RecoveryOptions recovery;             ///< the ZZ estimator's recovered space
   RelocationOptions relocation;         ///< strategy "r"
   BoundaryProjection project_boundary;  ///< new boundary nodes onto curved boundaries (empty: none)
+  /// Derived quantities of each cycle's solve (e.g. K_I at a crack tip), written as extra
+  /// cycles.csv columns with these names (cycle_quantities returns one value per name).
+  std::vector<std::string> cycle_quantity_names;
+  std::function<std::vector<double>(const ElasticRun<2>&)> cycle_quantities;
 };
 
 struct AdaptiveCycle {
@@ -60,6 +64,7 @@ struct AdaptiveCycle {
   /// the assembly (pattern, integration, loads, BCs), the linear solve, and post-processing
   /// (errors, integration-constraint check, output).
   double setup_time = 0.0, assembly_time = 0.0, linear_solve_time = 0.0, post_time = 0.0;
+  std::vector<double> quantities;  ///< AdaptivityOptions::cycle_quantities of this solve
 };
 
 struct AdaptiveResult {

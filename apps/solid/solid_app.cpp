@@ -17,6 +17,7 @@
 #include "adaptivity/loop/adaptive_run.hpp"
 #include "apps/register_apps.hpp"
 #include "enrichment/crack/crack_growth.hpp"
+#include "enrichment/crack/interaction_integral.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
@@ -114,6 +115,18 @@ Schema solid_schema(const Registries& r) {
   s.add_table_array("crack", crack_schema(),
                     "a crack (2D): X-FEM / X-EFG enrichment of the method, K_I, K_II and J at its tips")
       .length_range(0, 1);
+  Schema tip(
+      "a crack tip of a crack modelled as geometry (its faces are free boundaries; no enrichment): K_I, "
+      "K_II and J by the domain interaction integral (Moes, Dolbow & Belytschko 1999, eq. 40)");
+  tip.required_list("at", "the tip", "m").length_range(2, 2);
+  tip.add_list("direction", {1.0, 0.0}, "the crack's direction ahead of the tip").length_range(2, 2);
+  tip.required_double("radius", "radius of the integral's domain (q = 1 at nodes inside it)", "m").positive();
+  tip.add_bool("symmetric_half", false,
+               "the model is the half on the left of the direction (mode I symmetry about the crack line): "
+               "K_I and J doubled, K_II = 0");
+  tip.optional_double("K_I_exact", "reference K_I, for K_I_error in summary.json", "Pa m^0.5");
+  s.add_table_array("crack_tip", tip, "tips of cracks modelled as geometry (2D), reported per solve and cycle")
+      .length_range(0, 8);
   Schema probe("a point where u and the stress are reported");
   probe.required_string("name", "probe name");
   probe.required_list("at", "the point", "m").length_range(2, 3);
@@ -303,8 +316,81 @@ ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, 
   return problem;
 }
 
+// The [[crack_tip]] tables: tips of cracks modelled as geometry, and their K_I, K_II, J.
+struct GeometricTip {
+  TipFrame frame;
+  double radius = 0.0;
+  bool symmetric_half = false;
+  std::optional<double> K_I_exact;
+};
+
+std::vector<GeometricTip> read_crack_tips(const Parameters& p) {
+  std::vector<GeometricTip> tips;
+  for (const Parameters& t : p.table_array("crack_tip")) {
+    GeometricTip tip;
+    tip.frame.origin = vec_of<2>(t, "at");
+    const Vec<2> d = vec_of<2>(t, "direction");
+    if (!(d.norm() > 0.0)) t.fail("direction", "the direction must not be zero");
+    tip.frame.e1 = d.normalized();
+    tip.frame.e2 = Vec<2>(-tip.frame.e1[1], tip.frame.e1[0]);
+    tip.radius = t.get_double("radius");
+    tip.symmetric_half = t.get_bool("symmetric_half");
+    if (t.has("K_I_exact")) tip.K_I_exact = t.get_double("K_I_exact");
+    tips.push_back(tip);
+  }
+  return tips;
+}
+
+// (K_I, K_II, J) per tip, flat.
+std::vector<double> tip_fracture(const ElasticRun<2>& run, const std::vector<GeometricTip>& tips) {
+  const ElasticityProblem<2>& p = run.spec().problem;
+  std::vector<double> out;
+  for (const GeometricTip& t : tips) {
+    const auto integral = t.symmetric_half ? symmetric_half_interaction_integral : interaction_integral;
+    const FractureParameters f =
+        integral(run.field(), run.error_scheme(), p.model, p.material.first(), t.frame, t.radius);
+    out.insert(out.end(), {f.K_I, f.K_II, f.J});
+  }
+  return out;
+}
+
+std::vector<std::string> tip_fracture_names(std::size_t n_tips) {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < n_tips; ++k)
+    for (const char* q : {"K_I", "K_II", "J"}) {
+      std::string name = q;
+      if (n_tips > 1) name.append("_").append(std::to_string(k));
+      names.push_back(name);
+    }
+  return names;
+}
+
+// summary["crack_tips"] and, for the first tip, K_I / K_II / J (and K_I_error) at the top level.
+void add_tip_summary(const std::vector<GeometricTip>& tips, const std::vector<double>& values, nlohmann::json& out) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t k = 0; k < tips.size(); ++k) {
+    nlohmann::json j{{"x", {tips[k].frame.origin[0], tips[k].frame.origin[1]}},
+                     {"K_I", values[3 * k]},
+                     {"K_II", values[3 * k + 1]},
+                     {"J", values[3 * k + 2]},
+                     {"radius", tips[k].radius},
+                     {"symmetric_half", tips[k].symmetric_half}};
+    if (tips[k].K_I_exact) {
+      j["K_I_exact"] = *tips[k].K_I_exact;
+      j["K_I_error"] = std::abs(values[3 * k] - *tips[k].K_I_exact) / std::abs(*tips[k].K_I_exact);
+    }
+    list.push_back(j);
+  }
+  out["crack_tips"] = list;
+  for (const char* key : {"K_I", "K_II", "J", "K_I_exact", "K_I_error"})
+    if (list.front().contains(key)) out[key] = list.front()[key];
+}
+
 template <int dim>
 nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunContext& context, ElasticModel model) {
+  if constexpr (dim == 3)
+    if (!p.table_array("crack_tip").empty())
+      p.table_array("crack_tip").front().fail("at", "crack tips are 2D; this scene's model is 3D");
   Stopwatch clock;
   const Parameters& method_section = p.section("method");
   ElasticRunSpec<dim> spec;
@@ -373,8 +459,14 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
       a.project_boundary = scene_boundary_projection(p.section("geometry"));
       a.relocation.sweeps = static_cast<int>(adaptivity.get_int("sweeps"));
       a.relocation.relaxation = adaptivity.get_double("relaxation");
+      const std::vector<GeometricTip> tips = read_crack_tips(p);
+      if (!tips.empty()) {
+        a.cycle_quantity_names = tip_fracture_names(tips.size());
+        a.cycle_quantities = [&tips](const ElasticRun<2>& run) { return tip_fracture(run, tips); };
+      }
       AdaptiveResult result = run_adaptive(mesh, spec_for, a, model, context.out_dir);
       nlohmann::json summary = result.last;
+      if (!tips.empty()) add_tip_summary(tips, result.cycles.back().quantities, summary);
       summary["geometry"] = p.section("geometry").selected();
       summary["timings"]["mesh_s"] = mesh_seconds;
       return summary;
@@ -432,6 +524,8 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   }();
   nlohmann::json summary = run.summary();
   if constexpr (dim == 2) {
+    if (const std::vector<GeometricTip> tips = read_crack_tips(p); !tips.empty())
+      add_tip_summary(tips, tip_fracture(run, tips), summary);
     if (crack) {
       summary["crack"] = crack->summary(run);
       if (!run.spec().vtu.empty()) crack->write_cracked_vtu(run, context.out_dir / "cracked.vtu");

@@ -91,4 +91,15 @@ FractureParameters interaction_integral(const Field<2>& field, const QuadratureS
   return out;
 }
 
+FractureParameters symmetric_half_interaction_integral(const Field<2>& field, const QuadratureScheme<2>& scheme,
+                                                       ElasticModel model, const IsotropicElastic& material,
+                                                       const TipFrame& tip, double radius) {
+  FractureParameters out = interaction_integral(field, scheme, model, material, tip, radius);
+  out.K_I *= 2.0;
+  out.K_II = 0.0;
+  out.J *= 2.0;
+  out.J_from_K = out.K_I * out.K_I / effective_modulus(material, model);
+  return out;
+}
+
 }  // namespace xefg

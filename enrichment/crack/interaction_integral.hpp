@@ -27,4 +27,12 @@ struct FractureParameters {
 FractureParameters interaction_integral(const Field<2>& field, const QuadratureScheme<2>& scheme, ElasticModel model,
                                         const IsotropicElastic& material, const TipFrame& tip, double radius);
 
+/// The same on a model of the half on the tip frame's +e2 side of the crack line, for a body and
+/// load symmetric about it (mode I): the full ring's integrals are twice the half's for the
+/// symmetric actual and mode-I auxiliary fields, and the mode-II one vanishes, so K_I and J
+/// are doubled and K_II = 0.
+FractureParameters symmetric_half_interaction_integral(const Field<2>& field, const QuadratureScheme<2>& scheme,
+                                                       ElasticModel model, const IsotropicElastic& material,
+                                                       const TipFrame& tip, double radius);
+
 }  // namespace xefg

@@ -24,7 +24,9 @@ template <int dim>
 void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>*>& schemes) {
   const auto n = static_cast<std::size_t>(approximation_.n_basis());
   // One pass over the cells' supports (each search done once, kept in CSR per scheme and
-  // cell), then counting, filling and sort/unique per row. Memory is Σ_cells |support|².
+  // cell), then the incidence basis → cells (CSR), then each row as the union of its cells'
+  // supports, gathered with a stamp per column (O(Σ_cells |support|²) stamps, no sort of the
+  // duplicates) and sorted once. Memory is Σ_cells |support|, not its square.
   std::vector<std::vector<Index>> support_offsets(schemes.size()), support_ids(schemes.size());
   std::vector<Index> count(n + 1, 0);
   std::vector<Index> ids;
@@ -35,14 +37,16 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
     offsets.assign(1, 0);
     for (Index c = 0; c < s->n_cells(); ++c) {
       s->cell_support(c, approximation_, ids);
-      for (const Index i : ids) count[static_cast<std::size_t>(i) + 1] += static_cast<Index>(ids.size());
+      for (const Index i : ids) ++count[static_cast<std::size_t>(i) + 1];
       all_ids.insert(all_ids.end(), ids.begin(), ids.end());
       offsets.push_back(static_cast<Index>(all_ids.size()));
     }
   }
+  // incident[start[i] .. start[i+1]): the (scheme, cell) pairs whose support holds basis i, as
+  // spans into support_ids.
   std::vector<std::size_t> start(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::size_t>(count[i + 1]);
-  std::vector<Index> cols(start[n]);
+  std::vector<std::span<const Index>> incident(start[n]);
   std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   schedules_.clear();
   for (std::size_t si = 0; si < schemes.size(); ++si) {
@@ -51,22 +55,24 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
       const std::span<const Index> cell_ids(
           support_ids[si].data() + off[static_cast<std::size_t>(c)],
           static_cast<std::size_t>(off[static_cast<std::size_t>(c) + 1] - off[static_cast<std::size_t>(c)]));
-      for (const Index i : cell_ids)
-        for (const Index j : cell_ids) cols[fill[static_cast<std::size_t>(i)]++] = j;
+      for (const Index i : cell_ids) incident[fill[static_cast<std::size_t>(i)]++] = cell_ids;
     }
     Schedule schedule = make_schedule(off, support_ids[si]);
     if (!schedule.cells.empty()) schedules_[schemes[si]] = std::move(schedule);
   }
   graph_offsets_.assign(n + 1, 0);
   graph_cols_.clear();
-  graph_cols_.reserve(cols.size() / 4 + n);
+  std::vector<Index> stamp(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
-    auto b = cols.begin() + static_cast<std::ptrdiff_t>(start[i]);
-    auto e = cols.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
-    std::sort(b, e);
-    e = std::unique(b, e);
-    if (b == e) graph_cols_.push_back(static_cast<Index>(i));  // isolated basis: keep the diagonal
-    graph_cols_.insert(graph_cols_.end(), b, e);
+    const auto row_start = static_cast<std::ptrdiff_t>(graph_cols_.size());
+    for (std::size_t k = start[i]; k < start[i + 1]; ++k)
+      for (const Index j : incident[k])
+        if (stamp[static_cast<std::size_t>(j)] != static_cast<Index>(i)) {
+          stamp[static_cast<std::size_t>(j)] = static_cast<Index>(i);
+          graph_cols_.push_back(j);
+        }
+    if (start[i] == start[i + 1]) graph_cols_.push_back(static_cast<Index>(i));  // isolated basis: keep the diagonal
+    std::sort(graph_cols_.begin() + row_start, graph_cols_.end());
     graph_offsets_[i + 1] = static_cast<Index>(graph_cols_.size());
   }
   // Scatter offsets per cell, 16 bits each, within the memory bound (Σ n_c² ≤ 4 nnz(K)).

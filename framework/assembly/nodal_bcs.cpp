@@ -188,24 +188,34 @@ void TransformationBc<dim>::impose(const std::vector<DirichletCondition<dim>>& c
     auto [it, inserted] = c_cols.try_emplace(kv.first, Vector::Zero(nb));
     it->second -= M.col(j) * kv.second;
   }
-  std::vector<Eigen::Triplet<double, Index>> t;
+  // T = I off B; the rows of B hold M and C. E = T − I is nonzero in the rows of B only.
+  std::vector<Eigen::Triplet<double, Index>> rows_of_b;
   const int nc = dofs.n_components();
-  for (Index I = 0; I < approx.n_basis(); ++I)
-    if (pos[static_cast<std::size_t>(I)] < 0)
-      for (int k = 0; k < nc; ++k) t.emplace_back(dofs.dof(I, k), dofs.dof(I, k), 1.0);
   for (Index i = 0; i < nb; ++i)
     for (int k = 0; k < nc; ++k) {
       const Index row = dofs.dof(B[static_cast<std::size_t>(i)], k);
       for (Index j = 0; j < nb; ++j)
-        if (M(i, j) != 0.0) t.emplace_back(row, dofs.dof(B[static_cast<std::size_t>(j)], k), M(i, j));
+        if (M(i, j) != 0.0) rows_of_b.emplace_back(row, dofs.dof(B[static_cast<std::size_t>(j)], k), M(i, j));
       for (const auto& [K, col] : c_cols)
-        if (col[i] != 0.0) t.emplace_back(row, dofs.dof(K, k), col[i]);
+        if (col[i] != 0.0) rows_of_b.emplace_back(row, dofs.dof(K, k), col[i]);
     }
-  SparseMatrix T(sys.K.rows(), sys.K.cols());
+  std::vector<Eigen::Triplet<double, Index>> t = rows_of_b;
+  for (Index I = 0; I < approx.n_basis(); ++I)
+    for (int k = 0; k < nc; ++k)
+      (pos[static_cast<std::size_t>(I)] < 0 ? t : rows_of_b)
+          .emplace_back(dofs.dof(I, k), dofs.dof(I, k), pos[static_cast<std::size_t>(I)] < 0 ? 1.0 : -1.0);
+  SparseMatrix T(sys.K.rows(), sys.K.cols()), E(sys.K.rows(), sys.K.cols());
   T.setFromTriplets(t.begin(), t.end());
-  SparseMatrix Kt = SparseMatrix(T.transpose()) * sys.K * T;
-  sys.K = std::move(Kt);
-  sys.f = T.transpose() * sys.f;
+  E.setFromTriplets(rows_of_b.begin(), rows_of_b.end());  // duplicates (B's diagonal) are summed
+  // Tᵀ K T = K + K E + (K E)ᵀ + Eᵀ (K E) (K is the symmetric stiffness here: no multipliers
+  // yet). The products with E's few rows cost O(|B| · column length · row length of E), not two
+  // full sparse products of K (those took 20 % of an EFG run, measured on the L-shape at 9.7k
+  // dofs).
+  const SparseMatrix KE = sys.K * E;
+  const SparseMatrix KEt = KE.transpose();
+  const SparseMatrix EtKE = SparseMatrix(E.transpose()) * KE;
+  sys.K = SparseMatrix(sys.K + KE + KEt + EtKE);
+  sys.f += E.transpose() * sys.f;
   sys.transform = std::move(T);
   fix_nodal_values(conditions, mesh, dofs, sys);
 }

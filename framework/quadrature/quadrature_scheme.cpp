@@ -13,14 +13,21 @@ void QuadratureScheme<dim>::cell_support(Index c, const Approximation<dim>& appr
                                          std::vector<Index>& ids) const {
   thread_local std::vector<QuadraturePoint<dim>> points;
   thread_local std::vector<Index> at_point;
+  thread_local std::vector<char> seen;  // all zero between calls
   cell_points(c, points);
   ids.clear();
+  if (seen.size() < static_cast<std::size_t>(approximation.n_basis()))
+    seen.assign(static_cast<std::size_t>(approximation.n_basis()), 0);
   for (const auto& p : points) {
     approximation.support(p.x, p.hint, at_point);
-    ids.insert(ids.end(), at_point.begin(), at_point.end());
+    for (const Index i : at_point)
+      if (!seen[static_cast<std::size_t>(i)]) {
+        seen[static_cast<std::size_t>(i)] = 1;
+        ids.push_back(i);
+      }
   }
+  for (const Index i : ids) seen[static_cast<std::size_t>(i)] = 0;
   std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
 }
 
 template <int dim>

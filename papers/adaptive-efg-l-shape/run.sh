@@ -11,7 +11,7 @@ OUT=${OUT:-out/adaptive-efg-l-shape}
 PYTHON=${PYTHON:-/usr/bin/python3}
 mkdir -p "$OUT"
 EFG=(--set method.type=efg --set method.spacing=mean --set bc.method=transformation)
-EFG2=("${EFG[@]}" --set method.basis_order=2 --set method.dilation=3)
+EFG2=("${EFG[@]}" --set method.basis_order=2 --set method.dilation=3 --set method.kernel=wendland_c2)
 run() {
   local name=$1
   shift
@@ -30,7 +30,7 @@ run t6-h --set geometry.size=0.5 --set adaptivity.strategy=h --set adaptivity.ma
 # The EFG H run also writes its ParaView series (adaptivity.pvd: field, indicator, marked cells).
 run efg-h --set geometry.size=0.5 --set adaptivity.strategy=h --set adaptivity.max_cycles=34 "${EFG[@]}" \
   --set output.vtk=true
-run efg2-h --set geometry.size=0.5 --set adaptivity.strategy=h --set adaptivity.max_cycles=26 "${EFG2[@]}"
+run efg2-h --set geometry.size=0.5 --set adaptivity.strategy=h --set adaptivity.max_cycles=39 "${EFG2[@]}"
 run t3-r --set geometry.size=0.1 --set adaptivity.strategy=r --set adaptivity.max_cycles=5
 run efg-r --set geometry.size=0.1 --set adaptivity.strategy=r --set adaptivity.max_cycles=5 "${EFG[@]}"
 "$PYTHON" papers/adaptive-efg-l-shape/plot_work_precision.py "$OUT"

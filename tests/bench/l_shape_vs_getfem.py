@@ -14,7 +14,7 @@ sum eta^2 with a ZZ (recovery) estimator, conforming refinement, one subprocess 
           <xefg> run apps/solid/l-shape.toml --out DIR --set geometry.size=0.5
           --set output.vtk=false --set adaptivity.strategy=h --set adaptivity.max_cycles=100
           --set adaptivity.max_nodes=BUDGET/2 and, per run, method.type=fem-t3 | fem-t6 |
-          efg + bc.method=transformation | efg + basis_order=2 + dilation=3 + transformation
+          efg + bc.method=transformation | efg + basis_order=2 + dilation=3 + wendland_c2 + transformation
           (t3, efg1 to --target-p1; t6, efg2 to --target-p2). xefg rewrites DIR/cycles.csv after
           every cycle; the driver watches it and ends the run (SIGTERM to its pid) once the
           run's error column is below its target (--no-early-stop: let it run to its budget).
@@ -75,7 +75,7 @@ RUNS = {
                                                   "--set", "bc.method=transformation"]),
     "xefg-efg2": ("xefg", 2, "xefg EFG quadratic",
                   ["--set", "method.type=efg", "--set", "method.basis_order=2", "--set", "method.dilation=3",
-                   "--set", "method.spacing=mean",
+                   "--set", "method.spacing=mean", "--set", "method.kernel=wendland_c2",
                    "--set", "bc.method=transformation"]),
 }
 PEER = {"xefg-t3": "getfem-p1", "xefg-efg1": "getfem-p1", "xefg-t6": "getfem-p2", "xefg-efg2": "getfem-p2"}

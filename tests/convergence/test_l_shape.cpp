@@ -58,10 +58,16 @@ TEST(LShapeUniform, FemT3ConvergesAtTheSingularRate) {
 }
 
 TEST(LShapeUniform, EfgLinearConvergesAtTheSingularRate) {
-  const double r = rate(uniform_levels({"method.type=efg", "bc.method=transformation"}));
+  const std::vector<Level> levels = uniform_levels({"method.type=efg", "bc.method=transformation"});
+  const double r = rate(levels);
   std::cerr << "EFG linear uniform rate " << r << "\n";
   EXPECT_GE(r, 0.22);
   EXPECT_LE(r, 0.32);
+  // At that rate uniform refinement is still above 1 % at 1e6 dofs (measured: about 2.4 %),
+  // which the adaptive run reaches at about 2e3 (LShapeAdaptive.EfgLinearDorflerBeatsTheUniformRate).
+  const double at_a_million = levels.back().error * std::pow(1e6 / levels.back().dofs, -r);
+  std::cerr << "EFG linear uniform, extrapolated to 1e6 dofs: " << at_a_million << "\n";
+  EXPECT_GT(at_a_million, 0.01);
 }
 
 /// An adaptive run's cycles (from cycles.csv) and summary.
@@ -119,22 +125,48 @@ TEST(LShapeAdaptive, FemT6DorflerRecoversTheQuadraticRate) {
 }
 
 // H-adaptive EFG linear (nodes inserted at the bisected edges' midpoints, each support from its
-// own local spacing): rate ≥ 0.45 over the last three cycles (measured 0.81 from 560 to
-// 760 dofs: EFG's smooth shape functions converge faster than h in the graded zone), and the
+// own local spacing): rate ≥ 0.45 over the last three cycles (measured 0.71 to 3.5e3 dofs:
+// EFG's smooth shape functions converge faster than h in the graded zone), 1 % reached, and the
 // ZZ estimate (consistent P1 recovery on the background) has an effectivity in [0.7, 1.5] over
 // the last three cycles (measured 0.87–0.90). EFG's error is integrated (graded Duffy rule in
 // the corner cells), as its Gauss quadrature perturbs the energy identity.
 TEST(LShapeAdaptive, EfgLinearDorflerBeatsTheUniformRate) {
   const AdaptiveRun a =
-      adaptive({"method.type=efg", "method.spacing=mean", "bc.method=transformation", "adaptivity.max_cycles=24"});
+      adaptive({"method.type=efg", "method.spacing=mean", "bc.method=transformation", "adaptivity.max_cycles=34"});
   ASSERT_GE(a.levels.size(), 6U);
   const double r = rate(a.levels);
-  std::cerr << "EFG linear adaptive rate " << r << "\n";
+  std::cerr << "EFG linear adaptive rate " << r << ", error " << a.levels.back().error << " at " << a.levels.back().dofs
+            << " dofs\n";
   EXPECT_GE(r, 0.45);
+  // 1 % reached with a few thousand dofs (measured 0.58 % at 3.5e3).
+  EXPECT_LT(a.levels.back().error, 0.01);
+  EXPECT_LT(a.levels.back().dofs, 5000);
   for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
     EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
     EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
   }
+}
+
+// H-adaptive EFG quadratic (dilation 3) with the Wendland C2 weight: rate ≥ 0.9 over the last
+// eight cycles (optimal 1.0; measured 0.97 from 2.5e3 to 6.4e3 dofs) and the 0.1 % energy error
+// reached, at 6.4e3 dofs in 39 cycles (GetFEM P2 needs 2.6e4). The weight matters: the cubic
+// spline's breakpoint at half the support is a kink inside the cells that Gauss integrates
+// poorly, and its error stalls near 1e-3 (8.6e-4 after 45 cycles, rate 0.25 over the last three;
+// the quartic spline stalls at 1.05e-3), while Wendland's single polynomial piece keeps
+// converging. The integrated error is the measure (the energy difference turns negative below
+// about 0.2 %, Gauss quadrature perturbing the Galerkin projection). Effectivity 1.3-1.5:
+// reported, not asserted.
+TEST(LShapeAdaptive, EfgQuadraticDorflerReachesATenthOfAPercentAtTheQuadraticRate) {
+  const AdaptiveRun a =
+      adaptive({"method.type=efg", "method.spacing=mean", "bc.method=transformation", "method.basis_order=2",
+                "method.dilation=3", "method.kernel=wendland_c2", "adaptivity.max_cycles=39"});
+  ASSERT_EQ(a.levels.size(), 39U);
+  const double r = rate(a.levels, 8);
+  std::cerr << "EFG quadratic adaptive rate " << r << ", error " << a.levels.back().error << " at "
+            << a.levels.back().dofs << " dofs\n";
+  EXPECT_GE(r, 0.9);
+  EXPECT_LT(a.levels.back().error, 1e-3);
+  EXPECT_LT(a.levels.back().dofs, 1e4);
 }
 
 // Strategy "uniform" bisects every cell each cycle (the cells double): the rate is the singular
