@@ -72,7 +72,9 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
                                    "setup_time",
                                    "assembly_time",
                                    "linear_solve_time",
-                                   "post_time"};
+                                   "post_time",
+                                   "pattern_time",
+                                   "integration_check_time"};
   columns.insert(columns.end(), options.cycle_quantity_names.begin(), options.cycle_quantity_names.end());
   CsvTable table(columns);
   PvdSeries series(out_dir / "adaptivity.pvd");
@@ -105,6 +107,8 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     row.assembly_time = t.value("assembly_s", 0.0);
     row.linear_solve_time = t.value("solve_s", 0.0);
     row.post_time = t.value("post_s", 0.0);
+    row.pattern_time = t.value("pattern_s", 0.0);
+    row.integration_check_time = t.value("integration_check_s", 0.0);
     row.estimate = estimate.relative();
     if (run.spec().exact) row.quadrature_error = run.errors().energy_rel;
     if (options.exact_energy) {
@@ -155,7 +159,9 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
                                  row.setup_time,
                                  row.assembly_time,
                                  row.linear_solve_time,
-                                 row.post_time};
+                                 row.post_time,
+                                 row.pattern_time,
+                                 row.integration_check_time};
       values.insert(values.end(), row.quantities.begin(), row.quantities.end());
       table.add_row_values(values);
       if (!out_dir.empty()) table.write(out_dir / "cycles.csv");  // current after every cycle

@@ -64,6 +64,9 @@ struct AdaptiveCycle {
   /// the assembly (pattern, integration, loads, BCs), the linear solve, and post-processing
   /// (errors, integration-constraint check, output).
   double setup_time = 0.0, assembly_time = 0.0, linear_solve_time = 0.0, post_time = 0.0;
+  /// Parts of assembly_time: the pattern (basis graph, matrix pattern, scatter offsets) and the
+  /// meshfree integration-constraint check.
+  double pattern_time = 0.0, integration_check_time = 0.0;
   std::vector<double> quantities;  ///< AdaptivityOptions::cycle_quantities of this solve
 };
 

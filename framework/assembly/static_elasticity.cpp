@@ -27,6 +27,7 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
     for (const auto& b : all_boundary) ptrs.push_back(b.get());
     const auto report = integration_constraint(approximation, domain, ptrs);
     out.integration_residual = report.max_relative_residual;
+    out.integration_check_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     if (report.max_relative_residual > options.max_integration_residual) {
       const Vec<dim> x = approximation.basis_node(report.worst_basis);
       std::string where = "(" + std::to_string(x[0]);
@@ -49,7 +50,9 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   const auto bc_schemes = bc_method->pattern_schemes(problem.dirichlet, bc_context);
   std::vector<const QuadratureScheme<dim>*> all{&domain};
   for (const auto& s : bc_schemes) all.push_back(s.get());
+  const auto pattern_start = clock::now();
   assembler.build_pattern(all);
+  out.pattern_seconds = std::chrono::duration<double>(clock::now() - pattern_start).count();
 
   LinearSystem sys;
   sys.K = assembler.make_matrix();

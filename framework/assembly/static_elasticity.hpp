@@ -57,6 +57,9 @@ struct ElasticitySolution {
   Index n_dofs = 0;  ///< unknowns of the solved system (field + multipliers)
   Index nnz = 0;
   double assembly_seconds = 0.0;
+  /// Parts of assembly_seconds: the basis graph and matrix pattern (Assembler::build_pattern),
+  /// and the integration-constraint check of a meshfree basis (a diagnostic).
+  double pattern_seconds = 0.0, integration_check_seconds = 0.0;
   double solve_seconds = 0.0;
   double external_work = 0.0;          ///< fᵀu of the loads (before BC modification)
   double integration_residual = -1.0;  ///< integration-constraint residual (−1: not checked)

@@ -189,6 +189,8 @@ nlohmann::json ElasticRun<dim>::summary() const {
       {"timings",
        {{"setup_s", setup_s_},
         {"assembly_s", s.assembly_seconds},
+        {"pattern_s", s.pattern_seconds},
+        {"integration_check_s", s.integration_check_seconds},
         {"solve_s", s.solve_seconds},
         {"compute_s", setup_s_ + s.assembly_seconds + s.solve_seconds},
         {"post_s", post_s_},

@@ -169,6 +169,34 @@ TEST(LShapeAdaptive, EfgQuadraticDorflerReachesATenthOfAPercentAtTheQuadraticRat
   EXPECT_LT(a.levels.back().dofs, 1e4);
 }
 
+// Plane stress takes the same loop and exact field (U = 4.884754673127): T3 recovers the
+// optimal rate (measured 0.489) with a ZZ effectivity of 0.89-0.90.
+TEST(LShapeAdaptive, PlaneStressT3DorflerRecoversTheOptimalRate) {
+  const AdaptiveRun a = adaptive({"method.type=fem-t3", "model=plane_stress", "adaptivity.exact_energy=4.884754673127",
+                                  "adaptivity.max_cycles=14"});
+  const double r = rate(a.levels);
+  std::cerr << "T3 plane-stress adaptive rate " << r << "\n";
+  EXPECT_GE(r, 0.45);
+  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
+    EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
+    EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
+  }
+}
+
+// T6 with a lumped P1 recovery (recovery_degree = 1, recovery_projection = "lumped"): the
+// recovered field cannot follow a quadratic mesh's stress, so the estimate over-counts
+// (effectivity 2.8-2.9, measured; asserted above 1.5), yet its indicator still locates the
+// error: the rate stays quadratic (≥ 0.9 over the last three cycles; measured 0.92).
+TEST(LShapeAdaptive, FemT6WithALumpedP1RecoveryOverEstimatesButKeepsTheQuadraticRate) {
+  const AdaptiveRun a = adaptive({"method.type=fem-t6", "adaptivity.recovery_degree=1",
+                                  "adaptivity.recovery_projection=lumped", "adaptivity.max_cycles=20"});
+  const double r = rate(a.levels);
+  std::cerr << "T6 lumped-P1 rate " << r << "\n";
+  EXPECT_GE(r, 0.9);
+  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k)
+    EXPECT_GT(a.effectivity[k], 1.5) << "cycle " << k;
+}
+
 // Strategy "uniform" bisects every cell each cycle (the cells double): the rate is the singular
 // one, in [0.22, 0.32] over the last three cycles (measured 0.26 to 30k dofs), with a ZZ
 // effectivity of about 0.7 (GetFEM's ZZ: 0.76 on uniform P1).
@@ -209,6 +237,8 @@ TEST(LShapeAdaptive, TheIntegratedErrorAtTheCornerEqualsTheEnergyDifference) {
 TEST(LShapeRelocation, MovingTheNodesToTheErrorLowersItAtAFixedNodeCount) {
   for (const auto& [method, factor] : std::vector<std::pair<std::vector<std::string>, double>>{
            {{"method.type=fem-t3"}, 2.0},
+           // Fewer, longer sweeps (measured 0.130 -> 0.0558 after four relocations, 2.3x).
+           {{"method.type=fem-t3", "adaptivity.sweeps=50", "adaptivity.relaxation=0.8"}, 2.0},
            {{"method.type=efg", "method.spacing=mean", "bc.method=transformation"}, 3.0}}) {
     std::vector<std::string> sets{"adaptivity.strategy=r", "adaptivity.max_cycles=4", "output.vtk=true"};
     sets.insert(sets.end(), method.begin(), method.end());
