@@ -3,8 +3,10 @@
 
 Reads OUT/<run>/cycles.csv (written by xefg's adaptive loop), plots the true relative energy
 error against dofs and against the cumulative time (rebuild + assembly + linear solve + estimate
-+ refine over all cycles so far; the exact error's evaluation and the output excluded), and prints a markdown table: cycles, last dofs, last error, the rate in dofs over the last
-three cycles, dofs and seconds to reach 1 % (first cycle at or below), and the last effectivity.
++ refine over all cycles so far; the exact error's evaluation and the output excluded), and
+prints a markdown table: cycles, last dofs, last error, the rate in dofs over the last six
+cycles, dofs and seconds to reach 1 % and 0.1 % (first cycle at or below), and the last
+effectivity.
 Usage: plot_work_precision.py OUT   (writes OUT/work_precision.png and OUT/table.md)
 """
 import csv
@@ -42,8 +44,8 @@ def read(path):
     return out
 
 
-def rate(cycles):
-    tail = [c for c in cycles[-3:] if c["error"] > 0]
+def rate(cycles, count=6):
+    tail = [c for c in cycles[-count:] if c["error"] > 0]
     if len(tail) < 2 or tail[-1]["dofs"] == tail[0]["dofs"]:
         return float("nan")
     x = [math.log(c["dofs"]) for c in tail]
@@ -55,8 +57,9 @@ def rate(cycles):
 def main():
     out = Path(sys.argv[1])
     fig, (ax_dofs, ax_time) = plt.subplots(1, 2, figsize=(12, 5))
-    lines = ["| run | cycles | dofs | error | rate (last 3) | dofs to 1 % | s to 1 % | effectivity |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| run | cycles | dofs | error | rate (last 6) | dofs to 1 % | s to 1 % | dofs to 0.1 % | s to 0.1 % "
+             "| effectivity |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for folder, label, style in RUNS:
         path = out / folder / "cycles.csv"
         if not path.exists():
@@ -65,11 +68,15 @@ def main():
         c = read(path)
         ax_dofs.loglog([r["dofs"] for r in c], [r["error"] for r in c], style, label=label, markersize=3)
         ax_time.loglog([r["time"] for r in c], [r["error"] for r in c], style, label=label, markersize=3)
-        hit = next((r for r in c if 0 < r["error"] <= 0.01), None)
+        hits = [next((r for r in c if 0 < r["error"] <= level), None) for level in (0.01, 0.001)]
         last = c[-1]
-        lines.append("| %s | %d | %d | %.4g | %.3f | %s | %s | %.2f |" % (
-            label, len(c), last["dofs"], last["error"], rate(c), "%d" % hit["dofs"] if hit else "—",
-            "%.2f" % hit["time"] if hit else "—", last["effectivity"]))
+        r = rate(c)
+        cells = []
+        for hit in hits:
+            cells += ["%d" % hit["dofs"] if hit else "—", "%.2f" % hit["time"] if hit else "—"]
+        lines.append("| %s | %d | %d | %.4g | %s | %s | %.2f |" % (
+            label, len(c), last["dofs"], last["error"], "—" if math.isnan(r) else "%.3f" % r, " | ".join(cells),
+            last["effectivity"]))
     ax_dofs.set_xlabel("dofs")
     ax_time.set_xlabel("cumulative time [s] (rebuild + assembly + solve + estimate + refine)")
     for ax in (ax_dofs, ax_time):

@@ -2,7 +2,7 @@
 # Adaptive EFG on the L-shaped panel (apps/solid/l-shape.toml): uniform, H (Doerfler, theta 0.3)
 # and R (relocation at a fixed node count) for FEM T3/T6 and EFG linear/quadratic, one
 # work-precision figure (error against dofs and against cumulative time) and a table.
-# Usage: bash papers/adaptive-efg-l-shape/run.sh   (after bash scripts/build.sh; ~4 min)
+# Usage: bash papers/adaptive-efg-l-shape/run.sh   (after bash scripts/build.sh; about 40 s)
 # Environment: XEFG (binary), OUT (folder, default out/adaptive-efg-l-shape), PYTHON (matplotlib).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
