@@ -129,14 +129,15 @@ Mls<dim>::Mls(std::vector<Vec<dim>> nodes, std::vector<Vec<dim>> radii, const Ml
   if (options.basis_order < 1 || options.basis_order > max_mls_basis_order)
     throw InputError("MLS: basis_order must be in [1, " + std::to_string(max_mls_basis_order) + "]");
   if (nodes_.empty() || nodes_.size() != radii_.size()) throw Error("MLS: need one support radius per node");
+  std::vector<double> largest;  // per node
+  largest.reserve(radii_.size());
   for (const auto& r : radii_) {
     if (!(r.minCoeff() > 0.0)) throw InputError("MLS: support radii must be > 0");
-    max_radius_ = std::max(max_radius_, r.maxCoeff());
+    largest.push_back(r.maxCoeff());
   }
   inv_radii_.reserve(radii_.size());
   for (const auto& r : radii_) inv_radii_.push_back(r.cwiseInverse());
-  // Bins of half the largest radius: a query box x ± r overlaps about 5^dim of them.
-  search_ = std::make_unique<CellList<dim>>(nodes_, 0.5 * max_radius_);
+  search_ = std::make_unique<SupportSearch<dim>>(nodes_, largest);
 }
 
 template <int dim>
@@ -195,14 +196,14 @@ void Mls<dim>::support(const Vec<dim>& x, const PointHint<dim>&, std::vector<Ind
   // to round-off (dyadic node coordinates after bisection make such ties common).
   ids.clear();
   constexpr double widen = 1.0 + 1e-12;
-  const Vec<dim> reach = Vec<dim>::Constant(max_radius_);
-  search_->for_each_in_box(x - reach, x + reach, [&](Index I) {
+  search_->for_each_near_box(x, x, [&](Index I) {
     const Vec<dim> d = x - nodes_[static_cast<std::size_t>(I)];
     const Vec<dim>& r = radii_[static_cast<std::size_t>(I)];
     const bool inside =
         options_.rectangular ? (d.cwiseAbs().array() <= widen * r.array()).all() : d.norm() <= widen * r.maxCoeff();
     if (inside) ids.push_back(I);
   });
+  if (search_->n_levels() > 1) std::sort(ids.begin(), ids.end());  // ascending, as from one level
 }
 
 template <int dim>
@@ -273,15 +274,14 @@ struct Mls<dim>::GroupEvaluation {
     hi = x[0];
     for (const auto& xq : x) lo = lo.cwiseMin(xq), hi = hi.cwiseMax(xq);
     ids.clear();
-    const Vec<dim> reach = Vec<dim>::Constant(mls.max_radius_);
-    mls.search_->for_each_in_box(lo - reach, hi + reach, [&](Index I) {
+    mls.search_->for_each_near_box(lo, hi, [&](Index I) {
       const Vec<dim>& xi = mls.nodes_[static_cast<std::size_t>(I)];
       const Vec<dim> gap = (lo - xi).cwiseMax(xi - hi).cwiseMax(0.0);
       const Vec<dim>& r = mls.radii_[static_cast<std::size_t>(I)];
       if (mls.options_.rectangular ? (gap.array() < r.array()).all() : gap.norm() < r.maxCoeff()) ids.push_back(I);
     });
     // Ascending ids: the canonical order (the assembler's kept scatter offsets are per sorted
-    // cell support). The cell list yields them sorted on lexicographically numbered nodes.
+    // cell support). One search level yields them sorted on lexicographically numbered nodes.
     if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
   }
 

@@ -15,7 +15,7 @@
 #include "framework/approx/approximation.hpp"
 #include "framework/mesh/mesh.hpp"
 #include "meshfree/kernels/kernel.hpp"
-#include "meshfree/search/cell_list.hpp"
+#include "meshfree/search/support_search.hpp"
 
 namespace xefg {
 
@@ -83,8 +83,7 @@ class Mls final : public Approximation<dim> {
   std::vector<Vec<dim>> inv_radii_;
   MlsOptions options_;
   int basis_size_;
-  double max_radius_ = 0.0;
-  std::unique_ptr<CellList<dim>> search_;
+  std::unique_ptr<SupportSearch<dim>> search_;
 };
 
 extern template class Mls<2>;
