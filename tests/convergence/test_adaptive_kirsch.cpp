@@ -11,17 +11,11 @@
 
 #include "framework/io/vtk_output.hpp"
 #include "tests/regression/scene_runner.hpp"
+#include "tests/support/effectivity.hpp"
 #include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
 namespace {
-
-void expect_calibrated(const std::vector<double>& effectivity) {
-  for (std::size_t k = effectivity.size() - 3; k < effectivity.size(); ++k) {
-    EXPECT_GE(effectivity[k], 0.7) << "cycle " << k;
-    EXPECT_LE(effectivity[k], 1.5) << "cycle " << k;
-  }
-}
 
 TEST(KirschAdaptive, T3DorflerConvergesOptimallyWithACalibratedEstimateAndNodesOnTheHole) {
   run(source_dir / "apps/solid/kirsch.toml", {"geometry.size=2.0", "method.type=fem-t3", "adaptivity.strategy=h",
@@ -31,7 +25,7 @@ TEST(KirschAdaptive, T3DorflerConvergesOptimallyWithACalibratedEstimateAndNodesO
   const double rate = test::rate_in_dofs(columns["dofs"], columns["true_error"], 3);
   std::cerr << "Kirsch T3 adaptive rate " << rate << "\n";  // measured 0.504, effectivity 0.947
   EXPECT_GE(rate, 0.45);
-  expect_calibrated(columns["effectivity"]);
+  test::expect_effectivity_within(columns["effectivity"]);
   // Bisection keeps the node indices and appends the new nodes: none is inside the hole, and the
   // hole's nodes (the mesher's, snapped to the arc, and the new ones) are on the circle: more
   // of them after refinement.
@@ -65,7 +59,7 @@ TEST(KirschAdaptive, EfgLinearWithNitscheConvergesWithACalibratedEstimate) {
   std::cerr << "Kirsch EFG linear adaptive rate " << rate << "\n";
   EXPECT_GE(rate, 0.45);
   EXPECT_LT(columns["true_error"].back(), 0.5 * columns["true_error"].front());
-  expect_calibrated(columns["effectivity"]);
+  test::expect_effectivity_within(columns["effectivity"]);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "framework/core/error.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "tests/regression/scene_runner.hpp"
+#include "tests/support/effectivity.hpp"
 #include "tests/support/log_slope.hpp"
 
 namespace xefg::apps {
@@ -106,10 +107,7 @@ TEST(LShapeAdaptive, FemT3DorflerRecoversTheOptimalRate) {
   const double r = rate(a.levels);
   std::cerr << "T3 adaptive rate " << r << "\n";
   EXPECT_GE(r, 0.45);
-  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
-    EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
-    EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
-  }
+  test::expect_effectivity_within(a.effectivity);
 }
 
 // H-adaptive FEM T6, the same marking: rate ≥ 0.9 over the last six cycles (optimal 1.0; the
@@ -141,10 +139,7 @@ TEST(LShapeAdaptive, EfgLinearDorflerBeatsTheUniformRate) {
   // 1 % reached with a few thousand dofs (measured 0.58 % at 3.5e3).
   EXPECT_LT(a.levels.back().error, 0.01);
   EXPECT_LT(a.levels.back().dofs, 5000);
-  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
-    EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
-    EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
-  }
+  test::expect_effectivity_within(a.effectivity);
 }
 
 // H-adaptive EFG quadratic (dilation 3) with the Wendland C2 weight: rate ≥ 0.9 over the last
@@ -177,10 +172,7 @@ TEST(LShapeAdaptive, PlaneStressT3DorflerRecoversTheOptimalRate) {
   const double r = rate(a.levels);
   std::cerr << "T3 plane-stress adaptive rate " << r << "\n";
   EXPECT_GE(r, 0.45);
-  for (std::size_t k = a.effectivity.size() - 3; k < a.effectivity.size(); ++k) {
-    EXPECT_GE(a.effectivity[k], 0.7) << "cycle " << k;
-    EXPECT_LE(a.effectivity[k], 1.5) << "cycle " << k;
-  }
+  test::expect_effectivity_within(a.effectivity);
 }
 
 // T6 with a lumped P1 recovery (recovery_degree = 1, recovery_projection = "lumped"): the

@@ -40,8 +40,9 @@ Matrix sample(const std::vector<Vec<dim>>& points, F f) {
   return v;
 }
 
+/// The largest error of the transferred patch field (linear, or quadratic with order 2).
 template <int dim>
-void check_patch(int order) {
+double patch_error(int order) {
   const auto source = scattered<dim>(dim == 2 ? 12 : 6, 1), target = scattered<dim>(dim == 2 ? 9 : 5, 2);
   const auto field = [order](const Vec<dim>& x) {
     double a = 0.5 + x.sum(), b = 1.0 - 2.0 * x[0] + 0.3 * x[dim - 1];
@@ -52,17 +53,17 @@ void check_patch(int order) {
   o.basis_order = order;
   o.dilation = order == 1 ? 2.0 : 2.5;
   const Matrix moved = mls_transfer<dim>(source, sample(source, field), target, o);
-  EXPECT_LT((moved - sample(target, field)).cwiseAbs().maxCoeff(), 1e-11) << dim << "D, order " << order;
+  return (moved - sample(target, field)).cwiseAbs().maxCoeff();
 }
 
 TEST(MlsTransfer, ReproducesLinearFieldsExactlyIn2DAnd3D) {
-  check_patch<2>(1);
-  check_patch<3>(1);
+  EXPECT_LT(patch_error<2>(1), 1e-11);
+  EXPECT_LT(patch_error<3>(1), 1e-11);
 }
 
 TEST(MlsTransfer, ReproducesQuadraticFieldsWithAQuadraticBasis) {
-  check_patch<2>(2);
-  check_patch<3>(2);
+  EXPECT_LT(patch_error<2>(2), 1e-11);
+  EXPECT_LT(patch_error<3>(2), 1e-11);
 }
 
 TEST(MlsTransfer, SmoothFieldErrorFallsAtSecondOrderWithTheLinearBasis) {
