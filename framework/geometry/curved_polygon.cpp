@@ -151,8 +151,8 @@ PolygonDomain discretise(const CurvedPolygon& domain, double max_size, const std
 
 ArcProjection arc_projection(const CurvedPolygon& domain) {
   struct Circle {
-    Vec<2> center;
-    double radius;
+    Vec<2> center = Vec<2>::Zero();
+    double radius = 0.0;
     bool straight = false;  ///< the boundary also has a straight edge, or a second circle
   };
   std::map<std::string, Circle> circles;
