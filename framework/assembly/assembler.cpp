@@ -238,11 +238,14 @@ SparseMatrix Assembler<dim>::make_matrix() const {
 
 template <int dim>
 void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
-                               Index n_cells, const CellOffsets* kept, double* values, double* rhs) const {
+                               Index n_cells, const CellOffsets* kept, double* values, double* rhs,
+                               const NonlinearInput& nonlinear) const {
   const int nc = dofs_.n_components();
   PointValues<dim> pv;
   Matrix ke;
   Vector fe;
+  Vector u_cell;
+  const bool contextual = integrand.uses_cell_context();
   std::vector<Index> position;           // per (a, b) pair: offset of a within graph row b
   thread_local std::vector<Index> slot;  // for find_offsets (n_basis entries, kept per thread)
   for (Index e = 0; e < n_cells; ++e) {
@@ -252,11 +255,30 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
     if (n == 0) continue;
     const auto ids = pv.basis_ids();
     const int nd = n * nc;
+    if (contextual) {  // one call for tangent and residual, from the cell's unknowns and state
+      if (u_cell.size() < nd) u_cell.resize(nd);
+      for (int a = 0; a < n; ++a)
+        for (int k = 0; k < nc; ++k) u_cell[a * nc + k] = (*nonlinear.u)[dofs_.dof(ids[static_cast<std::size_t>(a)], k)];
+      if (values && ke.rows() < nd) ke.resize(nd, nd);
+      if (rhs && fe.size() < nd) fe.resize(nd);
+      auto kv = ke.topLeftCorner(values ? nd : 0, values ? nd : 0);
+      auto fv = fe.head(rhs ? nd : 0);
+      kv.setZero();
+      fv.setZero();
+      std::span<const double> history;
+      std::span<double> trial;
+      if (nonlinear.state) history = nonlinear.state->committed(c), trial = nonlinear.state->trial(c);
+      const CellContext<dim> context{pv, c, nc, std::span<const double>(u_cell.data(), static_cast<std::size_t>(nd)),
+                                     history, trial};
+      integrand.add_cell(context, kv, fv);
+    }
     if (values) {
       if (ke.rows() < nd) ke.resize(nd, nd);
       auto kv = ke.topLeftCorner(nd, nd);
-      kv.setZero();
-      integrand.add_cell_matrix(pv, kv);
+      if (!contextual) {
+        kv.setZero();
+        integrand.add_cell_matrix(pv, kv);
+      }
       // Offsets of the cell's shapes in each graph row b: kept from build_pattern when the
       // cell's ids are those seen there, else found now.
       const std::uint16_t* kept_positions = nullptr;
@@ -315,8 +337,10 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
     if (rhs) {
       if (fe.size() < nd) fe.resize(nd);
       auto fv = fe.head(nd);
-      fv.setZero();
-      integrand.add_cell_vector(pv, fv);
+      if (!contextual) {
+        fv.setZero();
+        integrand.add_cell_vector(pv, fv);
+      }
       for (int a = 0; a < n; ++a)
         for (int k = 0; k < nc; ++k) rhs[dofs_.dof(ids[static_cast<std::size_t>(a)], k)] += fv(a * nc + k);
     }
@@ -326,6 +350,24 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
 template <int dim>
 void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K,
                          Vector* f) const {
+  if (integrand.uses_cell_context())
+    throw Error("Assembler::add: integrand '" + integrand.name() + "' is nonlinear and needs the current unknowns");
+  add_with(scheme, integrand, K, f, NonlinearInput{});
+}
+
+template <int dim>
+void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K,
+                         Vector* f, const Vector& u, QuadratureState* state) const {
+  if (u.size() != dofs_.n_field_dofs()) throw Error("Assembler::add: unknowns do not match the dof map");
+  if (integrand.state_size() > 0 &&
+      (!state || state->n_cells() != scheme.n_cells() || state->n_values() != integrand.state_size()))
+    throw Error("Assembler::add: integrand '" + integrand.name() + "' needs a QuadratureState of its scheme");
+  add_with(scheme, integrand, K, f, NonlinearInput{&u, integrand.state_size() > 0 ? state : nullptr});
+}
+
+template <int dim>
+void Assembler<dim>::add_with(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K,
+                              Vector* f, const NonlinearInput& nonlinear) const {
   double* values = nullptr;
   double* rhs = nullptr;
   if (K && integrand.has_matrix()) {
@@ -343,12 +385,13 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
   const CellOffsets* kept = found_offsets == offsets_.end() ? nullptr : &found_offsets->second;
   const auto found = schedules_.find(&scheme);
   if (found == schedules_.end()) {
-    add_cells(scheme, integrand, nullptr, n_cells, kept, values, rhs);
+    add_cells(scheme, integrand, nullptr, n_cells, kept, values, rhs, nonlinear);
     return;
   }
   const Schedule& sc = found->second;
   if (n_threads_ == 1 || n_cells < 4000) {  // one thread: plain Z-order, the best locality
-    add_cells(scheme, integrand, sc.z_order.data(), static_cast<Index>(sc.z_order.size()), kept, values, rhs);
+    add_cells(scheme, integrand, sc.z_order.data(), static_cast<Index>(sc.z_order.size()), kept, values, rhs,
+              nonlinear);
     return;
   }
   // Colour by colour; within a colour no two tiles share a basis function, so the threads
@@ -362,7 +405,7 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
     pool_->run([&](int t) {
       const Index tb = first_tile + n_tiles * t / n_threads, te = first_tile + n_tiles * (t + 1) / n_threads;
       const Index b = sc.tile_offsets[static_cast<std::size_t>(tb)], e = sc.tile_offsets[static_cast<std::size_t>(te)];
-      add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs);
+      add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs, nonlinear);
     });
   }
 }

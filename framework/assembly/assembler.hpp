@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "framework/assembly/integrand.hpp"
+#include "framework/assembly/quadrature_state.hpp"
 #include "framework/core/thread_pool.hpp"
 #include "framework/field/dof_map.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
@@ -41,6 +42,11 @@ class Assembler {
   /// Adds the integrand over every cell of the scheme into K (must come from make_matrix)
   /// and/or f (size n_field_dofs); either may be null.
   void add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f) const;
+  /// Nonlinear terms (Integrand::uses_cell_context): as above at the field dofs u, with the
+  /// scheme's integration-point history (required when the integrand keeps state; its trial
+  /// part is written). K receives the tangent, f the residual.
+  void add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f,
+           const Vector& u, QuadratureState* state) const;
 
   [[nodiscard]] Index n_graph_edges() const { return graph_offsets_.empty() ? 0 : graph_offsets_.back(); }
   /// Whether the scatter offsets of this scheme's cells are kept (see the header comment).
@@ -69,11 +75,18 @@ class Assembler {
     std::vector<std::size_t> position_start;
     std::vector<std::uint16_t> positions;
   };
+  struct NonlinearInput {
+    const Vector* u = nullptr;
+    QuadratureState* state = nullptr;
+  };
   static constexpr std::size_t tile_cells = 256;
+  void add_with(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f,
+                const NonlinearInput& nonlinear) const;
   /// From the cells' supports (CSR); empty when more than 64 colours would be needed.
   [[nodiscard]] Schedule make_schedule(const std::vector<Index>& offsets, const std::vector<Index>& ids) const;
   void add_cells(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, const Index* cells,
-                 Index n_cells, const CellOffsets* kept, double* values, double* rhs) const;
+                 Index n_cells, const CellOffsets* kept, double* values, double* rhs,
+                 const NonlinearInput& nonlinear) const;
   /// Offsets of ids[a] within graph row ids[b] into out[b · n + a]; false when a pair is not
   /// in the pattern. slot: a map basis id → offset of n_basis entries (stale entries allowed).
   template <class Offset>

@@ -1,21 +1,27 @@
 #include "framework/materials/j2_plasticity.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 namespace xefg {
 
-double von_mises(const Mat<3>& s) {
-  return std::sqrt(1.5 * s.cwiseProduct(s).sum());
+double J2Material::yield(double plastic_strain) const {
+  if (table.empty()) return yield_stress + hardening * plastic_strain;
+  if (plastic_strain >= table.back()[0]) return table.back()[1] + hardening * (plastic_strain - table.back()[0]);
+  const auto upper = std::upper_bound(table.begin(), table.end(), plastic_strain,
+                                      [](double e, const std::array<double, 2>& p) { return e < p[0]; });
+  if (upper == table.begin()) return table.front()[1];
+  const auto lower = upper - 1;
+  const double t = (plastic_strain - (*lower)[0]) / ((*upper)[0] - (*lower)[0]);
+  return (*lower)[1] + t * ((*upper)[1] - (*lower)[1]);
 }
 
-double j2_radial_return(const J2Material& material, double plastic_strain, Mat<3>& s) {
-  if (!(material.yield_stress > 0.0)) return 0.0;
-  const double trial = von_mises(s);
-  const double yield = material.yield_stress + material.hardening * plastic_strain;
-  if (trial <= yield) return 0.0;
-  const double increment = (trial - yield) / (3.0 * material.shear_modulus + material.hardening);
-  s *= 1.0 - 3.0 * material.shear_modulus * increment / trial;
-  return increment;
+double J2Material::slope(double plastic_strain) const {
+  if (table.empty() || plastic_strain >= table.back()[0]) return hardening;
+  const auto upper = std::upper_bound(table.begin(), table.end(), plastic_strain,
+                                      [](double e, const std::array<double, 2>& p) { return e < p[0]; });
+  if (upper == table.begin()) return hardening;
+  const auto lower = upper - 1;
+  return ((*upper)[1] - (*lower)[1]) / ((*upper)[0] - (*lower)[0]);
 }
 
 }  // namespace xefg

@@ -11,7 +11,7 @@ namespace xefg {
 namespace {
 
 TEST(J2RadialReturn, PureShearFollowsTheLinearHardeningClosedForm) {
-  const J2Material m{80e9, 400e6, 1e9};
+  const J2Material m{80e9, 400e6, 1e9, {}};
   Mat<3> s = Mat<3>::Zero();
   double plastic = 0.0;
   const double dgamma = 1e-5;

@@ -1,0 +1,249 @@
+// The F-bar residual and tangent. Per point q (weight w_q, measure included) with θ_q =
+// (J̄/J_q)^{1/3} and P̄_q = P(θ_q F_q), the first variation of Π = Σ_q w_q W(F̄_q) is
+//   δΠ = Σ_q w_q P̃_q : δF_q,   P̃_q = S_q + (Λ/W) h_q,
+//   S_q = θ_q P̄_q − s_q F_q⁻ᵀ,  s_q = θ_q (P̄_q : F_q) / 3,  h_q = J_q F_q⁻ᵀ = cof F_q,
+//   Λ = Σ_q w_q s_q / J̄,        W = Σ_q w_q,
+// from δF̄ = θ [δF + ⅓ (δJ̄/J̄ − δJ/J) F], δJ = h : δF and δJ̄ = Σ_q w_q h_q : δF_q / W. With
+// dF_q = B_q du, the tangent of the residual Σ_q w_q B_qᵀ P̃_q is
+//   K = Σ_q w_q B_qᵀ (∂S_q/∂F + (Λ/W) ∂h_q/∂F) B_q + m vᵀ + v ℓᵀ,
+//   v = Σ_q w_q B_qᵀ h_q / W  (dJ̄ = v·du),   m = Σ_q w_q B_qᵀ ∂S_q/∂J̄,
+//   ℓ = Σ_q w_q B_qᵀ ∂s_q/∂F / J̄ + (Σ_q w_q ∂s_q/∂J̄ − Λ) v / J̄  (dΛ = ℓ·du),
+// where the partial derivatives of S, s and h at fixed J̄ and at fixed F come from one dual
+// evaluation per point with inputs (F components, J̄). Without the remedy P̃ = P(F).
+#include "framework/assembly/finite_strain_solid.hpp"
+
+#include <array>
+#include <vector>
+
+#include "framework/assembly/cell_visitor.hpp"
+#include "framework/core/dual.hpp"
+#include "framework/core/error.hpp"
+#include "framework/core/small_tensor.hpp"
+
+namespace xefg {
+
+VolumetricTreatment parse_volumetric_treatment(const std::string& name) {
+  if (name == "none") return VolumetricTreatment::None;
+  if (name == "f_bar") return VolumetricTreatment::CellMean;
+  throw InputError("unknown volumetric treatment '" + name + "': known none, f_bar");
+}
+
+namespace {
+
+/// The components of F that vary: 2D (xx, xy, yx, yy, zz), 3D all nine (row-major).
+template <int dim>
+struct FComponents {
+  static constexpr int n = dim == 2 ? 5 : 9;
+  static constexpr std::array<int, n> row = [] {
+    std::array<int, n> r{};
+    for (int c = 0; c < n; ++c) r[static_cast<std::size_t>(c)] = dim == 2 ? (c < 4 ? c / 2 : 2) : c / 3;
+    return r;
+  }();
+  static constexpr std::array<int, n> col = [] {
+    std::array<int, n> r{};
+    for (int c = 0; c < n; ++c) r[static_cast<std::size_t>(c)] = dim == 2 ? (c < 4 ? c % 2 : 2) : c % 3;
+    return r;
+  }();
+};
+
+template <int dim>
+using FVector = Eigen::Matrix<double, FComponents<dim>::n, 1>;
+template <int dim>
+using FMatrix = Eigen::Matrix<double, FComponents<dim>::n, FComponents<dim>::n>;
+
+/// What one dual evaluation gives at a point.
+template <int dim>
+struct PointTerms {
+  FVector<dim> S, dS_dJbar, ds_dF, h;
+  FMatrix<dim> dS_dF, dh_dF;
+  double s = 0.0, ds_dJbar = 0.0, w = 0.0;
+};
+
+template <int dim, class Tensor>
+FVector<dim> components(const Tensor& t) {
+  using C = FComponents<dim>;
+  FVector<dim> v;
+  for (int c = 0; c < C::n; ++c) v[c] = value_of(t(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]));
+  return v;
+}
+
+template <int dim, int N>
+void derivatives(const Eigen::Matrix<Dual<N>, 3, 3>& t, FMatrix<dim>& dF, FVector<dim>& dJbar) {
+  using C = FComponents<dim>;
+  for (int c = 0; c < C::n; ++c) {
+    const auto& e = t(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]);
+    for (int k = 0; k < C::n; ++k) dF(c, k) = e.d[k];
+    dJbar[c] = e.d[C::n];
+  }
+}
+
+}  // namespace
+
+template <int dim>
+FiniteStrainSolid<dim>::FiniteStrainSolid(ElasticModel model, const FiniteStrainJ2& material,
+                                          VolumetricTreatment volumetric)
+    : model_(model), material_(material), volumetric_(volumetric) {
+  if (model_dim(model) != dim || model == ElasticModel::PlaneStress)
+    throw InputError("finite-strain solids: model " + to_string(model) +
+                     " is not supported (plane_strain, axisymmetric or 3d)");
+}
+
+template <int dim>
+Mat<3> FiniteStrainSolid<dim>::deformation_gradient(const PointValues<dim>& pv, int q, std::span<const double> u) const {
+  Mat<3> F = Mat<3>::Identity();
+  for (int a = 0; a < pv.n_shapes(); ++a) {
+    const Vec<dim>& g = pv.grad(a, q);
+    for (int i = 0; i < dim; ++i)
+      for (int J = 0; J < dim; ++J) F(i, J) += u[static_cast<std::size_t>(a * dim + i)] * g[J];
+    if (model_ == ElasticModel::Axisymmetric)
+      F(2, 2) += u[static_cast<std::size_t>(a * dim)] * pv.shape(a, q) / pv.x(q)[0];
+  }
+  return F;
+}
+
+template <int dim>
+void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke, VectorRef fe) const {
+  using C = FComponents<dim>;
+  constexpr int nF = C::n;
+  using D = Dual<nF + 1>;
+  using M3 = Eigen::Matrix<D, 3, 3>;
+  const PointValues<dim>& pv = ctx.pv;
+  const int nq = pv.n_points(), n = pv.n_shapes(), nd = n * dim;
+  const bool tangent = ke.size() > 0, residual = fe.size() > 0;
+  const bool axisymmetric = model_ == ElasticModel::Axisymmetric;
+  const int ns = finite_strain_j2_state_size;
+  thread_local std::vector<PointTerms<dim>> terms;
+  thread_local std::vector<Mat<3>> Fq;
+  terms.resize(static_cast<std::size_t>(nq));
+  Fq.resize(static_cast<std::size_t>(nq));
+  double W = 0.0, WJ = 0.0;
+  for (int q = 0; q < nq; ++q) {
+    auto& t = terms[static_cast<std::size_t>(q)];
+    Fq[static_cast<std::size_t>(q)] = deformation_gradient(pv, q, ctx.u);
+    t.w = pv.JxW(q) * measure_factor(model_, pv.x(q)[0]);
+    const double J = Fq[static_cast<std::size_t>(q)].determinant();
+    if (!(J > 0.0)) {
+      if (residual) fe.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    W += t.w;
+    WJ += t.w * J;
+  }
+  const bool f_bar = volumetric_ == VolumetricTreatment::CellMean;
+  const double Jbar = WJ / W;
+  double Lambda = 0.0;
+  for (int q = 0; q < nq; ++q) {
+    auto& t = terms[static_cast<std::size_t>(q)];
+    const Mat<3>& Fv = Fq[static_cast<std::size_t>(q)];
+    M3 F;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) F(i, j) = D(Fv(i, j));
+    for (int c = 0; c < nF; ++c) F(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]).d[c] = 1.0;
+    const double* in = ctx.history.data() + static_cast<std::size_t>(q * ns);
+    double* out = ctx.trial.data() + static_cast<std::size_t>(q * ns);
+    if (!f_bar) {
+      const M3 P = finite_strain_j2_stress(material_, F, in, out);
+      t.S = components<dim>(P);
+      derivatives<dim>(P, t.dS_dF, t.dS_dJbar);
+      continue;
+    }
+    const D theta = cbrt(D::variable(Jbar, nF) / det3(F));
+    const M3 P = finite_strain_j2_stress(material_, M3(F * theta), in, out);
+    D s = 0.0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) s += P(i, j) * F(i, j);
+    s *= theta / 3.0;
+    const M3 h = cofactor3(F);
+    const M3 S = P * theta - inverse_transpose3(F) * s;
+    t.S = components<dim>(S);
+    derivatives<dim>(S, t.dS_dF, t.dS_dJbar);
+    t.h = components<dim>(h);
+    FVector<dim> unused;
+    derivatives<dim>(h, t.dh_dF, unused);
+    t.s = s.v;
+    t.ds_dF = s.d.template head<nF>();
+    t.ds_dJbar = s.d[nF];
+    Lambda += t.w * t.s;
+  }
+  Lambda /= Jbar;
+  // B_q (nF × nd): dF_c = Σ_a ∂φ_a/∂X_J du_{a,i} for c = (i, J), and dF_zz = φ_a/R du_{a,r}.
+  thread_local Eigen::Matrix<double, nF, Eigen::Dynamic> B, AB;
+  thread_local Vector v, m, ell;
+  B.resize(nF, nd);
+  if (f_bar) {
+    v.setZero(nd), m.setZero(nd), ell.setZero(nd);
+  }
+  double sum_ds_dJbar = 0.0;
+  for (int q = 0; q < nq; ++q) {
+    const auto& t = terms[static_cast<std::size_t>(q)];
+    B.setZero();
+    for (int a = 0; a < n; ++a) {
+      const Vec<dim>& g = pv.grad(a, q);
+      for (int c = 0; c < nF; ++c) {
+        const int i = C::row[static_cast<std::size_t>(c)], J = C::col[static_cast<std::size_t>(c)];
+        if (J < dim) B(c, a * dim + i) = g[J];
+      }
+      if (axisymmetric) B(4, a * dim) = pv.shape(a, q) / pv.x(q)[0];
+    }
+    FVector<dim> stress = t.S;
+    if (f_bar) stress += (Lambda / W) * t.h;
+    if (residual) fe.noalias() += t.w * (B.transpose() * stress);
+    if (!tangent) continue;
+    FMatrix<dim> A = t.dS_dF;
+    if (f_bar) A += (Lambda / W) * t.dh_dF;
+    AB.noalias() = A * B;
+    ke.noalias() += (t.w * B.transpose()) * AB;
+    if (f_bar) {
+      v.noalias() += (t.w / W) * (B.transpose() * t.h);
+      m.noalias() += t.w * (B.transpose() * t.dS_dJbar);
+      ell.noalias() += (t.w / Jbar) * (B.transpose() * t.ds_dF);
+      sum_ds_dJbar += t.w * t.ds_dJbar;
+    }
+  }
+  if (tangent && f_bar) {
+    ell += ((sum_ds_dJbar - Lambda) / Jbar) * v;
+    ke.noalias() += m * v.transpose() + v * ell.transpose();
+  }
+}
+
+template <int dim>
+void FiniteStrainSolid<dim>::cauchy_stress(const CellContext<dim>& ctx, std::vector<Mat<3>>& out) const {
+  const PointValues<dim>& pv = ctx.pv;
+  const int nq = pv.n_points();
+  out.resize(static_cast<std::size_t>(nq));
+  double W = 0.0, WJ = 0.0;
+  for (int q = 0; q < nq; ++q) {
+    out[static_cast<std::size_t>(q)] = deformation_gradient(pv, q, ctx.u);
+    const double w = pv.JxW(q) * measure_factor(model_, pv.x(q)[0]);
+    W += w;
+    WJ += w * out[static_cast<std::size_t>(q)].determinant();
+  }
+  for (int q = 0; q < nq; ++q) {
+    Mat<3> F = out[static_cast<std::size_t>(q)];
+    if (volumetric_ == VolumetricTreatment::CellMean) F *= std::cbrt(WJ / W / F.determinant());
+    const Mat<3> tau = finite_strain_j2_kirchhoff(material_, F, ctx.history.data() + static_cast<std::size_t>(q) *
+                                                                                  finite_strain_j2_state_size);
+    out[static_cast<std::size_t>(q)] = tau / F.determinant();
+  }
+}
+
+template <int dim>
+double deformed_volume(const FiniteStrainSolid<dim>& solid, const QuadratureScheme<dim>& scheme,
+                       const Approximation<dim>& approximation, const DofMap& dofs, const Vector& u) {
+  double volume = 0.0;
+  for_each_cell_context(scheme, approximation, dofs, u, nullptr, [&](const CellContext<dim>& ctx) {
+    for (int q = 0; q < ctx.pv.n_points(); ++q)
+      volume += ctx.pv.JxW(q) * measure_factor(solid.model(), ctx.pv.x(q)[0]) *
+                solid.deformation_gradient(ctx.pv, q, ctx.u).determinant();
+  });
+  return volume;
+}
+
+template class FiniteStrainSolid<2>;
+template class FiniteStrainSolid<3>;
+template double deformed_volume<2>(const FiniteStrainSolid<2>&, const QuadratureScheme<2>&, const Approximation<2>&,
+                                   const DofMap&, const Vector&);
+template double deformed_volume<3>(const FiniteStrainSolid<3>&, const QuadratureScheme<3>&, const Approximation<3>&,
+                                   const DofMap&, const Vector&);
+
+}  // namespace xefg

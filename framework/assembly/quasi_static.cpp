@@ -1,0 +1,223 @@
+#include "framework/assembly/quasi_static.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+template <int dim>
+QuasiStaticSolver<dim>::QuasiStaticSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                                          const QuadratureScheme<dim>& domain, const DofMap& dofs, ElasticModel model,
+                                          MaterialMap material, std::vector<NonlinearTerm<dim>> terms,
+                                          std::vector<PrescribedMotion<dim>> motions, const BcOptions& bc,
+                                          const SolverOptions& solver, NewtonOptions newton)
+    : approximation_(approximation),
+      boundary_mesh_(boundary_mesh),
+      domain_(domain),
+      dofs_(dofs),
+      model_(model),
+      material_(std::move(material)),
+      terms_(std::move(terms)),
+      motions_(std::move(motions)),
+      bc_(bc),
+      solver_(solver),
+      newton_(newton) {
+  if (bc.method == "nitsche" || bc.method == "lagrange")
+    throw InputError("bc.method = '" + bc.method +
+                     "' is not available for nonlinear solids (its terms are linear-elastic); use direct (FE), "
+                     "transformation (EFG) or penalty");
+  assembler_ = std::make_unique<Assembler<dim>>(approximation, dofs, solver.n_threads);
+  bc_method_ = make_bc_method<dim>(bc);
+  std::vector<DirichletCondition<dim>> shapes_only;
+  for (const auto& m : motions_) shapes_only.push_back({m.boundary, m.mask, {}});
+  const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
+  bc_schemes_ = bc_method_->pattern_schemes(shapes_only, context);
+  std::vector<const QuadratureScheme<dim>*> all;
+  for (const auto& t : terms_) {
+    if (!t.integrand->uses_cell_context())
+      throw Error("QuasiStaticSolver: term '" + t.integrand->name() + "' is not a nonlinear (cell-context) term");
+    all.push_back(t.scheme);
+    states_.emplace_back(*t.scheme, *t.integrand);
+  }
+  for (const auto& s : bc_schemes_) all.push_back(s.get());
+  assembler_->build_pattern(all);
+  u_ = Vector::Zero(dofs.n_field_dofs());
+  reactions_.assign(motions_.size(), Vec<dim>::Zero());
+}
+
+template <int dim>
+QuasiStaticSolver<dim>::~QuasiStaticSolver() = default;
+
+template <int dim>
+Vec<dim> QuasiStaticSolver<dim>::value_at(const Vec<dim>& X, const Vector& u) const {
+  thread_local ShapeSet<dim> shapes;
+  approximation_.evaluate(X, {}, shapes);
+  Vec<dim> v = Vec<dim>::Zero();
+  for (int a = 0; a < shapes.size(); ++a)
+    for (int k = 0; k < dim; ++k)
+      v[k] += shapes.values[static_cast<std::size_t>(a)] * u[dofs_.dof(shapes.ids[static_cast<std::size_t>(a)], k)];
+  return v;
+}
+
+template <int dim>
+std::vector<DirichletCondition<dim>> QuasiStaticSolver<dim>::conditions(double t, const Vector& u,
+                                                                        bool increments) const {
+  std::vector<DirichletCondition<dim>> out;
+  for (const auto& m : motions_) {
+    auto g = m.value;
+    if (increments)
+      out.push_back({m.boundary, m.mask, [this, g, t, &u](const Vec<dim>& X) { return Vec<dim>(g(X, t) - value_at(X, u)); }});
+    else
+      out.push_back({m.boundary, m.mask, [g, t](const Vec<dim>& X) { return g(X, t); }});
+  }
+  return out;
+}
+
+template <int dim>
+bool QuasiStaticSolver<dim>::assemble(const Vector& u, SparseMatrix* K, Vector& residual, NewtonReport& report) {
+  if (K) {
+    if (K->nonZeros() == 0) *K = assembler_->make_matrix();
+    std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
+  }
+  residual.setZero(dofs_.n_field_dofs());
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, K, &residual, u, &states_[i]);
+    (terms_[i].label == "contact" ? report.contact_seconds : report.assembly_seconds) += seconds_since(t0);
+  }
+  return residual.allFinite();
+}
+
+template <int dim>
+NewtonReport QuasiStaticSolver<dim>::advance(double t) {
+  NewtonReport report;
+  for (auto& s : states_) s.revert();
+  const Index n = dofs_.n_field_dofs();
+  Vector u = u_, residual, previous_u = u_, correction;
+  SparseMatrix K;
+  const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
+  MatrixTraits traits;
+  traits.symmetric = false;  // friction and the F-bar tangent need not be symmetric
+  traits.positive_definite = false;
+  auto solver = solver_.make ? solver_.make(traits) : make_linear_solver(solver_.solver, traits);
+  double previous = std::numeric_limits<double>::infinity();
+  double step = 1.0;
+  int halvings = 0;
+  for (int k = 0;; ++k) {
+    if (!assemble(u, &K, residual, report)) {
+      if (k >= 2 && halvings < newton_.max_line_search) {  // backtrack into the admissible region
+        step *= 0.5, ++halvings;
+        u = previous_u + step * correction;
+        continue;
+      }
+      report.failure = "a point's deformation gradient has J <= 0 (or the residual is not finite)";
+      break;
+    }
+    LinearSystem sys;
+    sys.K = K;
+    sys.f = -residual;
+    sys.n_field_dofs = n;
+    const auto increment_conditions = conditions(t, u, true);
+    bc_method_->impose(increment_conditions, context, sys);
+    const double scale = std::max(residual.norm(), std::numeric_limits<double>::min());
+    if (k > 0) {
+      const double r = sys.f.head(n).norm() / scale;
+      if (k >= 2 && r > previous && halvings < newton_.max_line_search) {  // line search: halve the correction
+        step *= 0.5, ++halvings;
+        u = previous_u + step * correction;
+        continue;
+      }
+      report.residuals.push_back(r);
+      previous = r;
+      if (r <= newton_.tolerance) {
+        report.converged = true;
+        const Vector zero = Vector::Zero(sys.K.rows());
+        reactions_ = bc_method_->reactions(conditions(t, u, false), context, sys, zero, u);
+        for (auto& s : states_) s.commit();
+        u_ = u;
+        time_ = t;
+        return report;
+      }
+    }
+    if (report.iterations >= newton_.max_iterations) {
+      report.failure = "no convergence in " + std::to_string(newton_.max_iterations) + " iterations (residual " +
+                       std::to_string(previous) + ")";
+      break;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    Vector x;
+    try {
+      SolveReport solve_report;
+      x = solver->solve(sys.K, sys.f, solve_report);
+    } catch (const NumericalError& e) {
+      report.failure = std::string("linear solve failed: ") + e.what();
+      break;
+    }
+    report.solve_seconds += seconds_since(t0);
+    ++report.iterations;
+    correction = x.head(n);
+    if (sys.transform.rows() > 0) correction = sys.transform * correction;
+    previous_u = u;
+    step = 1.0, halvings = 0;
+    u += correction;
+  }
+  for (auto& s : states_) s.revert();
+  return report;
+}
+
+template <int dim>
+LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
+                              const std::function<void(const StepRecord&)>& on_step) {
+  LoadStepReport out;
+  double h = control.initial_step;
+  int cutbacks = 0;
+  const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
+  while (solver.time() < end - eps) {
+    double t = std::min(solver.time() + h, end);
+    if (end - t < 0.25 * h) t = end;  // no sliver of a last step
+    NewtonReport newton = solver.advance(t);
+    if (!newton.converged) {
+      ++cutbacks, ++out.cutbacks;
+      out.failure = "t = " + std::to_string(t) + ": " + newton.failure;
+      h *= 0.5;
+      if (h < control.min_step) {
+        out.time_reached = solver.time();
+        out.failure += "; the step fell below the minimum " + std::to_string(control.min_step);
+        return out;
+      }
+      continue;
+    }
+    StepRecord record;
+    record.step = ++out.steps;
+    record.step_size = t - (out.time_reached);
+    record.time = t;
+    record.cutbacks = cutbacks;
+    out.iterations += newton.iterations;
+    record.newton = std::move(newton);
+    out.time_reached = t;
+    cutbacks = 0;
+    if (record.newton.iterations <= control.easy_iterations) h = std::min(h * control.growth, control.max_step);
+    if (on_step) on_step(record);
+  }
+  out.completed = true;
+  out.failure.clear();
+  return out;
+}
+
+template class QuasiStaticSolver<2>;
+template class QuasiStaticSolver<3>;
+template LoadStepReport run_load_steps<2>(QuasiStaticSolver<2>&, const StepControl&,
+                                          const std::function<void(const StepRecord&)>&);
+template LoadStepReport run_load_steps<3>(QuasiStaticSolver<3>&, const StepControl&,
+                                          const std::function<void(const StepRecord&)>&);
+
+}  // namespace xefg

@@ -1,0 +1,139 @@
+// Quasi-static nonlinear solids: load time t ∈ [0, t_end] drives prescribed motions; each step
+// is solved by Newton's method on the SuiteSparse direct solvers with a backtracking line
+// search, from the committed state of the last converged step. The residual is the sum of
+// nonlinear terms (a finite-strain solid on the domain, contact with tools on boundary points),
+// each on its scheme with its own integration-point history (QuadratureState). Essential
+// conditions are imposed on each Newton correction by the problem's BC method with the value
+// g(X, t) − u_h(X), so the same code serves direct elimination (FE), the transformation method
+// (EFG) and penalty; Nitsche and multipliers are refused (their terms are linear-elastic).
+// run_load_steps() adds automatic cut-back: a failed step (no convergence, a point with
+// J ≤ 0, a singular system) is retried from the committed state with half the step.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/static_elasticity.hpp"
+
+namespace xefg {
+
+/// A prescribed motion u_k = g_k(X, t) on the components of a mask of a boundary group.
+template <int dim>
+struct PrescribedMotion {
+  std::string boundary;
+  ComponentMask<dim> mask = ComponentMask<dim>::all();
+  std::function<Vec<dim>(const Vec<dim>& X, double t)> value = [](const Vec<dim>&, double) {
+    return Vec<dim>::Zero();
+  };
+};
+
+/// A nonlinear term on its scheme (both outlive the solver).
+template <int dim>
+struct NonlinearTerm {
+  const QuadratureScheme<dim>* scheme = nullptr;
+  const Integrand<dim>* integrand = nullptr;
+  std::string label;  ///< for timings ("solid", "contact")
+};
+
+struct NewtonOptions {
+  int max_iterations = 20;
+  /// Converged when ‖r‖₂ ≤ tolerance · ‖f_int‖₂ (the residual of the free dofs against the
+  /// internal force, reactions included).
+  double tolerance = 1e-9;
+  int max_line_search = 4;  ///< halvings of the correction when the residual grows
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;               ///< assemblies with a solve
+  std::vector<double> residuals;    ///< relative residual of iterations 1, 2, … (after each correction)
+  double assembly_seconds = 0.0;    ///< domain terms
+  double contact_seconds = 0.0;     ///< the terms labelled "contact"
+  double solve_seconds = 0.0;
+  std::string failure;              ///< why it did not converge
+};
+
+template <int dim>
+class QuasiStaticSolver {
+ public:
+  QuasiStaticSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                    const QuadratureScheme<dim>& domain, const DofMap& dofs, ElasticModel model, MaterialMap material,
+                    std::vector<NonlinearTerm<dim>> terms, std::vector<PrescribedMotion<dim>> motions,
+                    const BcOptions& bc, const SolverOptions& solver, NewtonOptions newton);
+  ~QuasiStaticSolver();
+
+  /// Newton from the committed state to load time t; commits on convergence, else reverts.
+  NewtonReport advance(double t);
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] const Vector& u() const { return u_; }
+  /// Replaces the committed unknowns (restart, remap).
+  void set_u(const Vector& u, double t) { u_ = u, time_ = t; }
+  [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
+  [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
+  /// The force each prescribed motion's boundary exerts on the body at the committed state.
+  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const { return reactions_; }
+  /// The current value u_h(X) of the field at a point.
+  [[nodiscard]] Vec<dim> value_at(const Vec<dim>& X, const Vector& u) const;
+  [[nodiscard]] const Assembler<dim>& assembler() const { return *assembler_; }
+
+ private:
+  /// Tangent (when K) and residual at u; returns false when a term produced NaN.
+  bool assemble(const Vector& u, SparseMatrix* K, Vector& residual, NewtonReport& report);
+  std::vector<DirichletCondition<dim>> conditions(double t, const Vector& u, bool increments) const;
+  const Approximation<dim>& approximation_;
+  const Mesh<dim>& boundary_mesh_;
+  const QuadratureScheme<dim>& domain_;
+  const DofMap& dofs_;
+  ElasticModel model_;
+  MaterialMap material_;
+  std::vector<NonlinearTerm<dim>> terms_;
+  std::vector<PrescribedMotion<dim>> motions_;
+  BcOptions bc_;
+  SolverOptions solver_;
+  NewtonOptions newton_;
+  std::unique_ptr<Assembler<dim>> assembler_;
+  std::unique_ptr<EssentialBcMethod<dim>> bc_method_;
+  std::vector<std::unique_ptr<QuadratureScheme<dim>>> bc_schemes_;
+  std::vector<QuadratureState> states_;
+  Vector u_;
+  double time_ = 0.0;
+  std::vector<Vec<dim>> reactions_;
+};
+
+struct StepControl {
+  double end_time = 1.0;
+  double initial_step = 0.02;
+  double min_step = 1e-4;
+  double max_step = 0.02;
+  double growth = 1.5;      ///< step growth after an easy step
+  int easy_iterations = 4;  ///< a step that converged in at most this many iterations is easy
+};
+
+struct StepRecord {
+  int step = 0;
+  double time = 0.0, step_size = 0.0;
+  NewtonReport newton;
+  int cutbacks = 0;  ///< failed attempts before this step converged
+};
+
+struct LoadStepReport {
+  bool completed = false;
+  double time_reached = 0.0;
+  int steps = 0, iterations = 0, cutbacks = 0;
+  std::string failure;  ///< the last failed attempt's reason when not completed
+};
+
+/// Steps from solver.time() to control.end_time with cut-back; after each converged step calls
+/// on_step (which may throw to stop). Never throws for a failed step: the report says where and
+/// why the run stopped, and the solver holds the last converged state.
+template <int dim>
+LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
+                              const std::function<void(const StepRecord&)>& on_step);
+
+extern template class QuasiStaticSolver<2>;
+extern template class QuasiStaticSolver<3>;
+
+}  // namespace xefg

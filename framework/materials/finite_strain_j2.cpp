@@ -1,0 +1,122 @@
+#include "framework/materials/finite_strain_j2.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include "framework/core/small_tensor.hpp"
+
+namespace xefg {
+
+namespace {
+
+/// (ln a − ln b)/(a − b), and 1/a in the limit a = b.
+double log_divided_difference(double a, double b) {
+  const double x = (a - b) / b;
+  if (std::abs(x) < 1e-5) return (1.0 - x * (0.5 - x / 3.0)) / b;
+  return std::log1p(x) / (a - b);
+}
+
+Mat<3> symmetric_from_state(const double* s) {
+  Mat<3> c;
+  c << s[0], s[5], s[4], s[5], s[1], s[3], s[4], s[3], s[2];
+  return c;
+}
+
+template <class Scalar>
+Mat<3> values(const Eigen::Matrix<Scalar, 3, 3>& a) {
+  Mat<3> v;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) v(i, j) = value_of(a(i, j));
+  return v;
+}
+
+}  // namespace
+
+void finite_strain_j2_initial_state(std::span<double> state) {
+  for (std::size_t i = 0; i < state.size(); i += finite_strain_j2_state_size) {
+    double* s = state.data() + i;
+    s[0] = s[1] = s[2] = 1.0;
+    s[3] = s[4] = s[5] = s[6] = 0.0;
+  }
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> symmetric_log(const Eigen::Matrix<Scalar, 3, 3>& b) {
+  const Mat<3> bv = values(b);
+  Eigen::SelfAdjointEigenSolver<Mat<3>> eig(bv);
+  const Mat<3>& Q = eig.eigenvectors();
+  const Vec<3> lambda = eig.eigenvalues();
+  const Mat<3> value = Q * lambda.array().log().matrix().asDiagonal() * Q.transpose();
+  if constexpr (std::is_same_v<Scalar, double>) {
+    return value;
+  } else {
+    Mat<3> D;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) D(i, j) = log_divided_difference(lambda[i], lambda[j]);
+    Eigen::Matrix<Scalar, 3, 3> out;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out(i, j) = Scalar(value(i, j));
+    constexpr int N = decltype(Scalar::d)::RowsAtCompileTime;
+    for (int k = 0; k < N; ++k) {
+      Mat<3> E;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) E(i, j) = b(i, j).d[k];
+      const Mat<3> dlog = Q * (D.cwiseProduct(Q.transpose() * E * Q)) * Q.transpose();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out(i, j).d[k] = dlog(i, j);
+    }
+    return out;
+  }
+}
+
+Mat<3> symmetric_exp(const Mat<3>& e) {
+  Eigen::SelfAdjointEigenSolver<Mat<3>> eig(e);
+  return eig.eigenvectors() * eig.eigenvalues().array().exp().matrix().asDiagonal() * eig.eigenvectors().transpose();
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& m, const Eigen::Matrix<Scalar, 3, 3>& F,
+                                                    const double* in, double* out) {
+  using M3 = Eigen::Matrix<Scalar, 3, 3>;
+  const Mat<3> cp_inv = symmetric_from_state(in);
+  const double plastic_strain = in[6];
+  M3 be = F * cp_inv.cast<Scalar>() * F.transpose();
+  for (int i = 0; i < 3; ++i)  // exact symmetry for the eigen-solver and the dual parts
+    for (int j = 0; j < i; ++j) be(i, j) = be(j, i);
+  const M3 eps = Scalar(0.5) * symmetric_log(be);
+  const Scalar volumetric = eps(0, 0) + eps(1, 1) + eps(2, 2);
+  M3 s = eps;
+  for (int i = 0; i < 3; ++i) s(i, i) -= volumetric / 3.0;
+  s *= Scalar(2.0 * m.j2.shear_modulus);
+  const Scalar increment = j2_radial_return(m.j2, plastic_strain, s);
+  M3 tau = s;
+  for (int i = 0; i < 3; ++i) tau(i, i) += m.bulk_modulus * volumetric;
+  const M3 P = tau * inverse_transpose3(F);
+  if (out) {
+    Mat<3> eps_e = values(s) / (2.0 * m.j2.shear_modulus);
+    for (int i = 0; i < 3; ++i) eps_e(i, i) += value_of(volumetric) / 3.0;
+    const Mat<3> be_new = symmetric_exp(2.0 * eps_e);
+    const Mat<3> f_inv_t = inverse_transpose3(values(F));
+    const Mat<3> c = f_inv_t.transpose() * be_new * f_inv_t;
+    out[0] = c(0, 0), out[1] = c(1, 1), out[2] = c(2, 2);
+    out[3] = 0.5 * (c(1, 2) + c(2, 1)), out[4] = 0.5 * (c(0, 2) + c(2, 0)), out[5] = 0.5 * (c(0, 1) + c(1, 0));
+    out[6] = plastic_strain + value_of(increment);
+  }
+  return P;
+}
+
+Mat<3> finite_strain_j2_kirchhoff(const FiniteStrainJ2& material, const Mat<3>& F, const double* in) {
+  return finite_strain_j2_stress<double>(material, F, in, nullptr) * F.transpose();
+}
+
+template Mat<3> symmetric_log<double>(const Mat<3>&);
+template Eigen::Matrix<Dual<6>, 3, 3> symmetric_log<Dual<6>>(const Eigen::Matrix<Dual<6>, 3, 3>&);
+template Eigen::Matrix<Dual<10>, 3, 3> symmetric_log<Dual<10>>(const Eigen::Matrix<Dual<10>, 3, 3>&);
+template Mat<3> finite_strain_j2_stress<double>(const FiniteStrainJ2&, const Mat<3>&, const double*, double*);
+template Eigen::Matrix<Dual<6>, 3, 3> finite_strain_j2_stress<Dual<6>>(const FiniteStrainJ2&,
+                                                                       const Eigen::Matrix<Dual<6>, 3, 3>&,
+                                                                       const double*, double*);
+template Eigen::Matrix<Dual<10>, 3, 3> finite_strain_j2_stress<Dual<10>>(const FiniteStrainJ2&,
+                                                                         const Eigen::Matrix<Dual<10>, 3, 3>&,
+                                                                         const double*, double*);
+
+}  // namespace xefg

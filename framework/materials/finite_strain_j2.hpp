@@ -1,0 +1,52 @@
+// Finite-strain J2 plasticity, multiplicative with logarithmic strains (Simo 1992, CMAME
+// 99:61; de Souza Neto, Perić & Owen 2008, §14.5, Box 14.3): F = F_e F_p, the elastic left
+// Cauchy–Green tensor b_e = F C_p⁻¹ Fᵀ, Hencky elasticity on ε_e = ½ ln b_e,
+//   τ = K tr(ε_e) I + 2G dev(ε_e)           (Kirchhoff stress),
+// and the small-strain radial return (framework/materials/j2_plasticity.hpp) applied to the
+// trial ε_e; the exponential map keeps plastic flow isochoric. The update is written once for
+// any scalar: with dual numbers (framework/core/dual.hpp) it yields the exact consistent
+// tangent ∂P/∂F. State per point (7 doubles): C_p⁻¹ (xx, yy, zz, yz, xz, xy), ε_p.
+// Objective: a rigid rotation R gives b_e → R b_e Rᵀ, hence τ → R τ Rᵀ and no new stress.
+#pragma once
+
+#include <span>
+
+#include "framework/materials/j2_plasticity.hpp"
+
+namespace xefg {
+
+struct FiniteStrainJ2 {
+  double bulk_modulus = 0.0;  ///< K, Pa
+  J2Material j2;              ///< G, the yield stress and hardening
+  static FiniteStrainJ2 from_young_poisson(double E, double nu, double yield_stress, double hardening) {
+    FiniteStrainJ2 m;
+    m.bulk_modulus = E / (3.0 * (1.0 - 2.0 * nu));
+    m.j2.shear_modulus = E / (2.0 * (1.0 + nu));
+    m.j2.yield_stress = yield_stress;
+    m.j2.hardening = hardening;
+    return m;
+  }
+};
+
+inline constexpr int finite_strain_j2_state_size = 7;
+
+/// The initial state (C_p⁻¹ = I, ε_p = 0).
+void finite_strain_j2_initial_state(std::span<double> state);
+
+/// The first Piola–Kirchhoff stress P(F) from the committed state `in`; writes the updated
+/// state to `out` (may be null: no update). Scalar: double or Dual<N>.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& material, const Eigen::Matrix<Scalar, 3, 3>& F,
+                                                    const double* in, double* out);
+
+/// The Kirchhoff stress τ = P Fᵀ of the same update (for output).
+Mat<3> finite_strain_j2_kirchhoff(const FiniteStrainJ2& material, const Mat<3>& F, const double* in);
+
+/// ln and exp of a symmetric positive definite 3×3 matrix by its eigen-decomposition; for a dual
+/// argument the derivatives follow the Daleckii–Krein formula (Higham 2008, Thm. 3.11), whose
+/// divided differences are taken in their limit at repeated eigenvalues.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> symmetric_log(const Eigen::Matrix<Scalar, 3, 3>& b);
+Mat<3> symmetric_exp(const Mat<3>& e);
+
+}  // namespace xefg

@@ -1,0 +1,183 @@
+// Finite-strain J2 solids: the material is objective (a rigid rotation of 90° stresses nothing,
+// a rotated plastic state rotates its stress), its dual-number tangent equals finite
+// differences of the stress, the assembled tangent of the total-Lagrangian solid (with and
+// without the F-bar cell mean, plane strain, axisymmetric, 3D, FE and EFG) equals finite
+// differences of the residual, and a rigid rotation of 90° of a whole patch leaves no residual.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "framework/approx/lagrange_fe.hpp"
+#include "framework/assembly/assembler.hpp"
+#include "framework/assembly/finite_strain_solid.hpp"
+#include "framework/mesh/structured_mesh.hpp"
+#include "meshfree/efg/mls.hpp"
+
+namespace xefg {
+namespace {
+
+const FiniteStrainJ2 steel = FiniteStrainJ2::from_young_poisson(200e3, 0.3, 700.0, 300.0);  // MPa
+
+Mat<3> rotation_z(double angle) {
+  Mat<3> R = Mat<3>::Identity();
+  R(0, 0) = R(1, 1) = std::cos(angle);
+  R(0, 1) = -std::sin(angle), R(1, 0) = std::sin(angle);
+  return R;
+}
+
+std::vector<double> initial_state() {
+  std::vector<double> s(finite_strain_j2_state_size);
+  finite_strain_j2_initial_state(s);
+  return s;
+}
+
+TEST(FiniteStrainJ2, RigidRotationOf90DegreesStressesNothingAndRotatesAPlasticState) {
+  const auto s0 = initial_state();
+  const Mat<3> R = rotation_z(std::numbers::pi / 2);
+  const Mat<3> P = finite_strain_j2_stress<double>(steel, R, s0.data(), nullptr);
+  EXPECT_LT(P.norm(), 1e-10 * 700.0) << P;
+  // A plastic stretch, then the same stretch rotated: τ(R F) = R τ(F) Rᵀ, same plastic strain.
+  Mat<3> F = Mat<3>::Identity();
+  F(0, 0) = 1.08, F(1, 1) = 0.9, F(0, 1) = 0.05;
+  std::vector<double> a(finite_strain_j2_state_size), b(finite_strain_j2_state_size);
+  const Mat<3> tau = finite_strain_j2_stress<double>(steel, F, s0.data(), a.data()) * F.transpose();
+  const Mat<3> RF = R * F;
+  const Mat<3> tau_rotated = finite_strain_j2_stress<double>(steel, RF, s0.data(), b.data()) * RF.transpose();
+  EXPECT_GT(a[6], 0.01);  // plastic
+  EXPECT_NEAR(a[6], b[6], 1e-12);
+  EXPECT_LT((tau_rotated - R * tau * R.transpose()).norm(), 1e-9 * tau.norm());
+  // Unloading back to the rotated plastic state's own elastic part: after the rotation alone
+  // (F = R on top of the converged state) the Kirchhoff stress just rotates.
+  const Mat<3> tau_after = finite_strain_j2_stress<double>(steel, RF, a.data(), nullptr) * RF.transpose();
+  EXPECT_LT((tau_after - R * tau * R.transpose()).norm(), 1e-9 * tau.norm());
+}
+
+TEST(FiniteStrainJ2, DualTangentEqualsFiniteDifferencesInTheElasticAndPlasticRange) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  const auto s0 = initial_state();
+  for (const double amplitude : {1e-3, 0.2}) {  // elastic, then far into the plastic range
+    Mat<3> F = Mat<3>::Identity();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) F(i, j) += amplitude * d(rng);
+    Eigen::Matrix<Dual<10>, 3, 3> Fd;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Fd(i, j) = Dual<10>::variable(F(i, j), 3 * i + j);
+    const auto P = finite_strain_j2_stress(steel, Fd, s0.data(), nullptr);
+    double max_error = 0.0, scale = 0.0;
+    for (int c = 0; c < 9; ++c) {
+      const double h = 1e-6;
+      Mat<3> Fp = F, Fm = F;
+      Fp(c / 3, c % 3) += h, Fm(c / 3, c % 3) -= h;
+      const Mat<3> fd = (finite_strain_j2_stress<double>(steel, Fp, s0.data(), nullptr) -
+                         finite_strain_j2_stress<double>(steel, Fm, s0.data(), nullptr)) /
+                        (2 * h);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          max_error = std::max(max_error, std::abs(P(i, j).d[c] - fd(i, j)));
+          scale = std::max(scale, std::abs(fd(i, j)));
+        }
+    }
+    EXPECT_LT(max_error, 1e-6 * scale) << "amplitude " << amplitude;
+  }
+  // Repeated eigenvalues (b_e = I): the Daleckii–Krein limit gives the elastic moduli exactly.
+  Eigen::Matrix<Dual<10>, 3, 3> Fd;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Fd(i, j) = Dual<10>::variable(i == j ? 1.0 : 0.0, 3 * i + j);
+  const auto P = finite_strain_j2_stress(steel, Fd, s0.data(), nullptr);
+  const double G = steel.j2.shear_modulus, K = steel.bulk_modulus;
+  EXPECT_NEAR(P(0, 0).d[0], K + 4.0 * G / 3.0, 1e-9 * K);  // ∂P_xx/∂F_xx = λ + 2G
+  EXPECT_NEAR(P(0, 1).d[1], G, 1e-9 * G);                  // ∂P_xy/∂F_xy = G
+  EXPECT_NEAR(P(0, 1).d[3], G, 1e-9 * G);                  // ∂P_xy/∂F_yx = G
+}
+
+/// A perturbed 2 × 2 patch, its approximation (FE or EFG) and a Gauss rule.
+struct Patch2 {
+  Mesh<2> mesh;
+  std::unique_ptr<Approximation<2>> approximation;
+  std::unique_ptr<MeshGauss<2>> gauss;
+  Patch2(CellType type, bool meshfree, Vec<2> origin = Vec<2>(0.5, 0.0)) {
+    BoxSpec<2> box;
+    box.origin = origin;
+    box.divisions = {3, 3};
+    box.cell_type = type;
+    box.perturbation = 0.2;
+    box.seed = 5;
+    mesh = structured_mesh(box);
+    if (meshfree)
+      approximation = Mls<2>::on_mesh_nodes(mesh, MlsOptions{});
+    else
+      approximation = std::make_unique<LagrangeFE<2>>(mesh);
+    gauss = std::make_unique<MeshGauss<2>>(mesh, meshfree ? 6 : 2 * cell_info(type).order + 1);
+  }
+};
+
+/// max |K du − (r(u + h du) − r(u − h du)) / 2h| / max |K du| over a random u and du.
+template <int dim>
+double tangent_error(const Approximation<dim>& approximation, const QuadratureScheme<dim>& scheme,
+                     const FiniteStrainSolid<dim>& solid, double amplitude) {
+  const DofMap dofs(approximation.n_basis(), dim);
+  Assembler<dim> assembler(approximation, dofs, 1);
+  assembler.build_pattern({&scheme});
+  QuadratureState state(scheme, solid);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  Vector u(dofs.n_field_dofs()), du(dofs.n_field_dofs());
+  for (Index i = 0; i < u.size(); ++i) u[i] = amplitude * d(rng), du[i] = d(rng);
+  SparseMatrix K = assembler.make_matrix();
+  Vector r = Vector::Zero(u.size());
+  assembler.add(scheme, solid, &K, &r, u, &state);
+  const double h = 1e-7;
+  Vector rp = Vector::Zero(u.size()), rm = Vector::Zero(u.size());
+  assembler.add(scheme, solid, nullptr, &rp, Vector(u + h * du), &state);
+  assembler.add(scheme, solid, nullptr, &rm, Vector(u - h * du), &state);
+  const Vector Kdu = K * du;
+  return (Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>() / Kdu.lpNorm<Eigen::Infinity>();
+}
+
+TEST(FiniteStrainSolid, TangentEqualsFiniteDifferencesOfTheResidual) {
+  for (const bool meshfree : {false, true})
+    for (const auto model : {ElasticModel::PlaneStrain, ElasticModel::Axisymmetric})
+      for (const auto volumetric : {VolumetricTreatment::None, VolumetricTreatment::CellMean}) {
+        const Patch2 patch(CellType::Q4, meshfree);
+        const FiniteStrainSolid<2> solid(model, steel, volumetric);
+        // 0.03: plastic at most points (ε_y = 0.0035), J > 0 everywhere.
+        EXPECT_LT(tangent_error<2>(*patch.approximation, *patch.gauss, solid, 0.03), 1e-6)
+            << (meshfree ? "efg " : "fe ") << to_string(model) << " f_bar " << (volumetric == VolumetricTreatment::CellMean);
+      }
+  BoxSpec<3> box;
+  box.divisions = {2, 2, 2};
+  box.perturbation = 0.2;
+  const Mesh<3> mesh = structured_mesh(box);
+  const LagrangeFE<3> fe(mesh);
+  const MeshGauss<3> gauss(mesh, 3);
+  for (const auto volumetric : {VolumetricTreatment::None, VolumetricTreatment::CellMean})
+    EXPECT_LT(tangent_error<3>(fe, gauss, FiniteStrainSolid<3>(ElasticModel::Solid3D, steel, volumetric), 0.05), 1e-6);
+}
+
+TEST(FiniteStrainSolid, RigidRotationOf90DegreesOfAPatchLeavesNoResidual) {
+  const Mat<3> R = rotation_z(std::numbers::pi / 2);
+  for (const bool meshfree : {false, true}) {
+    const Patch2 patch(CellType::Q4, meshfree);
+    const FiniteStrainSolid<2> solid(ElasticModel::PlaneStrain, steel, VolumetricTreatment::CellMean);
+    const DofMap dofs(patch.approximation->n_basis(), 2);
+    Assembler<2> assembler(*patch.approximation, dofs, 1);
+    assembler.build_pattern({patch.gauss.get()});
+    QuadratureState state(*patch.gauss, solid);
+    // Nodal coefficients of u = (R − I) X: FE interpolates, linear MLS reproduces it exactly.
+    Vector u(dofs.n_field_dofs());
+    for (Index I = 0; I < patch.approximation->n_basis(); ++I) {
+      const Vec<2> X = patch.approximation->basis_node(I);
+      const Vec<3> x = R * Vec<3>(X[0], X[1], 0.0);
+      u[2 * I] = x[0] - X[0], u[2 * I + 1] = x[1] - X[1];
+    }
+    Vector r = Vector::Zero(u.size());
+    assembler.add(*patch.gauss, solid, nullptr, &r, u, &state);
+    EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-9 * 700.0) << (meshfree ? "efg" : "fe");
+  }
+}
+
+}  // namespace
+}  // namespace xefg
