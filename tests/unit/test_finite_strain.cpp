@@ -12,6 +12,7 @@
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/finite_strain_solid.hpp"
+#include "framework/assembly/quasi_static.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 
@@ -177,6 +178,88 @@ TEST(FiniteStrainSolid, RigidRotationOf90DegreesOfAPatchLeavesNoResidual) {
     assembler.add(*patch.gauss, solid, nullptr, &r, u, &state);
     EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-9 * 700.0) << (meshfree ? "efg" : "fe");
   }
+}
+
+}  // namespace
+}  // namespace xefg
+
+namespace xefg {
+namespace {
+
+// Homogeneous uniaxial compression of an axisymmetric cylinder (FE Q4, and EFG on a Gauss background) (R = 1, H = 1.5, frictionless
+// ends) to 50 %: the true (Kirchhoff) stress follows τ = (σ_y0 + H|ε|) / (1 + H/E) with
+// ε = ln(h/h0) (Hencky elasticity, isochoric plastic flow), the axial force is τ A0 h0/h, and
+// the volume is V0 exp(−τ(1 − 2ν)/E) (the elastic dilatation only).
+struct CompressionResult {
+  double max_force_error = 0.0, max_volume_error = 0.0;
+  int steps = 0;
+  bool completed = false;
+};
+
+CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
+  BoxSpec<2> box;
+  box.size = Vec<2>(1.0, 1.5);
+  box.divisions = {4, 6};
+  box.perturbation = 0.2;
+  box.seed = 2;
+  const Mesh<2> mesh = structured_mesh(box);
+  std::unique_ptr<Approximation<2>> approximation;
+  if (meshfree)
+    approximation = Mls<2>::on_mesh_nodes(mesh, MlsOptions{});
+  else
+    approximation = std::make_unique<LagrangeFE<2>>(mesh);
+  const MeshGauss<2> gauss(mesh, meshfree ? 6 : 3);
+  const DofMap dofs(approximation->n_basis(), 2);
+  const FiniteStrainSolid<2> solid(ElasticModel::Axisymmetric, steel, volumetric);
+  const double E = 200e3, nu = 0.3, h0 = 1.5, area = std::numbers::pi;
+  ComponentMask<2> r_only, z_only;
+  r_only.on = {true, false}, z_only.on = {false, true};
+  std::vector<PrescribedMotion<2>> motions{
+      {"ymax", z_only, [h0](const Vec<2>&, double t) { return Vec<2>(0.0, -0.5 * h0 * t); }},
+      {"ymin", z_only, [](const Vec<2>&, double) { return Vec<2>::Zero(); }},
+      {"xmin", r_only, [](const Vec<2>&, double) { return Vec<2>::Zero(); }}};
+  BcOptions bc;
+  bc.method = meshfree ? "transformation" : "direct";
+  SolverOptions so;
+  so.n_threads = 1;
+  QuasiStaticSolver<2> solver(*approximation, mesh, gauss, dofs, ElasticModel::Axisymmetric,
+                              IsotropicElastic{E, nu}, {{&gauss, &solid, "solid"}}, motions, bc, so, NewtonOptions{});
+  const double V0 = deformed_volume(solid, gauss, *approximation, dofs, Vector::Zero(dofs.n_field_dofs()));
+  EXPECT_NEAR(V0, area * h0, 1e-9);
+  CompressionResult out;
+  StepControl control;
+  control.initial_step = control.max_step = 0.05;
+  const auto report = run_load_steps<2>(solver, control, [&](const StepRecord& record) {
+    const double h = h0 * (1.0 - 0.5 * record.time), strain = std::log(h0 / h);
+    const double H = steel.j2.hardening, sy = steel.j2.yield_stress;
+    const double tau = std::min(E * strain, (sy + H * strain) / (1.0 + H / E));
+    const double force = -solver.reactions()[0][1];
+    out.max_force_error = std::max(out.max_force_error, std::abs(force / (tau * area * h0 / h) - 1.0));
+    const double volume = deformed_volume(solid, gauss, *approximation, dofs, solver.u());
+    out.max_volume_error =
+        std::max(out.max_volume_error, std::abs(volume / (V0 * std::exp(-tau * (1.0 - 2.0 * nu) / E)) - 1.0));
+    ++out.steps;
+  });
+  out.completed = report.completed;
+  return out;
+}
+
+TEST(FiniteStrainSolid, HomogeneousUniaxialCompressionTo50PercentFollowsTheTrueStressStrainCurve) {
+  for (const auto volumetric : {VolumetricTreatment::None, VolumetricTreatment::CellMean}) {
+    const auto fe = compress(false, volumetric);
+    EXPECT_TRUE(fe.completed);
+    EXPECT_GE(fe.steps, 20);
+    EXPECT_LT(fe.max_force_error, 1e-7);
+    EXPECT_LT(fe.max_volume_error, 1e-9);
+  }
+  const auto efg = compress(true, VolumetricTreatment::CellMean);
+  EXPECT_TRUE(efg.completed);
+  // EFG with Gauss cells is not exact: MLS functions are rational, so ∫∇φ_I ≠ ∮φ_I n to
+  // quadrature precision (the integration constraint) and the φ/R hoop term is not integrated
+  // exactly either. Measured: 9.9e-4 (force) and 1.6e-6 (volume); on the unperturbed grid
+  // 1.3e-4 and 2.3e-7; a Gauss degree of 10 instead of 6 changes them by 3 %.
+  EXPECT_LT(efg.max_force_error, 2e-3);
+  EXPECT_LT(efg.max_volume_error, 1e-5);
 }
 
 }  // namespace
