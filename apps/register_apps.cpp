@@ -15,6 +15,7 @@ void register_builtin(Registries& r) {
   register_inclusion(r);
   register_sph(r);
   register_l_shape(r);
+  register_upsetting(r);
 }
 
 }  // namespace xefg::apps

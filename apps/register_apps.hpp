@@ -14,6 +14,7 @@ void register_griffith(Registries& r);
 void register_inclusion(Registries& r);
 void register_sph(Registries& r);
 void register_l_shape(Registries& r);
+void register_upsetting(Registries& r);
 /// Framework components plus every built-in app.
 void register_builtin(Registries& r);
 

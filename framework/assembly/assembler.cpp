@@ -269,7 +269,7 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
       std::span<double> trial;
       if (nonlinear.state) history = nonlinear.state->committed(c), trial = nonlinear.state->trial(c);
       const CellContext<dim> context{pv, c, nc, std::span<const double>(u_cell.data(), static_cast<std::size_t>(nd)),
-                                     history, trial};
+                                     history, trial, nonlinear.time};
       integrand.add_cell(context, kv, fv);
     }
     if (values) {
@@ -357,12 +357,12 @@ void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<di
 
 template <int dim>
 void Assembler<dim>::add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K,
-                         Vector* f, const Vector& u, QuadratureState* state) const {
+                         Vector* f, const Vector& u, QuadratureState* state, double time) const {
   if (u.size() != dofs_.n_field_dofs()) throw Error("Assembler::add: unknowns do not match the dof map");
   if (integrand.state_size() > 0 &&
       (!state || state->n_cells() != scheme.n_cells() || state->n_values() != integrand.state_size()))
     throw Error("Assembler::add: integrand '" + integrand.name() + "' needs a QuadratureState of its scheme");
-  add_with(scheme, integrand, K, f, NonlinearInput{&u, integrand.state_size() > 0 ? state : nullptr});
+  add_with(scheme, integrand, K, f, NonlinearInput{&u, integrand.state_size() > 0 ? state : nullptr, time});
 }
 
 template <int dim>

@@ -46,7 +46,7 @@ class Assembler {
   /// scheme's integration-point history (required when the integrand keeps state; its trial
   /// part is written). K receives the tangent, f the residual.
   void add(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f,
-           const Vector& u, QuadratureState* state) const;
+           const Vector& u, QuadratureState* state, double time = 0.0) const;
 
   [[nodiscard]] Index n_graph_edges() const { return graph_offsets_.empty() ? 0 : graph_offsets_.back(); }
   /// Whether the scatter offsets of this scheme's cells are kept (see the header comment).
@@ -78,6 +78,7 @@ class Assembler {
   struct NonlinearInput {
     const Vector* u = nullptr;
     QuadratureState* state = nullptr;
+    double time = 0.0;
   };
   static constexpr std::size_t tile_cells = 256;
   void add_with(const QuadratureScheme<dim>& scheme, const Integrand<dim>& integrand, SparseMatrix* K, Vector* f,

@@ -14,7 +14,8 @@ namespace xefg {
 
 template <int dim, class F>
 void for_each_cell_context(const QuadratureScheme<dim>& scheme, const Approximation<dim>& approximation,
-                           const DofMap& dofs, const Vector& u, const QuadratureState* state, F&& f) {
+                           const DofMap& dofs, const Vector& u, const QuadratureState* state, F&& f,
+                           double time = 0.0) {
   PointValues<dim> pv;
   std::vector<double> u_cell;
   const int nc = dofs.n_components();
@@ -26,7 +27,7 @@ void for_each_cell_context(const QuadratureScheme<dim>& scheme, const Approximat
       for (int k = 0; k < nc; ++k) u_cell[a * static_cast<std::size_t>(nc) + static_cast<std::size_t>(k)] = u[dofs.dof(ids[a], k)];
     std::span<const double> history;
     if (state) history = state->committed(c);
-    const CellContext<dim> context{pv, c, nc, u_cell, history, {}};
+    const CellContext<dim> context{pv, c, nc, u_cell, history, {}, time};
     f(context);
   }
 }

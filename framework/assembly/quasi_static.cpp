@@ -83,7 +83,8 @@ std::vector<DirichletCondition<dim>> QuasiStaticSolver<dim>::conditions(double t
 }
 
 template <int dim>
-bool QuasiStaticSolver<dim>::assemble(const Vector& u, SparseMatrix* K, Vector& residual, NewtonReport& report) {
+bool QuasiStaticSolver<dim>::assemble(const Vector& u, double t, SparseMatrix* K, Vector& residual,
+                                      NewtonReport& report) {
   if (K) {
     if (K->nonZeros() == 0) *K = assembler_->make_matrix();
     std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
@@ -91,10 +92,20 @@ bool QuasiStaticSolver<dim>::assemble(const Vector& u, SparseMatrix* K, Vector& 
   residual.setZero(dofs_.n_field_dofs());
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, K, &residual, u, &states_[i]);
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, K, &residual, u, &states_[i], t);
     (terms_[i].label == "contact" ? report.contact_seconds : report.assembly_seconds) += seconds_since(t0);
   }
   return residual.allFinite();
+}
+
+template <int dim>
+Vec<dim> QuasiStaticSolver<dim>::term_force(std::size_t term) {
+  Vector r = Vector::Zero(dofs_.n_field_dofs());
+  assembler_->add(*terms_[term].scheme, *terms_[term].integrand, nullptr, &r, u_, &states_[term], time_);
+  states_[term].revert();
+  Vec<dim> force = Vec<dim>::Zero();
+  for (Index i = 0; i < r.size(); ++i) force[i % dim] -= r[i];
+  return force;
 }
 
 template <int dim>
@@ -103,6 +114,8 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   for (auto& s : states_) s.revert();
   const Index n = dofs_.n_field_dofs();
   Vector u = u_, residual, previous_u = u_, correction;
+  if (newton_.extrapolate && previous_u_.size() == u_.size() && time_ > previous_time_)
+    u += ((t - time_) / (time_ - previous_time_)) * (u_ - previous_u_);
   SparseMatrix K;
   const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
   MatrixTraits traits;
@@ -113,7 +126,7 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   double step = 1.0;
   int halvings = 0;
   for (int k = 0;; ++k) {
-    if (!assemble(u, &K, residual, report)) {
+    if (!assemble(u, t, &K, residual, report)) {
       if (k >= 2 && halvings < newton_.max_line_search) {  // backtrack into the admissible region
         step *= 0.5, ++halvings;
         u = previous_u + step * correction;
@@ -143,6 +156,7 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
         const Vector zero = Vector::Zero(sys.K.rows());
         reactions_ = bc_method_->reactions(conditions(t, u, false), context, sys, zero, u);
         for (auto& s : states_) s.commit();
+        previous_u_ = u_, previous_time_ = time_;
         u_ = u;
         time_ = t;
         return report;

@@ -44,6 +44,9 @@ struct NewtonOptions {
   /// internal force, reactions included).
   double tolerance = 1e-9;
   int max_line_search = 4;  ///< halvings of the correction when the residual grows
+  /// Start each step from the linear extrapolation of the last two converged states (it
+  /// saves Newton iterations under monotonic loading); else from the last converged state.
+  bool extrapolate = true;
 };
 
 struct NewtonReport {
@@ -70,18 +73,21 @@ class QuasiStaticSolver {
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] const Vector& u() const { return u_; }
   /// Replaces the committed unknowns (restart, remap).
-  void set_u(const Vector& u, double t) { u_ = u, time_ = t; }
+  void set_u(const Vector& u, double t) { u_ = u, time_ = t, previous_u_.resize(0); }
   [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
   [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
   /// The force each prescribed motion's boundary exerts on the body at the committed state.
   [[nodiscard]] const std::vector<Vec<dim>>& reactions() const { return reactions_; }
+  /// The force a term exerts on the body at the committed state, −Σ_a r_a (a tool's contact
+  /// force; partition of unity makes it the sum of the point forces).
+  [[nodiscard]] Vec<dim> term_force(std::size_t term);
   /// The current value u_h(X) of the field at a point.
   [[nodiscard]] Vec<dim> value_at(const Vec<dim>& X, const Vector& u) const;
   [[nodiscard]] const Assembler<dim>& assembler() const { return *assembler_; }
 
  private:
   /// Tangent (when K) and residual at u; returns false when a term produced NaN.
-  bool assemble(const Vector& u, SparseMatrix* K, Vector& residual, NewtonReport& report);
+  bool assemble(const Vector& u, double t, SparseMatrix* K, Vector& residual, NewtonReport& report);
   std::vector<DirichletCondition<dim>> conditions(double t, const Vector& u, bool increments) const;
   const Approximation<dim>& approximation_;
   const Mesh<dim>& boundary_mesh_;
@@ -98,8 +104,8 @@ class QuasiStaticSolver {
   std::unique_ptr<EssentialBcMethod<dim>> bc_method_;
   std::vector<std::unique_ptr<QuadratureScheme<dim>>> bc_schemes_;
   std::vector<QuadratureState> states_;
-  Vector u_;
-  double time_ = 0.0;
+  Vector u_, previous_u_;  ///< committed unknowns, and those of the step before (extrapolation)
+  double time_ = 0.0, previous_time_ = 0.0;
   std::vector<Vec<dim>> reactions_;
 };
 

@@ -38,6 +38,33 @@ ReferenceRule gauss_legendre(int n) {
   return r;
 }
 
+ReferenceRule vertex_rule(CellType type) {
+  ReferenceRule r;
+  switch (type) {
+    case CellType::L2:
+    case CellType::L3:
+      r.ref_dim = 1, r.points = {-1.0, 1.0}, r.weights = {1.0, 1.0};
+      break;
+    case CellType::T3:
+    case CellType::T6:
+      r.ref_dim = 2, r.points = {0, 0, 1, 0, 0, 1}, r.weights = {1.0 / 6, 1.0 / 6, 1.0 / 6};
+      break;
+    case CellType::Q4:
+    case CellType::Q9:
+    case CellType::Q4Face:
+      r.ref_dim = 2, r.points = {-1, -1, 1, -1, 1, 1, -1, 1}, r.weights = {1.0, 1.0, 1.0, 1.0};
+      break;
+    case CellType::H8:
+      r.ref_dim = 3;
+      for (int k = 0; k < 8; ++k) {
+        r.points.insert(r.points.end(), {k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
+        r.weights.push_back(1.0);
+      }
+      break;
+  }
+  return r;
+}
+
 ReferenceRule tensor_gauss(int ref_dim, int n) {
   const ReferenceRule g = gauss_legendre(n);
   ReferenceRule r;

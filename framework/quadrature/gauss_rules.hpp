@@ -25,6 +25,10 @@ ReferenceRule gauss_legendre(int n);
 /// per-direction (tensor) degree `degree`.
 ReferenceRule reference_rule(CellType type, int degree);
 
+/// The vertex (trapezoidal) rule of a reference cell: its vertices with equal weights summing
+/// to the reference measure; nodal lumping, e.g. contact at the nodes of a boundary.
+ReferenceRule vertex_rule(CellType type);
+
 /// Tensor-product rule with n points per direction on quads/hexes ("n × n Gauss").
 ReferenceRule tensor_gauss(int ref_dim, int n);
 

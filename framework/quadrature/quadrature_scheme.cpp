@@ -89,6 +89,10 @@ FacetGauss<dim>::FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, 
       rule_(reference_rule(face_type(mesh.cell_type), degree)) {}
 
 template <int dim>
+FacetGauss<dim>::FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, ReferenceRule rule)
+    : mesh_(mesh), boundary_(boundary), facets_(mesh.boundary(boundary)), rule_(std::move(rule)) {}
+
+template <int dim>
 void FacetGauss<dim>::split(Index c, std::vector<double> breakpoints) {
   if constexpr (dim != 2) throw Error("FacetGauss::split: 2D facets only");
   for (const double b : breakpoints) XEFG_REQUIRE(b > -1.0 && b < 1.0, "breakpoint outside (-1, 1)");

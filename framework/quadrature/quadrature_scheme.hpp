@@ -72,6 +72,8 @@ template <int dim>
 class FacetGauss final : public QuadratureScheme<dim> {
  public:
   FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, int degree);
+  /// Any rule on the reference facet (e.g. vertex_rule: points at the facet's vertices).
+  FacetGauss(const Mesh<dim>& mesh, const std::string& boundary, ReferenceRule rule);
   [[nodiscard]] Index n_cells() const override { return static_cast<Index>(facets_.size()); }
   void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override;
   [[nodiscard]] std::string name() const override { return "facet-gauss(" + boundary_ + ")"; }

@@ -180,7 +180,8 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
   const InterruptGuard guard(record);
   try {
     summary = app.factory(params, context);
-    summary["status"] = "ok";
+    // An app may report its own failure with partial results (a load-stepping run that stopped).
+    if (!summary.contains("status")) summary["status"] = "ok";
     if (const auto bad = non_finite_keys(summary); !bad.empty()) {
       std::string keys;
       for (const auto& k : bad) keys += (keys.empty() ? "" : ", ") + k;

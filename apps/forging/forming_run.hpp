@@ -1,0 +1,57 @@
+// One quasi-static forming run shared by the forging apps (upsetting, ring compression, wheel
+// forging): a finite-strain J2 body (any 2D method of the registry: FE cells or EFG nodes with
+// their background) driven by prescribed motions of boundary groups (tied tool faces,
+// symmetry) and pressed by rigid tools in penalty contact, stepped with cut-back. It writes
+// force.csv (one row per converged step: stroke, the axial force of each motion and tool, the
+// Newton iterations), a .pvd series of the deformed body (equivalent plastic strain, von Mises
+// stress), and a summary (forces at the requested strokes, Newton residuals, timings per
+// iteration). A run that stops early keeps all of these and reports status "failed" with the
+// reason. Units are the scene's (the forging scenes use mm, N, MPa).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/assembly/finite_strain_solid.hpp"
+#include "framework/assembly/quasi_static.hpp"
+#include "framework/contact/rigid_tool.hpp"
+#include "framework/plugin/registries.hpp"
+
+namespace xefg::apps {
+
+struct FormingTool {
+  std::shared_ptr<const RigidTool<2>> tool;
+  std::vector<std::string> boundaries;  ///< boundary groups of the body that may touch it
+  double penalty = 0.0;                 ///< ε [force / length³]
+};
+
+struct FormingSpec {
+  ElasticModel model = ElasticModel::Axisymmetric;
+  FiniteStrainJ2 material;
+  IsotropicElastic elastic;  ///< E, ν of the material (scales of the BC methods)
+  VolumetricTreatment volumetric = VolumetricTreatment::CellMean;
+  MethodInfo method;
+  std::vector<PrescribedMotion<2>> motions;
+  std::vector<std::string> motion_names;  ///< one per motion (force.csv columns)
+  std::vector<FormingTool> tools;
+  /// Motions and tools whose axial forces add up to the press force (column "force").
+  std::vector<std::string> press_parts;
+  std::function<double(double t)> stroke = [](double t) { return t; };  ///< stroke at load time t
+  StepControl steps;
+  NewtonOptions newton;
+  BcOptions bc;
+  SolverOptions solver;
+  std::vector<double> report_strokes;                   ///< strokes at which the summary gives the force
+  std::vector<std::pair<std::string, Vec<2>>> probes;  ///< reference points: ε_p at the nearest point
+  int vtk_every = 5;                                    ///< .vtu every n steps (0: none), and the last
+  bool show_progress = false;
+};
+
+nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const std::filesystem::path& out_dir);
+
+}  // namespace xefg::apps
