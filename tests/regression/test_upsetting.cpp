@@ -1,0 +1,118 @@
+// The billet upsetting against CalculiX (../shared/references/forging.md, read here): with the
+// top face tied to the sticking platen, FE Q4 with the F-bar cell mean and EFG (linear MLS,
+// transformation BCs) give the platen force within 2 % of the converged 40 × 60 column at
+// every tabulated stroke up to 25 % reduction; Newton converges quadratically (measured
+// residual ratios); without the locking remedy the Q4 force is measurably too high (and
+// matches CalculiX's fully integrated CAX4, which locks the same way).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "tests/regression/scene_runner.hpp"
+
+namespace xefg::apps {
+namespace {
+
+const std::filesystem::path scene = source_dir / "apps/forging/upsetting-tied.toml";
+
+/// The rows of the reference table: stroke d [mm] → the numeric columns after d (kN).
+std::map<double, std::vector<double>> reference_table() {
+  std::ifstream in(std::filesystem::path(XEFG_REFERENCES_DIR) / "forging.md");
+  EXPECT_TRUE(in.good()) << "forging.md not found";
+  std::map<double, std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2]))) continue;
+    std::vector<double> cells;
+    std::stringstream ss(line.substr(1));
+    std::string cell;
+    while (std::getline(ss, cell, '|')) {
+      if (cell.find('%') != std::string::npos) continue;  // the reduction column
+      try {
+        cells.push_back(std::stod(cell));
+      } catch (const std::exception&) {
+      }
+    }
+    if (cells.size() == 7) rows[cells[0]] = std::vector<double>(cells.begin() + 1, cells.end());
+    if (rows.size() == 11) break;  // the upsetting table only
+  }
+  EXPECT_EQ(rows.size(), 11u);
+  return rows;
+}
+constexpr int tied_40x60 = 0, tied_20x30 = 1;
+
+double force_at(const nlohmann::json& summary, double stroke) {
+  for (const auto& f : summary["forces"])
+    if (std::abs(f["stroke"].get<double>() - stroke) < 1e-9) return f["force"].get<double>() / 1e3;  // kN
+  ADD_FAILURE() << "no force at stroke " << stroke;
+  return 0.0;
+}
+
+/// Worst relative error against the 40 × 60 column up to 25 % (d ≤ 3.75 mm).
+double tied_error(const nlohmann::json& summary) {
+  double worst = 0.0;
+  for (const auto& [d, columns] : reference_table())
+    if (d <= 3.75 + 1e-9) worst = std::max(worst, std::abs(force_at(summary, d) / columns[tied_40x60] - 1.0));
+  return worst;
+}
+
+/// Newton near the solution: every pair of consecutive residuals with r_k < 1e-4 above the
+/// round-off floor (1e-11) has order log r_{k+1} / log r_k and constant r_{k+1} / r_k² (a
+/// linearly converging iteration has an unbounded constant; earlier iterates still change
+/// which points yield, where Newton is not quadratic).
+struct NewtonRates {
+  double min_order = 10.0, max_constant = 0.0;
+  int pairs = 0;
+};
+NewtonRates newton_rates(const nlohmann::json& summary) {
+  NewtonRates out;
+  for (const auto& history : summary["newton_residuals"]) {
+    const auto r = history.get<std::vector<double>>();
+    for (std::size_t k = 0; k + 1 < r.size(); ++k)
+      if (r[k] < 1e-4 && r[k + 1] > 1e-11) {
+        out.min_order = std::min(out.min_order, std::log(r[k + 1]) / std::log(r[k]));
+        out.max_constant = std::max(out.max_constant, r[k + 1] / (r[k] * r[k]));
+        ++out.pairs;
+      }
+  }
+  return out;
+}
+
+TEST(Upsetting, TiedFemQ4FBarMatchesTheConvergedForceTo25PercentAndNewtonIsQuadratic) {
+  const auto s = run(scene);
+  EXPECT_TRUE(s["completed"].get<bool>());
+  EXPECT_LT(tied_error(s), 0.02);  // measured 1.3 % (at 25 %; 0.2-0.6 % below 20 %)
+  // Against CalculiX's 20 × 30 CAX8R (the same discretisation size), at 25 %: measured 0.26 %.
+  EXPECT_NEAR(force_at(s, 3.75) / reference_table().at(3.75)[tied_20x30], 1.0, 0.01);
+  const auto rates = newton_rates(s);
+  EXPECT_GT(rates.pairs, 10);
+  EXPECT_GT(rates.min_order, 1.5);       // measured 1.71
+  EXPECT_LT(rates.max_constant, 100.0);  // measured 47
+  // The centre's equivalent plastic strain (the tied model's 1.40 ± 0.03 in CalculiX).
+  EXPECT_NEAR(s["probes"]["centre"]["equivalent_plastic_strain"].get<double>(), 1.40, 0.07);
+}
+
+TEST(Upsetting, WithoutTheLockingRemedyQ4IsTooStiffAsCalculixCax4) {
+  const auto fixed = run(scene, {"geometry.reduction=0.5"});
+  const auto locked = run(scene, {"steps.volumetric=\"none\""});
+  // Measured: +2.2 % at 10 %, +7.6 % at 25 %, +26 % at 50 %.
+  EXPECT_GT(force_at(locked, 1.5) / force_at(fixed, 1.5), 1.015);
+  EXPECT_GT(force_at(locked, 7.5) / force_at(fixed, 7.5), 1.2);
+  // CalculiX's fully integrated CAX4 on 20 × 30 gives 656 kN at 50 %; measured 663.7 kN.
+  EXPECT_NEAR(force_at(locked, 7.5) / 656.0, 1.0, 0.03);
+}
+
+TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
+  const auto s = run(scene, {"method.type=\"efg\"", "bc.method=\"transformation\"", "geometry.reduction=0.25"});
+  EXPECT_TRUE(s["completed"].get<bool>());
+  EXPECT_LT(tied_error(s), 0.02);  // measured 1.24 % (at 25 %)
+  const auto rates = newton_rates(s);
+  EXPECT_GT(rates.pairs, 10);
+  EXPECT_GT(rates.min_order, 1.5);       // measured 1.80
+  EXPECT_LT(rates.max_constant, 100.0);  // measured 7.8
+}
+
+}  // namespace
+}  // namespace xefg::apps
