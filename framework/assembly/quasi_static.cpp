@@ -118,10 +118,13 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     u += ((t - time_) / (time_ - previous_time_)) * (u_ - previous_u_);
   SparseMatrix K;
   const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
-  MatrixTraits traits;
-  traits.symmetric = false;  // friction and the F-bar tangent need not be symmetric
-  traits.positive_definite = false;
-  auto solver = solver_.make ? solver_.make(traits) : make_linear_solver(solver_.solver, traits);
+  MatrixTraits traits;  // the first choice: Cholesky for a symmetric tangent
+  traits.symmetric = newton_.symmetric_tangent;
+  traits.positive_definite = newton_.symmetric_tangent;
+  MatrixTraits general;
+  general.symmetric = general.positive_definite = false;
+  auto make = [&](const MatrixTraits& m) { return solver_.make ? solver_.make(m) : make_linear_solver(solver_.solver, m); };
+  auto solver = make(traits);
   double previous = std::numeric_limits<double>::infinity();
   double step = 1.0;
   int halvings = 0;
@@ -171,7 +174,14 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     Vector x;
     try {
       SolveReport solve_report;
-      x = solver->solve(sys.K, sys.f, solve_report);
+      try {
+        x = solver->solve(sys.K, sys.f, solve_report);
+      } catch (const NumericalError&) {
+        if (!traits.positive_definite) throw;
+        traits = general;  // not positive definite (softening, contact): LU from now on
+        solver = make(traits);
+        x = solver->solve(sys.K, sys.f, solve_report);
+      }
     } catch (const NumericalError& e) {
       report.failure = std::string("linear solve failed: ") + e.what();
       break;

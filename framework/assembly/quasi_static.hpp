@@ -47,6 +47,9 @@ struct NewtonOptions {
   /// Start each step from the linear extrapolation of the last two converged states (it
   /// saves Newton iterations under monotonic loading); else from the last converged state.
   bool extrapolate = true;
+  /// The tangent is symmetric (the solid's variational F-bar form, frictionless contact): try
+  /// the Cholesky factorisation first and fall back to LU when it is not positive definite.
+  bool symmetric_tangent = true;
 };
 
 struct NewtonReport {
