@@ -20,6 +20,16 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 option(XEFG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(XEFG_BUILD_TESTS "Build the test suite" ON)
 option(XEFG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Parsing Eigen, nlohmann/json and the standard headers costs about 2.5 s per translation unit
+# (measured, -O3 and the sanitizer build alike); one precompiled header per target saves most
+# of it on two cores. The CGAL object libraries (their own -frounding-math) do without.
+option(XEFG_PRECOMPILED_HEADERS "Precompile the common heavy headers once per target" ON)
+function(xefg_precompile target)
+  if(XEFG_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE <Eigen/Dense> <Eigen/SparseCore> <nlohmann/json.hpp> <algorithm>
+      <filesystem> <functional> <map> <memory> <string> <vector>)
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(XEFG_SANITIZE)

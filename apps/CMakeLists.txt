@@ -3,3 +3,4 @@
 file(GLOB XEFG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(xefg_apps SHARED ${XEFG_APP_SOURCES})
 target_link_libraries(xefg_apps PUBLIC xefg_framework xefg_meshfree xefg_enrichment xefg_adaptivity)
+xefg_precompile(xefg_apps)

@@ -11,3 +11,4 @@ add_library(xefg_enrichment SHARED ${XEFG_ENRICHMENT_SOURCES} $<TARGET_OBJECTS:x
 target_link_libraries(xefg_enrichment PUBLIC xefg_framework PRIVATE ${XEFG_MPFR} ${XEFG_GMP})
 add_library(xefg::enrichment ALIAS xefg_enrichment)
 set_target_properties(xefg_enrichment PROPERTIES EXPORT_NAME enrichment)
+xefg_precompile(xefg_enrichment)

@@ -33,3 +33,4 @@ target_link_libraries(xefg_framework
   PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML
     ${XEFG_GMSH_LIBRARY} ${XEFG_MUPARSER_LIBRARY} SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 target_include_directories(xefg_framework SYSTEM PRIVATE ${XEFG_GMSH_INCLUDE_DIR} ${XEFG_MUPARSER_INCLUDE_DIR})
+xefg_precompile(xefg_framework)

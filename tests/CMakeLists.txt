@@ -11,6 +11,7 @@ function(xefg_test_layer layer)
   endif()
   add_executable(xefg_${layer}_tests ${sources})
   target_link_libraries(xefg_${layer}_tests PRIVATE xefg_framework xefg_apps GTest::gtest_main)
+  xefg_precompile(xefg_${layer}_tests)
   target_compile_definitions(xefg_${layer}_tests PRIVATE
     XEFG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" XEFG_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/../shared/references")
   gtest_discover_tests(xefg_${layer}_tests TEST_PREFIX "${layer}." PROPERTIES LABELS ${layer}

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <limits>
 
+#include "adaptivity/remesh/deformed_boundary.hpp"
+#include "adaptivity/transfer/mls_transfer.hpp"
 #include "framework/assembly/cell_visitor.hpp"
 #include "framework/contact/tool_contact.hpp"
 #include "framework/core/error.hpp"
@@ -30,181 +32,311 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return y[i - 1] + s * (y[i] - y[i - 1]);
 }
 
-}  // namespace
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
-nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const std::filesystem::path& out_dir) {
-  Stopwatch clock;
-  const Stopwatch total_clock;
-  if (!spec.method.make_2d || !spec.method.make_scheme_2d)
-    throw InputError("method '" + spec.method.name + "' has no 2D form");
-  if (spec.motion_names.size() != spec.motions.size()) throw Error("run_forming: one name per motion");
-  const auto approximation = spec.method.make_2d(mesh);
-  const auto scheme = spec.method.make_scheme_2d(mesh);
-  const DofMap dofs(approximation->n_basis(), 2);
-  const FiniteStrainSolid<2> solid(spec.model, spec.material, spec.volumetric);
-  std::vector<NonlinearTerm<2>> terms{{scheme.get(), &solid, "solid"}};
+/// One discretisation of the body: its mesh (the reference configuration since the last
+/// re-discretisation, at load time t_ref), the method on it, the contact terms and the solver.
+struct Segment {
+  std::unique_ptr<Mesh<2>> mesh;  ///< on the heap: the approximation and schemes refer to it
+  std::unique_ptr<Approximation<2>> approximation;
+  std::unique_ptr<QuadratureScheme<2>> scheme;
+  std::unique_ptr<DofMap> dofs;
   std::vector<std::unique_ptr<FacetGauss<2>>> contact_schemes;
-  std::vector<std::unique_ptr<ToolContact<2>>> contacts;
-  std::vector<std::vector<std::size_t>> tool_terms(spec.tools.size());
-  for (std::size_t k = 0; k < spec.tools.size(); ++k) {
-    const FormingTool& tool = spec.tools[k];
-    contacts.push_back(std::make_unique<ToolContact<2>>(spec.model, tool.tool, tool.penalty));
-    for (const std::string& b : tool.boundaries) {
-      if (!mesh.boundaries.contains(b))
-        throw InputError("tool '" + tool.tool->name() + "': the body has no boundary '" + b + "'");
-      contact_schemes.push_back(std::make_unique<FacetGauss<2>>(mesh, b, vertex_rule(face_type(mesh.cell_type))));
-      tool_terms[k].push_back(terms.size());
-      terms.push_back({contact_schemes.back().get(), contacts.back().get(), "contact"});
-    }
-  }
-  QuasiStaticSolver<2> solver(*approximation, mesh, *scheme, dofs, spec.model, spec.elastic, terms, spec.motions,
-                              spec.bc, spec.solver, spec.newton);
-  const double setup_seconds = clock.lap();
+  std::vector<std::vector<std::size_t>> tool_terms;  ///< per tool: its terms in the solver
+  std::unique_ptr<QuasiStaticSolver<2>> solver;
+  std::vector<Vec<2>> points;  ///< integration points (reference)
+  double t_ref = 0.0;
 
-  // Integration points in the reference configuration (probes, output).
-  std::vector<Vec<2>> points;
-  {
-    std::vector<QuadraturePoint<2>> cell;
-    for (Index c = 0; c < scheme->n_cells(); ++c) {
-      scheme->cell_points(c, cell);
-      for (const auto& p : cell) points.push_back(p.x);
+  /// Current positions of the mesh nodes.
+  [[nodiscard]] std::vector<Vec<2>> node_positions() const {
+    std::vector<Vec<2>> x(static_cast<std::size_t>(mesh->n_nodes()));
+    const bool nodal = approximation->is_interpolating() && approximation->n_basis() == mesh->n_nodes();
+    const Vector& u = solver->u();
+    for (Index i = 0; i < mesh->n_nodes(); ++i) {
+      const Vec<2>& X = mesh->nodes[static_cast<std::size_t>(i)];
+      x[static_cast<std::size_t>(i)] = X + (nodal ? Vec<2>(u[2 * i], u[2 * i + 1]) : solver->value_at(X, u));
     }
+    return x;
   }
-  std::vector<Index> probe_points;
-  for (const auto& [name, X] : spec.probes) {
+  [[nodiscard]] Index nearest_point(const Vec<2>& X) const {
     Index best = 0;
     for (Index p = 1; p < static_cast<Index>(points.size()); ++p)
       if ((points[static_cast<std::size_t>(p)] - X).squaredNorm() < (points[static_cast<std::size_t>(best)] - X).squaredNorm())
         best = p;
-    probe_points.push_back(best);
+    return best;
   }
+};
+
+Segment make_segment(Mesh<2> mesh, const FormingSpec& spec, const FiniteStrainSolid<2>& solid,
+                     const std::vector<std::unique_ptr<ToolContact<2>>>& contacts, double t_ref) {
+  Segment s;
+  s.mesh = std::make_unique<Mesh<2>>(std::move(mesh));
+  s.t_ref = t_ref;
+  s.approximation = spec.method.make_2d(*s.mesh);
+  s.scheme = spec.method.make_scheme_2d(*s.mesh);
+  s.dofs = std::make_unique<DofMap>(s.approximation->n_basis(), 2);
+  std::vector<NonlinearTerm<2>> terms{{s.scheme.get(), &solid, "solid"}};
+  s.tool_terms.resize(spec.tools.size());
+  for (std::size_t k = 0; k < spec.tools.size(); ++k)
+    for (const std::string& b : spec.tools[k].boundaries) {
+      if (!s.mesh->boundaries.contains(b))
+        throw InputError("tool '" + spec.tools[k].tool->name() + "': the body has no boundary '" + b + "'");
+      s.contact_schemes.push_back(std::make_unique<FacetGauss<2>>(*s.mesh, b, vertex_rule(face_type(s.mesh->cell_type))));
+      s.tool_terms[k].push_back(terms.size());
+      terms.push_back({s.contact_schemes.back().get(), contacts[k].get(), "contact"});
+    }
+  std::vector<PrescribedMotion<2>> motions = spec.motions;
+  if (t_ref > 0.0)  // continue as increments from the re-discretisation (translations only)
+    for (auto& m : motions)
+      m.value = [g = m.value, t_ref](const Vec<2>& X, double t) { return Vec<2>(g(X, t) - g(X, t_ref)); };
+  s.solver = std::make_unique<QuasiStaticSolver<2>>(*s.approximation, *s.mesh, *s.scheme, *s.dofs, spec.model,
+                                                    spec.elastic, terms, motions, spec.bc, spec.solver, spec.newton);
+  s.solver->set_u(Vector::Zero(s.dofs->n_field_dofs()), t_ref);
+  std::vector<QuadraturePoint<2>> cell;
+  for (Index c = 0; c < s.scheme->n_cells(); ++c) {
+    s.scheme->cell_points(c, cell);
+    for (const auto& p : cell) s.points.push_back(p.x);
+  }
+  return s;
+}
+
+/// Largest principal stretch ratio λ_max / λ_min of F over the integration points.
+double max_stretch_ratio(const Segment& s, const FiniteStrainSolid<2>& solid) {
+  double worst = 1.0;
+  for_each_cell_context<2>(*s.scheme, *s.approximation, *s.dofs, s.solver->u(), nullptr, [&](const CellContext<2>& ctx) {
+    for (int q = 0; q < ctx.pv.n_points(); ++q) {
+      const Eigen::JacobiSVD<Mat<3>> svd(solid.deformation_gradient(ctx.pv, q, ctx.u));
+      const Vec<3> sv = svd.singularValues();
+      worst = std::max(worst, sv.maxCoeff() / sv.minCoeff());
+    }
+  });
+  return worst;
+}
+
+/// Σ_q w_q of a per-point quantity of the committed history (measure included).
+template <class F>
+double integrate_history(const Segment& s, const FiniteStrainSolid<2>& solid, F&& f) {
+  double total = 0.0;
+  const QuadratureState& state = s.solver->state(0);
+  for_each_cell_context<2>(*s.scheme, *s.approximation, *s.dofs, s.solver->u(), &state, [&](const CellContext<2>& ctx) {
+    for (int q = 0; q < ctx.pv.n_points(); ++q)
+      total += ctx.pv.JxW(q) * measure_factor(solid.model(), ctx.pv.x(q)[0]) *
+               f(ctx.history.data() + static_cast<std::size_t>(q) * finite_strain_j2_state_size);
+  });
+  return total;
+}
+
+}  // namespace
+
+nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec, const std::filesystem::path& out_dir) {
+  const Stopwatch total_clock;
+  Stopwatch clock;
+  if (!spec.method.make_2d || !spec.method.make_scheme_2d)
+    throw InputError("method '" + spec.method.name + "' has no 2D form");
+  if (spec.motion_names.size() != spec.motions.size()) throw Error("run_forming: one name per motion");
+  if (spec.remap.active() && !(spec.remap.spacing > 0.0))
+    throw InputError("re-discretisation needs a positive target spacing");
+  const FiniteStrainSolid<2> solid(spec.model, spec.material, spec.volumetric);
+  std::vector<std::unique_ptr<ToolContact<2>>> contacts;
+  for (const FormingTool& tool : spec.tools)
+    contacts.push_back(std::make_unique<ToolContact<2>>(spec.model, tool.tool, tool.penalty));
+  Segment seg = make_segment(initial_mesh, spec, solid, contacts, 0.0);
+  const double setup_seconds = clock.lap();
+  std::vector<Vec<2>> probe_positions;  // material points, in the current reference
+  for (const auto& p : spec.probes) probe_positions.push_back(p.second);
 
   std::vector<std::string> columns{"step", "time", "stroke", "force"};
   for (const auto& n : spec.motion_names) columns.push_back("force_" + n);
   for (const auto& t : spec.tools) columns.push_back("force_" + t.tool->name());
-  columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius"});
+  columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius", "n_nodes"});
   CsvTable table(columns);
   const bool write = !out_dir.empty();
-  const bool interpolating = approximation->is_interpolating() && approximation->n_basis() == mesh.n_nodes();
-  auto node_displacements = [&](const Vector& u) {
-    std::vector<Vec<2>> out(static_cast<std::size_t>(mesh.n_nodes()));
-    for (Index i = 0; i < mesh.n_nodes(); ++i)
-      out[static_cast<std::size_t>(i)] = interpolating ? Vec<2>(u[2 * i], u[2 * i + 1])
-                                                       : solver.value_at(mesh.nodes[static_cast<std::size_t>(i)], u);
-    return out;
-  };
   std::unique_ptr<PvdSeries> pvd;
   if (write && spec.vtk_every > 0) pvd = std::make_unique<PvdSeries>(out_dir / "forming.pvd");
-  auto write_vtu_now = [&](int step) {
+  int global_step = 0;
+  auto max_radius = [&]() {
+    double r = 0.0;
+    for (const Vec<2>& x : seg.node_positions()) r = std::max(r, x[0]);
+    return r;
+  };
+  auto write_vtu_now = [&]() {
     if (!pvd) return;
-    VtkGrid grid = mesh_grid(mesh);
-    const auto d = node_displacements(solver.u());
-    VtkDataArray disp{"displacement", 3, {}};
-    for (Index i = 0; i < mesh.n_nodes(); ++i) {
+    VtkGrid grid = mesh_grid(*seg.mesh);
+    const auto x = seg.node_positions();
+    VtkDataArray disp{"displacement_since_remap", 3, {}};
+    for (Index i = 0; i < seg.mesh->n_nodes(); ++i) {
       auto& p = grid.points[static_cast<std::size_t>(i)];
-      p[0] += d[static_cast<std::size_t>(i)][0], p[1] += d[static_cast<std::size_t>(i)][1];
-      disp.values.insert(disp.values.end(), {d[static_cast<std::size_t>(i)][0], d[static_cast<std::size_t>(i)][1], 0.0});
+      const Vec<2> d = x[static_cast<std::size_t>(i)] - seg.mesh->nodes[static_cast<std::size_t>(i)];
+      p[0] += d[0], p[1] += d[1];
+      disp.values.insert(disp.values.end(), {d[0], d[1], 0.0});
     }
     grid.point_data.push_back(std::move(disp));
-    if (scheme->n_cells() == mesh.n_cells()) {  // integration cells are the mesh's cells
+    if (seg.scheme->n_cells() == seg.mesh->n_cells()) {  // integration cells are the mesh's cells
       VtkDataArray ep{"equivalent_plastic_strain", 1, {}}, vm{"von_mises", 1, {}}, p{"pressure", 1, {}};
-      const QuadratureState& state = solver.state(0);
+      const QuadratureState& state = seg.solver->state(0);
       std::vector<Mat<3>> sigma;
-      for_each_cell_context<2>(*scheme, *approximation, dofs, solver.u(), &state, [&](const CellContext<2>& ctx) {
-        solid.cauchy_stress(ctx, sigma);
-        double e = 0.0, v = 0.0, pr = 0.0;
-        const Index n = state.n_points(ctx.cell);
-        for (Index q = 0; q < n; ++q) {
-          e += state.committed_point(state.first_point(ctx.cell) + q)[6];
-          const Mat<3>& s = sigma[static_cast<std::size_t>(q)];
-          const double mean = s.trace() / 3.0;
-          v += von_mises<double>(Mat<3>(s - mean * Mat<3>::Identity()));
-          pr -= mean;
-        }
-        ep.values.push_back(e / n), vm.values.push_back(v / n), p.values.push_back(pr / n);
-      });
+      for_each_cell_context<2>(*seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u(), &state,
+                               [&](const CellContext<2>& ctx) {
+                                 solid.cauchy_stress(ctx, sigma);
+                                 double e = 0.0, v = 0.0, pr = 0.0;
+                                 const Index n = state.n_points(ctx.cell);
+                                 for (Index q = 0; q < n; ++q) {
+                                   e += ctx.history[static_cast<std::size_t>(q * finite_strain_j2_state_size + 6)];
+                                   const Mat<3>& s = sigma[static_cast<std::size_t>(q)];
+                                   const double mean = s.trace() / 3.0;
+                                   v += von_mises<double>(Mat<3>(s - mean * Mat<3>::Identity()));
+                                   pr -= mean;
+                                 }
+                                 ep.values.push_back(e / n), vm.values.push_back(v / n), p.values.push_back(pr / n);
+                               });
       grid.cell_data.push_back(std::move(ep));
       grid.cell_data.push_back(std::move(vm));
       grid.cell_data.push_back(std::move(p));
     }
-    const auto file = out_dir / ("forming_" + std::to_string(step) + ".vtu");
+    const auto file = out_dir / ("forming_" + std::to_string(global_step) + ".vtu");
     write_vtu(file, grid);
-    pvd->add(spec.stroke(solver.time()), file);
+    pvd->add(spec.stroke(seg.solver->time()), file);
     pvd->write();
-  };
-  auto max_radius = [&]() {
-    double r = 0.0;
-    const auto d = node_displacements(solver.u());
-    for (Index i = 0; i < mesh.n_nodes(); ++i)
-      r = std::max(r, mesh.nodes[static_cast<std::size_t>(i)][0] + d[static_cast<std::size_t>(i)][0]);
-    return r;
   };
 
   std::vector<double> strokes{0.0}, forces{0.0};
   std::vector<std::vector<double>> residual_histories;
   double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0;
-  int iterations = 0;
-  if (write) write_vtu_now(0);
+  int iterations = 0, steps_since_remap = 0, last_vtu = -1;
+  nlohmann::json remaps = nlohmann::json::array();
+  if (write) write_vtu_now(), last_vtu = 0;
   const double t_end = spec.steps.end_time;
-  StepRecord last;
-  const LoadStepReport report = run_load_steps<2>(solver, spec.steps, [&](const StepRecord& record) {
-    last = record;
+  LoadStepReport total;
+  auto on_step = [&](const StepRecord& record) {
+    ++global_step, ++steps_since_remap;
     assembly += record.newton.assembly_seconds, contact += record.newton.contact_seconds;
     solve += record.newton.solve_seconds, iterations += record.newton.iterations;
     residual_histories.push_back(record.newton.residuals);
     const Stopwatch out_clock;
-    std::vector<double> row{static_cast<double>(record.step), record.time, spec.stroke(record.time), 0.0};
+    std::vector<double> row{static_cast<double>(global_step), record.time, spec.stroke(record.time), 0.0};
     double press = 0.0;
     for (std::size_t m = 0; m < spec.motions.size(); ++m) {
-      const double f = -solver.reactions()[m][1];
+      const double f = -seg.solver->reactions()[m][1];
       row.push_back(f);
-      if (std::find(spec.press_parts.begin(), spec.press_parts.end(), spec.motion_names[m]) != spec.press_parts.end())
-        press += f;
+      if (contains(spec.press_parts, spec.motion_names[m])) press += f;
     }
     for (std::size_t k = 0; k < spec.tools.size(); ++k) {
       double f = 0.0;
-      for (const std::size_t term : tool_terms[k]) f -= solver.term_force(term)[1];
+      for (const std::size_t term : seg.tool_terms[k]) f -= seg.solver->term_force(term)[1];
       row.push_back(f);
-      if (std::find(spec.press_parts.begin(), spec.press_parts.end(), spec.tools[k].tool->name()) !=
-          spec.press_parts.end())
-        press += f;
+      if (contains(spec.press_parts, spec.tools[k].tool->name())) press += f;
     }
     row[3] = press;
     row.insert(row.end(), {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks),
-                           max_radius()});
+                           max_radius(), static_cast<double>(seg.mesh->n_nodes())});
     table.add_row_values(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
     if (write) {
       table.write(out_dir / "force.csv");
-      if (spec.vtk_every > 0 && record.step % spec.vtk_every == 0) write_vtu_now(record.step);
+      if (spec.vtk_every > 0 && global_step % spec.vtk_every == 0) write_vtu_now(), last_vtu = global_step;
     }
     output += out_clock.elapsed();
     if (spec.show_progress) {
       const double elapsed = total_clock.elapsed(), fraction = record.time / t_end;
-      std::cerr << "\rstep " << record.step << "  stroke " << std::setprecision(4) << spec.stroke(record.time)
+      std::cerr << "\rstep " << global_step << "  stroke " << std::setprecision(4) << spec.stroke(record.time)
                 << "  force " << press << "  iterations " << record.newton.iterations << "  ETA "
                 << std::setprecision(3) << elapsed * (1.0 - fraction) / std::max(fraction, 1e-9) << " s   "
                 << std::flush;
     }
-  });
+    // Re-discretise now? (by step count or by distortion)
+    if (!spec.remap.active() || static_cast<int>(remaps.size()) >= spec.remap.max_remaps) return true;
+    if (spec.remap.every_steps > 0 && steps_since_remap >= spec.remap.every_steps) return false;
+    return !(spec.remap.max_stretch > 0.0 && max_stretch_ratio(seg, solid) > spec.remap.max_stretch);
+  };
+  for (;;) {
+    const LoadStepReport report = run_load_steps<2>(*seg.solver, spec.steps, on_step);
+    total.steps += report.steps, total.iterations += report.iterations, total.cutbacks += report.cutbacks;
+    total.time_reached = seg.solver->time();
+    if (!report.stopped) {
+      total.completed = report.completed, total.failure = report.failure;
+      break;
+    }
+    // Re-discretisation of the deformed body.
+    const Stopwatch remap_clock;
+    const double t = seg.solver->time();
+    nlohmann::json r{{"step", global_step}, {"stroke", spec.stroke(t)}, {"nodes_before", seg.mesh->n_nodes()}};
+    const double volume_before = deformed_volume(solid, *seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u());
+    const double H = spec.material.j2.hardening, sy = spec.material.j2.yield_stress;
+    auto plastic_work = [&](const double* h) { return sy * h[6] + 0.5 * H * h[6] * h[6]; };
+    const double work_before = integrate_history(seg, solid, plastic_work);
+    // Sources: the old points at their current positions, with their history carried there.
+    std::vector<Vec<2>> sources;
+    std::vector<double> values;
+    std::vector<double> cell_values;
+    for_each_cell_context<2>(*seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u(), &seg.solver->state(0),
+                             [&](const CellContext<2>& ctx) {
+                               solid.current_configuration_state(ctx, cell_values);
+                               values.insert(values.end(), cell_values.begin(), cell_values.end());
+                               for (int q = 0; q < ctx.pv.n_points(); ++q) {
+                                 Vec<2> x = ctx.pv.x(q);
+                                 for (int a = 0; a < ctx.pv.n_shapes(); ++a)
+                                   for (int k = 0; k < 2; ++k)
+                                     x[k] += ctx.pv.shape(a, q) * ctx.u[static_cast<std::size_t>(2 * a + k)];
+                                 sources.push_back(x);
+                               }
+                             });
+    for (auto& p : probe_positions) p += seg.solver->value_at(p, seg.solver->u());
+    const auto positions = seg.node_positions();
+    PolygonMeshOptions mesh_options;
+    mesh_options.max_edge_length = spec.remap.spacing;
+    Mesh<2> mesh = mesh_polygon(deformed_domain(*seg.mesh, positions, 0.5 * spec.remap.spacing), mesh_options);
+    Segment next = make_segment(std::move(mesh), spec, solid, contacts, t);
+    Matrix v(static_cast<Index>(sources.size()), finite_strain_j2_state_size);
+    for (Index p = 0; p < v.rows(); ++p)
+      for (int k = 0; k < finite_strain_j2_state_size; ++k)
+        v(p, k) = values[static_cast<std::size_t>(p * finite_strain_j2_state_size + k)];
+    const Matrix moved = mls_transfer<2>(sources, v, next.points);
+    auto& committed = next.solver->state(0).committed_values();
+    for (Index p = 0; p < moved.rows(); ++p)
+      for (int k = 0; k < finite_strain_j2_state_size; ++k)
+        committed[static_cast<std::size_t>(p * finite_strain_j2_state_size + k)] =
+            k == 6 ? std::max(0.0, moved(p, k)) : moved(p, k);
+    next.solver->state(0).revert();
+    seg.solver.reset();  // before the mesh it refers to
+    seg = std::move(next);
+    const double volume_after = deformed_volume(solid, *seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u());
+    // Per unit of the new reference volume the work density is w_p / J, J = √det b_e.
+    const double work_after = integrate_history(seg, solid, [&](const double* h) {
+      Mat<3> be;
+      be << h[0], h[5], h[4], h[5], h[1], h[3], h[4], h[3], h[2];
+      return plastic_work(h) / std::sqrt(be.determinant());
+    });
+    r["nodes_after"] = seg.mesh->n_nodes();
+    r["volume_change"] = volume_after / volume_before - 1.0;
+    r["plastic_work_change"] = work_before > 0.0 ? work_after / work_before - 1.0 : 0.0;
+    r["seconds"] = remap_clock.elapsed();
+    remaps.push_back(r);
+    steps_since_remap = 0;
+    if (spec.show_progress)
+      std::cerr << "\nre-discretised at stroke " << spec.stroke(t) << ": " << r["nodes_before"] << " -> "
+                << seg.mesh->n_nodes() << " nodes, volume " << r["volume_change"] << "\n";
+  }
   if (spec.show_progress) std::cerr << "\n";
-  if (write && spec.vtk_every > 0 && (last.step == 0 || last.step % spec.vtk_every != 0)) write_vtu_now(last.step);
+  if (write && spec.vtk_every > 0 && last_vtu != global_step) write_vtu_now();
 
   nlohmann::json summary;
   summary["method"] = spec.method.name;
   summary["method_options"] = spec.method.options;
   summary["volumetric"] = spec.volumetric == VolumetricTreatment::CellMean ? "f_bar" : "none";
-  summary["n_dofs"] = dofs.n_field_dofs();
-  summary["n_integration_points"] = points.size();
-  summary["completed"] = report.completed;
-  summary["stroke_reached"] = spec.stroke(report.time_reached);
-  summary["steps"] = report.steps;
-  summary["iterations"] = report.iterations;
-  summary["cutbacks"] = report.cutbacks;
-  if (!report.completed) {
+  summary["n_dofs"] = seg.dofs->n_field_dofs();
+  summary["n_integration_points"] = seg.points.size();
+  summary["completed"] = total.completed;
+  summary["stroke_reached"] = spec.stroke(total.time_reached);
+  summary["steps"] = total.steps;
+  summary["iterations"] = total.iterations;
+  summary["cutbacks"] = total.cutbacks;
+  summary["remaps"] = remaps;
+  if (!total.completed) {
     summary["status"] = "failed";
-    summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(report.time_reached)) +
-                       ": " + report.failure + " (force.csv and the .pvd series hold every converged step)";
+    summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(total.time_reached)) +
+                       ": " + total.failure + " (force.csv and the .pvd series hold every converged step)";
   }
   nlohmann::json at = nlohmann::json::array();
   for (const double s : spec.report_strokes) at.push_back({{"stroke", s}, {"force", interpolate(strokes, forces, s)}});
@@ -213,9 +345,10 @@ nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const s
   summary["max_radius"] = max_radius();
   nlohmann::json probes = nlohmann::json::object();
   for (std::size_t i = 0; i < spec.probes.size(); ++i) {
-    const Index p = probe_points[i];
-    probes[spec.probes[i].first] = {{"equivalent_plastic_strain", solver.state(0).committed_point(p)[6]},
-                                    {"point", {points[static_cast<std::size_t>(p)][0], points[static_cast<std::size_t>(p)][1]}}};
+    const Index p = seg.nearest_point(probe_positions[i]);
+    probes[spec.probes[i].first] = {
+        {"equivalent_plastic_strain", seg.solver->state(0).committed_point(p)[6]},
+        {"point", {seg.points[static_cast<std::size_t>(p)][0], seg.points[static_cast<std::size_t>(p)][1]}}};
   }
   summary["probes"] = probes;
   summary["newton_residuals"] = residual_histories;

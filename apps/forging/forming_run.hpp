@@ -30,6 +30,21 @@ struct FormingTool {
   double penalty = 0.0;                 ///< ε [force / length³]
 };
 
+/// R-adaptivity as LS-DYNA means it: every n steps, or when a point's principal stretch ratio
+/// since the last discretisation exceeds a bound, the deformed body is re-discretised (its
+/// current boundary meshed anew by the CGAL mesher at the target spacing, the method's
+/// approximation and integration rebuilt on it) and the history of the integration points is
+/// carried over by an MLS fit in the current configuration (adaptivity/transfer/mls_transfer);
+/// the new reference is the current configuration. Prescribed motions must be translations
+/// (independent of X): they continue as increments from the re-discretisation.
+struct RemapSpec {
+  int every_steps = 0;      ///< 0: not by step count
+  double max_stretch = 0.0;  ///< λ_max / λ_min of F since the last discretisation (0: not by distortion)
+  double spacing = 0.0;      ///< target nodal spacing of the new node sets
+  int max_remaps = 1000;
+  [[nodiscard]] bool active() const { return every_steps > 0 || max_stretch > 0.0; }
+};
+
 struct FormingSpec {
   ElasticModel model = ElasticModel::Axisymmetric;
   FiniteStrainJ2 material;
@@ -49,6 +64,7 @@ struct FormingSpec {
   std::vector<double> report_strokes;                   ///< strokes at which the summary gives the force
   std::vector<std::pair<std::string, Vec<2>>> probes;  ///< reference points: ε_p at the nearest point
   int vtk_every = 5;                                    ///< .vtu every n steps (0: none), and the last
+  RemapSpec remap;
   bool show_progress = false;
 };
 

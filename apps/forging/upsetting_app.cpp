@@ -51,6 +51,33 @@ void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
                                                      m.get_double("hardening"));
 }
 
+void add_forming_run_sections(Schema& s, const Registries& r) {
+  s.add_section("bc", bc_schema(r), "essential boundary conditions (direct for FE, transformation for EFG)");
+  s.add_section("solver", solver_schema(r), "linear solver of each Newton correction");
+  Schema o("what the run writes besides summary.json and force.csv");
+  o.add_bool("vtk", true, "write the .pvd series of the deformed body");
+  o.add_int("vtk_every", 10, "write a .vtu every n converged steps (and the first and last)").range(1, 1000000);
+  s.add_section("output", o, "output");
+}
+
+Schema remap_schema(double spacing) {
+  Schema s("R-adaptivity: re-discretisation of the deformed body with the history carried over by MLS");
+  s.add_int("every_steps", 0, "re-discretise every n converged steps (0: not by count)").range(0, 1000000);
+  s.add_double("max_stretch", 0.0, "re-discretise when a point's principal stretch ratio since the last one exceeds this (0: off)")
+      .non_negative();
+  s.add_double("spacing", spacing, "target nodal spacing of the new node set", "mm").positive();
+  s.add_int("max_remaps", 1000, "at most this many re-discretisations").range(0, 1000000);
+  return s;
+}
+
+void read_remap(const Parameters& p, FormingSpec& spec) {
+  spec.remap.every_steps = static_cast<int>(p.get_int("every_steps"));
+  spec.remap.max_stretch = p.get_double("max_stretch");
+  if (spec.remap.max_stretch > 0.0 && spec.remap.max_stretch <= 1.0) p.fail("max_stretch", "must exceed 1 (or be 0: off)");
+  spec.remap.spacing = p.get_double("spacing");
+  spec.remap.max_remaps = static_cast<int>(p.get_int("max_remaps"));
+}
+
 void register_upsetting(Registries& r) {
   Schema s("cylindrical billet upsetting between sticking platens (axisymmetric half section)");
   Schema g("billet and stroke");
@@ -68,10 +95,8 @@ void register_upsetting(Registries& r) {
   mesh.add_int("nz", 30, "cells along the half height").range(1, 100000);
   s.add_section("mesh", mesh, "discretisation");
   s.add_section("steps", load_stepping_schema(0.02), "load stepping");
-  add_run_sections(s, r);
-  Schema o = output_schema();
-  o.add_int("vtk_every", 10, "write a .vtu every n converged steps (and the last)").range(1, 1000000);
-  s.add_section("forming_output", o, "forming output");
+  s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
+  add_forming_run_sections(s, r);
   r.apps.add("upsetting", "cylindrical billet upsetting, finite-strain J2 (axisymmetric)", std::move(s),
              [&r](const Parameters& p, const RunContext& c) {
                const Parameters& g = p.section("geometry");
@@ -103,12 +128,13 @@ void register_upsetting(Registries& r) {
                }
                spec.stroke = [stroke](double t) { return stroke * t; };
                read_load_stepping(p.section("steps"), spec);
+               read_remap(p.section("remap"), spec);
                spec.bc = read_bc(r, p.section("bc"));
                spec.solver = read_solver(r, p.section("solver"));
                for (const double fraction : {0.025, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7})
                  if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
                spec.probes = {{"centre", Vec<2>(0.0, 0.0)}, {"outer_equator", Vec<2>(R, 0.0)}};
-               const Parameters& out = p.section("forming_output");
+               const Parameters& out = p.section("output");
                spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
                spec.show_progress = c.show_progress;
                nlohmann::json summary = run_forming(mesh, spec, c.out_dir);

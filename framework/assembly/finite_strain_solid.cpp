@@ -207,7 +207,7 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
 }
 
 template <int dim>
-void FiniteStrainSolid<dim>::cauchy_stress(const CellContext<dim>& ctx, std::vector<Mat<3>>& out) const {
+void FiniteStrainSolid<dim>::modified_gradients(const CellContext<dim>& ctx, std::vector<Mat<3>>& out) const {
   const PointValues<dim>& pv = ctx.pv;
   const int nq = pv.n_points();
   out.resize(static_cast<std::size_t>(nq));
@@ -218,12 +218,34 @@ void FiniteStrainSolid<dim>::cauchy_stress(const CellContext<dim>& ctx, std::vec
     W += w;
     WJ += w * out[static_cast<std::size_t>(q)].determinant();
   }
-  for (int q = 0; q < nq; ++q) {
-    Mat<3> F = out[static_cast<std::size_t>(q)];
-    if (volumetric_ == VolumetricTreatment::CellMean) F *= std::cbrt(WJ / W / F.determinant());
-    const Mat<3> tau = finite_strain_j2_kirchhoff(material_, F, ctx.history.data() + static_cast<std::size_t>(q) *
-                                                                                  finite_strain_j2_state_size);
-    out[static_cast<std::size_t>(q)] = tau / F.determinant();
+  if (volumetric_ == VolumetricTreatment::CellMean)
+    for (auto& F : out) F *= std::cbrt(WJ / W / F.determinant());
+}
+
+template <int dim>
+void FiniteStrainSolid<dim>::cauchy_stress(const CellContext<dim>& ctx, std::vector<Mat<3>>& out) const {
+  modified_gradients(ctx, out);
+  for (std::size_t q = 0; q < out.size(); ++q) {
+    const Mat<3> F = out[q];
+    const Mat<3> tau = finite_strain_j2_kirchhoff(material_, F, ctx.history.data() + q * finite_strain_j2_state_size);
+    out[q] = tau / F.determinant();
+  }
+}
+
+template <int dim>
+void FiniteStrainSolid<dim>::current_configuration_state(const CellContext<dim>& ctx, std::vector<double>& out) const {
+  std::vector<Mat<3>> F;
+  modified_gradients(ctx, F);
+  const std::size_t ns = finite_strain_j2_state_size;
+  out.resize(F.size() * ns);
+  for (std::size_t q = 0; q < F.size(); ++q) {
+    const double* in = ctx.history.data() + q * ns;
+    Mat<3> cp;
+    cp << in[0], in[5], in[4], in[5], in[1], in[3], in[4], in[3], in[2];
+    const Mat<3> be = F[q] * cp * F[q].transpose();
+    double* o = out.data() + q * ns;
+    o[0] = be(0, 0), o[1] = be(1, 1), o[2] = be(2, 2), o[3] = be(1, 2), o[4] = be(0, 2), o[5] = be(0, 1);
+    o[6] = in[6];
   }
 }
 

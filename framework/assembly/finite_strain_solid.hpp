@@ -42,8 +42,14 @@ class FiniteStrainSolid final : public Integrand<dim> {
   /// The Cauchy stress at every point of a cell from its unknowns and committed history (the
   /// F-bar cell mean applied as in the residual); out has n_points entries.
   void cauchy_stress(const CellContext<dim>& context, std::vector<Mat<3>>& out) const;
+  /// The history of a cell's points carried to the current configuration, as the state of a
+  /// new discretisation of the deformed body (whose reference is the current one): C_p⁻¹ is
+  /// replaced by b_e = F̄ C_p⁻¹ F̄ᵀ, ε_p is kept; out gets n_points × state_size() values.
+  void current_configuration_state(const CellContext<dim>& context, std::vector<double>& out) const;
 
  private:
+  /// F̄ at every point of a cell (F with the cell-mean dilatation when the remedy is on).
+  void modified_gradients(const CellContext<dim>& context, std::vector<Mat<3>>& out) const;
   ElasticModel model_;
   FiniteStrainJ2 material_;
   VolumetricTreatment volumetric_;

@@ -200,7 +200,7 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
 
 template <int dim>
 LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
-                              const std::function<void(const StepRecord&)>& on_step) {
+                              const std::function<bool(const StepRecord&)>& on_step) {
   LoadStepReport out;
   double h = control.initial_step;
   int cutbacks = 0;
@@ -230,7 +230,10 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
     out.time_reached = t;
     cutbacks = 0;
     if (record.newton.iterations <= control.easy_iterations) h = std::min(h * control.growth, control.max_step);
-    if (on_step) on_step(record);
+    if (on_step && !on_step(record) && solver.time() < end - eps) {
+      out.stopped = true;
+      return out;
+    }
   }
   out.completed = true;
   out.failure.clear();
@@ -240,8 +243,8 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
 template class QuasiStaticSolver<2>;
 template class QuasiStaticSolver<3>;
 template LoadStepReport run_load_steps<2>(QuasiStaticSolver<2>&, const StepControl&,
-                                          const std::function<void(const StepRecord&)>&);
+                                          const std::function<bool(const StepRecord&)>&);
 template LoadStepReport run_load_steps<3>(QuasiStaticSolver<3>&, const StepControl&,
-                                          const std::function<void(const StepRecord&)>&);
+                                          const std::function<bool(const StepRecord&)>&);
 
 }  // namespace xefg

@@ -130,17 +130,18 @@ struct StepRecord {
 
 struct LoadStepReport {
   bool completed = false;
+  bool stopped = false;  ///< on_step asked to stop (e.g. for a re-discretisation)
   double time_reached = 0.0;
   int steps = 0, iterations = 0, cutbacks = 0;
   std::string failure;  ///< the last failed attempt's reason when not completed
 };
 
 /// Steps from solver.time() to control.end_time with cut-back; after each converged step calls
-/// on_step (which may throw to stop). Never throws for a failed step: the report says where and
-/// why the run stopped, and the solver holds the last converged state.
+/// on_step, which returns false to stop there. Never throws for a failed step: the report says
+/// where and why the run stopped, and the solver holds the last converged state.
 template <int dim>
 LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
-                              const std::function<void(const StepRecord&)>& on_step);
+                              const std::function<bool(const StepRecord&)>& on_step);
 
 extern template class QuasiStaticSolver<2>;
 extern template class QuasiStaticSolver<3>;

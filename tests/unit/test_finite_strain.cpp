@@ -239,6 +239,7 @@ CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
     out.max_volume_error =
         std::max(out.max_volume_error, std::abs(volume / (V0 * std::exp(-tau * (1.0 - 2.0 * nu) / E)) - 1.0));
     ++out.steps;
+    return true;
   });
   out.completed = report.completed;
   return out;
