@@ -203,7 +203,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
 
   std::vector<double> strokes{0.0}, forces{0.0};
   std::vector<std::vector<double>> residual_histories;
-  double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0;
+  double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0, bc = 0.0;
   int iterations = 0, steps_since_remap = 0, last_vtu = -1;
   nlohmann::json remaps = nlohmann::json::array();
   if (write) write_vtu_now(), last_vtu = 0;
@@ -213,6 +213,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     ++global_step, ++steps_since_remap;
     assembly += record.newton.assembly_seconds, contact += record.newton.contact_seconds;
     solve += record.newton.solve_seconds, iterations += record.newton.iterations;
+    bc += record.newton.bc_seconds;
     residual_histories.push_back(record.newton.residuals);
     const Stopwatch out_clock;
     std::vector<double> row{static_cast<double>(global_step), record.time, spec.stroke(record.time), 0.0};
@@ -339,7 +340,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                        ": " + total.failure + " (force.csv and the .pvd series hold every converged step)";
   }
   nlohmann::json at = nlohmann::json::array();
-  for (const double s : spec.report_strokes) at.push_back({{"stroke", s}, {"force", interpolate(strokes, forces, s)}});
+  for (const double s : spec.report_strokes)
+    if (const double f = interpolate(strokes, forces, s); std::isfinite(f)) at.push_back({{"stroke", s}, {"force", f}});
   summary["forces"] = at;
   summary["final_force"] = forces.back();
   summary["max_radius"] = max_radius();
@@ -355,6 +357,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   const double per = iterations > 0 ? 1.0 / iterations : 0.0;
   summary["timings"] = {{"setup_s", setup_seconds},     {"assembly_s", assembly},
                         {"contact_s", contact},         {"solve_s", solve},
+                        {"bc_s", bc},                   {"bc_per_iteration_s", bc * per},
                         {"output_s", output},           {"total_s", total_clock.elapsed()},
                         {"assembly_per_iteration_s", assembly * per},
                         {"contact_per_iteration_s", contact * per},

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 
 #include "framework/assembly/bc_methods.hpp"
 #include "framework/core/error.hpp"
@@ -141,6 +142,20 @@ class TransformationBc final : public EssentialBcMethod<dim> {
                                                 const Vector& solution, const Vector&) const override {
     return nodal_reactions<dim>(conditions.size(), system, solution);
   }
+
+ private:
+  /// T and E depend on the approximation and the constrained nodes only, not on the values or
+  /// on K: kept from the last call (a Newton loop imposes the same conditions every iteration;
+  /// rebuilding them took 2/3 of the imposition on an EFG upsetting run).
+  struct Transform {
+    const Approximation<dim>* approximation = nullptr;
+    Index n_basis = -1, n_rows = -1;
+    std::vector<Index> nodes;
+    SparseMatrix T, E;
+  };
+  Transform build_transform(const std::vector<Index>& B, const BcContext<dim>& ctx, Index n_rows) const;
+  mutable std::mutex mutex_;
+  mutable Transform cache_;
 };
 
 template <int dim>
@@ -158,6 +173,31 @@ void TransformationBc<dim>::impose(const std::vector<DirichletCondition<dim>>& c
   }
   std::sort(B.begin(), B.end());
   B.erase(std::unique(B.begin(), B.end()), B.end());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (cache_.approximation != &approx || cache_.n_basis != approx.n_basis() || cache_.n_rows != sys.K.rows() ||
+      cache_.nodes != B)
+    cache_ = build_transform(B, ctx, sys.K.rows());
+  const SparseMatrix& E = cache_.E;
+  // Tᵀ K T = K + K E + (K E)ᵀ + Eᵀ (K E) (K is the symmetric stiffness here: no multipliers
+  // yet). The products with E's few rows cost O(|B| · column length · row length of E), not two
+  // full sparse products of K (those took 20 % of an EFG run, measured on the L-shape at 9.7k
+  // dofs).
+  const SparseMatrix KE = sys.K * E;
+  const SparseMatrix KEt = KE.transpose();
+  const SparseMatrix EtKE = SparseMatrix(E.transpose()) * KE;
+  sys.K = SparseMatrix(sys.K + KE + KEt + EtKE);
+  sys.f += E.transpose() * sys.f;
+  sys.transform = cache_.T;
+  fix_nodal_values(conditions, mesh, dofs, sys);
+}
+
+template <int dim>
+typename TransformationBc<dim>::Transform TransformationBc<dim>::build_transform(const std::vector<Index>& B,
+                                                                                const BcContext<dim>& ctx,
+                                                                                Index n_rows) const {
+  const Mesh<dim>& mesh = ctx.boundary_mesh;
+  const Approximation<dim>& approx = ctx.assembler.approximation();
+  const DofMap& dofs = ctx.assembler.dofs();
   const auto nb = static_cast<Index>(B.size());
   std::vector<Index> pos(static_cast<std::size_t>(approx.n_basis()), -1);
   for (Index j = 0; j < nb; ++j) pos[static_cast<std::size_t>(B[static_cast<std::size_t>(j)])] = j;
@@ -204,20 +244,16 @@ void TransformationBc<dim>::impose(const std::vector<DirichletCondition<dim>>& c
     for (int k = 0; k < nc; ++k)
       (pos[static_cast<std::size_t>(I)] < 0 ? t : rows_of_b)
           .emplace_back(dofs.dof(I, k), dofs.dof(I, k), pos[static_cast<std::size_t>(I)] < 0 ? 1.0 : -1.0);
-  SparseMatrix T(sys.K.rows(), sys.K.cols()), E(sys.K.rows(), sys.K.cols());
-  T.setFromTriplets(t.begin(), t.end());
-  E.setFromTriplets(rows_of_b.begin(), rows_of_b.end());  // duplicates (B's diagonal) are summed
-  // Tᵀ K T = K + K E + (K E)ᵀ + Eᵀ (K E) (K is the symmetric stiffness here: no multipliers
-  // yet). The products with E's few rows cost O(|B| · column length · row length of E), not two
-  // full sparse products of K (those took 20 % of an EFG run, measured on the L-shape at 9.7k
-  // dofs).
-  const SparseMatrix KE = sys.K * E;
-  const SparseMatrix KEt = KE.transpose();
-  const SparseMatrix EtKE = SparseMatrix(E.transpose()) * KE;
-  sys.K = SparseMatrix(sys.K + KE + KEt + EtKE);
-  sys.f += E.transpose() * sys.f;
-  sys.transform = std::move(T);
-  fix_nodal_values(conditions, mesh, dofs, sys);
+  Transform out;
+  out.approximation = &approx;
+  out.n_basis = approx.n_basis();
+  out.n_rows = n_rows;
+  out.nodes = B;
+  out.T.resize(n_rows, n_rows);
+  out.E.resize(n_rows, n_rows);
+  out.T.setFromTriplets(t.begin(), t.end());
+  out.E.setFromTriplets(rows_of_b.begin(), rows_of_b.end());  // duplicates (B's diagonal) are summed
+  return out;
 }
 
 }  // namespace

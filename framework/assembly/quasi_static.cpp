@@ -142,8 +142,10 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     sys.K = K;
     sys.f = -residual;
     sys.n_field_dofs = n;
+    const auto bc_start = std::chrono::steady_clock::now();
     const auto increment_conditions = conditions(t, u, true);
     bc_method_->impose(increment_conditions, context, sys);
+    report.bc_seconds += seconds_since(bc_start);
     const double scale = std::max(residual.norm(), std::numeric_limits<double>::min());
     if (k > 0) {
       const double r = sys.f.head(n).norm() / scale;

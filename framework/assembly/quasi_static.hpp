@@ -59,6 +59,7 @@ struct NewtonReport {
   double assembly_seconds = 0.0;    ///< domain terms
   double contact_seconds = 0.0;     ///< the terms labelled "contact"
   double solve_seconds = 0.0;
+  double bc_seconds = 0.0;          ///< imposing the essential conditions on each correction
   std::string failure;              ///< why it did not converge
 };
 

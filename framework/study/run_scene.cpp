@@ -182,7 +182,7 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
     summary = app.factory(params, context);
     // An app may report its own failure with partial results (a load-stepping run that stopped).
     if (!summary.contains("status")) summary["status"] = "ok";
-    if (const auto bad = non_finite_keys(summary); !bad.empty()) {
+    if (const auto bad = non_finite_keys(summary); !bad.empty() && summary["status"] == "ok") {
       std::string keys;
       for (const auto& k : bad) keys += (keys.empty() ? "" : ", ") + k;
       summary["status"] = "failed";
