@@ -150,7 +150,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   std::vector<std::string> columns{"step", "time", "stroke", "force"};
   for (const auto& n : spec.motion_names) columns.push_back("force_" + n);
   for (const auto& t : spec.tools) columns.push_back("force_" + t.tool->name());
-  columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius", "n_nodes"});
+  columns.insert(columns.end(),
+                 {"iterations", "cutbacks", "max_radius", "n_nodes", "min_boundary_spacing", "max_boundary_spacing"});
   CsvTable table(columns);
   const bool write = !out_dir.empty();
   std::unique_ptr<PvdSeries> pvd;
@@ -160,6 +161,21 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     double r = 0.0;
     for (const Vec<2>& x : seg.node_positions()) r = std::max(r, x[0]);
     return r;
+  };
+  // The lengths of the boundary facets (between their vertex nodes) in the current configuration.
+  auto boundary_spacing = [&]() {
+    const auto x = seg.node_positions();
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (const auto& [name, facets] : seg.mesh->boundaries)
+      for (const BoundaryFacet& f : facets) {
+        const auto local = face_nodes(seg.mesh->cell_type, f.face);
+        const auto cell = seg.mesh->cell_nodes(f.cell);
+        const double h = (x[static_cast<std::size_t>(cell[static_cast<std::size_t>(local[1])])] -
+                          x[static_cast<std::size_t>(cell[static_cast<std::size_t>(local[0])])])
+                             .norm();
+        lo = std::min(lo, h), hi = std::max(hi, h);
+      }
+    return std::make_pair(lo, hi);
   };
   auto write_vtu_now = [&]() {
     if (!pvd) return;
@@ -230,8 +246,9 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
       if (contains(spec.press_parts, spec.tools[k].tool->name())) press += f;
     }
     row[3] = press;
+    const auto [h_min, h_max] = boundary_spacing();
     row.insert(row.end(), {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks),
-                           max_radius(), static_cast<double>(seg.mesh->n_nodes())});
+                           max_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max});
     table.add_row_values(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
     if (write) {

@@ -118,9 +118,9 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     u += ((t - time_) / (time_ - previous_time_)) * (u_ - previous_u_);
   SparseMatrix K;
   const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
-  MatrixTraits traits;  // the first choice: Cholesky for a symmetric tangent
+  MatrixTraits traits;  // the first choice: Cholesky for a symmetric tangent, until it fails once
   traits.symmetric = newton_.symmetric_tangent;
-  traits.positive_definite = newton_.symmetric_tangent;
+  traits.positive_definite = newton_.symmetric_tangent && !indefinite_;
   MatrixTraits general;
   general.symmetric = general.positive_definite = false;
   auto make = [&](const MatrixTraits& m) { return solver_.make ? solver_.make(m) : make_linear_solver(solver_.solver, m); };
@@ -181,6 +181,7 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
       } catch (const NumericalError&) {
         if (!traits.positive_definite) throw;
         traits = general;  // not positive definite (softening, contact): LU from now on
+        indefinite_ = true;
         solver = make(traits);
         x = solver->solve(sys.K, sys.f, solve_report);
       }

@@ -110,6 +110,7 @@ class QuasiStaticSolver {
   std::vector<QuadratureState> states_;
   Vector u_, previous_u_;  ///< committed unknowns, and those of the step before (extrapolation)
   double time_ = 0.0, previous_time_ = 0.0;
+  bool indefinite_ = false;  ///< a Cholesky factorisation failed once: LU for every later correction
   std::vector<Vec<dim>> reactions_;
 };
 

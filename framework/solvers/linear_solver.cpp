@@ -40,6 +40,9 @@ void check_unused_dofs(const SparseMatrix& K) {
 
 // Thin subclasses that expose the factor data Eigen keeps protected, for condition estimates.
 struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+  // A failed factorisation (not positive definite) becomes a NumericalError with a diagnostic
+  // (or a caller's fallback to LU): CHOLMOD's own message on stderr would only add noise.
+  CholmodLLT() { cholmod().print = 0; }
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : -1.0; }
 };
 struct UmfpackLU : Eigen::UmfPackLU<SparseMatrix> {

@@ -133,6 +133,31 @@ TEST(Upsetting, FoldCaseFemQ4FBarMatchesTheFoldForceBulgeAndCentreStrain) {
 TEST(Upsetting, FoldCaseEfgMatchesTheFoldForceBulgeAndCentreStrain) {
   expect_fold_case(run(scene, {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\""}),
                    "efg");
+  // Without re-discretisation the wall's nodes spread as it folds onto the platen: the longest
+  // boundary facet grows from 0.5 mm to 1.2 mm by 50 % (3.4 mm by 70 %), the shortest shrinks.
+  const auto table = read_csv_columns(last_run_folder / "force.csv");
+  EXPECT_GT(table.at("max_boundary_spacing").back(), 2.0 * table.at("max_boundary_spacing").front());
+}
+
+// R-adaptivity (LS-DYNA's re-discretisation): every 15 steps the deformed body is meshed anew
+// at 0.7 mm and the history carried over by MLS. The fold case runs to 50 % with the forces,
+// bulge and centre strain of the run without it; each remap conserves volume within 0.5 % and
+// plastic work within 1 %; where the body stretches the boundary spacing stays below 1.25 ×
+// 0.7 mm (a remap leaves it in [0.35, 0.7] mm; compressed stretches shorten it between remaps,
+// to 0.17 mm measured at the fold corner).
+TEST(Upsetting, FoldCaseEfgWithRemapsKeepsTheForceAndTheNodeSpacing) {
+  const auto s = run(scene, {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\"",
+                             "method.gauss_points=3", "remap.every_steps=15", "remap.spacing=0.7"});
+  expect_fold_case(s, "efg with remaps");
+  ASSERT_GE(s["remaps"].size(), 3u);
+  for (const auto& r : s["remaps"]) {
+    EXPECT_LT(std::abs(r["volume_change"].get<double>()), 5e-3);        // measured ≤ 6e-4
+    EXPECT_LT(std::abs(r["plastic_work_change"].get<double>()), 1e-2);  // measured ≤ 1.2e-3
+  }
+  const auto table = read_csv_columns(last_run_folder / "force.csv");
+  for (std::size_t i = 0; i < table.at("stroke").size(); ++i) {
+    EXPECT_LT(table.at("max_boundary_spacing")[i], 1.25 * 0.7) << "stroke " << table.at("stroke")[i];
+  }
 }
 
 TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
