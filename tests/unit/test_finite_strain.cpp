@@ -265,3 +265,94 @@ TEST(FiniteStrainSolid, HomogeneousUniaxialCompressionTo50PercentFollowsTheTrueS
 
 }  // namespace
 }  // namespace xefg
+
+#include "adaptivity/remesh/deformed_boundary.hpp"
+#include "framework/contact/tool_contact.hpp"
+
+namespace xefg {
+namespace {
+
+TEST(RigidTool, PlaneAndPolylineSignedDistancesAndNormals) {
+  const PlaneTool<2> platen("platen", Vec<2>(0.0, 1.0), Vec<2>(0.0, -2.0), [](double t) { return Vec<2>(0.0, -t); });
+  Vec<2> n;
+  EXPECT_NEAR(platen.distance(Vec<2>(3.0, 0.25), 0.5, n), 0.25, 1e-15);  // the plane is at y = 0.5
+  EXPECT_NEAR(n[1], -1.0, 1e-15);
+  EXPECT_NEAR(platen.distance(Vec<2>(3.0, 0.75), 0.5, n), -0.25, 1e-15);
+  // A die profile walked left to right, the tool on its left (above): a step up at x = 1, so
+  // the tool fills y > -1 for x < 1 and y > 0 for x > 1.
+  const PolylineTool die("die", {Vec<2>(0.0, -1.0), Vec<2>(1.0, -1.0), Vec<2>(1.0, 0.0), Vec<2>(2.0, 0.0)}, {});
+  EXPECT_NEAR(die.distance(Vec<2>(1.5, 0.3), 0.0, n), -0.3, 1e-14);  // above the upper step: inside
+  EXPECT_NEAR(n[1], -1.0, 1e-14);                                     // the outward normal, still
+  EXPECT_NEAR(die.distance(Vec<2>(1.5, -0.3), 0.0, n), 0.3, 1e-14);  // below it: the body's side
+  EXPECT_NEAR(n[1], -1.0, 1e-14);
+  EXPECT_NEAR(die.distance(Vec<2>(0.5, -1.2), 0.0, n), 0.2, 1e-14);
+  EXPECT_NEAR(die.distance(Vec<2>(1.3, -0.4), 0.0, n), 0.3, 1e-14);  // closest to the riser: outside
+  EXPECT_NEAR(n[0], 1.0, 1e-14);
+  // Inside, nearest to the convex vertex (1, 0): the distance to the vertex, negative.
+  EXPECT_NEAR(die.distance(Vec<2>(0.7, 0.2), 0.0, n), -std::sqrt(0.13), 1e-14);
+  EXPECT_GT(n.dot(Vec<2>(0.3, -0.2)), 0.0);  // pointing out of the tool, towards the vertex
+}
+
+TEST(ToolContact, TangentEqualsFiniteDifferencesAndTheForceBalancesThePenetration) {
+  const Patch2 patch(CellType::Q4, false, Vec<2>(0.0, 0.0));
+  const auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, 0.98), Vec<2>(0.0, -1.0), ToolMotion<2>{});
+  const ToolContact<2> contact(ElasticModel::Axisymmetric, platen, 1e3);
+  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
+  const DofMap dofs(patch.approximation->n_basis(), 2);
+  Assembler<2> assembler(*patch.approximation, dofs, 1);
+  assembler.build_pattern({&top});
+  QuadratureState none(top, contact);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  Vector u = Vector::Zero(dofs.n_field_dofs()), du(dofs.n_field_dofs());
+  for (Index i = 0; i < u.size(); ++i) u[i] = 0.01 * d(rng), du[i] = d(rng);
+  SparseMatrix K = assembler.make_matrix();
+  Vector r = Vector::Zero(u.size()), rp = r, rm = r;
+  assembler.add(top, contact, &K, &r, u, &none);
+  const double h = 1e-7;
+  assembler.add(top, contact, nullptr, &rp, Vector(u + h * du), &none);
+  assembler.add(top, contact, nullptr, &rm, Vector(u - h * du), &none);
+  const Vector Kdu = K * du;
+  ASSERT_GT(Kdu.norm(), 0.0);  // some top nodes penetrate the plane at y = 0.98
+  EXPECT_LT((Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
+  // The force on the body: Σ over penetrating nodes of ε w (−d) n, with the trapezoidal weights
+  // of the top facets times 2πr (each of the 3 facets is 1/3 wide).
+  double expected = 0.0;
+  const auto& top_nodes = patch.mesh.boundary_nodes("ymax");
+  for (const Index I : top_nodes) {
+    const Vec<2> X = patch.mesh.nodes[static_cast<std::size_t>(I)];
+    const double y = X[1] + u[2 * I + 1], gap = 0.98 - y;
+    const bool end = std::abs(X[0]) < 1e-12 || std::abs(X[0] - 1.0) < 1e-12;
+    if (gap < 0.0) expected += 1e3 * (end ? 1.0 / 6 : 1.0 / 3) * 2.0 * std::numbers::pi * X[0] * gap;
+  }
+  double force_y = 0.0;
+  for (Index i = 1; i < r.size(); i += 2) force_y -= r[i];
+  EXPECT_NEAR(force_y, expected, 1e-12 * std::abs(expected) + 1e-14);
+}
+
+TEST(DeformedDomain, ChainsTheBoundaryIntoANamedLoopAndThinsCrowdedVertices) {
+  BoxSpec<2> box;
+  box.size = Vec<2>(2.0, 1.0);
+  box.divisions = {8, 4};
+  const Mesh<2> mesh = structured_mesh(box);
+  std::vector<Vec<2>> x = mesh.nodes;
+  for (auto& p : x) p[0] *= 1.0 + 0.5 * p[1];  // a shear-like stretch of the top
+  const PolygonDomain d = deformed_domain(mesh, x, 0.0);
+  EXPECT_EQ(d.outer.vertices.size(), 24u);  // every boundary vertex, once
+  EXPECT_TRUE(d.holes.empty());
+  EXPECT_NEAR(signed_area(d.outer.vertices), 2.0 * 1.0 * 1.25, 1e-12);  // counter-clockwise, exact
+  std::map<std::string, int> edges;
+  for (const auto& n : d.outer.edge_names) ++edges[n];
+  EXPECT_EQ(edges["xmin"], 4);
+  EXPECT_EQ(edges["ymax"], 8);
+  // Thinning at 0.3 keeps every other vertex of the 0.25-spaced bottom and the corners.
+  const PolygonDomain thin = deformed_domain(mesh, x, 0.3);
+  std::map<std::string, int> kept;
+  for (const auto& n : thin.outer.edge_names) ++kept[n];
+  EXPECT_EQ(kept["ymin"], 4);
+  EXPECT_EQ(kept["xmin"], 2);
+  EXPECT_NEAR(signed_area(thin.outer.vertices), 2.5, 0.05);
+}
+
+}  // namespace
+}  // namespace xefg
