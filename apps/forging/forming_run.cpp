@@ -63,7 +63,8 @@ struct Segment {
   [[nodiscard]] Index nearest_point(const Vec<2>& X) const {
     Index best = 0;
     for (Index p = 1; p < static_cast<Index>(points.size()); ++p)
-      if ((points[static_cast<std::size_t>(p)] - X).squaredNorm() < (points[static_cast<std::size_t>(best)] - X).squaredNorm())
+      if ((points[static_cast<std::size_t>(p)] - X).squaredNorm() <
+          (points[static_cast<std::size_t>(best)] - X).squaredNorm())
         best = p;
     return best;
   }
@@ -83,7 +84,8 @@ Segment make_segment(Mesh<2> mesh, const FormingSpec& spec, const FiniteStrainSo
     for (const std::string& b : spec.tools[k].boundaries) {
       if (!s.mesh->boundaries.contains(b))
         throw InputError("tool '" + spec.tools[k].tool->name() + "': the body has no boundary '" + b + "'");
-      s.contact_schemes.push_back(std::make_unique<FacetGauss<2>>(*s.mesh, b, vertex_rule(face_type(s.mesh->cell_type))));
+      s.contact_schemes.push_back(
+          std::make_unique<FacetGauss<2>>(*s.mesh, b, vertex_rule(face_type(s.mesh->cell_type))));
       s.tool_terms[k].push_back(terms.size());
       terms.push_back({s.contact_schemes.back().get(), contacts[k].get(), "contact"});
     }
@@ -105,13 +107,14 @@ Segment make_segment(Mesh<2> mesh, const FormingSpec& spec, const FiniteStrainSo
 /// Largest principal stretch ratio λ_max / λ_min of F over the integration points.
 double max_stretch_ratio(const Segment& s, const FiniteStrainSolid<2>& solid) {
   double worst = 1.0;
-  for_each_cell_context<2>(*s.scheme, *s.approximation, *s.dofs, s.solver->u(), nullptr, [&](const CellContext<2>& ctx) {
-    for (int q = 0; q < ctx.pv.n_points(); ++q) {
-      const Eigen::JacobiSVD<Mat<3>> svd(solid.deformation_gradient(ctx.pv, q, ctx.u));
-      const Vec<3> sv = svd.singularValues();
-      worst = std::max(worst, sv.maxCoeff() / sv.minCoeff());
-    }
-  });
+  for_each_cell_context<2>(*s.scheme, *s.approximation, *s.dofs, s.solver->u(), nullptr,
+                           [&](const CellContext<2>& ctx) {
+                             for (int q = 0; q < ctx.pv.n_points(); ++q) {
+                               const Eigen::JacobiSVD<Mat<3>> svd(solid.deformation_gradient(ctx.pv, q, ctx.u));
+                               const Vec<3> sv = svd.singularValues();
+                               worst = std::max(worst, sv.maxCoeff() / sv.minCoeff());
+                             }
+                           });
   return worst;
 }
 
@@ -353,8 +356,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   summary["remaps"] = remaps;
   if (!total.completed) {
     summary["status"] = "failed";
-    summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(total.time_reached)) +
-                       ": " + total.failure + " (force.csv and the .pvd series hold every converged step)";
+    summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(total.time_reached)) + ": " +
+                       total.failure + " (force.csv and the .pvd series hold every converged step)";
   }
   nlohmann::json at = nlohmann::json::array();
   for (const double s : spec.report_strokes)
@@ -372,10 +375,14 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   summary["probes"] = probes;
   summary["newton_residuals"] = residual_histories;
   const double per = iterations > 0 ? 1.0 / iterations : 0.0;
-  summary["timings"] = {{"setup_s", setup_seconds},     {"assembly_s", assembly},
-                        {"contact_s", contact},         {"solve_s", solve},
-                        {"bc_s", bc},                   {"bc_per_iteration_s", bc * per},
-                        {"output_s", output},           {"total_s", total_clock.elapsed()},
+  summary["timings"] = {{"setup_s", setup_seconds},
+                        {"assembly_s", assembly},
+                        {"contact_s", contact},
+                        {"solve_s", solve},
+                        {"bc_s", bc},
+                        {"bc_per_iteration_s", bc * per},
+                        {"output_s", output},
+                        {"total_s", total_clock.elapsed()},
                         {"assembly_per_iteration_s", assembly * per},
                         {"contact_per_iteration_s", contact * per},
                         {"solve_per_iteration_s", solve * per}};

@@ -38,7 +38,7 @@ struct FormingTool {
 /// the new reference is the current configuration. Prescribed motions must be translations
 /// (independent of X): they continue as increments from the re-discretisation.
 struct RemapSpec {
-  int every_steps = 0;      ///< 0: not by step count
+  int every_steps = 0;       ///< 0: not by step count
   double max_stretch = 0.0;  ///< λ_max / λ_min of F since the last discretisation (0: not by distortion)
   double spacing = 0.0;      ///< target nodal spacing of the new node sets
   int max_remaps = 1000;
@@ -61,9 +61,9 @@ struct FormingSpec {
   NewtonOptions newton;
   BcOptions bc;
   SolverOptions solver;
-  std::vector<double> report_strokes;                   ///< strokes at which the summary gives the force
+  std::vector<double> report_strokes;                  ///< strokes at which the summary gives the force
   std::vector<std::pair<std::string, Vec<2>>> probes;  ///< reference points: ε_p at the nearest point
-  int vtk_every = 5;                                    ///< .vtu every n steps (0: none), and the last
+  int vtk_every = 5;                                   ///< .vtu every n steps (0: none), and the last
   RemapSpec remap;
   bool show_progress = false;
 };

@@ -19,19 +19,22 @@ Schema finite_strain_material_schema(double E, double nu, double yield_stress, d
   m.add_double("E", E, "Young's modulus", "MPa").positive();
   m.add_double("nu", nu, "Poisson's ratio").range_exclusive_max(0.0, 0.5);
   m.add_double("yield_stress", yield_stress, "initial yield stress sigma_y0", "MPa").positive();
-  m.add_double("hardening", hardening, "linear isotropic hardening modulus H = d sigma_y / d eps_p", "MPa").non_negative();
+  m.add_double("hardening", hardening, "linear isotropic hardening modulus H = d sigma_y / d eps_p", "MPa")
+      .non_negative();
   return m;
 }
 
 Schema load_stepping_schema(double max_step) {
   Schema s("load stepping (fractions of the total stroke) and Newton's method");
   s.add_double("initial_step", max_step, "first step").range_exclusive_min(0.0, 1.0);
-  s.add_double("max_step", max_step, "largest step (steps grow by 1.5 after an easy step)").range_exclusive_min(0.0, 1.0);
+  s.add_double("max_step", max_step, "largest step (steps grow by 1.5 after an easy step)")
+      .range_exclusive_min(0.0, 1.0);
   s.add_double("min_step", 1e-4, "smallest step before the run stops (after halving on failure)")
       .range_exclusive_min(0.0, 1.0);
   s.add_int("max_iterations", 20, "Newton iterations per attempt").range(2, 200);
   s.add_double("tolerance", 1e-9, "relative residual ||r|| / ||f_int|| of a converged step").range_exclusive(0.0, 1.0);
-  s.add_string("volumetric", "f_bar", "locking remedy: f_bar (cell-mean dilatation) or none").choices({"f_bar", "none"});
+  s.add_string("volumetric", "f_bar", "locking remedy: f_bar (cell-mean dilatation) or none")
+      .choices({"f_bar", "none"});
   return s;
 }
 
@@ -47,8 +50,8 @@ void read_load_stepping(const Parameters& p, FormingSpec& spec) {
 
 void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
   spec.elastic = {m.get_double("E"), m.get_double("nu")};
-  spec.material = FiniteStrainJ2::from_young_poisson(m.get_double("E"), m.get_double("nu"), m.get_double("yield_stress"),
-                                                     m.get_double("hardening"));
+  spec.material = FiniteStrainJ2::from_young_poisson(m.get_double("E"), m.get_double("nu"),
+                                                     m.get_double("yield_stress"), m.get_double("hardening"));
 }
 
 void add_forming_run_sections(Schema& s, const Registries& r) {
@@ -63,7 +66,8 @@ void add_forming_run_sections(Schema& s, const Registries& r) {
 Schema remap_schema(double spacing) {
   Schema s("R-adaptivity: re-discretisation of the deformed body with the history carried over by MLS");
   s.add_int("every_steps", 0, "re-discretise every n converged steps (0: not by count)").range(0, 1000000);
-  s.add_double("max_stretch", 0.0, "re-discretise when a point's principal stretch ratio since the last one exceeds this (0: off)")
+  s.add_double("max_stretch", 0.0,
+               "re-discretise when a point's principal stretch ratio since the last one exceeds this (0: off)")
       .non_negative();
   s.add_double("spacing", spacing, "target nodal spacing of the new node set", "mm").positive();
   s.add_int("max_remaps", 1000, "at most this many re-discretisations").range(0, 1000000);
@@ -73,7 +77,8 @@ Schema remap_schema(double spacing) {
 void read_remap(const Parameters& p, FormingSpec& spec) {
   spec.remap.every_steps = static_cast<int>(p.get_int("every_steps"));
   spec.remap.max_stretch = p.get_double("max_stretch");
-  if (spec.remap.max_stretch > 0.0 && spec.remap.max_stretch <= 1.0) p.fail("max_stretch", "must exceed 1 (or be 0: off)");
+  if (spec.remap.max_stretch > 0.0 && spec.remap.max_stretch <= 1.0)
+    p.fail("max_stretch", "must exceed 1 (or be 0: off)");
   spec.remap.spacing = p.get_double("spacing");
   spec.remap.max_remaps = static_cast<int>(p.get_int("max_remaps"));
 }
@@ -84,8 +89,8 @@ void register_upsetting(Registries& r) {
   g.add_double("radius", 10.0, "billet radius R", "mm").positive();
   g.add_double("half_height", 15.0, "half of the billet height (the modelled upper half)", "mm").positive();
   g.add_double("reduction", 0.5, "height reduction at the end of the stroke").range_exclusive(0.0, 0.95);
-  g.add_string("platen", "tied", "tied: top face tied to the platen only; fold: plus side-wall contact").choices(
-      {"tied", "fold"});
+  g.add_string("platen", "tied", "tied: top face tied to the platen only; fold: plus side-wall contact")
+      .choices({"tied", "fold"});
   g.add_double("penalty_factor", 100.0, "contact penalty eps = factor * E / h (h: radial cell size)").positive();
   s.add_section("geometry", g, "geometry and process");
   s.add_section("material", finite_strain_material_schema(200e3, 0.3, 700.0, 300.0), "material");
@@ -97,50 +102,51 @@ void register_upsetting(Registries& r) {
   s.add_section("steps", load_stepping_schema(0.02), "load stepping");
   s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
   add_forming_run_sections(s, r);
-  r.apps.add("upsetting", "cylindrical billet upsetting, finite-strain J2 (axisymmetric)", std::move(s),
-             [&r](const Parameters& p, const RunContext& c) {
-               const Parameters& g = p.section("geometry");
-               const double R = g.get_double("radius"), H = g.get_double("half_height");
-               const double stroke = g.get_double("reduction") * H;
-               FormingSpec spec;
-               read_finite_strain_material(p.section("material"), spec);
-               spec.method = read_method(r, p.section("method"));
-               BoxSpec<2> box;
-               box.size = Vec<2>(R, H);
-               box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
-                                static_cast<int>(p.section("mesh").get_int("nz"))};
-               box.cell_type = spec.method.cell_type;
-               const Mesh<2> mesh = structured_mesh(box);
-               ComponentMask<2> r_only, z_only;
-               r_only.on = {true, false}, z_only.on = {false, true};
-               spec.motions = {{"ymax", ComponentMask<2>::all(),
-                                [stroke](const Vec<2>&, double t) { return Vec<2>(0.0, -stroke * t); }},
-                               {"xmin", r_only, {}},
-                               {"ymin", z_only, {}}};
-               spec.motions[1].value = spec.motions[2].value = [](const Vec<2>&, double) { return Vec<2>::Zero(); };
-               spec.motion_names = {"top", "axis", "mid_plane"};
-               spec.press_parts = {"top", "platen"};
-               if (g.get_string("platen") == "fold") {
-                 const double h = R / box.divisions[0];
-                 auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, H), Vec<2>(0.0, -1.0),
-                                                              [stroke](double t) { return Vec<2>(0.0, -stroke * t); });
-                 spec.tools.push_back({platen, {"xmax"}, g.get_double("penalty_factor") * spec.elastic.youngs_modulus / h});
-               }
-               spec.stroke = [stroke](double t) { return stroke * t; };
-               read_load_stepping(p.section("steps"), spec);
-               read_remap(p.section("remap"), spec);
-               spec.bc = read_bc(r, p.section("bc"));
-               spec.solver = read_solver(r, p.section("solver"));
-               for (const double fraction : {0.025, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7})
-                 if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
-               spec.probes = {{"centre", Vec<2>(0.0, 0.0)}, {"outer_equator", Vec<2>(R, 0.0)}};
-               const Parameters& out = p.section("output");
-               spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
-               spec.show_progress = c.show_progress;
-               nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
-               summary["reduction_reached"] = summary["stroke_reached"].get<double>() / H;
-               return summary;
-             });
+  r.apps.add(
+      "upsetting", "cylindrical billet upsetting, finite-strain J2 (axisymmetric)", std::move(s),
+      [&r](const Parameters& p, const RunContext& c) {
+        const Parameters& g = p.section("geometry");
+        const double R = g.get_double("radius"), H = g.get_double("half_height");
+        const double stroke = g.get_double("reduction") * H;
+        FormingSpec spec;
+        read_finite_strain_material(p.section("material"), spec);
+        spec.method = read_method(r, p.section("method"));
+        BoxSpec<2> box;
+        box.size = Vec<2>(R, H);
+        box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
+                         static_cast<int>(p.section("mesh").get_int("nz"))};
+        box.cell_type = spec.method.cell_type;
+        const Mesh<2> mesh = structured_mesh(box);
+        ComponentMask<2> r_only, z_only;
+        r_only.on = {true, false}, z_only.on = {false, true};
+        spec.motions = {
+            {"ymax", ComponentMask<2>::all(), [stroke](const Vec<2>&, double t) { return Vec<2>(0.0, -stroke * t); }},
+            {"xmin", r_only, {}},
+            {"ymin", z_only, {}}};
+        spec.motions[1].value = spec.motions[2].value = [](const Vec<2>&, double) { return Vec<2>::Zero(); };
+        spec.motion_names = {"top", "axis", "mid_plane"};
+        spec.press_parts = {"top", "platen"};
+        if (g.get_string("platen") == "fold") {
+          const double h = R / box.divisions[0];
+          auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, H), Vec<2>(0.0, -1.0),
+                                                       [stroke](double t) { return Vec<2>(0.0, -stroke * t); });
+          spec.tools.push_back({platen, {"xmax"}, g.get_double("penalty_factor") * spec.elastic.youngs_modulus / h});
+        }
+        spec.stroke = [stroke](double t) { return stroke * t; };
+        read_load_stepping(p.section("steps"), spec);
+        read_remap(p.section("remap"), spec);
+        spec.bc = read_bc(r, p.section("bc"));
+        spec.solver = read_solver(r, p.section("solver"));
+        for (const double fraction : {0.025, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7})
+          if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
+        spec.probes = {{"centre", Vec<2>(0.0, 0.0)}, {"outer_equator", Vec<2>(R, 0.0)}};
+        const Parameters& out = p.section("output");
+        spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
+        spec.show_progress = c.show_progress;
+        nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
+        summary["reduction_reached"] = summary["stroke_reached"].get<double>() / H;
+        return summary;
+      });
 }
 
 }  // namespace xefg::apps

@@ -258,7 +258,8 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
     if (contextual) {  // one call for tangent and residual, from the cell's unknowns and state
       if (u_cell.size() < nd) u_cell.resize(nd);
       for (int a = 0; a < n; ++a)
-        for (int k = 0; k < nc; ++k) u_cell[a * nc + k] = (*nonlinear.u)[dofs_.dof(ids[static_cast<std::size_t>(a)], k)];
+        for (int k = 0; k < nc; ++k)
+          u_cell[a * nc + k] = (*nonlinear.u)[dofs_.dof(ids[static_cast<std::size_t>(a)], k)];
       if (values && ke.rows() < nd) ke.resize(nd, nd);
       if (rhs && fe.size() < nd) fe.resize(nd);
       auto kv = ke.topLeftCorner(values ? nd : 0, values ? nd : 0);
@@ -268,8 +269,13 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
       std::span<const double> history;
       std::span<double> trial;
       if (nonlinear.state) history = nonlinear.state->committed(c), trial = nonlinear.state->trial(c);
-      const CellContext<dim> context{pv, c, nc, std::span<const double>(u_cell.data(), static_cast<std::size_t>(nd)),
-                                     history, trial, nonlinear.time};
+      const CellContext<dim> context{pv,
+                                     c,
+                                     nc,
+                                     std::span<const double>(u_cell.data(), static_cast<std::size_t>(nd)),
+                                     history,
+                                     trial,
+                                     nonlinear.time};
       integrand.add_cell(context, kv, fv);
     }
     if (values) {

@@ -24,7 +24,8 @@ void for_each_cell_context(const QuadratureScheme<dim>& scheme, const Approximat
     const auto ids = pv.basis_ids();
     u_cell.resize(ids.size() * static_cast<std::size_t>(nc));
     for (std::size_t a = 0; a < ids.size(); ++a)
-      for (int k = 0; k < nc; ++k) u_cell[a * static_cast<std::size_t>(nc) + static_cast<std::size_t>(k)] = u[dofs.dof(ids[a], k)];
+      for (int k = 0; k < nc; ++k)
+        u_cell[a * static_cast<std::size_t>(nc) + static_cast<std::size_t>(k)] = u[dofs.dof(ids[a], k)];
     std::span<const double> history;
     if (state) history = state->committed(c);
     const CellContext<dim> context{pv, c, nc, u_cell, history, {}, time};

@@ -63,7 +63,8 @@ template <int dim, class Tensor>
 FVector<dim> components(const Tensor& t) {
   using C = FComponents<dim>;
   FVector<dim> v;
-  for (int c = 0; c < C::n; ++c) v[c] = value_of(t(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]));
+  for (int c = 0; c < C::n; ++c)
+    v[c] = value_of(t(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]));
   return v;
 }
 
@@ -89,7 +90,8 @@ FiniteStrainSolid<dim>::FiniteStrainSolid(ElasticModel model, const FiniteStrain
 }
 
 template <int dim>
-Mat<3> FiniteStrainSolid<dim>::deformation_gradient(const PointValues<dim>& pv, int q, std::span<const double> u) const {
+Mat<3> FiniteStrainSolid<dim>::deformation_gradient(const PointValues<dim>& pv, int q,
+                                                    std::span<const double> u) const {
   Mat<3> F = Mat<3>::Identity();
   for (int a = 0; a < pv.n_shapes(); ++a) {
     const Vec<dim>& g = pv.grad(a, q);

@@ -14,9 +14,9 @@
 
 #include "framework/assembly/integrand.hpp"
 #include "framework/field/dof_map.hpp"
-#include "framework/quadrature/quadrature_scheme.hpp"
 #include "framework/materials/elastic_model.hpp"
 #include "framework/materials/finite_strain_j2.hpp"
+#include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
 

@@ -25,10 +25,10 @@ struct CellContext {
   const PointValues<dim>& pv;
   Index cell = 0;
   int n_components = dim;
-  std::span<const double> u;         ///< current unknowns of the cell's shapes, i · n_components + k
-  std::span<const double> history;   ///< committed state, state_size() doubles per point (point-major)
-  std::span<double> trial;           ///< updated state, written by add_cell (same layout)
-  double time = 0.0;                 ///< load time of the evaluation (prescribed tool motions)
+  std::span<const double> u;        ///< current unknowns of the cell's shapes, i · n_components + k
+  std::span<const double> history;  ///< committed state, state_size() doubles per point (point-major)
+  std::span<double> trial;          ///< updated state, written by add_cell (same layout)
+  double time = 0.0;                ///< load time of the evaluation (prescribed tool motions)
 };
 
 template <int dim>

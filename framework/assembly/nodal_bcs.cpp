@@ -193,8 +193,8 @@ void TransformationBc<dim>::impose(const std::vector<DirichletCondition<dim>>& c
 
 template <int dim>
 typename TransformationBc<dim>::Transform TransformationBc<dim>::build_transform(const std::vector<Index>& B,
-                                                                                const BcContext<dim>& ctx,
-                                                                                Index n_rows) const {
+                                                                                 const BcContext<dim>& ctx,
+                                                                                 Index n_rows) const {
   const Mesh<dim>& mesh = ctx.boundary_mesh;
   const Approximation<dim>& approx = ctx.assembler.approximation();
   const DofMap& dofs = ctx.assembler.dofs();

@@ -75,7 +75,8 @@ std::vector<DirichletCondition<dim>> QuasiStaticSolver<dim>::conditions(double t
   for (const auto& m : motions_) {
     auto g = m.value;
     if (increments)
-      out.push_back({m.boundary, m.mask, [this, g, t, &u](const Vec<dim>& X) { return Vec<dim>(g(X, t) - value_at(X, u)); }});
+      out.push_back(
+          {m.boundary, m.mask, [this, g, t, &u](const Vec<dim>& X) { return Vec<dim>(g(X, t) - value_at(X, u)); }});
     else
       out.push_back({m.boundary, m.mask, [g, t](const Vec<dim>& X) { return g(X, t); }});
   }
@@ -123,7 +124,9 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   traits.positive_definite = newton_.symmetric_tangent && !indefinite_;
   MatrixTraits general;
   general.symmetric = general.positive_definite = false;
-  auto make = [&](const MatrixTraits& m) { return solver_.make ? solver_.make(m) : make_linear_solver(solver_.solver, m); };
+  auto make = [&](const MatrixTraits& m) {
+    return solver_.make ? solver_.make(m) : make_linear_solver(solver_.solver, m);
+  };
   auto solver = make(traits);
   double previous = std::numeric_limits<double>::infinity();
   double step = 1.0;

@@ -25,9 +25,7 @@ template <int dim>
 struct PrescribedMotion {
   std::string boundary;
   ComponentMask<dim> mask = ComponentMask<dim>::all();
-  std::function<Vec<dim>(const Vec<dim>& X, double t)> value = [](const Vec<dim>&, double) {
-    return Vec<dim>::Zero();
-  };
+  std::function<Vec<dim>(const Vec<dim>& X, double t)> value = [](const Vec<dim>&, double) { return Vec<dim>::Zero(); };
 };
 
 /// A nonlinear term on its scheme (both outlive the solver).
@@ -54,13 +52,13 @@ struct NewtonOptions {
 
 struct NewtonReport {
   bool converged = false;
-  int iterations = 0;               ///< assemblies with a solve
-  std::vector<double> residuals;    ///< relative residual of iterations 1, 2, … (after each correction)
-  double assembly_seconds = 0.0;    ///< domain terms
-  double contact_seconds = 0.0;     ///< the terms labelled "contact"
+  int iterations = 0;             ///< assemblies with a solve
+  std::vector<double> residuals;  ///< relative residual of iterations 1, 2, … (after each correction)
+  double assembly_seconds = 0.0;  ///< domain terms
+  double contact_seconds = 0.0;   ///< the terms labelled "contact"
   double solve_seconds = 0.0;
-  double bc_seconds = 0.0;          ///< imposing the essential conditions on each correction
-  std::string failure;              ///< why it did not converge
+  double bc_seconds = 0.0;  ///< imposing the essential conditions on each correction
+  std::string failure;      ///< why it did not converge
 };
 
 template <int dim>

@@ -147,6 +147,13 @@ struct Eigen::NumTraits<xefg::Dual<N>> : Eigen::NumTraits<double> {
   using NonInteger = xefg::Dual<N>;
   using Nested = xefg::Dual<N>;
   using Literal = xefg::Dual<N>;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1 + N, AddCost = 1 + N,
-         MulCost = 1 + 2 * N };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1 + N,
+    AddCost = 1 + N,
+    MulCost = 1 + 2 * N
+  };
 };

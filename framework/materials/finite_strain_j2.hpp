@@ -36,8 +36,9 @@ void finite_strain_j2_initial_state(std::span<double> state);
 /// The first Piola–Kirchhoff stress P(F) from the committed state `in`; writes the updated
 /// state to `out` (may be null: no update). Scalar: double or Dual<N>.
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& material, const Eigen::Matrix<Scalar, 3, 3>& F,
-                                                    const double* in, double* out);
+Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& material,
+                                                    const Eigen::Matrix<Scalar, 3, 3>& F, const double* in,
+                                                    double* out);
 
 /// The Kirchhoff stress τ = P Fᵀ of the same update (for output).
 Mat<3> finite_strain_j2_kirchhoff(const FiniteStrainJ2& material, const Mat<3>& F, const double* in);

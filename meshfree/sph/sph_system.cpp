@@ -544,7 +544,8 @@ Index SphSystem<dim>::return_to_yield() {
     Mat<3> dev = Mat<3>::Zero();
     dev.template topLeftCorner<dim, dim>() = deviatoric_stress<dim>(s.stress(i));
     if constexpr (dim == 2) dev(2, 2) = -(dev(0, 0) + dev(1, 1));  // plane strain
-    const double increment = j2_radial_return(J2Material{m.shear_modulus, m.yield_stress, m.hardening, {}}, s.plastic_strain(i), dev);
+    const double increment =
+        j2_radial_return(J2Material{m.shear_modulus, m.yield_stress, m.hardening, {}}, s.plastic_strain(i), dev);
     if (increment > 0.0) {
       store_stress<dim>(dev.template topLeftCorner<dim, dim>(), s.stress(i));
       s.plastic_strain(i) += increment;

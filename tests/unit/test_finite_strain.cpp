@@ -146,7 +146,8 @@ TEST(FiniteStrainSolid, TangentEqualsFiniteDifferencesOfTheResidual) {
         const FiniteStrainSolid<2> solid(model, steel, volumetric);
         // 0.03: plastic at most points (ε_y = 0.0035), J > 0 everywhere.
         EXPECT_LT(tangent_error<2>(*patch.approximation, *patch.gauss, solid, 0.03), 1e-6)
-            << (meshfree ? "efg " : "fe ") << to_string(model) << " f_bar " << (volumetric == VolumetricTreatment::CellMean);
+            << (meshfree ? "efg " : "fe ") << to_string(model) << " f_bar "
+            << (volumetric == VolumetricTreatment::CellMean);
       }
   BoxSpec<3> box;
   box.divisions = {2, 2, 2};
@@ -186,10 +187,10 @@ TEST(FiniteStrainSolid, RigidRotationOf90DegreesOfAPatchLeavesNoResidual) {
 namespace xefg {
 namespace {
 
-// Homogeneous uniaxial compression of an axisymmetric cylinder (FE Q4, and EFG on a Gauss background) (R = 1, H = 1.5, frictionless
-// ends) to 50 %: the true (Kirchhoff) stress follows τ = (σ_y0 + H|ε|) / (1 + H/E) with
-// ε = ln(h/h0) (Hencky elasticity, isochoric plastic flow), the axial force is τ A0 h0/h, and
-// the volume is V0 exp(−τ(1 − 2ν)/E) (the elastic dilatation only).
+// Homogeneous uniaxial compression of an axisymmetric cylinder (FE Q4, and EFG on a Gauss background) (R = 1, H = 1.5,
+// frictionless ends) to 50 %: the true (Kirchhoff) stress follows τ = (σ_y0 + H|ε|) / (1 + H/E) with ε = ln(h/h0)
+// (Hencky elasticity, isochoric plastic flow), the axial force is τ A0 h0/h, and the volume is V0 exp(−τ(1 − 2ν)/E)
+// (the elastic dilatation only).
 struct CompressionResult {
   double max_force_error = 0.0, max_volume_error = 0.0;
   int steps = 0;
@@ -222,8 +223,8 @@ CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
   bc.method = meshfree ? "transformation" : "direct";
   SolverOptions so;
   so.n_threads = 1;
-  QuasiStaticSolver<2> solver(*approximation, mesh, gauss, dofs, ElasticModel::Axisymmetric,
-                              IsotropicElastic{E, nu}, {{&gauss, &solid, "solid"}}, motions, bc, so, NewtonOptions{});
+  QuasiStaticSolver<2> solver(*approximation, mesh, gauss, dofs, ElasticModel::Axisymmetric, IsotropicElastic{E, nu},
+                              {{&gauss, &solid, "solid"}}, motions, bc, so, NewtonOptions{});
   const double V0 = deformed_volume(solid, gauss, *approximation, dofs, Vector::Zero(dofs.n_field_dofs()));
   EXPECT_NEAR(V0, area * h0, 1e-9);
   CompressionResult out;
@@ -282,7 +283,7 @@ TEST(RigidTool, PlaneAndPolylineSignedDistancesAndNormals) {
   // the tool fills y > -1 for x < 1 and y > 0 for x > 1.
   const PolylineTool die("die", {Vec<2>(0.0, -1.0), Vec<2>(1.0, -1.0), Vec<2>(1.0, 0.0), Vec<2>(2.0, 0.0)}, {});
   EXPECT_NEAR(die.distance(Vec<2>(1.5, 0.3), 0.0, n), -0.3, 1e-14);  // above the upper step: inside
-  EXPECT_NEAR(n[1], -1.0, 1e-14);                                     // the outward normal, still
+  EXPECT_NEAR(n[1], -1.0, 1e-14);                                    // the outward normal, still
   EXPECT_NEAR(die.distance(Vec<2>(1.5, -0.3), 0.0, n), 0.3, 1e-14);  // below it: the body's side
   EXPECT_NEAR(n[1], -1.0, 1e-14);
   EXPECT_NEAR(die.distance(Vec<2>(0.5, -1.2), 0.0, n), 0.2, 1e-14);
