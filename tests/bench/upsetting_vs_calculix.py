@@ -113,7 +113,7 @@ def run_xefg(binary, work, sets):
     t = summary["timings"]
     return {"curve": curve, "wall_s": wall, "cpu_s": cpu, "iterations": summary["iterations"],
             "status": summary["status"], "per_iteration_ms": {k: 1e3 * t[k + "_per_iteration_s"]
-                                                              for k in ("assembly", "solve", "contact")}}
+                                                              for k in ("assembly", "bc", "solve", "contact")}}
 
 
 def force_at(curve, d):
@@ -158,7 +158,7 @@ def main():
         if "ccx" in results:
             row += "  " + "  ".join(f"{f[n] / f['ccx']:14.4f}" for n in names if n != "ccx")
         print(row)
-    print("\nrun        iterations  CPU s   wall s   ms/iteration (assembly, solve, contact)")
+    print("\nrun        iterations  CPU s   wall s   ms/iteration (assembly, BC, solve, contact)")
     for n in names:
         r = results[n]
         split = ", ".join(f"{v:.2f}" for v in r.get("per_iteration_ms", {}).values())
