@@ -282,7 +282,10 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     // Re-discretisation of the deformed body.
     const Stopwatch remap_clock;
     const double t = seg.solver->time();
-    nlohmann::json r{{"step", global_step}, {"stroke", spec.stroke(t)}, {"nodes_before", seg.mesh->n_nodes()}};
+    nlohmann::json r{{"step", global_step},
+                     {"stroke", spec.stroke(t)},
+                     {"nodes_before", seg.mesh->n_nodes()},
+                     {"stretch_ratio", max_stretch_ratio(seg, solid)}};
     const double volume_before = deformed_volume(solid, *seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u());
     const double H = spec.material.j2.hardening, sy = spec.material.j2.yield_stress;
     auto plastic_work = [&](const double* h) { return sy * h[6] + 0.5 * H * h[6] * h[6]; };

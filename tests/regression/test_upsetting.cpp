@@ -1,9 +1,9 @@
-// The billet upsetting against CalculiX (../shared/references/forging.md, read here): with the
-// top face tied to the sticking platen, FE Q4 with the F-bar cell mean and EFG (linear MLS,
-// transformation BCs) give the platen force within 2 % of the converged 40 × 60 column at
-// every tabulated stroke up to 25 % reduction; Newton converges quadratically (measured
-// residual ratios); without the locking remedy the Q4 force is measurably too high (and
-// matches CalculiX's fully integrated CAX4, which locks the same way).
+// The billet upsetting against CalculiX (../shared/references/forging.md; its table is copied
+// to tests/regression/data/upsetting_calculix.csv): with the top face tied to the sticking platen, FE Q4 with the F-bar
+// cell mean and EFG (linear MLS, transformation BCs) give the platen force within 2 % of the converged 40 × 60 column
+// at every tabulated stroke up to 25 % reduction; Newton converges quadratically (measured residual ratios); without
+// the locking remedy the Q4 force is measurably too high (and matches CalculiX's fully integrated CAX4, which locks the
+// same way).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,26 +17,21 @@ namespace {
 
 const std::filesystem::path scene = source_dir / "apps/forging/upsetting-tied.toml";
 
-/// The rows of the reference table: stroke d [mm] → the numeric columns after d (kN).
+/// The rows of CalculiX's table (tests/regression/data/upsetting_calculix.csv, from the issue's
+/// reference file): stroke d [mm] → tied 40 × 60, tied 20 × 30, fold 20 × 30, fold 10 × 15,
+/// homogeneous, perfectly plastic (kN).
 std::map<double, std::vector<double>> reference_table() {
-  std::ifstream in(std::filesystem::path(XEFG_REFERENCES_DIR) / "forging.md");
-  EXPECT_TRUE(in.good()) << "forging.md not found";
+  std::ifstream in(source_dir / "tests/regression/data/upsetting_calculix.csv");
+  EXPECT_TRUE(in.good()) << "upsetting_calculix.csv not found";
   std::map<double, std::vector<double>> rows;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.size() < 3 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2]))) continue;
+    if (line.empty() || line[0] == '#' || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
     std::vector<double> cells;
-    std::stringstream ss(line.substr(1));
+    std::stringstream ss(line);
     std::string cell;
-    while (std::getline(ss, cell, '|')) {
-      if (cell.find('%') != std::string::npos) continue;  // the reduction column
-      try {
-        cells.push_back(std::stod(cell));
-      } catch (const std::exception&) {
-      }
-    }
-    if (cells.size() == 7) rows[cells[0]] = std::vector<double>(cells.begin() + 1, cells.end());
-    if (rows.size() == 11) break;  // the upsetting table only
+    while (std::getline(ss, cell, ',')) cells.push_back(std::stod(cell));
+    if (cells.size() == 8) rows[cells[0]] = std::vector<double>(cells.begin() + 2, cells.end());
   }
   EXPECT_EQ(rows.size(), 11u);
   return rows;
@@ -158,6 +153,24 @@ TEST(Upsetting, FoldCaseEfgWithRemapsKeepsTheForceAndTheNodeSpacing) {
   for (std::size_t i = 0; i < table.at("stroke").size(); ++i) {
     EXPECT_LT(table.at("max_boundary_spacing")[i], 1.25 * 0.7) << "stroke " << table.at("stroke")[i];
   }
+}
+
+// The distortion trigger: re-discretise whenever a point's principal stretch ratio since the
+// last discretisation exceeds 1.8 (coarse: 10 × 15 nodes, 1 mm, to 40 %).
+TEST(Upsetting, FoldCaseEfgRemapsWhenTheStretchRatioExceedsItsBound) {
+  const auto s = run(scene, {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\"",
+                             "method.gauss_points=3", "mesh.nr=10", "mesh.nz=15", "geometry.reduction=0.4",
+                             "remap.max_stretch=1.8", "remap.spacing=1.0"});
+  EXPECT_TRUE(s["completed"].get<bool>());
+  ASSERT_GE(s["remaps"].size(), 1u);
+  for (const auto& r : s["remaps"]) {
+    EXPECT_GT(r["stretch_ratio"].get<double>(), 1.8);
+    EXPECT_LT(std::abs(r["volume_change"].get<double>()), 5e-3);
+  }
+  for (const auto& [d, columns] : reference_table())  // CalculiX's fold 10 × 15 column
+    if (d >= 3.75 - 1e-9 && d <= 6.0 + 1e-9) {
+      EXPECT_NEAR(force_at(s, d) / columns[3], 1.0, 0.04) << "d = " << d;
+    }
 }
 
 TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -197,7 +198,21 @@ struct CompressionResult {
   bool completed = false;
 };
 
-CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
+/// The uniaxial Kirchhoff stress at log strain ε for the yield curve σ_y(ε_p): the root of
+/// τ = σ_y(ε − τ/E) by bisection (elastic while Eε ≤ σ_y(0)); the test's own oracle.
+double uniaxial_kirchhoff(double E, const std::function<double(double)>& yield, double strain) {
+  if (E * strain <= yield(0.0)) return E * strain;
+  double lo = yield(0.0), hi = E * strain;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (mid - yield(strain - mid / E) > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+CompressionResult compress(
+    bool meshfree, VolumetricTreatment volumetric, const FiniteStrainJ2& material = steel,
+    const std::function<double(double)>& yield = [](double ep) { return 700.0 + 300.0 * ep; }) {
   BoxSpec<2> box;
   box.size = Vec<2>(1.0, 1.5);
   box.divisions = {4, 6};
@@ -211,7 +226,7 @@ CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
     approximation = std::make_unique<LagrangeFE<2>>(mesh);
   const MeshGauss<2> gauss(mesh, meshfree ? 6 : 3);
   const DofMap dofs(approximation->n_basis(), 2);
-  const FiniteStrainSolid<2> solid(ElasticModel::Axisymmetric, steel, volumetric);
+  const FiniteStrainSolid<2> solid(ElasticModel::Axisymmetric, material, volumetric);
   const double E = 200e3, nu = 0.3, h0 = 1.5, area = std::numbers::pi;
   ComponentMask<2> r_only, z_only;
   r_only.on = {true, false}, z_only.on = {false, true};
@@ -232,8 +247,7 @@ CompressionResult compress(bool meshfree, VolumetricTreatment volumetric) {
   control.initial_step = control.max_step = 0.05;
   const auto report = run_load_steps<2>(solver, control, [&](const StepRecord& record) {
     const double h = h0 * (1.0 - 0.5 * record.time), strain = std::log(h0 / h);
-    const double H = steel.j2.hardening, sy = steel.j2.yield_stress;
-    const double tau = std::min(E * strain, (sy + H * strain) / (1.0 + H / E));
+    const double tau = uniaxial_kirchhoff(E, yield, strain);
     const double force = -solver.reactions()[0][1];
     out.max_force_error = std::max(out.max_force_error, std::abs(force / (tau * area * h0 / h) - 1.0));
     const double volume = deformed_volume(solid, gauss, *approximation, dofs, solver.u());
@@ -262,6 +276,21 @@ TEST(FiniteStrainSolid, HomogeneousUniaxialCompressionTo50PercentFollowsTheTrueS
   // 1.3e-4 and 2.3e-7; a Gauss degree of 10 instead of 6 changes them by 3 %.
   EXPECT_LT(efg.max_force_error, 2e-3);
   EXPECT_LT(efg.max_volume_error, 1e-5);
+}
+
+TEST(FiniteStrainSolid, TabulatedHardeningFollowsItsPiecewiseLinearCurve) {
+  FiniteStrainJ2 m = steel;
+  m.j2.table = {{0.0, 700.0}, {0.1, 760.0}, {0.3, 800.0}};
+  m.j2.hardening = 20.0;  // beyond the table's end
+  const auto yield = [](double ep) {
+    if (ep < 0.1) return 700.0 + 600.0 * ep;
+    if (ep < 0.3) return 760.0 + 200.0 * (ep - 0.1);
+    return 800.0 + 20.0 * (ep - 0.3);
+  };
+  const auto fe = compress(false, VolumetricTreatment::CellMean, m, yield);  // ε reaches ln 2 = 0.69
+  EXPECT_TRUE(fe.completed);
+  EXPECT_LT(fe.max_force_error, 1e-7);
+  EXPECT_LT(fe.max_volume_error, 1e-9);
 }
 
 }  // namespace
