@@ -16,6 +16,7 @@ void register_builtin(Registries& r) {
   register_sph(r);
   register_l_shape(r);
   register_upsetting(r);
+  register_ring_compression(r);
 }
 
 }  // namespace xefg::apps

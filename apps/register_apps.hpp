@@ -15,6 +15,7 @@ void register_inclusion(Registries& r);
 void register_sph(Registries& r);
 void register_l_shape(Registries& r);
 void register_upsetting(Registries& r);
+void register_ring_compression(Registries& r);
 /// Framework components plus every built-in app.
 void register_builtin(Registries& r);
 

@@ -144,7 +144,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   const FiniteStrainSolid<2> solid(spec.model, spec.material, spec.volumetric);
   std::vector<std::unique_ptr<ToolContact<2>>> contacts;
   for (const FormingTool& tool : spec.tools)
-    contacts.push_back(std::make_unique<ToolContact<2>>(spec.model, tool.tool, tool.penalty));
+    contacts.push_back(std::make_unique<ToolContact<2>>(spec.model, tool.tool, tool.penalty, tool.friction));
   Segment seg = make_segment(initial_mesh, spec, solid, contacts, 0.0);
   const double setup_seconds = clock.lap();
   std::vector<Vec<2>> probe_positions;  // material points, in the current reference
@@ -153,8 +153,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   std::vector<std::string> columns{"step", "time", "stroke", "force"};
   for (const auto& n : spec.motion_names) columns.push_back("force_" + n);
   for (const auto& t : spec.tools) columns.push_back("force_" + t.tool->name());
-  columns.insert(columns.end(),
-                 {"iterations", "cutbacks", "max_radius", "n_nodes", "min_boundary_spacing", "max_boundary_spacing"});
+  columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius", "min_radius", "n_nodes",
+                                 "min_boundary_spacing", "max_boundary_spacing"});
   CsvTable table(columns);
   const bool write = !out_dir.empty();
   std::unique_ptr<PvdSeries> pvd;
@@ -163,6 +163,11 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   auto max_radius = [&]() {
     double r = 0.0;
     for (const Vec<2>& x : seg.node_positions()) r = std::max(r, x[0]);
+    return r;
+  };
+  auto min_radius = [&]() {
+    double r = std::numeric_limits<double>::infinity();
+    for (const Vec<2>& x : seg.node_positions()) r = std::min(r, x[0]);
     return r;
   };
   // The lengths of the boundary facets (between their vertex nodes) in the current configuration.
@@ -251,7 +256,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     row[3] = press;
     const auto [h_min, h_max] = boundary_spacing();
     row.insert(row.end(), {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks),
-                           max_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max});
+                           max_radius(), min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max});
     table.add_row_values(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
     if (write) {
@@ -368,6 +373,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   summary["forces"] = at;
   summary["final_force"] = forces.back();
   summary["max_radius"] = max_radius();
+  summary["min_radius"] = min_radius();
   nlohmann::json probes = nlohmann::json::object();
   for (std::size_t i = 0; i < spec.probes.size(); ++i) {
     const Index p = seg.nearest_point(probe_positions[i]);

@@ -28,6 +28,7 @@ struct FormingTool {
   std::shared_ptr<const RigidTool<2>> tool;
   std::vector<std::string> boundaries;  ///< boundary groups of the body that may touch it
   double penalty = 0.0;                 ///< ε [force / length³]
+  double friction = 0.0;                ///< Coulomb μ (2D)
 };
 
 /// R-adaptivity as LS-DYNA means it: every n steps, or when a point's principal stretch ratio

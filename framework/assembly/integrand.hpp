@@ -54,6 +54,8 @@ class Integrand {
   /// external forces) to fe when it is non-empty; both pre-sized and zeroed by the caller.
   /// A point that cannot be evaluated (J ≤ 0) puts NaN in fe, so the solver cuts the step.
   virtual void add_cell(const CellContext<dim>& /*context*/, MatrixRef /*ke*/, VectorRef /*fe*/) const {}
+  /// Whether add_cell's tangent is symmetric (a potential exists); solvers pick Cholesky then.
+  [[nodiscard]] virtual bool symmetric_tangent() const { return true; }
 };
 
 }  // namespace xefg

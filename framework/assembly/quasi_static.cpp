@@ -120,8 +120,10 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   SparseMatrix K;
   const BcContext<dim> context{model_, material_, boundary_mesh_, domain_, *assembler_, bc_.quadrature_degree};
   MatrixTraits traits;  // the first choice: Cholesky for a symmetric tangent, until it fails once
-  traits.symmetric = newton_.symmetric_tangent;
-  traits.positive_definite = newton_.symmetric_tangent && !indefinite_;
+  bool symmetric = newton_.symmetric_tangent;
+  for (const auto& term : terms_) symmetric = symmetric && term.integrand->symmetric_tangent();
+  traits.symmetric = symmetric;
+  traits.positive_definite = symmetric && !indefinite_;
   MatrixTraits general;
   general.symmetric = general.positive_definite = false;
   auto make = [&](const MatrixTraits& m) {

@@ -47,6 +47,7 @@ struct NewtonOptions {
   bool extrapolate = true;
   /// The tangent is symmetric (the solid's variational F-bar form, frictionless contact): try
   /// the Cholesky factorisation first and fall back to LU when it is not positive definite.
+  /// A term whose tangent is not symmetric (Integrand::symmetric_tangent: friction) means LU.
   bool symmetric_tangent = true;
 };
 

@@ -19,6 +19,8 @@ class RigidTool {
   /// Signed distance of x from the surface at load time t, and the surface normal there.
   [[nodiscard]] virtual double distance(const Vec<dim>& x, double t, Vec<dim>& normal) const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
+  /// The tool's translation at load time t (x − translation(t) is a point in the tool's frame).
+  [[nodiscard]] virtual Vec<dim> translation(double t) const = 0;
 };
 
 /// A translated rigid body's motion: its displacement at load time t.
@@ -32,6 +34,7 @@ class PlaneTool final : public RigidTool<dim> {
   PlaneTool(std::string name, const Vec<dim>& point, const Vec<dim>& normal, ToolMotion<dim> motion);
   [[nodiscard]] double distance(const Vec<dim>& x, double t, Vec<dim>& normal) const override;
   [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] Vec<dim> translation(double t) const override { return motion_ ? motion_(t) : Vec<dim>::Zero(); }
 
  private:
   std::string name_;
@@ -47,6 +50,7 @@ class PolylineTool final : public RigidTool<2> {
   PolylineTool(std::string name, std::vector<Vec<2>> vertices, ToolMotion<2> motion);
   [[nodiscard]] double distance(const Vec<2>& x, double t, Vec<2>& normal) const override;
   [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] Vec<2> translation(double t) const override { return motion_ ? motion_(t) : Vec<2>::Zero(); }
 
  private:
   std::string name_;

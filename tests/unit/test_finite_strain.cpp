@@ -386,3 +386,60 @@ TEST(DeformedDomain, ChainsTheBoundaryIntoANamedLoopAndThinsCrowdedVertices) {
 
 }  // namespace
 }  // namespace xefg
+
+namespace xefg {
+namespace {
+
+// Coulomb friction on a sliding platen: with the history fixed (stick points recorded), the
+// residual's derivative is the tangent in both branches, and the tangential force is the
+// penalty's (stick) or μ times the normal force (slide).
+TEST(ToolContact, FrictionTangentEqualsFiniteDifferencesWhenStickingAndSliding) {
+  const Patch2 patch(CellType::Q4, false, Vec<2>(0.0, 0.0));
+  const auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, 0.98), Vec<2>(0.0, -1.0), ToolMotion<2>{});
+  const double mu = 0.3;
+  const ToolContact<2> contact(ElasticModel::PlaneStrain, platen, 1e3, mu);
+  ASSERT_FALSE(contact.symmetric_tangent());
+  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
+  const DofMap dofs(patch.approximation->n_basis(), 2);
+  Assembler<2> assembler(*patch.approximation, dofs, 1);
+  assembler.build_pattern({&top});
+  QuadratureState state(top, contact);
+  Vector u = Vector::Zero(dofs.n_field_dofs());
+  for (const Index I : patch.mesh.boundary_nodes("ymax")) u[2 * I + 1] = 0.03;  // 0.05 into the platen
+  for (const double slip : {1e-6, 0.05}) {  // stick (|ε_T g_T| < μ F_N), then slide
+    // Every top point was free at the last step, at its current position shifted back by `slip`.
+    auto& h = state.committed_values();
+    std::vector<QuadraturePoint<2>> points;
+    for (Index c = 0; c < top.n_cells(); ++c) {
+      top.cell_points(c, points);
+      for (std::size_t q = 0; q < points.size(); ++q) {
+        const std::size_t p = static_cast<std::size_t>(state.first_point(c)) + q;
+        h[3 * p] = points[q].x[0] - slip, h[3 * p + 1] = points[q].x[1] + 0.03, h[3 * p + 2] = 2.0;
+      }
+    }
+    state.revert();
+    SparseMatrix K = assembler.make_matrix();
+    Vector r = Vector::Zero(u.size()), rp = r, rm = r;
+    assembler.add(top, contact, &K, &r, u, &state);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> d(-1.0, 1.0);
+    Vector du(u.size());
+    for (Index i = 0; i < du.size(); ++i) du[i] = d(rng);
+    const double eps = 1e-9;
+    assembler.add(top, contact, nullptr, &rp, Vector(u + eps * du), &state);
+    assembler.add(top, contact, nullptr, &rm, Vector(u - eps * du), &state);
+    const Vector Kdu = K * du;
+    EXPECT_LT((Kdu - (rp - rm) / (2 * eps)).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>())
+        << "slip " << slip;
+    double fx = 0.0, fy = 0.0;
+    for (Index i = 0; i < r.size(); i += 2) fx -= r[i], fy -= r[i + 1];
+    ASSERT_LT(fy, 0.0);  // the platen pushes the body down
+    if (slip > 0.01)
+      EXPECT_NEAR(fx, -mu * std::abs(fy), 1e-10 * std::abs(fy));  // sliding: opposes the slip (+x)
+    else
+      EXPECT_NEAR(fx, -1e3 * slip * 1.0, 1e-9);  // sticking: ε_T g_T over the unit-length face
+  }
+}
+
+}  // namespace
+}  // namespace xefg

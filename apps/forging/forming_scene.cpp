@@ -1,0 +1,76 @@
+#include "apps/forging/forming_scene.hpp"
+
+#include "framework/run/scene_sections.hpp"
+
+namespace xefg::apps {
+
+Schema finite_strain_material_schema(double E, double nu, double yield_stress, double hardening) {
+  Schema m("finite-strain J2 material (multiplicative, logarithmic strains)");
+  m.add_double("E", E, "Young's modulus", "MPa").positive();
+  m.add_double("nu", nu, "Poisson's ratio").range_exclusive_max(0.0, 0.5);
+  m.add_double("yield_stress", yield_stress, "initial yield stress sigma_y0", "MPa").positive();
+  m.add_double("hardening", hardening, "linear isotropic hardening modulus H = d sigma_y / d eps_p", "MPa")
+      .non_negative();
+  return m;
+}
+
+Schema load_stepping_schema(double max_step) {
+  Schema s("load stepping (fractions of the total stroke) and Newton's method");
+  s.add_double("initial_step", max_step, "first step").range_exclusive_min(0.0, 1.0);
+  s.add_double("max_step", max_step, "largest step (steps grow by 1.5 after an easy step)")
+      .range_exclusive_min(0.0, 1.0);
+  s.add_double("min_step", 1e-4, "smallest step before the run stops (after halving on failure)")
+      .range_exclusive_min(0.0, 1.0);
+  s.add_int("max_iterations", 20, "Newton iterations per attempt").range(2, 200);
+  s.add_double("tolerance", 1e-9, "relative residual ||r|| / ||f_int|| of a converged step").range_exclusive(0.0, 1.0);
+  s.add_string("volumetric", "f_bar", "locking remedy: f_bar (cell-mean dilatation) or none")
+      .choices({"f_bar", "none"});
+  return s;
+}
+
+void read_load_stepping(const Parameters& p, FormingSpec& spec) {
+  spec.steps.initial_step = p.get_double("initial_step");
+  spec.steps.max_step = p.get_double("max_step");
+  spec.steps.min_step = p.get_double("min_step");
+  if (spec.steps.min_step > spec.steps.initial_step) p.fail("min_step", "must not exceed initial_step");
+  spec.newton.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+  spec.newton.tolerance = p.get_double("tolerance");
+  spec.volumetric = parse_volumetric_treatment(p.get_string("volumetric"));
+}
+
+void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
+  spec.elastic = {m.get_double("E"), m.get_double("nu")};
+  spec.material = FiniteStrainJ2::from_young_poisson(m.get_double("E"), m.get_double("nu"),
+                                                     m.get_double("yield_stress"), m.get_double("hardening"));
+}
+
+void add_forming_run_sections(Schema& s, const Registries& r) {
+  s.add_section("bc", bc_schema(r), "essential boundary conditions (direct for FE, transformation for EFG)");
+  s.add_section("solver", solver_schema(r), "linear solver of each Newton correction");
+  Schema o("what the run writes besides summary.json and force.csv");
+  o.add_bool("vtk", true, "write the .pvd series of the deformed body");
+  o.add_int("vtk_every", 10, "write a .vtu every n converged steps (and the first and last)").range(1, 1000000);
+  s.add_section("output", o, "output");
+}
+
+Schema remap_schema(double spacing) {
+  Schema s("R-adaptivity: re-discretisation of the deformed body with the history carried over by MLS");
+  s.add_int("every_steps", 0, "re-discretise every n converged steps (0: not by count)").range(0, 1000000);
+  s.add_double("max_stretch", 0.0,
+               "re-discretise when a point's principal stretch ratio since the last one exceeds this (0: off)")
+      .non_negative();
+  s.add_double("spacing", spacing, "target nodal spacing of the new node set", "mm").positive();
+  s.add_int("max_remaps", 1000, "at most this many re-discretisations").range(0, 1000000);
+  return s;
+}
+
+void read_remap(const Parameters& p, FormingSpec& spec) {
+  spec.remap.every_steps = static_cast<int>(p.get_int("every_steps"));
+  spec.remap.max_stretch = p.get_double("max_stretch");
+  if (spec.remap.max_stretch > 0.0 && spec.remap.max_stretch <= 1.0)
+    p.fail("max_stretch", "must exceed 1 (or be 0: off)");
+  spec.remap.spacing = p.get_double("spacing");
+  spec.remap.max_remaps = static_cast<int>(p.get_int("max_remaps"));
+}
+
+}  // namespace xefg::apps
