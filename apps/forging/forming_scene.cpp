@@ -1,5 +1,6 @@
 #include "apps/forging/forming_scene.hpp"
 
+#include "framework/mesh/structured_mesh.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
@@ -71,6 +72,40 @@ void read_remap(const Parameters& p, FormingSpec& spec) {
     p.fail("max_stretch", "must exceed 1 (or be 0: off)");
   spec.remap.spacing = p.get_double("spacing");
   spec.remap.max_remaps = static_cast<int>(p.get_int("max_remaps"));
+}
+
+void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::int64_t nz) {
+  s.add_section("material", finite_strain_material_schema(200e3, 0.3, 700.0, 300.0), "material");
+  add_method_section(s, r, "fem-q4", 2);
+  Schema mesh("structured (r, z) mesh or node grid");
+  mesh.add_int("nr", nr, "cells across the radius").range(1, 100000);
+  mesh.add_int("nz", nz, "cells along the half height").range(1, 100000);
+  s.add_section("mesh", mesh, "discretisation");
+  s.add_section("steps", load_stepping_schema(0.02), "load stepping");
+  s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
+  add_forming_run_sections(s, r);
+}
+
+void read_forming_sections(const Registries& r, const Parameters& p, const RunContext& c, FormingSpec& spec) {
+  read_finite_strain_material(p.section("material"), spec);
+  spec.method = read_method(r, p.section("method"));
+  read_load_stepping(p.section("steps"), spec);
+  read_remap(p.section("remap"), spec);
+  spec.bc = read_bc(r, p.section("bc"));
+  spec.solver = read_solver(r, p.section("solver"));
+  const Parameters& out = p.section("output");
+  spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
+  spec.show_progress = c.show_progress;
+}
+
+Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size) {
+  BoxSpec<2> box;
+  box.origin = origin;
+  box.size = size;
+  box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
+                   static_cast<int>(p.section("mesh").get_int("nz"))};
+  box.cell_type = spec.method.cell_type;
+  return structured_mesh(box);
 }
 
 }  // namespace xefg::apps

@@ -15,5 +15,12 @@ void add_forming_run_sections(Schema& s, const Registries& r);
 void read_finite_strain_material(const Parameters& m, FormingSpec& spec);
 void read_load_stepping(const Parameters& p, FormingSpec& spec);
 void read_remap(const Parameters& p, FormingSpec& spec);
+/// Every section of a forging scene but [geometry]: material (steel of the reference case by
+/// default), method, a structured (r, z) mesh of nr × nz cells, steps, remap, bc, solver, output.
+void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::int64_t nz);
+/// Reads them into spec (all but the mesh, the motions and the tools, which the app sets).
+void read_forming_sections(const Registries& r, const Parameters& p, const RunContext& c, FormingSpec& spec);
+/// The nr × nz structured mesh of [mesh] on the box origin + size, in the method's cell type.
+Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size);
 
 }  // namespace xefg::apps

@@ -25,15 +25,7 @@ void register_ring_compression(Registries& r) {
   g.add_double("friction", 0.0, "Coulomb friction coefficient mu between ring and platen").non_negative();
   g.add_double("penalty_factor", 100.0, "contact penalty eps = factor * E / h (h: radial cell size)").positive();
   s.add_section("geometry", g, "geometry and process");
-  s.add_section("material", finite_strain_material_schema(200e3, 0.3, 700.0, 300.0), "material");
-  add_method_section(s, r, "fem-q4", 2);
-  Schema mesh("structured (r, z) mesh or node grid");
-  mesh.add_int("nr", 16, "cells across the wall").range(1, 100000);
-  mesh.add_int("nz", 10, "cells along the half height").range(1, 100000);
-  s.add_section("mesh", mesh, "discretisation");
-  s.add_section("steps", load_stepping_schema(0.02), "load stepping");
-  s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
-  add_forming_run_sections(s, r);
+  add_forming_sections(s, r, 16, 10);
   r.apps.add("ring-compression", "ring compression with friction (friction calibration), finite-strain J2",
              std::move(s), [&r](const Parameters& p, const RunContext& c) {
                const Parameters& g = p.section("geometry");
@@ -41,20 +33,13 @@ void register_ring_compression(Registries& r) {
                if (!(Ri < Ro)) g.fail("inner_diameter", "must be smaller than outer_diameter");
                const double H = 0.5 * g.get_double("height"), stroke = g.get_double("reduction") * H;
                FormingSpec spec;
-               read_finite_strain_material(p.section("material"), spec);
-               spec.method = read_method(r, p.section("method"));
-               BoxSpec<2> box;
-               box.origin = Vec<2>(Ri, 0.0);
-               box.size = Vec<2>(Ro - Ri, H);
-               box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
-                                static_cast<int>(p.section("mesh").get_int("nz"))};
-               box.cell_type = spec.method.cell_type;
-               const Mesh<2> mesh = structured_mesh(box);
+               read_forming_sections(r, p, c, spec);
+               const Mesh<2> mesh = forming_mesh(p, spec, Vec<2>(Ri, 0.0), Vec<2>(Ro - Ri, H));
                ComponentMask<2> z_only;
                z_only.on = {false, true};
                spec.motions = {{"ymin", z_only, [](const Vec<2>&, double) { return Vec<2>::Zero(); }}};
                spec.motion_names = {"mid_plane"};
-               const double h = (Ro - Ri) / box.divisions[0];
+               const double h = (Ro - Ri) / static_cast<double>(p.section("mesh").get_int("nr"));
                auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, H), Vec<2>(0.0, -1.0),
                                                             [stroke](double t) { return Vec<2>(0.0, -stroke * t); });
                spec.tools.push_back({platen,
@@ -63,16 +48,9 @@ void register_ring_compression(Registries& r) {
                                      g.get_double("friction")});
                spec.press_parts = {"platen"};
                spec.stroke = [stroke](double t) { return stroke * t; };
-               read_load_stepping(p.section("steps"), spec);
-               read_remap(p.section("remap"), spec);
-               spec.bc = read_bc(r, p.section("bc"));
-               spec.solver = read_solver(r, p.section("solver"));
                for (const double fraction : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6})
                  if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
                spec.probes = {{"inner_mid_plane", Vec<2>(Ri, 0.0)}};
-               const Parameters& out = p.section("output");
-               spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
-               spec.show_progress = c.show_progress;
                nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
                summary["inner_diameter_change"] = summary["min_radius"].get<double>() / Ri - 1.0;
                return summary;

@@ -25,15 +25,7 @@ void register_upsetting(Registries& r) {
       .choices({"tied", "fold"});
   g.add_double("penalty_factor", 100.0, "contact penalty eps = factor * E / h (h: radial cell size)").positive();
   s.add_section("geometry", g, "geometry and process");
-  s.add_section("material", finite_strain_material_schema(200e3, 0.3, 700.0, 300.0), "material");
-  add_method_section(s, r, "fem-q4", 2);
-  Schema mesh("structured (r, z) mesh or node grid");
-  mesh.add_int("nr", 20, "cells across the radius").range(1, 100000);
-  mesh.add_int("nz", 30, "cells along the half height").range(1, 100000);
-  s.add_section("mesh", mesh, "discretisation");
-  s.add_section("steps", load_stepping_schema(0.02), "load stepping");
-  s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
-  add_forming_run_sections(s, r);
+  add_forming_sections(s, r, 20, 30);
   r.apps.add(
       "upsetting", "cylindrical billet upsetting, finite-strain J2 (axisymmetric)", std::move(s),
       [&r](const Parameters& p, const RunContext& c) {
@@ -41,14 +33,8 @@ void register_upsetting(Registries& r) {
         const double R = g.get_double("radius"), H = g.get_double("half_height");
         const double stroke = g.get_double("reduction") * H;
         FormingSpec spec;
-        read_finite_strain_material(p.section("material"), spec);
-        spec.method = read_method(r, p.section("method"));
-        BoxSpec<2> box;
-        box.size = Vec<2>(R, H);
-        box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
-                         static_cast<int>(p.section("mesh").get_int("nz"))};
-        box.cell_type = spec.method.cell_type;
-        const Mesh<2> mesh = structured_mesh(box);
+        read_forming_sections(r, p, c, spec);
+        const Mesh<2> mesh = forming_mesh(p, spec, Vec<2>::Zero(), Vec<2>(R, H));
         ComponentMask<2> r_only, z_only;
         r_only.on = {true, false}, z_only.on = {false, true};
         spec.motions = {
@@ -59,22 +45,15 @@ void register_upsetting(Registries& r) {
         spec.motion_names = {"top", "axis", "mid_plane"};
         spec.press_parts = {"top", "platen"};
         if (g.get_string("platen") == "fold") {
-          const double h = R / box.divisions[0];
+          const double h = R / static_cast<double>(p.section("mesh").get_int("nr"));
           auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, H), Vec<2>(0.0, -1.0),
                                                        [stroke](double t) { return Vec<2>(0.0, -stroke * t); });
           spec.tools.push_back({platen, {"xmax"}, g.get_double("penalty_factor") * spec.elastic.youngs_modulus / h});
         }
         spec.stroke = [stroke](double t) { return stroke * t; };
-        read_load_stepping(p.section("steps"), spec);
-        read_remap(p.section("remap"), spec);
-        spec.bc = read_bc(r, p.section("bc"));
-        spec.solver = read_solver(r, p.section("solver"));
         for (const double fraction : {0.025, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7})
           if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
         spec.probes = {{"centre", Vec<2>(0.0, 0.0)}, {"outer_equator", Vec<2>(R, 0.0)}};
-        const Parameters& out = p.section("output");
-        spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
-        spec.show_progress = c.show_progress;
         nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
         summary["reduction_reached"] = summary["stroke_reached"].get<double>() / H;
         return summary;
