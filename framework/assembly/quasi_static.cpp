@@ -210,6 +210,7 @@ template <int dim>
 LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
                               const std::function<bool(const StepRecord&)>& on_step) {
   LoadStepReport out;
+  out.time_reached = solver.time();  // a continued run (after a re-discretisation) starts there
   double h = control.initial_step;
   int cutbacks = 0;
   const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
@@ -230,7 +231,7 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
     }
     StepRecord record;
     record.step = ++out.steps;
-    record.step_size = t - (out.time_reached);
+    record.step_size = t - out.time_reached;
     record.time = t;
     record.cutbacks = cutbacks;
     out.iterations += newton.iterations;

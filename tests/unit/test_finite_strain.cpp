@@ -196,6 +196,7 @@ struct CompressionResult {
   double max_force_error = 0.0, max_volume_error = 0.0;
   int steps = 0;
   bool completed = false;
+  double total_step = 0.0;
 };
 
 /// The uniaxial Kirchhoff stress at log strain ε for the yield curve σ_y(ε_p): the root of
@@ -254,9 +255,11 @@ CompressionResult compress(
     out.max_volume_error =
         std::max(out.max_volume_error, std::abs(volume / (V0 * std::exp(-tau * (1.0 - 2.0 * nu) / E)) - 1.0));
     ++out.steps;
+    out.total_step += record.step_size;
     return true;
   });
   out.completed = report.completed;
+  EXPECT_NEAR(out.total_step, 1.0, 1e-12);  // the steps' sizes add up to the load time reached
   return out;
 }
 
