@@ -17,6 +17,7 @@ void register_builtin(Registries& r) {
   register_l_shape(r);
   register_upsetting(r);
   register_ring_compression(r);
+  register_wheel_forging(r);
 }
 
 }  // namespace xefg::apps

@@ -16,6 +16,7 @@ void register_sph(Registries& r);
 void register_l_shape(Registries& r);
 void register_upsetting(Registries& r);
 void register_ring_compression(Registries& r);
+void register_wheel_forging(Registries& r);
 /// Framework components plus every built-in app.
 void register_builtin(Registries& r);
 

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "adaptivity/remesh/deformed_boundary.hpp"
+#include "apps/forging/forming_checkpoint.hpp"
 #include "adaptivity/transfer/mls_transfer.hpp"
 #include "framework/assembly/cell_visitor.hpp"
 #include "framework/contact/tool_contact.hpp"
@@ -145,18 +146,29 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   std::vector<std::unique_ptr<ToolContact<2>>> contacts;
   for (const FormingTool& tool : spec.tools)
     contacts.push_back(std::make_unique<ToolContact<2>>(spec.model, tool.tool, tool.penalty, tool.friction));
-  Segment seg = make_segment(initial_mesh, spec, solid, contacts, 0.0);
+  const bool write = !out_dir.empty();
+  if (spec.restart && !write) throw Error("run_forming: a restart needs the run folder");
+  FormingCheckpoint saved;
+  if (spec.restart) saved = read_forming_checkpoint(out_dir / "checkpoint.bin");
+  Segment seg = spec.restart ? make_segment(std::move(saved.mesh), spec, solid, contacts, saved.t_ref)
+                             : make_segment(initial_mesh, spec, solid, contacts, 0.0);
+  if (spec.restart) seg.solver->restore(saved.solver);
   const double setup_seconds = clock.lap();
   std::vector<Vec<2>> probe_positions;  // material points, in the current reference
   for (const auto& p : spec.probes) probe_positions.push_back(p.second);
+  if (spec.restart) {
+    if (saved.probes.size() != probe_positions.size()) throw InputError("restart: the checkpoint has other probes");
+    probe_positions = saved.probes;
+  }
 
   std::vector<std::string> columns{"step", "time", "stroke", "force"};
   for (const auto& n : spec.motion_names) columns.push_back("force_" + n);
   for (const auto& t : spec.tools) columns.push_back("force_" + t.tool->name());
   columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius", "min_radius", "n_nodes",
-                                 "min_boundary_spacing", "max_boundary_spacing"});
+                                 "min_boundary_spacing", "max_boundary_spacing", "max_spacing", "mean_spacing"});
   CsvTable table(columns);
-  const bool write = !out_dir.empty();
+  std::vector<std::vector<double>> rows;  // force.csv's rows (exact, for a checkpoint)
+  std::vector<std::pair<double, std::string>> pvd_entries;
   std::unique_ptr<PvdSeries> pvd;
   if (write && spec.vtk_every > 0) pvd = std::make_unique<PvdSeries>(out_dir / "forming.pvd");
   int global_step = 0;
@@ -184,6 +196,25 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
         lo = std::min(lo, h), hi = std::max(hi, h);
       }
     return std::make_pair(lo, hi);
+  };
+  // The nodal spacing of the body: the lengths of the cells' edges (between vertex nodes) in the
+  // current configuration, largest and mean (for EFG the cells are the node set's background).
+  auto cell_spacing = [&]() {
+    const auto x = seg.node_positions();
+    const CellType type = seg.mesh->cell_type;
+    double hi = 0.0, sum = 0.0;
+    std::size_t n = 0;
+    for (Index c = 0; c < seg.mesh->n_cells(); ++c) {
+      const auto cell = seg.mesh->cell_nodes(c);
+      for (int f = 0; f < cell_info(type).n_faces; ++f) {
+        const auto local = face_nodes(type, f);
+        const double h = (x[static_cast<std::size_t>(cell[static_cast<std::size_t>(local[1])])] -
+                          x[static_cast<std::size_t>(cell[static_cast<std::size_t>(local[0])])])
+                             .norm();
+        hi = std::max(hi, h), sum += h, ++n;
+      }
+    }
+    return std::make_pair(hi, n > 0 ? sum / static_cast<double>(n) : 0.0);
   };
   auto write_vtu_now = [&]() {
     if (!pvd) return;
@@ -223,18 +254,64 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     write_vtu(file, grid);
     pvd->add(spec.stroke(seg.solver->time()), file);
     pvd->write();
+    pvd_entries.emplace_back(spec.stroke(seg.solver->time()), file.string());
   };
 
   std::vector<double> strokes{0.0}, forces{0.0};
   std::vector<std::vector<double>> residual_histories;
   double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0, bc = 0.0;
-  int iterations = 0, steps_since_remap = 0, last_vtu = -1;
+  int iterations = 0, cutbacks = 0, steps_since_remap = 0, last_vtu = -1;  // over the whole run
   nlohmann::json remaps = nlohmann::json::array();
-  if (write) write_vtu_now(), last_vtu = 0;
-  const double t_end = spec.steps.end_time;
   LoadStepReport total;
+  nlohmann::json snapshots = nlohmann::json::array();
+  if (spec.restart) {  // the run's record up to the checkpoint
+    const nlohmann::json& rec = saved.record;
+    global_step = static_cast<int>(saved.step), steps_since_remap = static_cast<int>(saved.steps_since_remap);
+    last_vtu = static_cast<int>(saved.last_vtu), iterations = static_cast<int>(saved.iterations);
+    rows = rec.at("rows").get<std::vector<std::vector<double>>>();
+    for (const auto& row : rows) table.add_row_values(row);
+    pvd_entries = rec.at("pvd").get<std::vector<std::pair<double, std::string>>>();
+    if (pvd)
+      for (const auto& [stroke, file] : pvd_entries) pvd->add(stroke, file);
+    remaps = rec.at("remaps"), snapshots = rec.at("snapshots");
+    residual_histories = rec.at("residuals").get<std::vector<std::vector<double>>>();
+    strokes = rec.at("strokes").get<std::vector<double>>(), forces = rec.at("forces").get<std::vector<double>>();
+    const auto& t = rec.at("timings");
+    assembly = t.at(0), contact = t.at(1), solve = t.at(2), output = t.at(3), bc = t.at(4);
+    cutbacks = rec.at("cutbacks");
+  } else if (write) {
+    write_vtu_now(), last_vtu = 0;
+  }
+  auto save_checkpoint = [&](double next_step, bool remap_pending) {
+    if (!write) return;
+    FormingCheckpoint c;
+    c.mesh = *seg.mesh, c.t_ref = seg.t_ref, c.solver = seg.solver->snapshot(), c.next_step = next_step;
+    c.step = global_step, c.steps_since_remap = steps_since_remap, c.last_vtu = last_vtu, c.iterations = iterations;
+    c.remap_pending = remap_pending;
+    c.probes = probe_positions;
+    c.record = {{"rows", rows},
+                {"pvd", pvd_entries},
+                {"remaps", remaps},
+                {"snapshots", snapshots},
+                {"residuals", residual_histories},
+                {"strokes", strokes},
+                {"forces", forces},
+                {"timings", {assembly, contact, solve, output, bc}},
+                {"cutbacks", cutbacks}};
+    write_forming_checkpoint(out_dir / "checkpoint.bin", c);
+  };
+  const double t_end = spec.steps.end_time;
+  StepControl steps = spec.steps;
+  std::vector<double> snapshot_times;
+  if (!spec.snapshot_strokes.empty() && !spec.time_of_stroke)
+    throw Error("run_forming: snapshot strokes need time_of_stroke");
+  for (const double s : spec.snapshot_strokes) snapshot_times.push_back(spec.time_of_stroke(s));
+  std::sort(snapshot_times.begin(), snapshot_times.end());
+  steps.stop_times = snapshot_times;
+  if (spec.restart && !saved.remap_pending) steps.initial_step = saved.next_step;  // as the stepping planned
+  bool halted = false;  // stopped at max_steps
   auto on_step = [&](const StepRecord& record) {
-    ++global_step, ++steps_since_remap;
+    ++global_step, ++steps_since_remap, cutbacks += record.cutbacks;
     assembly += record.newton.assembly_seconds, contact += record.newton.contact_seconds;
     solve += record.newton.solve_seconds, iterations += record.newton.iterations;
     bc += record.newton.bc_seconds;
@@ -255,13 +332,32 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     }
     row[3] = press;
     const auto [h_min, h_max] = boundary_spacing();
+    const auto [cell_max, cell_mean] = cell_spacing();
     row.insert(row.end(), {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks),
-                           max_radius(), min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max});
+                           max_radius(), min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max,
+                           cell_max, cell_mean});
     table.add_row_values(row);
+    rows.push_back(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
+    const bool snapshot = std::any_of(snapshot_times.begin(), snapshot_times.end(),
+                                      [&](double ts) { return std::abs(ts - record.time) <= 1e-12 * t_end; });
+    if (snapshot) {
+      double ep_max = 0.0;
+      const auto& h = seg.solver->state(0).committed_values();
+      for (std::size_t i = 6; i < h.size(); i += finite_strain_j2_state_size) ep_max = std::max(ep_max, h[i]);
+      snapshots.push_back({{"stroke", spec.stroke(record.time)},
+                           {"step", global_step},
+                           {"max_spacing", cell_max},
+                           {"mean_spacing", cell_mean},
+                           {"max_boundary_spacing", h_max},
+                           {"n_nodes", seg.mesh->n_nodes()},
+                           {"max_equivalent_plastic_strain", ep_max},
+                           {"vtu", "forming_" + std::to_string(global_step) + ".vtu"}});
+    }
     if (write) {
       table.write(out_dir / "force.csv");
-      if (spec.vtk_every > 0 && global_step % spec.vtk_every == 0) write_vtu_now(), last_vtu = global_step;
+      if (spec.vtk_every > 0 && (global_step % spec.vtk_every == 0 || snapshot))
+        write_vtu_now(), last_vtu = global_step;
     }
     output += out_clock.elapsed();
     if (spec.show_progress) {
@@ -272,19 +368,16 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                 << std::flush;
     }
     // Re-discretise now? (by step count or by distortion)
-    if (!spec.remap.active() || static_cast<int>(remaps.size()) >= spec.remap.max_remaps) return true;
-    if (spec.remap.every_steps > 0 && steps_since_remap >= spec.remap.every_steps) return false;
-    return !(spec.remap.max_stretch > 0.0 && max_stretch_ratio(seg, solid) > spec.remap.max_stretch);
+    const bool remap_due = spec.remap.active() && static_cast<int>(remaps.size()) < spec.remap.max_remaps &&
+                           ((spec.remap.every_steps > 0 && steps_since_remap >= spec.remap.every_steps) ||
+                            (spec.remap.max_stretch > 0.0 && max_stretch_ratio(seg, solid) > spec.remap.max_stretch));
+    const bool last = record.time >= t_end * (1.0 - 1e-12);
+    halted = spec.max_steps > 0 && global_step >= spec.max_steps && !last;
+    if ((spec.checkpoint_every > 0 && global_step % spec.checkpoint_every == 0) || halted)
+      save_checkpoint(record.next_step, remap_due && !last);
+    return !(halted || remap_due);
   };
-  for (;;) {
-    const LoadStepReport report = run_load_steps<2>(*seg.solver, spec.steps, on_step);
-    total.steps += report.steps, total.iterations += report.iterations, total.cutbacks += report.cutbacks;
-    total.time_reached = seg.solver->time();
-    if (!report.stopped) {
-      total.completed = report.completed, total.failure = report.failure;
-      break;
-    }
-    // Re-discretisation of the deformed body.
+  auto re_discretise = [&]() {
     const Stopwatch remap_clock;
     const double t = seg.solver->time();
     nlohmann::json r{{"step", global_step},
@@ -316,6 +409,28 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     PolygonMeshOptions mesh_options;
     mesh_options.max_edge_length = spec.remap.spacing;
     Mesh<2> mesh = mesh_polygon(deformed_domain(*seg.mesh, positions, 0.5 * spec.remap.spacing), mesh_options);
+    // The mesher puts new boundary nodes on chords between the old ones: on a curved tool
+    // (a fillet) they lie inside it by the chord's sagitta, far deeper than the equilibrium
+    // penetration of the penalty. Such nodes of a tool's boundaries go back onto its surface.
+    double snapped = 0.0;
+    int n_snapped = 0;
+    for (const FormingTool& tool : spec.tools) {
+      std::vector<char> done(static_cast<std::size_t>(mesh.n_nodes()), 0);
+      for (const std::string& b : tool.boundaries) {
+        if (!mesh.boundaries.contains(b)) continue;
+        for (const BoundaryFacet& f : mesh.boundaries.at(b))
+          for (const int local : face_nodes(mesh.cell_type, f.face)) {
+            const auto node = static_cast<std::size_t>(mesh.cell_nodes(f.cell)[static_cast<std::size_t>(local)]);
+            if (done[node]) continue;
+            done[node] = 1;
+            Vec<2> n;
+            const double d = tool.tool->distance(mesh.nodes[node], t, n);
+            if (d < 0.0) mesh.nodes[node] -= d * n, snapped = std::max(snapped, -d), ++n_snapped;
+          }
+      }
+    }
+    r["snapped_nodes"] = n_snapped;
+    r["max_snap"] = snapped;
     Segment next = make_segment(std::move(mesh), spec, solid, contacts, t);
     Matrix v(static_cast<Index>(sources.size()), finite_strain_j2_state_size);
     for (Index p = 0; p < v.rows(); ++p)
@@ -346,7 +461,23 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     if (spec.show_progress)
       std::cerr << "\nre-discretised at stroke " << spec.stroke(t) << ": " << r["nodes_before"] << " -> "
                 << seg.mesh->n_nodes() << " nodes, volume " << r["volume_change"] << "\n";
+
+  };
+  bool remap_now = spec.restart && saved.remap_pending;
+  for (;;) {
+    if (remap_now) re_discretise();
+    const LoadStepReport report = run_load_steps<2>(*seg.solver, steps, on_step);
+    steps.initial_step = spec.steps.initial_step;  // a restart's first step size only once
+    total.time_reached = seg.solver->time();
+    if (!report.stopped) {
+      total.completed = report.completed, total.failure = report.failure;
+      if (!total.completed) save_checkpoint(spec.steps.initial_step, false);  // the last converged state
+      break;
+    }
+    if (halted) break;
+    remap_now = true;
   }
+  if (total.completed && spec.checkpoint_every > 0) save_checkpoint(spec.steps.initial_step, false);
   if (spec.show_progress) std::cerr << "\n";
   if (write && spec.vtk_every > 0 && last_vtu != global_step) write_vtu_now();
 
@@ -357,12 +488,14 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   summary["n_dofs"] = seg.dofs->n_field_dofs();
   summary["n_integration_points"] = seg.points.size();
   summary["completed"] = total.completed;
+  if (halted) summary["stopped_at_max_steps"] = global_step;
   summary["stroke_reached"] = spec.stroke(total.time_reached);
-  summary["steps"] = total.steps;
-  summary["iterations"] = total.iterations;
-  summary["cutbacks"] = total.cutbacks;
+  summary["steps"] = global_step;
+  summary["iterations"] = iterations;
+  summary["cutbacks"] = cutbacks;
   summary["remaps"] = remaps;
-  if (!total.completed) {
+  summary["snapshots"] = snapshots;
+  if (!total.completed && !halted) {
     summary["status"] = "failed";
     summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(total.time_reached)) + ": " +
                        total.failure + " (force.csv and the .pvd series hold every converged step)";

@@ -6,7 +6,9 @@
 // Newton iterations), a .pvd series of the deformed body (equivalent plastic strain, von Mises
 // stress), and a summary (forces at the requested strokes, Newton residuals, timings per
 // iteration). A run that stops early keeps all of these and reports status "failed" with the
-// reason. Units are the scene's (the forging scenes use mm, N, MPa).
+// reason, and leaves checkpoint.bin (apps/forging/forming_checkpoint.hpp) at its last converged
+// step; checkpoints every n steps and a restart from one continue the run bit for bit.
+// Units are the scene's (the forging scenes use mm, N, MPa).
 #pragma once
 
 #include <filesystem>
@@ -65,8 +67,15 @@ struct FormingSpec {
   std::vector<double> report_strokes;                  ///< strokes at which the summary gives the force
   std::vector<std::pair<std::string, Vec<2>>> probes;  ///< reference points: ε_p at the nearest point
   int vtk_every = 5;                                   ///< .vtu every n steps (0: none), and the last
+  /// Strokes the stepping lands on exactly; at each the run writes a .vtu (when vtk_every > 0)
+  /// and the summary's "snapshots" gives the nodal spacing and the largest ε_p there.
+  std::vector<double> snapshot_strokes;
+  std::function<double(double stroke)> time_of_stroke;  ///< inverse of stroke (needed with snapshots)
   RemapSpec remap;
   bool show_progress = false;
+  int checkpoint_every = 0;  ///< checkpoint.bin every n converged steps, at a stop and at the end (0: only when a step fails)
+  int max_steps = 0;         ///< stop after this many converged steps in all (0: run to the end of the stroke)
+  bool restart = false;      ///< continue from out_dir/checkpoint.bin
 };
 
 nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const std::filesystem::path& out_dir);

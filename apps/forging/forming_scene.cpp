@@ -24,6 +24,8 @@ Schema load_stepping_schema(double max_step) {
       .range_exclusive_min(0.0, 1.0);
   s.add_int("max_iterations", 20, "Newton iterations per attempt").range(2, 200);
   s.add_double("tolerance", 1e-9, "relative residual ||r|| / ||f_int|| of a converged step").range_exclusive(0.0, 1.0);
+  s.add_int("max_steps", 0, "stop after this many converged steps in all, leaving a checkpoint (0: to the end)")
+      .non_negative();
   s.add_string("volumetric", "f_bar", "locking remedy: f_bar (cell-mean dilatation) or none")
       .choices({"f_bar", "none"});
   return s;
@@ -37,6 +39,7 @@ void read_load_stepping(const Parameters& p, FormingSpec& spec) {
   spec.newton.max_iterations = static_cast<int>(p.get_int("max_iterations"));
   spec.newton.tolerance = p.get_double("tolerance");
   spec.volumetric = parse_volumetric_treatment(p.get_string("volumetric"));
+  spec.max_steps = static_cast<int>(p.get_int("max_steps"));
 }
 
 void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
@@ -51,6 +54,10 @@ void add_forming_run_sections(Schema& s, const Registries& r) {
   Schema o("what the run writes besides summary.json and force.csv");
   o.add_bool("vtk", true, "write the .pvd series of the deformed body");
   o.add_int("vtk_every", 10, "write a .vtu every n converged steps (and the first and last)").range(1, 1000000);
+  o.add_int("checkpoint_every", 0,
+            "write checkpoint.bin every n converged steps and at the end, for xefg run --restart DIR "
+            "(0: only when a step fails or max_steps stops the run)")
+      .non_negative();
   s.add_section("output", o, "output");
 }
 
@@ -79,7 +86,7 @@ void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::
   add_method_section(s, r, "fem-q4", 2);
   Schema mesh("structured (r, z) mesh or node grid");
   mesh.add_int("nr", nr, "cells across the radius").range(1, 100000);
-  mesh.add_int("nz", nz, "cells along the half height").range(1, 100000);
+  mesh.add_int("nz", nz, "cells along the height of the modelled section").range(1, 100000);
   s.add_section("mesh", mesh, "discretisation");
   s.add_section("steps", load_stepping_schema(0.02), "load stepping");
   s.add_section("remap", remap_schema(0.5), "R-adaptivity (off by default)");
@@ -96,6 +103,8 @@ void read_forming_sections(const Registries& r, const Parameters& p, const RunCo
   const Parameters& out = p.section("output");
   spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
   spec.show_progress = c.show_progress;
+  spec.checkpoint_every = static_cast<int>(out.get_int("checkpoint_every"));
+  spec.restart = c.restart;
 }
 
 Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size) {

@@ -110,6 +110,28 @@ Vec<dim> QuasiStaticSolver<dim>::term_force(std::size_t term) {
 }
 
 template <int dim>
+SolverSnapshot QuasiStaticSolver<dim>::snapshot() const {
+  SolverSnapshot s{u_, previous_u_, time_, previous_time_, indefinite_, {}};
+  for (const auto& state : states_) s.committed.push_back(state.committed_values());
+  return s;
+}
+
+template <int dim>
+void QuasiStaticSolver<dim>::restore(const SolverSnapshot& s) {
+  if (s.u.size() != u_.size() || (s.previous_u.size() != 0 && s.previous_u.size() != u_.size()) ||
+      s.committed.size() != states_.size())
+    throw InputError("restart: the saved state does not fit this discretisation");
+  for (std::size_t k = 0; k < states_.size(); ++k) {
+    if (s.committed[k].size() != states_[k].committed_values().size())
+      throw InputError("restart: the saved history does not fit this discretisation");
+    states_[k].committed_values() = s.committed[k];
+    states_[k].revert();
+  }
+  u_ = s.u, previous_u_ = s.previous_u, time_ = s.time, previous_time_ = s.previous_time;
+  indefinite_ = s.indefinite;
+}
+
+template <int dim>
 NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   NewtonReport report;
   for (auto& s : states_) s.revert();
@@ -215,12 +237,16 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
   int cutbacks = 0;
   const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
   while (solver.time() < end - eps) {
-    double t = std::min(solver.time() + h, end);
-    if (end - t < 0.25 * h) t = end;  // no sliver of a last step
+    double target = end;  // the next time to land on
+    for (const double stop : control.stop_times)
+      if (stop > solver.time() + eps && stop < target) target = stop;
+    double t = std::min(solver.time() + h, target);
+    if (target - t < 0.25 * h) t = target;  // no sliver of a step before it
     NewtonReport newton = solver.advance(t);
     if (!newton.converged) {
       ++cutbacks, ++out.cutbacks;
       out.failure = "t = " + std::to_string(t) + ": " + newton.failure;
+      if (std::getenv("XEFG_DEBUG")) { std::fprintf(stderr, "FAIL %s\n", out.failure.c_str()); for (double r : newton.residuals) std::fprintf(stderr, " %.2e", r); std::fprintf(stderr, "\n"); }
       h *= 0.5;
       if (h < control.min_step) {
         out.time_reached = solver.time();
@@ -239,6 +265,7 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
     out.time_reached = t;
     cutbacks = 0;
     if (record.newton.iterations <= control.easy_iterations) h = std::min(h * control.growth, control.max_step);
+    record.next_step = h;
     if (on_step && !on_step(record) && solver.time() < end - eps) {
       out.stopped = true;
       return out;

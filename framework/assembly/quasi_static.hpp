@@ -62,6 +62,16 @@ struct NewtonReport {
   std::string failure;      ///< why it did not converge
 };
 
+/// What a restart needs of a solver besides its discretisation: the committed and the previous
+/// unknowns (the extrapolated start), their times, the sticky LU choice and every term's
+/// committed history.
+struct SolverSnapshot {
+  Vector u, previous_u;
+  double time = 0.0, previous_time = 0.0;
+  bool indefinite = false;
+  std::vector<std::vector<double>> committed;  ///< per term
+};
+
 template <int dim>
 class QuasiStaticSolver {
  public:
@@ -77,6 +87,10 @@ class QuasiStaticSolver {
   [[nodiscard]] const Vector& u() const { return u_; }
   /// Replaces the committed unknowns (restart, remap).
   void set_u(const Vector& u, double t) { u_ = u, time_ = t, previous_u_.resize(0); }
+  /// The solver's restartable state, and its restoration on a solver built on the same
+  /// discretisation (bit for bit the same continuation).
+  [[nodiscard]] SolverSnapshot snapshot() const;
+  void restore(const SolverSnapshot& s);
   [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
   [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
   /// The force each prescribed motion's boundary exerts on the body at the committed state.
@@ -120,11 +134,15 @@ struct StepControl {
   double max_step = 0.02;
   double growth = 1.5;      ///< step growth after an easy step
   int easy_iterations = 4;  ///< a step that converged in at most this many iterations is easy
+  /// Load times the stepping lands on exactly (snapshots at given strokes), increasing; a step
+  /// that would pass one is shortened to it (and one that would stop just short is lengthened).
+  std::vector<double> stop_times;
 };
 
 struct StepRecord {
   int step = 0;
   double time = 0.0, step_size = 0.0;
+  double next_step = 0.0;  ///< the step size the stepping tries next (what a restart continues with)
   NewtonReport newton;
   int cutbacks = 0;  ///< failed attempts before this step converged
 };

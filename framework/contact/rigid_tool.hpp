@@ -17,7 +17,14 @@ class RigidTool {
  public:
   virtual ~RigidTool() = default;
   /// Signed distance of x from the surface at load time t, and the surface normal there.
-  [[nodiscard]] virtual double distance(const Vec<dim>& x, double t, Vec<dim>& normal) const = 0;
+  [[nodiscard]] double distance(const Vec<dim>& x, double t, Vec<dim>& normal) const {
+    return distance(x, t, normal, nullptr);
+  }
+  /// The same, and the normal's derivative ∂n/∂x (symmetric; zero on flat parts, the surface's
+  /// curvature (I − n nᵀ) / (distance to the centre of curvature) on curved ones): the contact
+  /// tangent's geometric term.
+  [[nodiscard]] virtual double distance(const Vec<dim>& x, double t, Vec<dim>& normal,
+                                        Mat<dim>* normal_derivative) const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
   /// The tool's translation at load time t (x − translation(t) is a point in the tool's frame).
   [[nodiscard]] virtual Vec<dim> translation(double t) const = 0;
@@ -32,7 +39,9 @@ template <int dim>
 class PlaneTool final : public RigidTool<dim> {
  public:
   PlaneTool(std::string name, const Vec<dim>& point, const Vec<dim>& normal, ToolMotion<dim> motion);
-  [[nodiscard]] double distance(const Vec<dim>& x, double t, Vec<dim>& normal) const override;
+  using RigidTool<dim>::distance;
+  [[nodiscard]] double distance(const Vec<dim>& x, double t, Vec<dim>& normal,
+                                Mat<dim>* normal_derivative) const override;
   [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] Vec<dim> translation(double t) const override { return motion_ ? motion_(t) : Vec<dim>::Zero(); }
 
@@ -42,19 +51,31 @@ class PlaneTool final : public RigidTool<dim> {
   ToolMotion<dim> motion_;
 };
 
-/// A 2D die profile: a polyline whose left side (walking from vertex to vertex) is the tool;
-/// the signed distance is that of the closest segment, its sign from the side (Jones 1995's
-/// pseudo-normal at the vertices keeps it continuous), translated by motion(t).
+/// A 2D die profile: a chain of straight segments and circular arcs whose left side (walking
+/// from vertex to vertex) is the tool. Segment i joins vertex i to i + 1; sweeps[i] is its arc's
+/// signed angle (counter-clockwise > 0, |sweep| < 2π; 0 or no entry: straight), so a fillet
+/// tangent to its neighbours gives a profile with a continuous normal. The signed distance is
+/// that of the closest segment, its sign from the side (Jones 1995's pseudo-normal at the
+/// vertices keeps it continuous at corners), translated by motion(t).
 class PolylineTool final : public RigidTool<2> {
  public:
-  PolylineTool(std::string name, std::vector<Vec<2>> vertices, ToolMotion<2> motion);
-  [[nodiscard]] double distance(const Vec<2>& x, double t, Vec<2>& normal) const override;
+  PolylineTool(std::string name, std::vector<Vec<2>> vertices, ToolMotion<2> motion, std::vector<double> sweeps = {});
+  using RigidTool<2>::distance;
+  [[nodiscard]] double distance(const Vec<2>& x, double t, Vec<2>& normal, Mat<2>* normal_derivative) const override;
   [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] Vec<2> translation(double t) const override { return motion_ ? motion_(t) : Vec<2>::Zero(); }
 
  private:
+  struct Arc {
+    Vec<2> centre;
+    double radius = 0.0, start = 0.0, sweep = 0.0;  ///< sweep 0: a straight segment
+  };
+  /// The unit normal out of the tool (to the right of the walking direction) at parameter end
+  /// (0: start, 1: end) of segment i.
+  [[nodiscard]] Vec<2> end_normal(std::size_t i, int end) const;
   std::string name_;
   std::vector<Vec<2>> vertices_;
+  std::vector<Arc> arcs_;
   ToolMotion<2> motion_;
 };
 

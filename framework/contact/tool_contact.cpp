@@ -29,7 +29,8 @@ void ToolContact<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke, Vecto
     for (int a = 0; a < n; ++a)
       for (int k = 0; k < dim; ++k) x[k] += pv.shape(a, q) * ctx.u[static_cast<std::size_t>(a * dim + k)];
     Vec<dim> normal;
-    const double d = tool_->distance(x, ctx.time, normal);
+    Mat<dim> dnormal;
+    const double d = tool_->distance(x, ctx.time, normal, &dnormal);
     const double w = pv.JxW(q) * measure_factor(model_, pv.x(q)[0]);
     double* state = friction ? ctx.trial.data() + static_cast<std::size_t>(q * (dim + 1)) : nullptr;
     const double* history = friction ? ctx.history.data() + static_cast<std::size_t>(q * (dim + 1)) : nullptr;
@@ -44,7 +45,8 @@ void ToolContact<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke, Vecto
     // Force on the body F = F_N n + F_T τ; the residual is −F φ_a; its derivative below.
     const double normal_force = -penalty_ * w * d;  // F_N > 0
     Vec<dim> force = normal_force * normal;
-    Mat<dim> dforce = -(penalty_ * w) * (normal * normal.transpose());  // ∂F/∂x
+    // ∂F/∂x = −ε w (n nᵀ + d ∂n/∂x): the second term is the tool's curvature (fillets).
+    Mat<dim> dforce = -(penalty_ * w) * (normal * normal.transpose() + d * dnormal);
     if (friction) {
       Vec<dim> tangent = Vec<dim>::Zero();  // friction is 2D only (checked by the constructor)
       if constexpr (dim == 2) tangent = Vec<dim>(-normal[1], normal[0]);

@@ -2,15 +2,16 @@
 // penetration at contact points (Wriggers 2006, §5.2): on the points of a boundary rule (the
 // vertex rule: contact at the nodes, collocated for meshfree bases through their shape values)
 // with the current position x = X + u_h(X) and the tool's signed distance d(x, t),
-//   Π = ½ ε Σ_p w_p ⟨−d_p⟩²,  r_a = −ε w_p ⟨−d_p⟩ φ_a(X_p) n_p,  K_ab = ε w_p φ_a φ_b n_p n_pᵀ,
+//   Π = ½ ε Σ_p w_p ⟨−d_p⟩²,  r_a = −ε w_p ⟨−d_p⟩ φ_a(X_p) n_p,
+//   K_ab = ε w_p φ_a φ_b (n_p n_pᵀ + d_p ∂n/∂x)   (∂n/∂x: the tool's curvature, zero on flats),
 // with w_p the point's weight (axisymmetric: × 2πR) and ε the penalty [force / length³].
 // Coulomb friction (2D, μ > 0) by a tangential penalty ε_T with a return map (Wriggers 2006,
 // §5.2.2; Simo & Laursen 1992): each point keeps its stick point y_s in the tool's frame
 // (y = x − tool translation); the trial force −ε_T w g_T τ of the slip g_T = (y − y_s)·τ sticks
 // while |F_T| ≤ μ F_N, else slides at F_T = −μ F_N sign(g_T) with y_s moved to keep the elastic
 // slip; a free point records its position, from which a new contact slips. The sliding
-// tangent is not symmetric. The tangent omits the
-// normal's rotation (exact on flat tools and segments' interiors).
+// tangent is not symmetric. The friction part of the tangent omits the rotation of the
+// tangent direction on curved tools (exact on flat tools and straight segments).
 #pragma once
 
 #include <memory>

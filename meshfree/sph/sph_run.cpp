@@ -12,6 +12,7 @@
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/atomic_file.hpp"
+#include "framework/io/binary_io.hpp"
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "meshfree/sph/kernel_interpolant.hpp"
@@ -86,23 +87,10 @@ struct Checkpoint {
 
 constexpr char checkpoint_magic[8] = {'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'};
 
-template <class T>
-void put(std::ostream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-template <class T>
-void put_array(std::ostream& out, const T* data, std::size_t n) {
-  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n * sizeof(T)));
-}
-template <class T>
-void get(std::istream& in, T& value) {
-  in.read(reinterpret_cast<char*>(&value), sizeof(T));
-}
-template <class T>
-void get_array(std::istream& in, std::vector<T>& data, std::size_t n) {
-  data.resize(n);
-  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
+using binary::get;
+using binary::get_array;
+using binary::put;
+using binary::put_array;
 
 /// Binary, native byte order: magic, dim, n, n_stress, the counters, then the arrays.
 template <int dim>
