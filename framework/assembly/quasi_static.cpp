@@ -157,7 +157,7 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   int halvings = 0;
   for (int k = 0;; ++k) {
     if (!assemble(u, t, &K, residual, report)) {
-      if (k >= 2 && halvings < newton_.max_line_search) {  // backtrack into the admissible region
+      if (k >= 1 && halvings < newton_.max_line_search) {  // backtrack into the admissible region
         step *= 0.5, ++halvings;
         u = previous_u + step * correction;
         continue;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -51,6 +52,12 @@ inline nlohmann::json run(const std::filesystem::path& scene_file, const std::ve
     EXPECT_EQ(summary["status"], "ok") << scene_file << ": " << summary.value("error", "");
   }
   return summary;
+}
+
+/// The bytes of a file (empty when it is missing).
+inline std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// Continues the run in `folder` from its checkpoint (xefg run --restart), with these overrides.

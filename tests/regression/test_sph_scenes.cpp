@@ -157,12 +157,6 @@ TEST(SphScenes, ExpansionDensityFollowsTheExactDilution) {
   }
 }
 
-/// The bytes of a file.
-std::string file_bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // A run stopped after a checkpoint and continued with --restart ends in the same state, bit for
 // bit, as the uninterrupted run: ARKODE (hydrostatic) and the leapfrog (rubber rings).
 TEST(SphScenes, RestartEqualsTheUninterruptedRunBitForBit) {

@@ -186,5 +186,48 @@ TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
   EXPECT_LT(rates.max_constant, 100.0);  // measured 7.8
 }
 
+// A run stopped by steps.max_steps and continued with --restart (xefg run --restart DIR) gives
+// the uninterrupted run's force.csv, .pvd series and last .vtu bit for bit, and the same forces,
+// probes, step counts and remaps: stopped between two re-discretisations, and at a step that
+// asked for one (the restart re-discretises first). EFG on the fold case, remapped every 4 steps.
+TEST(Upsetting, RestartContinuesTheRunBitForBit) {
+  const std::vector<std::string> sets{"geometry.platen=\"fold\"", "method.type=\"efg\"",
+                                      "bc.method=\"transformation\"", "mesh.nr=8",
+                                      "mesh.nz=12",                     "geometry.reduction=0.25",
+                                      "steps.max_step=0.05",            "remap.every_steps=4",
+                                      "remap.spacing=1.5",              "output.checkpoint_every=5",
+                                      "output.vtk_every=3"};
+  const auto whole = run(scene, sets);
+  const auto whole_folder = last_run_folder;
+  ASSERT_GE(whole["remaps"].size(), 3u);
+  auto without_seconds = [](nlohmann::json remaps) {
+    for (auto& r : remaps) r.erase("seconds");
+    return remaps;
+  };
+  const std::string last_vtu = "forming_" + std::to_string(whole["steps"].get<int>()) + ".vtu";
+  for (const int stop : {6, 8}) {
+    auto first = sets;
+    first.push_back("steps.max_steps=" + std::to_string(stop));
+    const auto partial = run(scene, first);
+    EXPECT_EQ(partial["stopped_at_max_steps"], stop);
+    EXPECT_FALSE(partial["completed"].get<bool>());
+    const auto folder = last_run_folder;
+    auto rest = first;
+    rest.emplace_back("steps.max_steps=0");
+    const auto continued = run_restart(scene, rest, folder);
+    EXPECT_TRUE(continued["completed"].get<bool>());
+    EXPECT_EQ(continued["steps"], whole["steps"]) << stop;
+    EXPECT_EQ(continued["iterations"], whole["iterations"]) << stop;
+    EXPECT_EQ(continued["forces"], whole["forces"]) << stop;
+    EXPECT_EQ(continued["probes"], whole["probes"]) << stop;
+    EXPECT_EQ(without_seconds(continued["remaps"]), without_seconds(whole["remaps"])) << stop;
+    const std::string csv = file_bytes(whole_folder / "force.csv");
+    EXPECT_GT(csv.size(), 1000u);
+    EXPECT_TRUE(csv == file_bytes(folder / "force.csv")) << "stop at " << stop << ": force.csv differs";
+    EXPECT_TRUE(file_bytes(whole_folder / "forming.pvd") == file_bytes(folder / "forming.pvd")) << stop;
+    EXPECT_TRUE(file_bytes(whole_folder / last_vtu) == file_bytes(folder / last_vtu)) << stop << " " << last_vtu;
+  }
+}
+
 }  // namespace
 }  // namespace xefg::apps

@@ -326,6 +326,84 @@ TEST(RigidTool, PlaneAndPolylineSignedDistancesAndNormals) {
   EXPECT_GT(n.dot(Vec<2>(0.3, -0.2)), 0.0);  // pointing out of the tool, towards the vertex
 }
 
+// Fillets as true arcs: the distance to a quarter circle is |x − c| − ρ exactly, the normal is
+// radial, and the normal's derivative agrees with finite differences of the normal, for a
+// counter-clockwise (tool inside the circle) and a clockwise (tool outside) fillet.
+TEST(RigidTool, PolylineArcsGiveExactDistancesAndTheNormalDerivative) {
+  constexpr double pi = std::numbers::pi;
+  // Tool below: flat top walked to −x, a convex entry fillet about (1, −1), the opening's wall.
+  const PolylineTool die("die", {Vec<2>(2.0, 0.0), Vec<2>(1.0, 0.0), Vec<2>(0.0, -1.0), Vec<2>(0.0, -3.0)}, {},
+                         {0.0, 0.5 * pi, 0.0});
+  // Tool above: a flat walked to +x, then a concave fillet (clockwise) about (1, −1) down to (2, −1).
+  const PolylineTool valley("valley", {Vec<2>(0.0, 0.0), Vec<2>(1.0, 0.0), Vec<2>(2.0, -1.0), Vec<2>(4.0, -1.0)}, {},
+                            {0.0, -0.5 * pi, 0.0});
+  struct Probe {
+    const PolylineTool* tool;
+    Vec<2> x;
+    double distance;
+    Vec<2> normal;
+  };
+  const Vec<2> c(1.0, -1.0);
+  const std::vector<Probe> probes{
+      {&die, Vec<2>(0.5, 0.2), (Vec<2>(0.5, 0.2) - c).norm() - 1.0, (Vec<2>(0.5, 0.2) - c).normalized()},
+      {&die, Vec<2>(0.5, -0.4), (Vec<2>(0.5, -0.4) - c).norm() - 1.0, (Vec<2>(0.5, -0.4) - c).normalized()},
+      {&valley, Vec<2>(1.5, -0.2), 1.0 - (Vec<2>(1.5, -0.2) - c).norm(), -(Vec<2>(1.5, -0.2) - c).normalized()},
+      {&valley, Vec<2>(1.6, 0.1), 1.0 - (Vec<2>(1.6, 0.1) - c).norm(), -(Vec<2>(1.6, 0.1) - c).normalized()}};
+  for (const Probe& p : probes) {
+    Vec<2> n;
+    Mat<2> dn;
+    EXPECT_NEAR(p.tool->distance(p.x, 0.0, n, &dn), p.distance, 1e-14) << p.tool->name() << " " << p.x.transpose();
+    EXPECT_NEAR((n - p.normal).norm(), 0.0, 1e-14);
+    const double h = 1e-6;
+    for (int k = 0; k < 2; ++k) {
+      Vec<2> np, nm;
+      (void)p.tool->distance(p.x + h * Vec<2>::Unit(k), 0.0, np);
+      (void)p.tool->distance(p.x - h * Vec<2>::Unit(k), 0.0, nm);
+      EXPECT_NEAR((dn.col(k) - (np - nm) / (2 * h)).norm(), 0.0, 1e-8) << p.tool->name() << " column " << k;
+    }
+    EXPECT_GT(dn.norm(), 0.1);  // curved there
+  }
+  // On the flat and the straight wall the derivative vanishes; the distance is the plain one.
+  Vec<2> n;
+  Mat<2> dn;
+  EXPECT_NEAR(die.distance(Vec<2>(1.6, 0.3), 0.0, n, &dn), 0.3, 1e-14);
+  EXPECT_EQ(dn.norm(), 0.0);
+  EXPECT_NEAR(die.distance(Vec<2>(-0.25, -2.0), 0.0, n, &dn), 0.25, 1e-14);  // in the opening, off its wall
+  EXPECT_NEAR(n[0], -1.0, 1e-14);
+  EXPECT_EQ(dn.norm(), 0.0);
+}
+
+// A curved punch (a circular arc above a Q4 patch): the contact tangent with the curvature
+// term equals finite differences of the residual.
+TEST(ToolContact, TangentOnACurvedToolEqualsFiniteDifferences) {
+  const Patch2 patch(CellType::Q4, false, Vec<2>(0.0, 0.0));
+  std::vector<Vec<2>> arc;
+  const Vec<2> centre(0.5, 2.0);
+  const double rho = 1.03, a0 = -170.0 * std::numbers::pi / 180.0, a1 = -10.0 * std::numbers::pi / 180.0;
+  arc.emplace_back(centre + rho * Vec<2>(std::cos(a0), std::sin(a0)));
+  arc.emplace_back(centre + rho * Vec<2>(std::cos(a1), std::sin(a1)));
+  const auto punch = std::make_shared<PolylineTool>("punch", arc, ToolMotion<2>{}, std::vector<double>{a1 - a0});
+  const ToolContact<2> contact(ElasticModel::Axisymmetric, punch, 1e3);
+  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
+  const DofMap dofs(patch.approximation->n_basis(), 2);
+  Assembler<2> assembler(*patch.approximation, dofs, 1);
+  assembler.build_pattern({&top});
+  QuadratureState none(top, contact);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  Vector u = Vector::Zero(dofs.n_field_dofs()), du(dofs.n_field_dofs());
+  for (Index i = 0; i < u.size(); ++i) u[i] = 0.005 * d(rng), du[i] = d(rng);
+  SparseMatrix K = assembler.make_matrix();
+  Vector r = Vector::Zero(u.size()), rp = r, rm = r;
+  assembler.add(top, contact, &K, &r, u, &none);
+  const double h = 1e-7;
+  assembler.add(top, contact, nullptr, &rp, Vector(u + h * du), &none);
+  assembler.add(top, contact, nullptr, &rm, Vector(u - h * du), &none);
+  const Vector Kdu = K * du;
+  ASSERT_GT(Kdu.norm(), 0.0);  // the nodes at x = 1/3 and 2/3 are inside the arc
+  EXPECT_LT((Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
+}
+
 TEST(ToolContact, TangentEqualsFiniteDifferencesAndTheForceBalancesThePenetration) {
   const Patch2 patch(CellType::Q4, false, Vec<2>(0.0, 0.0));
   const auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, 0.98), Vec<2>(0.0, -1.0), ToolMotion<2>{});
