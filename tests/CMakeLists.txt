@@ -53,6 +53,8 @@ list(FILTER xefg_app_scenes EXCLUDE REGEX "study[^/]*\\.toml$")
 # The regression tests run these (SphScenes) with the same settings: no second run here.
 # taylor-green, oscillating-plate: their regression tests run them.
 list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/sph/(dam-break|rubber-rings|shear-wave|taylor-green|taylor-bar|taylor-bar-quarter|oscillating-plate)\\.toml$")
+# wheel-forging: its full scene is a papers/ run (about 18 min); WheelForging runs it coarse.
+list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/forging/wheel-forging\\.toml$")
 foreach(scene IN LISTS xefg_app_scenes)
   get_filename_component(app_dir ${scene} DIRECTORY)
   get_filename_component(app ${app_dir} NAME)

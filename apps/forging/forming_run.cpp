@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "adaptivity/remesh/deformed_boundary.hpp"
-#include "apps/forging/forming_checkpoint.hpp"
 #include "adaptivity/transfer/mls_transfer.hpp"
+#include "apps/forging/forming_checkpoint.hpp"
 #include "framework/assembly/cell_visitor.hpp"
 #include "framework/contact/tool_contact.hpp"
 #include "framework/core/error.hpp"
@@ -103,6 +103,17 @@ Segment make_segment(Mesh<2> mesh, const FormingSpec& spec, const FiniteStrainSo
     for (const auto& p : cell) s.points.push_back(p.x);
   }
   return s;
+}
+
+/// f applied to a symmetric 3 × 3 tensor stored as (xx, yy, zz, yz, xz, xy), in place, through
+/// its eigen-decomposition. The transfer carries ln b_e, so the transferred b_e = exp(·) is
+/// symmetric positive definite by construction (an MLS fit of b_e's components need not be).
+void map_symmetric(double* s, double (*f)(double)) {
+  Mat<3> m;
+  m << s[0], s[5], s[4], s[5], s[1], s[3], s[4], s[3], s[2];
+  const Eigen::SelfAdjointEigenSolver<Mat<3>> eig(m);
+  const Mat<3> r = eig.eigenvectors() * eig.eigenvalues().unaryExpr(f).asDiagonal() * eig.eigenvectors().transpose();
+  s[0] = r(0, 0), s[1] = r(1, 1), s[2] = r(2, 2), s[3] = r(1, 2), s[4] = r(0, 2), s[5] = r(0, 1);
 }
 
 /// Largest principal stretch ratio λ_max / λ_min of F over the integration points.
@@ -308,10 +319,14 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   for (const double s : spec.snapshot_strokes) snapshot_times.push_back(spec.time_of_stroke(s));
   std::sort(snapshot_times.begin(), snapshot_times.end());
   steps.stop_times = snapshot_times;
-  if (spec.restart && !saved.remap_pending) steps.initial_step = saved.next_step;  // as the stepping planned
-  bool halted = false;  // stopped at max_steps
+  // Each segment continues with the step size the stepping had planned (a re-discretisation
+  // does not restart it from initial_step), a restart with the saved one.
+  if (spec.restart) steps.initial_step = saved.next_step;
+  bool halted = false;                       // stopped at max_steps
+  double planned_step = steps.initial_step;  // the step size the stepping tries next
   auto on_step = [&](const StepRecord& record) {
     ++global_step, ++steps_since_remap, cutbacks += record.cutbacks;
+    planned_step = record.next_step;
     assembly += record.newton.assembly_seconds, contact += record.newton.contact_seconds;
     solve += record.newton.solve_seconds, iterations += record.newton.iterations;
     bc += record.newton.bc_seconds;
@@ -333,9 +348,9 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     row[3] = press;
     const auto [h_min, h_max] = boundary_spacing();
     const auto [cell_max, cell_mean] = cell_spacing();
-    row.insert(row.end(), {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks),
-                           max_radius(), min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max,
-                           cell_max, cell_mean});
+    row.insert(row.end(),
+               {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks), max_radius(),
+                min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max, cell_max, cell_mean});
     table.add_row_values(row);
     rows.push_back(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
@@ -433,15 +448,19 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     r["max_snap"] = snapped;
     Segment next = make_segment(std::move(mesh), spec, solid, contacts, t);
     Matrix v(static_cast<Index>(sources.size()), finite_strain_j2_state_size);
-    for (Index p = 0; p < v.rows(); ++p)
-      for (int k = 0; k < finite_strain_j2_state_size; ++k)
-        v(p, k) = values[static_cast<std::size_t>(p * finite_strain_j2_state_size + k)];
+    for (Index p = 0; p < v.rows(); ++p) {
+      double* h = values.data() + static_cast<std::size_t>(p * finite_strain_j2_state_size);
+      map_symmetric(h, [](double x) { return std::log(x); });
+      for (int k = 0; k < finite_strain_j2_state_size; ++k) v(p, k) = h[k];
+    }
     const Matrix moved = mls_transfer<2>(sources, v, next.points);
     auto& committed = next.solver->state(0).committed_values();
-    for (Index p = 0; p < moved.rows(); ++p)
-      for (int k = 0; k < finite_strain_j2_state_size; ++k)
-        committed[static_cast<std::size_t>(p * finite_strain_j2_state_size + k)] =
-            k == 6 ? std::max(0.0, moved(p, k)) : moved(p, k);
+    for (Index p = 0; p < moved.rows(); ++p) {
+      double* h = committed.data() + static_cast<std::size_t>(p * finite_strain_j2_state_size);
+      for (int k = 0; k < finite_strain_j2_state_size; ++k) h[k] = moved(p, k);  // (column-major rows)
+      map_symmetric(h, [](double x) { return std::exp(x); });
+      h[6] = std::max(0.0, h[6]);
+    }
     next.solver->state(0).revert();
     seg.solver.reset();  // before the mesh it refers to
     seg = std::move(next);
@@ -461,23 +480,22 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     if (spec.show_progress)
       std::cerr << "\nre-discretised at stroke " << spec.stroke(t) << ": " << r["nodes_before"] << " -> "
                 << seg.mesh->n_nodes() << " nodes, volume " << r["volume_change"] << "\n";
-
   };
   bool remap_now = spec.restart && saved.remap_pending;
   for (;;) {
     if (remap_now) re_discretise();
     const LoadStepReport report = run_load_steps<2>(*seg.solver, steps, on_step);
-    steps.initial_step = spec.steps.initial_step;  // a restart's first step size only once
+    steps.initial_step = planned_step;
     total.time_reached = seg.solver->time();
     if (!report.stopped) {
       total.completed = report.completed, total.failure = report.failure;
-      if (!total.completed) save_checkpoint(spec.steps.initial_step, false);  // the last converged state
+      if (!total.completed) save_checkpoint(planned_step, false);  // the last converged state
       break;
     }
     if (halted) break;
     remap_now = true;
   }
-  if (total.completed && spec.checkpoint_every > 0) save_checkpoint(spec.steps.initial_step, false);
+  if (total.completed && spec.checkpoint_every > 0) save_checkpoint(planned_step, false);
   if (spec.show_progress) std::cerr << "\n";
   if (write && spec.vtk_every > 0 && last_vtu != global_step) write_vtu_now();
 

@@ -73,9 +73,10 @@ struct FormingSpec {
   std::function<double(double stroke)> time_of_stroke;  ///< inverse of stroke (needed with snapshots)
   RemapSpec remap;
   bool show_progress = false;
-  int checkpoint_every = 0;  ///< checkpoint.bin every n converged steps, at a stop and at the end (0: only when a step fails)
-  int max_steps = 0;         ///< stop after this many converged steps in all (0: run to the end of the stroke)
-  bool restart = false;      ///< continue from out_dir/checkpoint.bin
+  int checkpoint_every =
+      0;              ///< checkpoint.bin every n converged steps, at a stop and at the end (0: only when a step fails)
+  int max_steps = 0;  ///< stop after this many converged steps in all (0: run to the end of the stroke)
+  bool restart = false;  ///< continue from out_dir/checkpoint.bin
 };
 
 nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const std::filesystem::path& out_dir);

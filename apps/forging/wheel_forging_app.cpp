@@ -45,15 +45,15 @@ void register_wheel_forging(Registries& r) {
         const double Rd = g.get_double("die_radius"), rd = g.get_double("die_fillet");
         if (!(rp < Rp)) g.fail("punch_fillet", "must be smaller than punch_radius");
         if (!(Rd + rd < R)) g.fail("die_radius", "die_radius + die_fillet must be smaller than blank_radius");
-        if (!(Rp < Rd)) g.fail("punch_radius", "the punch must pass through the die opening (punch_radius < die_radius)");
+        if (!(Rp < Rd))
+          g.fail("punch_radius", "the punch must pass through the die opening (punch_radius < die_radius)");
         constexpr double pi = std::numbers::pi;
         FormingSpec spec;
         read_forming_sections(r, p, c, spec);
         const Mesh<2> mesh = forming_mesh(p, spec, Vec<2>::Zero(), Vec<2>(R, T));
         // Punch: the tool is on the left walking from the axis outwards, so above its profile:
         // the flat nose, the fillet (a quarter circle, counter-clockwise) and the side.
-        const std::vector<Vec<2>> punch{
-            {-0.1 * R, T}, {Rp - rp, T}, {Rp, T + rp}, {Rp, T + 4.0 * (stroke + T)}};
+        const std::vector<Vec<2>> punch{{-0.1 * R, T}, {Rp - rp, T}, {Rp, T + rp}, {Rp, T + 4.0 * (stroke + T)}};
         // Die: walking from outside inwards the tool is on the left, so below its profile: the
         // flat top, the entry fillet (counter-clockwise) and the opening's wall.
         const std::vector<Vec<2>> die{{2.0 * R, 0.0}, {Rd + rd, 0.0}, {Rd, -rd}, {Rd, -4.0 * (stroke + T)}};
@@ -81,7 +81,8 @@ void register_wheel_forging(Registries& r) {
         const double v = g.get_double("punch_speed");
         summary["press_time_s"] = summary["stroke_reached"].get<double>() / v;
         summary["inertia_ratio"] = 0.5 * g.get_double("density") * v * v / spec.material.j2.yield_stress;
-        summary["initial_spacing"] = {{"radial", h}, {"axial", T / static_cast<double>(p.section("mesh").get_int("nz"))}};
+        summary["initial_spacing"] = {{"radial", h},
+                                      {"axial", T / static_cast<double>(p.section("mesh").get_int("nz"))}};
         return summary;
       });
 }

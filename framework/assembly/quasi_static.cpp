@@ -246,7 +246,6 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
     if (!newton.converged) {
       ++cutbacks, ++out.cutbacks;
       out.failure = "t = " + std::to_string(t) + ": " + newton.failure;
-      if (std::getenv("XEFG_DEBUG")) { std::fprintf(stderr, "FAIL %s\n", out.failure.c_str()); for (double r : newton.residuals) std::fprintf(stderr, " %.2e", r); std::fprintf(stderr, "\n"); }
       h *= 0.5;
       if (h < control.min_step) {
         out.time_reached = solver.time();

@@ -27,8 +27,7 @@ PolylineTool::PolylineTool(std::string name, std::vector<Vec<2>> vertices, ToolM
                            std::vector<double> sweeps)
     : name_(std::move(name)), vertices_(std::move(vertices)), motion_(std::move(motion)) {
   if (vertices_.size() < 2) throw InputError("tool '" + name_ + "': a polyline needs at least two vertices");
-  if (sweeps.size() > vertices_.size() - 1)
-    throw InputError("tool '" + name_ + "': more arc sweeps than segments");
+  if (sweeps.size() > vertices_.size() - 1) throw InputError("tool '" + name_ + "': more arc sweeps than segments");
   arcs_.resize(vertices_.size() - 1);
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
     const double theta = sweeps[i];

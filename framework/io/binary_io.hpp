@@ -17,7 +17,8 @@ namespace xefg::binary {
 /// matrices (plain arrays of scalars, though Eigen does not declare them trivially copyable).
 template <class T>
 concept Plain = std::is_trivially_copyable_v<T> || requires {
-  requires T::SizeAtCompileTime > 0;
+  requires T::SizeAtCompileTime >
+  0;
   requires std::is_trivially_copyable_v<typename T::Scalar>;
   requires sizeof(T) == T::SizeAtCompileTime * sizeof(typename T::Scalar);
 };

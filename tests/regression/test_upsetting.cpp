@@ -191,11 +191,16 @@ TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
 // probes, step counts and remaps: stopped between two re-discretisations, and at a step that
 // asked for one (the restart re-discretises first). EFG on the fold case, remapped every 4 steps.
 TEST(Upsetting, RestartContinuesTheRunBitForBit) {
-  const std::vector<std::string> sets{"geometry.platen=\"fold\"", "method.type=\"efg\"",
-                                      "bc.method=\"transformation\"", "mesh.nr=8",
-                                      "mesh.nz=12",                     "geometry.reduction=0.25",
-                                      "steps.max_step=0.05",            "remap.every_steps=4",
-                                      "remap.spacing=1.5",              "output.checkpoint_every=5",
+  const std::vector<std::string> sets{"geometry.platen=\"fold\"",
+                                      "method.type=\"efg\"",
+                                      "bc.method=\"transformation\"",
+                                      "mesh.nr=8",
+                                      "mesh.nz=12",
+                                      "geometry.reduction=0.25",
+                                      "steps.max_step=0.05",
+                                      "remap.every_steps=4",
+                                      "remap.spacing=1.5",
+                                      "output.checkpoint_every=5",
                                       "output.vtk_every=3"};
   const auto whole = run(scene, sets);
   const auto whole_folder = last_run_folder;

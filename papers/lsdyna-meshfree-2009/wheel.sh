@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Re-runs the seed paper's Figs. 10-11 (the wheel forging, axisymmetric; needs a built xefg:
+# bash scripts/build.sh): EFG with adaptive R and without, then the plastic-strain panels at the
+# four published strokes and the spacing chart.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$here/../.."
+out="${1:-$root/out/lsdyna-meshfree-2009/wheel}"
+scene="$root/apps/forging/wheel-forging.toml"
+"$root/build/bin/xefg" run "$scene" --out "$out/with_r" --force
+"$root/build/bin/xefg" run "$scene" --out "$out/without_r" --force --set remap.every_steps=0
+"${PYTHON:-/usr/bin/python3}" "$here/plot_wheel.py" "$out"
