@@ -281,6 +281,61 @@ TEST(FiniteStrainSolid, HomogeneousUniaxialCompressionTo50PercentFollowsTheTrueS
   EXPECT_LT(efg.max_volume_error, 1e-5);
 }
 
+// The same compression in 3D: a perturbed 3 × 3 × 4 H8 block (1 × 1 × 1.5) with symmetry planes
+// x = 0, y = 0, z = 0 and the top pressed to 50 %, through the same Newton solver: the force
+// follows τ A0 h0/h and the volume V0 exp(−τ(1 − 2ν)/E), with and without the F-bar cell mean.
+TEST(FiniteStrainSolid, HomogeneousCompressionOfA3dBlockTo50PercentFollowsTheTrueStressStrainCurve) {
+  for (const auto volumetric : {VolumetricTreatment::None, VolumetricTreatment::CellMean}) {
+    BoxSpec<3> box;
+    box.size = Vec<3>(1.0, 1.0, 1.5);
+    box.divisions = {3, 3, 4};
+    box.perturbation = 0.2;
+    box.seed = 3;
+    const Mesh<3> mesh = structured_mesh(box);
+    const LagrangeFE<3> fe(mesh);
+    const MeshGauss<3> gauss(mesh, 3);
+    const DofMap dofs(fe.n_basis(), 3);
+    const FiniteStrainSolid<3> solid(ElasticModel::Solid3D, steel, volumetric);
+    const double E = 200e3, nu = 0.3, h0 = 1.5;
+    auto only = [](int k) {
+      ComponentMask<3> m;
+      m.on = {k == 0, k == 1, k == 2};
+      return m;
+    };
+    const auto zero = [](const Vec<3>&, double) { return Vec<3>::Zero(); };
+    std::vector<PrescribedMotion<3>> motions{
+        {"zmax", only(2), [h0](const Vec<3>&, double t) { return Vec<3>(0.0, 0.0, -0.5 * h0 * t); }},
+        {"zmin", only(2), zero},
+        {"xmin", only(0), zero},
+        {"ymin", only(1), zero}};
+    BcOptions bc;
+    bc.method = "direct";
+    SolverOptions so;
+    so.n_threads = 1;
+    QuasiStaticSolver<3> solver(fe, mesh, gauss, dofs, ElasticModel::Solid3D, IsotropicElastic{E, nu},
+                                {{&gauss, &solid, "solid"}}, motions, bc, so, NewtonOptions{});
+    const double V0 = deformed_volume(solid, gauss, fe, dofs, Vector::Zero(dofs.n_field_dofs()));
+    EXPECT_NEAR(V0, h0, 1e-12);
+    StepControl control;
+    control.initial_step = control.max_step = 0.05;
+    double force_error = 0.0, volume_error = 0.0;
+    int steps = 0;
+    const auto yield = [](double ep) { return 700.0 + 300.0 * ep; };
+    const auto report = run_load_steps<3>(solver, control, [&](const StepRecord& record) {
+      const double h = h0 * (1.0 - 0.5 * record.time), tau = uniaxial_kirchhoff(E, yield, std::log(h0 / h));
+      force_error = std::max(force_error, std::abs(-solver.reactions()[0][2] / (tau * h0 / h) - 1.0));
+      const double volume = deformed_volume(solid, gauss, fe, dofs, solver.u());
+      volume_error = std::max(volume_error, std::abs(volume / (V0 * std::exp(-tau * (1.0 - 2.0 * nu) / E)) - 1.0));
+      ++steps;
+      return true;
+    });
+    EXPECT_TRUE(report.completed);
+    EXPECT_GE(steps, 20);
+    EXPECT_LT(force_error, 1e-7);
+    EXPECT_LT(volume_error, 1e-9);
+  }
+}
+
 TEST(FiniteStrainSolid, TabulatedHardeningFollowsItsPiecewiseLinearCurve) {
   FiniteStrainJ2 m = steel;
   m.j2.table = {{0.0, 700.0}, {0.1, 760.0}, {0.3, 800.0}};
