@@ -2,7 +2,6 @@
 // (everything registered), describe NAME (parameters, defaults, units). Global --plugin LIB
 // loads out-of-tree components before anything else. Exit codes: 0 ok, 1 run failed
 // (summary.json holds the diagnostic), 2 bad input.
-#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +10,7 @@
 #include <iostream>
 
 #include "apps/register_apps.hpp"
+#include "framework/core/allocator_tuning.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
@@ -52,11 +52,7 @@ void print_summary(const nlohmann::json& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Newton loops allocate and free the same large sparse matrices every iteration; glibc would
-  // map each one afresh (mmap above its threshold) and the kernel zero its pages on first touch
-  // (17 % of an EFG forming run, measured with perf). Keep freed blocks for reuse instead.
-  mallopt(M_MMAP_THRESHOLD, 512 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  xefg::keep_freed_blocks();  // Newton loops reuse their large blocks (allocator_tuning.hpp)
   CLI::App cli{"xefg: partition-of-unity methods (FEM, EFG, SPH, X-FEM) on one core"};
   cli.require_subcommand(1);
   std::vector<std::string> plugins;

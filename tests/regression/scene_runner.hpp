@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/register_apps.hpp"
+#include "framework/core/allocator_tuning.hpp"
 #include "framework/study/run_scene.hpp"
 
 namespace xefg::apps {
@@ -25,6 +26,7 @@ inline std::filesystem::path last_run_folder;
 
 inline Registries& test_registries() {
   static Registries registries = [] {
+    keep_freed_blocks();  // as the CLI does (framework/core/allocator_tuning.hpp)
     Registries r;
     register_builtin(r);
     return r;
