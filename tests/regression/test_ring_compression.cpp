@@ -31,5 +31,18 @@ TEST(RingCompression, HighFrictionShrinksTheInnerDiameter) {
   EXPECT_GT(frictionless["inner_diameter_change"].get<double>(), 0.0);
 }
 
+// Friction on a meshfree body: EFG (linear MLS, transformation BC, contact at the nodes) with
+// μ = 0.3 gives FE's answer. Measured: inner diameter −33.50 % against −33.67 %, and forces
+// within 2.6 % (at 20 %) and 0.01 % (at 40 %).
+TEST(RingCompression, EfgWithFrictionAgreesWithFem) {
+  const auto fe = run(scene, {"geometry.friction=0.3"});
+  const auto efg = run(scene, {"geometry.friction=0.3", "method.type=\"efg\"", "bc.method=\"transformation\""});
+  EXPECT_TRUE(efg["completed"].get<bool>());
+  EXPECT_NEAR(efg["inner_diameter_change"].get<double>(), fe["inner_diameter_change"].get<double>(), 5e-3);
+  ASSERT_EQ(efg["forces"].size(), fe["forces"].size());
+  for (std::size_t i = 0; i < fe["forces"].size(); ++i)
+    EXPECT_NEAR(efg["forces"][i]["force"].get<double>() / fe["forces"][i]["force"].get<double>(), 1.0, 0.04) << i;
+}
+
 }  // namespace
 }  // namespace xefg::apps
