@@ -516,7 +516,9 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   if (!total.completed && !halted) {
     summary["status"] = "failed";
     summary["error"] = "the load stepping stopped at stroke " + std::to_string(spec.stroke(total.time_reached)) + ": " +
-                       total.failure + " (force.csv and the .pvd series hold every converged step)";
+                       total.failure +
+                       " (force.csv and the .pvd series hold every converged step; checkpoint.bin the last one, "
+                       "for xefg run --restart with other step settings)";
   }
   nlohmann::json at = nlohmann::json::array();
   for (const double s : spec.report_strokes)

@@ -64,7 +64,7 @@ def main(out):
             rows = list(csv.DictReader(f))
         ax.plot([float(r["stroke"]) for r in rows], [float(r["max_spacing"]) for r in rows], label=label)
     target = summaries["with_r"]["inputs"]["remap"]["spacing"]
-    ax.axhline(1.5 * target, color="k", ls="--", lw=0.8, label="band: 1.5 x target spacing")
+    ax.axhline(1.25 * target, color="k", ls="--", lw=0.8, label="band: 1.25 x target spacing")
     for snap in summaries["with_r"]["snapshots"]:
         ax.axvline(snap["stroke"], color="0.8", lw=0.6)
     ax.set_xlabel("punch stroke [mm]")

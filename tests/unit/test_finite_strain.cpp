@@ -428,6 +428,31 @@ TEST(RigidTool, PolylineArcsGiveExactDistancesAndTheNormalDerivative) {
   EXPECT_EQ(dn.norm(), 0.0);
 }
 
+/// A contact term on the top facets of a patch at random displacements u (amplitude a): the
+/// residual r, the tangent's action K du along a random direction and the central difference
+/// of the residual along it.
+struct ContactProbe {
+  Vector u, r, Kdu, fd;
+};
+ContactProbe probe_contact(const Patch2& patch, const ToolContact<2>& contact, unsigned seed, double a) {
+  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
+  const DofMap dofs(patch.approximation->n_basis(), 2);
+  Assembler<2> assembler(*patch.approximation, dofs, 1);
+  assembler.build_pattern({&top});
+  QuadratureState none(top, contact);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  Vector u = Vector::Zero(dofs.n_field_dofs()), du(dofs.n_field_dofs());
+  for (Index i = 0; i < u.size(); ++i) u[i] = a * d(rng), du[i] = d(rng);
+  SparseMatrix K = assembler.make_matrix();
+  Vector r = Vector::Zero(u.size()), rp = r, rm = r;
+  assembler.add(top, contact, &K, &r, u, &none);
+  const double h = 1e-7;
+  assembler.add(top, contact, nullptr, &rp, Vector(u + h * du), &none);
+  assembler.add(top, contact, nullptr, &rm, Vector(u - h * du), &none);
+  return {u, r, K * du, (rp - rm) / (2 * h)};
+}
+
 // A curved punch (a circular arc above a Q4 patch): the contact tangent with the curvature
 // term equals finite differences of the residual.
 TEST(ToolContact, TangentOnACurvedToolEqualsFiniteDifferences) {
@@ -439,48 +464,18 @@ TEST(ToolContact, TangentOnACurvedToolEqualsFiniteDifferences) {
   arc.emplace_back(centre + rho * Vec<2>(std::cos(a1), std::sin(a1)));
   const auto punch = std::make_shared<PolylineTool>("punch", arc, ToolMotion<2>{}, std::vector<double>{a1 - a0});
   const ToolContact<2> contact(ElasticModel::Axisymmetric, punch, 1e3);
-  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
-  const DofMap dofs(patch.approximation->n_basis(), 2);
-  Assembler<2> assembler(*patch.approximation, dofs, 1);
-  assembler.build_pattern({&top});
-  QuadratureState none(top, contact);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> d(-1.0, 1.0);
-  Vector u = Vector::Zero(dofs.n_field_dofs()), du(dofs.n_field_dofs());
-  for (Index i = 0; i < u.size(); ++i) u[i] = 0.005 * d(rng), du[i] = d(rng);
-  SparseMatrix K = assembler.make_matrix();
-  Vector r = Vector::Zero(u.size()), rp = r, rm = r;
-  assembler.add(top, contact, &K, &r, u, &none);
-  const double h = 1e-7;
-  assembler.add(top, contact, nullptr, &rp, Vector(u + h * du), &none);
-  assembler.add(top, contact, nullptr, &rm, Vector(u - h * du), &none);
-  const Vector Kdu = K * du;
+  const auto [u, r, Kdu, fd] = probe_contact(patch, contact, 5, 0.005);
   ASSERT_GT(Kdu.norm(), 0.0);  // the nodes at x = 1/3 and 2/3 are inside the arc
-  EXPECT_LT((Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
+  EXPECT_LT((Kdu - fd).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
 }
 
 TEST(ToolContact, TangentEqualsFiniteDifferencesAndTheForceBalancesThePenetration) {
   const Patch2 patch(CellType::Q4, false, Vec<2>(0.0, 0.0));
   const auto platen = std::make_shared<PlaneTool<2>>("platen", Vec<2>(0.0, 0.98), Vec<2>(0.0, -1.0), ToolMotion<2>{});
   const ToolContact<2> contact(ElasticModel::Axisymmetric, platen, 1e3);
-  const FacetGauss<2> top(patch.mesh, "ymax", vertex_rule(CellType::L2));
-  const DofMap dofs(patch.approximation->n_basis(), 2);
-  Assembler<2> assembler(*patch.approximation, dofs, 1);
-  assembler.build_pattern({&top});
-  QuadratureState none(top, contact);
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> d(-1.0, 1.0);
-  Vector u = Vector::Zero(dofs.n_field_dofs()), du(dofs.n_field_dofs());
-  for (Index i = 0; i < u.size(); ++i) u[i] = 0.01 * d(rng), du[i] = d(rng);
-  SparseMatrix K = assembler.make_matrix();
-  Vector r = Vector::Zero(u.size()), rp = r, rm = r;
-  assembler.add(top, contact, &K, &r, u, &none);
-  const double h = 1e-7;
-  assembler.add(top, contact, nullptr, &rp, Vector(u + h * du), &none);
-  assembler.add(top, contact, nullptr, &rm, Vector(u - h * du), &none);
-  const Vector Kdu = K * du;
+  const auto [u, r, Kdu, fd] = probe_contact(patch, contact, 4, 0.01);
   ASSERT_GT(Kdu.norm(), 0.0);  // some top nodes penetrate the plane at y = 0.98
-  EXPECT_LT((Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
+  EXPECT_LT((Kdu - fd).lpNorm<Eigen::Infinity>(), 1e-6 * Kdu.lpNorm<Eigen::Infinity>());
   // The force on the body: Σ over penetrating nodes of ε w (−d) n, with the trapezoidal weights
   // of the top facets times 2πr (each of the 3 facets is 1/3 wide).
   double expected = 0.0;
