@@ -100,13 +100,19 @@ bool QuasiStaticSolver<dim>::assemble(const Vector& u, double t, SparseMatrix* K
 }
 
 template <int dim>
-Vec<dim> QuasiStaticSolver<dim>::term_force(std::size_t term) {
-  Vector r = Vector::Zero(dofs_.n_field_dofs());
-  assembler_->add(*terms_[term].scheme, *terms_[term].integrand, nullptr, &r, u_, &states_[term], time_);
-  states_[term].revert();
+Vec<dim> nonlinear_term_force(const Assembler<dim>& assembler, const NonlinearTerm<dim>& term, const Vector& u,
+                              QuadratureState& state, double t) {
+  Vector r = Vector::Zero(u.size());
+  assembler.add(*term.scheme, *term.integrand, nullptr, &r, u, &state, t);
+  state.revert();
   Vec<dim> force = Vec<dim>::Zero();
   for (Index i = 0; i < r.size(); ++i) force[i % dim] -= r[i];
   return force;
+}
+
+template <int dim>
+Vec<dim> QuasiStaticSolver<dim>::term_force(std::size_t term) {
+  return nonlinear_term_force(*assembler_, terms_[term], u_, states_[term], time_);
 }
 
 template <int dim>
@@ -275,6 +281,10 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
   return out;
 }
 
+template Vec<2> nonlinear_term_force<2>(const Assembler<2>&, const NonlinearTerm<2>&, const Vector&, QuadratureState&,
+                                        double);
+template Vec<3> nonlinear_term_force<3>(const Assembler<3>&, const NonlinearTerm<3>&, const Vector&, QuadratureState&,
+                                        double);
 template class QuasiStaticSolver<2>;
 template class QuasiStaticSolver<3>;
 template LoadStepReport run_load_steps<2>(QuasiStaticSolver<2>&, const StepControl&,

@@ -36,6 +36,13 @@ struct NonlinearTerm {
   std::string label;  ///< for timings ("solid", "contact")
 };
 
+/// The force a nonlinear term exerts on the body at u: −Σ_a r_a per component of its residual
+/// (partition of unity makes it the sum of the point forces). The state's trial part is
+/// reverted afterwards (its committed history is what the term reads).
+template <int dim>
+Vec<dim> nonlinear_term_force(const Assembler<dim>& assembler, const NonlinearTerm<dim>& term, const Vector& u,
+                              QuadratureState& state, double t);
+
 struct NewtonOptions {
   int max_iterations = 20;
   /// Converged when ‖r‖₂ ≤ tolerance · ‖f_int‖₂ (the residual of the free dofs against the
@@ -162,6 +169,10 @@ template <int dim>
 LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl& control,
                               const std::function<bool(const StepRecord&)>& on_step);
 
+extern template Vec<2> nonlinear_term_force<2>(const Assembler<2>&, const NonlinearTerm<2>&, const Vector&,
+                                               QuadratureState&, double);
+extern template Vec<3> nonlinear_term_force<3>(const Assembler<3>&, const NonlinearTerm<3>&, const Vector&,
+                                               QuadratureState&, double);
 extern template class QuasiStaticSolver<2>;
 extern template class QuasiStaticSolver<3>;
 

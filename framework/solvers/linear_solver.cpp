@@ -126,6 +126,23 @@ double inverse_one_norm_estimate(Index n, const std::function<Vector(const Vecto
   return std::max(estimate, 2.0 * solve(alt).lpNorm<1>() / (3.0 * static_cast<double>(n)));
 }
 
+struct SpdFactorisation::Impl {
+  CholmodLLT factor;
+};
+
+SpdFactorisation::SpdFactorisation(const SparseMatrix& K) : impl_(std::make_unique<Impl>()) {
+  impl_->factor.compute(K);
+  if (impl_->factor.info() != Eigen::Success)
+    throw NumericalError("CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint());
+}
+SpdFactorisation::~SpdFactorisation() = default;
+SpdFactorisation::SpdFactorisation(SpdFactorisation&&) noexcept = default;
+SpdFactorisation& SpdFactorisation::operator=(SpdFactorisation&&) noexcept = default;
+
+Vector SpdFactorisation::solve(const Vector& b) const {
+  return impl_->factor.solve(b);
+}
+
 std::vector<std::string> linear_solver_names() {
   return {"auto", "cholmod", "klu", "umfpack"};
 }

@@ -44,6 +44,22 @@ class LinearSolver {
   bool estimate_condition_ = false;
 };
 
+/// A symmetric positive definite matrix factorised once by CHOLMOD and solved for many right-hand
+/// sides (a constant constraint operator in explicit dynamics). Throws NumericalError when the
+/// matrix is not positive definite.
+class SpdFactorisation {
+ public:
+  explicit SpdFactorisation(const SparseMatrix& K);
+  ~SpdFactorisation();
+  SpdFactorisation(SpdFactorisation&&) noexcept;
+  SpdFactorisation& operator=(SpdFactorisation&&) noexcept;
+  [[nodiscard]] Vector solve(const Vector& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// "cholmod", "umfpack", "klu", or "auto" (CHOLMOD for SPD, UMFPACK otherwise).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits);
 std::vector<std::string> linear_solver_names();

@@ -1,0 +1,293 @@
+#include "framework/assembly/explicit_dynamics.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "framework/core/error.hpp"
+
+namespace xefg {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The lumped mass's integrand: ∫ρN_I dV per component (the consistent mass's row sum).
+template <int dim>
+class RowSumMass final : public Integrand<dim> {
+ public:
+  RowSumMass(double density, ElasticModel model) : density_(density), model_(model) {}
+  [[nodiscard]] bool has_matrix() const override { return false; }
+  [[nodiscard]] bool has_vector() const override { return true; }
+  void add_cell_vector(const PointValues<dim>& pv, VectorRef fe) const override {
+    for (int q = 0; q < pv.n_points(); ++q) {
+      const double w = density_ * pv.JxW(q) * measure_factor(model_, pv.x(q)[0]);
+      for (int a = 0; a < pv.n_shapes(); ++a)
+        for (int k = 0; k < dim; ++k) fe[a * dim + k] += w * pv.shape(a, q);
+    }
+  }
+  [[nodiscard]] std::string name() const override { return "row-sum-mass"; }
+
+ private:
+  double density_;
+  ElasticModel model_;
+};
+
+}  // namespace
+
+double ExplicitEnergies::balance_error() const {
+  const double scale = std::max({std::abs(kinetic), std::abs(internal), std::abs(damping), std::abs(external)});
+  return scale > 0.0 ? std::abs(kinetic + internal + damping - external) / scale : 0.0;
+}
+
+template <int dim>
+ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                                              const QuadratureScheme<dim>& domain, const DofMap& dofs,
+                                              ElasticModel model, std::vector<NonlinearTerm<dim>> terms,
+                                              std::vector<PrescribedMotion<dim>> motions,
+                                              ExplicitDynamicsOptions options)
+    : approximation_(approximation),
+      boundary_mesh_(boundary_mesh),
+      domain_(domain),
+      dofs_(dofs),
+      model_(model),
+      terms_(std::move(terms)),
+      motions_(std::move(motions)),
+      options_(std::move(options)) {
+  if (!(options_.density > 0.0)) throw InputError("explicit dynamics: the density must be positive");
+  if (!(options_.mass_scaling > 0.0)) throw InputError("explicit dynamics: mass_scaling must be positive");
+  if (!(options_.seconds_per_load_time > 0.0)) throw InputError("explicit dynamics: the duration must be positive");
+  if (!(options_.safety > 0.0 && options_.safety <= 1.0))
+    throw InputError("explicit dynamics: the step safety factor must lie in (0, 1]");
+  if (options_.damping < 0.0) throw InputError("explicit dynamics: the damping must not be negative");
+  n_ = dofs.n_field_dofs();
+  assembler_ = std::make_unique<Assembler<dim>>(approximation, dofs, options_.n_threads);
+  std::vector<const QuadratureScheme<dim>*> schemes{&domain};
+  for (const auto& t : terms_) {
+    if (!t.integrand->uses_cell_context())
+      throw Error("ExplicitSolidSolver: term '" + t.integrand->name() + "' is not a nonlinear (cell-context) term");
+    schemes.push_back(t.scheme);
+    states_.emplace_back(*t.scheme, *t.integrand);
+  }
+  assembler_->build_pattern(schemes);
+
+  mass_ = Vector::Zero(n_);
+  assembler_->add(domain, RowSumMass<dim>(options_.density * options_.mass_scaling, model), nullptr, &mass_);
+  const Index non_positive = (mass_.array() <= 0.0).count();
+  if (non_positive > 0)
+    throw InputError("explicit dynamics: " + std::to_string(non_positive / dim) +
+                     " basis function(s) have a non-positive lumped mass ∫ρN dV (a row-sum lumping needs "
+                     "functions whose integral is positive; use a larger support or another integration)");
+  inverse_mass_ = mass_.cwiseInverse();
+
+  // Constraint rows: one per node of a motion's group and masked component (the first motion
+  // that names a node's component owns it), collocated through the approximation.
+  std::set<std::pair<Index, int>> taken;
+  std::vector<Eigen::Triplet<double, Index>> entries;
+  ShapeSet<dim> shapes;
+  for (std::size_t m = 0; m < motions_.size(); ++m) {
+    if (!boundary_mesh.boundaries.contains(motions_[m].boundary) &&
+        !boundary_mesh.node_sets.contains(motions_[m].boundary))
+      throw InputError("explicit dynamics: the body has no boundary '" + motions_[m].boundary + "'");
+    for (const Index node : boundary_mesh.boundary_nodes(motions_[m].boundary)) {
+      const Vec<dim>& X = boundary_mesh.nodes[static_cast<std::size_t>(node)];
+      approximation.evaluate(X, {}, shapes);
+      for (int k = 0; k < dim; ++k) {
+        if (!motions_[m].mask.on[static_cast<std::size_t>(k)] || !taken.insert({node, k}).second) continue;
+        const auto row = static_cast<Index>(rows_.size());
+        rows_.push_back({m, k, X});
+        for (int a = 0; a < shapes.size(); ++a)
+          entries.emplace_back(row, dofs.dof(shapes.ids[static_cast<std::size_t>(a)], k),
+                               shapes.values[static_cast<std::size_t>(a)]);
+      }
+    }
+  }
+  C_.resize(static_cast<Index>(rows_.size()), n_);
+  C_.setFromTriplets(entries.begin(), entries.end());
+  if (!rows_.empty()) {
+    const SparseMatrix S = C_ * inverse_mass_.asDiagonal() * C_.transpose();
+    try {
+      S_ = std::make_unique<SpdFactorisation>(S);
+    } catch (const NumericalError& e) {
+      throw InputError(std::string("explicit dynamics: the prescribed motions' constraints are dependent (") +
+                       e.what() + ")");
+    }
+  }
+  y_ = Vector::Zero(2 * n_);
+  u_ = Vector::Zero(n_);
+  residual_ = Vector::Zero(n_);
+  constraint_force_ = Vector::Zero(n_);
+  reactions_.assign(motions_.size(), Vec<dim>::Zero());
+  ExplicitOptions integrator = options_.integrator;
+  integrator_ =
+      make_explicit_integrator(*this, std::span<double>(y_.data(), static_cast<std::size_t>(2 * n_)), 0.0, integrator);
+  set_velocity(Vector::Zero(n_));
+}
+
+template <int dim>
+ExplicitSolidSolver<dim>::~ExplicitSolidSolver() = default;
+
+template <int dim>
+void ExplicitSolidSolver<dim>::motion_values(double t, Vector& g, Vector* rate, Vector* acceleration) const {
+  // The rates by central differences in load time (exact for motions quadratic in time), per
+  // physical second.
+  const double delta = 1e-4, T = options_.seconds_per_load_time;
+  const auto n = static_cast<Index>(rows_.size());
+  g.resize(n);
+  if (rate) rate->resize(n);
+  if (acceleration) acceleration->resize(n);
+  for (Index r = 0; r < n; ++r) {
+    const Row& row = rows_[static_cast<std::size_t>(r)];
+    const auto& value = motions_[row.motion].value;
+    const double g0 = value(row.X, t)[row.component];
+    g[r] = g0;
+    if (!rate && !acceleration) continue;
+    const double gp = value(row.X, t + delta)[row.component], gm = value(row.X, t - delta)[row.component];
+    if (rate) (*rate)[r] = (gp - gm) / (2.0 * delta * T);
+    if (acceleration) (*acceleration)[r] = (gp - 2.0 * g0 + gm) / (delta * delta * T * T);
+  }
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::forces(double tau, const double* y, double* a) {
+  const double t = tau / options_.seconds_per_load_time;
+  work_u_ = Eigen::Map<const Vector>(y, n_);
+  residual_.setZero(n_);
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, nullptr, &residual_, work_u_, &states_[i], t);
+    if (report_)
+      (terms_[i].label == "contact" ? report_->contact_seconds : report_->assembly_seconds) += seconds_since(t0);
+  }
+  if (!residual_.allFinite())
+    throw NumericalError("explicit dynamics at load time " + std::to_string(t) +
+                         ": a point's deformation gradient has J <= 0 (or the residual is not finite)");
+  const Eigen::Map<const Vector> v(y + n_, n_);
+  Eigen::Map<Vector> acc(a, n_);
+  acc = (-residual_ - options_.damping * mass_.cwiseProduct(v)).cwiseProduct(inverse_mass_);
+  if (!S_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  motion_values(t, g_, nullptr, &g_acceleration_);
+  lambda_ = S_->solve(C_ * acc - g_acceleration_);
+  constraint_force_ = -(C_.transpose() * lambda_);
+  acc += constraint_force_.cwiseProduct(inverse_mass_);
+  if (report_) report_->constraint_seconds += seconds_since(t0);
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::rhs(double tau, const double* y, double* ydot) {
+  std::copy(y + n_, y + 2 * n_, ydot);
+  forces(tau, y, ydot + n_);
+}
+
+template <int dim>
+double ExplicitSolidSolver<dim>::stable_step(double tau, const double* /*y*/) {
+  const double bound = stable_ > 0.0 ? stable_ : stable_step();
+  // Equal steps to the end of the advance: a leapfrog whose steps alternate between the bound
+  // and a sliver that lands on the target is unstable below the bound (measured on the struck
+  // column: parametric growth from a 3 : 3 : 1 pattern at 0.85 of the critical step).
+  const double remaining = target_ - tau;
+  if (!(remaining > 0.0)) return bound;
+  return remaining / std::ceil(remaining / bound * (1.0 - 1e-12));
+}
+
+template <int dim>
+double ExplicitSolidSolver<dim>::stable_step() {
+  SparseMatrix K = assembler_->make_matrix();
+  Vector r = Vector::Zero(n_);
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, &K, &r, u_, &states_[i], time_);
+    states_[i].revert();
+  }
+  Vector row_sums = Vector::Zero(n_);
+  for (Index j = 0; j < K.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it) row_sums[it.row()] += std::abs(it.value());
+  const double omega_squared = row_sums.cwiseProduct(inverse_mass_).maxCoeff();
+  if (!(omega_squared > 0.0) || !std::isfinite(omega_squared))
+    throw NumericalError("explicit dynamics: the stiffness bound is " + std::to_string(omega_squared) +
+                         " at load time " + std::to_string(time_));
+  stable_ = options_.safety * 2.0 / std::sqrt(omega_squared);
+  return stable_;
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::set_velocity(const Vector& v) {
+  if (v.size() != n_) throw Error("ExplicitSolidSolver::set_velocity: wrong size");
+  y_.tail(n_) = v;
+  if (S_) {
+    Vector rate;
+    motion_values(time_, g_, &rate, nullptr);
+    const Vector correction = S_->solve(rate - C_ * v);
+    y_.tail(n_) += inverse_mass_.cwiseProduct(C_.transpose() * correction);
+  }
+  const double tau = time_ * options_.seconds_per_load_time;
+  integrator_->reset(tau);
+  Vector a(n_);
+  forces(tau, y_.data(), a.data());  // the start's forces (for the energies' trapezoidal rule)
+  for (auto& s : states_) s.revert();
+  energies_.kinetic = 0.5 * y_.tail(n_).dot(mass_.cwiseProduct(y_.tail(n_)));
+}
+
+template <int dim>
+Vec<dim> ExplicitSolidSolver<dim>::term_force(std::size_t term) {
+  return nonlinear_term_force(*assembler_, terms_[term], u_, states_[term], time_);
+}
+
+template <int dim>
+ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
+  ExplicitReport report;
+  report_ = &report;
+  const double T = options_.seconds_per_load_time, tau_end = t * T;
+  target_ = tau_end;
+  const ExplicitStats before = integrator_->stats();
+  const bool leapfrog = options_.integrator.method == ExplicitMethod::Leapfrog;
+  Vector r_old, f_old, d_old, scratch(n_);
+  try {
+    while (time_ * T < tau_end - 1e-12 * std::max(1.0, std::abs(tau_end))) {
+      if (stable_ <= 0.0 || steps_since_stable_ >= options_.stable_step_every) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)stable_step();
+        steps_since_stable_ = 0;
+        report.stable_step_seconds += seconds_since(t0);
+      }
+      r_old = residual_, f_old = constraint_force_;
+      d_old = options_.damping * mass_.cwiseProduct(y_.tail(n_));
+      const double tau = integrator_->step(tau_end);
+      // The histories and forces at the step's final state: the leapfrog's one evaluation is
+      // there; an ERK method's last stage is not.
+      if (!leapfrog) forces(tau, y_.data(), scratch.data());
+      for (auto& s : states_) s.commit();
+      const Vector du = y_.head(n_) - u_;
+      u_ = y_.head(n_);
+      time_ = tau >= tau_end ? t : tau / T;
+      ++steps_since_stable_, ++report.steps;
+      energies_.internal += 0.5 * (r_old + residual_).dot(du);
+      energies_.external += 0.5 * (f_old + constraint_force_).dot(du);
+      energies_.damping += 0.5 * (d_old + options_.damping * mass_.cwiseProduct(y_.tail(n_))).dot(du);
+      energies_.kinetic = 0.5 * y_.tail(n_).dot(mass_.cwiseProduct(y_.tail(n_)));
+    }
+  } catch (...) {
+    report_ = nullptr;
+    for (auto& s : states_) s.revert();
+    y_.head(n_) = u_;  // positions of the last completed step (its velocities are lost)
+    throw;
+  }
+  for (auto& r : reactions_) r.setZero();
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+  const ExplicitStats after = integrator_->stats();
+  report.rhs_evaluations = after.rhs_evaluations - before.rhs_evaluations;
+  report.stable_step = stable_;
+  report.last_step = after.last_step;
+  report_ = nullptr;
+  return report;
+}
+
+template class ExplicitSolidSolver<2>;
+template class ExplicitSolidSolver<3>;
+
+}  // namespace xefg

@@ -1,0 +1,139 @@
+// Explicit dynamics of nonlinear solids with a lumped mass: M a = −r(u, t) − Cᵀλ − αMv on the
+// same nonlinear terms (finite-strain solid, tool contact) and histories as the quasi-static
+// solver, the state y = (u, v) integrated by the leapfrog (central differences, LS-DYNA's
+// scheme) or one of ARKODE's ERKStep tables (framework/time/explicit_integrator). Histories
+// are committed after every step, at the step's final state.
+// Mass: the row sum m_I = ∫ρN_I dV (measure 2πR when axisymmetric; partition of unity makes it
+// the consistent mass's row sum, for FE and MLS alike); a non-positive m_I is refused.
+// Prescribed motions are collocation constraints C u = g(X_p, t) at the nodes p of their
+// boundary groups (unit rows for FE, the MLS values at the node for EFG: the constraint of the
+// transformation method), imposed on the accelerations: C a = g̈, λ = S⁻¹(C M⁻¹ f − g̈) with
+// S = C M⁻¹ Cᵀ factorised once (CHOLMOD: C and M are constant on the reference). With a
+// consistent start (C v = ġ) the positions follow g exactly for motions quadratic in time.
+// Stable step: 2/ω_max with ω_max² ≤ max_I Σ_J |K_IJ| / m_I (Gershgorin on M⁻¹K, an upper bound
+// of the undamped system's highest frequency; constraints only lower it) times a safety factor,
+// from the tangent at the committed state, recomputed every n steps.
+// Energies (LS-DYNA's glstat): kinetic ½vᵀMv, internal ∫rᵀdu, damping ∫(αMv)ᵀdu and the
+// work of the prescribed motions ∫(−Cᵀλ)ᵀdu, accumulated by the trapezoidal rule per step.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/assembly/quasi_static.hpp"
+#include "framework/solvers/linear_solver.hpp"
+#include "framework/time/explicit_integrator.hpp"
+
+namespace xefg {
+
+struct ExplicitDynamicsOptions {
+  double density = 0.0;                ///< mass per reference volume, in the scene's units
+  double mass_scaling = 1.0;           ///< factor on the density (quasi-static explicit runs)
+  double damping = 0.0;                ///< α of the mass-proportional damping αMv [1 / s]
+  double seconds_per_load_time = 1.0;  ///< the motions g(X, t) take load time t = τ / this
+  double safety = 0.9;                 ///< fraction of the stable step taken
+  int stable_step_every = 20;          ///< the stable step is recomputed every n steps
+  int n_threads = 1;                   ///< assembly threads
+  /// The integrator; fixed_step and max_step are physical seconds (0: the stable step).
+  ExplicitOptions integrator = leapfrog();
+  static ExplicitOptions leapfrog() {
+    ExplicitOptions o;
+    o.method = ExplicitMethod::Leapfrog;
+    return o;
+  }
+};
+
+struct ExplicitEnergies {
+  double kinetic = 0.0, internal = 0.0, damping = 0.0, external = 0.0;
+  /// |E_kin + E_int + E_damp − W_ext| over the largest of them (0 when all are 0).
+  [[nodiscard]] double balance_error() const;
+};
+
+struct ExplicitReport {
+  long steps = 0;  ///< integrator steps in this advance
+  long rhs_evaluations = 0;
+  double stable_step = 0.0;  ///< the last stable step [s]
+  double last_step = 0.0;    ///< the last step taken [s]
+  double assembly_seconds = 0.0, contact_seconds = 0.0, constraint_seconds = 0.0, stable_step_seconds = 0.0;
+};
+
+template <int dim>
+class ExplicitSolidSolver final : public ExplicitSystem {
+ public:
+  ExplicitSolidSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
+                      const QuadratureScheme<dim>& domain, const DofMap& dofs, ElasticModel model,
+                      std::vector<NonlinearTerm<dim>> terms, std::vector<PrescribedMotion<dim>> motions,
+                      ExplicitDynamicsOptions options);
+  ~ExplicitSolidSolver() override;
+  ExplicitSolidSolver(const ExplicitSolidSolver&) = delete;
+  ExplicitSolidSolver& operator=(const ExplicitSolidSolver&) = delete;
+
+  /// Steps from the current load time to t (the last step shortened to land on it), committing
+  /// the histories after each. Throws NumericalError (a point with J ≤ 0, a failed step); the
+  /// solver then holds the last completed step.
+  ExplicitReport advance(double t);
+  [[nodiscard]] double time() const { return time_; }  ///< load time
+  [[nodiscard]] const Vector& u() const { return u_; }
+  [[nodiscard]] Vector velocity() const { return y_.tail(n_); }
+  [[nodiscard]] const Vector& lumped_mass() const { return mass_; }
+  /// Sets the velocity, projected onto the motions' rates (C v = ġ) with the least kinetic
+  /// energy change; the constructor starts from v = 0 projected so.
+  void set_velocity(const Vector& v);
+  [[nodiscard]] double stable_step();  ///< [s], at the committed state
+  [[nodiscard]] const ExplicitEnergies& energies() const { return energies_; }
+  /// The force each prescribed motion's boundary exerts on the body at the last step, −Σ λ.
+  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const { return reactions_; }
+  /// The force a term exerts on the body at the committed state (a tool's contact force).
+  [[nodiscard]] Vec<dim> term_force(std::size_t term);
+  [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
+  [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
+  [[nodiscard]] Index n_constraints() const { return static_cast<Index>(rows_.size()); }
+
+  // ExplicitSystem (physical time τ)
+  void rhs(double tau, const double* y, double* ydot) override;
+  double stable_step(double tau, const double* y) override;
+  [[nodiscard]] std::size_t n_positions() const override { return static_cast<std::size_t>(n_); }
+
+ private:
+  struct Row {
+    std::size_t motion;
+    int component;
+    Vec<dim> X;
+  };
+  /// g, ġ and g̈ (per physical second) of every constraint row at load time t.
+  void motion_values(double t, Vector& g, Vector* rate, Vector* acceleration) const;
+  /// r(u) into residual_ (trial histories written), and the accelerations into a; λ kept.
+  void forces(double tau, const double* y, double* a);
+
+  const Approximation<dim>& approximation_;
+  const Mesh<dim>& boundary_mesh_;
+  const QuadratureScheme<dim>& domain_;
+  const DofMap& dofs_;
+  ElasticModel model_;
+  std::vector<NonlinearTerm<dim>> terms_;
+  std::vector<PrescribedMotion<dim>> motions_;
+  ExplicitDynamicsOptions options_;
+  std::unique_ptr<Assembler<dim>> assembler_;
+  std::vector<QuadratureState> states_;
+  Index n_ = 0;
+  Vector mass_, inverse_mass_;
+  std::vector<Row> rows_;
+  SparseMatrix C_;  ///< constraint rows × field dofs
+  std::unique_ptr<SpdFactorisation> S_;
+  Vector y_, u_;  ///< the integrator's state (u, v), and u of the committed step
+  Vector residual_, work_u_, lambda_, g_, g_acceleration_, constraint_force_;
+  double time_ = 0.0;  ///< load time
+  double stable_ = 0.0;
+  double target_ = 0.0;  ///< physical time the advance in progress ends at
+  long steps_since_stable_ = 0;
+  std::unique_ptr<ExplicitIntegrator> integrator_;
+  ExplicitEnergies energies_;
+  std::vector<Vec<dim>> reactions_;
+  ExplicitReport* report_ = nullptr;  ///< timings of the advance in progress
+};
+
+extern template class ExplicitSolidSolver<2>;
+extern template class ExplicitSolidSolver<3>;
+
+}  // namespace xefg
