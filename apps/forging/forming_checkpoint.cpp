@@ -12,7 +12,7 @@ namespace xefg::apps {
 
 namespace {
 
-constexpr char forming_magic[8] = {'X', 'E', 'F', 'G', 'F', 'R', 'M', '1'};
+constexpr char forming_magic[8] = {'X', 'E', 'F', 'G', 'F', 'R', 'M', '2'};
 
 void put_eigen(std::ostream& out, const Vector& v) {
   binary::put(out, static_cast<std::uint64_t>(v.size()));
@@ -39,6 +39,8 @@ void write_forming_checkpoint(const std::filesystem::path& path, const FormingCh
     put_eigen(out, c.solver.previous_u);
     binary::put(out, static_cast<std::uint64_t>(c.solver.committed.size()));
     for (const auto& h : c.solver.committed) binary::put_vector(out, h);
+    put_eigen(out, c.solver.velocity);
+    binary::put_vector(out, c.solver.scalars);
     binary::put_vector(out, c.probes);
     binary::put_string(out, c.record.dump());
   });
@@ -50,7 +52,7 @@ FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path) {
   char magic[8];
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, forming_magic, sizeof magic) != 0)
-    throw InputError("restart: " + path.string() + " is not the checkpoint of a forming run");
+    throw InputError("restart: " + path.string() + " is not the checkpoint of a forming run (of this version)");
   FormingCheckpoint c;
   c.mesh = get_mesh<2>(in);
   for (double* v : {&c.t_ref, &c.next_step, &c.solver.time, &c.solver.previous_time}) binary::get(in, *v);
@@ -65,6 +67,8 @@ FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path) {
   if (n_terms > 1000) in.setstate(std::ios::failbit);
   c.solver.committed.resize(in ? static_cast<std::size_t>(n_terms) : 0);
   for (auto& h : c.solver.committed) binary::get_vector(in, h);
+  get_eigen(in, c.solver.velocity);
+  binary::get_vector(in, c.solver.scalars);
   binary::get_vector(in, c.probes);
   std::string record;
   binary::get_string(in, record);

@@ -46,8 +46,9 @@ struct Segment {
   std::unique_ptr<DofMap> dofs;
   std::vector<std::unique_ptr<FacetGauss<2>>> contact_schemes;
   std::vector<std::vector<std::size_t>> tool_terms;  ///< per tool: its terms in the solver
-  std::unique_ptr<QuasiStaticSolver<2>> solver;
-  std::vector<Vec<2>> points;  ///< integration points (reference)
+  std::unique_ptr<SolidSolver<2>> solver;
+  ExplicitSolidSolver<2>* dynamics = nullptr;  ///< the solver, when it is explicit dynamics
+  std::vector<Vec<2>> points;                  ///< integration points (reference)
   double t_ref = 0.0;
 
   /// Current positions of the mesh nodes.
@@ -57,9 +58,12 @@ struct Segment {
     const Vector& u = solver->u();
     for (Index i = 0; i < mesh->n_nodes(); ++i) {
       const Vec<2>& X = mesh->nodes[static_cast<std::size_t>(i)];
-      x[static_cast<std::size_t>(i)] = X + (nodal ? Vec<2>(u[2 * i], u[2 * i + 1]) : solver->value_at(X, u));
+      x[static_cast<std::size_t>(i)] = X + (nodal ? Vec<2>(u[2 * i], u[2 * i + 1]) : value_at(X, u));
     }
     return x;
+  }
+  [[nodiscard]] Vec<2> value_at(const Vec<2>& X, const Vector& u) const {
+    return field_value_at(*approximation, *dofs, X, u);
   }
   [[nodiscard]] Index nearest_point(const Vec<2>& X) const {
     Index best = 0;
@@ -94,8 +98,15 @@ Segment make_segment(Mesh<2> mesh, const FormingSpec& spec, const FiniteStrainSo
   if (t_ref > 0.0)  // continue as increments from the re-discretisation (translations only)
     for (auto& m : motions)
       m.value = [g = m.value, t_ref](const Vec<2>& X, double t) { return Vec<2>(g(X, t) - g(X, t_ref)); };
-  s.solver = std::make_unique<QuasiStaticSolver<2>>(*s.approximation, *s.mesh, *s.scheme, *s.dofs, spec.model,
-                                                    spec.elastic, terms, motions, spec.bc, spec.solver, spec.newton);
+  if (spec.driving.explicit_dynamics) {
+    auto dynamics = std::make_unique<ExplicitSolidSolver<2>>(*s.approximation, *s.mesh, *s.scheme, *s.dofs, spec.model,
+                                                             terms, motions, spec.driving.options);
+    s.dynamics = dynamics.get();
+    s.solver = std::move(dynamics);
+  } else {
+    s.solver = std::make_unique<QuasiStaticSolver<2>>(*s.approximation, *s.mesh, *s.scheme, *s.dofs, spec.model,
+                                                      spec.elastic, terms, motions, spec.bc, spec.solver, spec.newton);
+  }
   s.solver->set_u(Vector::Zero(s.dofs->n_field_dofs()), t_ref);
   std::vector<QuadraturePoint<2>> cell;
   for (Index c = 0; c < s.scheme->n_cells(); ++c) {
@@ -153,6 +164,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   if (spec.motion_names.size() != spec.motions.size()) throw Error("run_forming: one name per motion");
   if (spec.remap.active() && !(spec.remap.spacing > 0.0))
     throw InputError("re-discretisation needs a positive target spacing");
+  if (spec.driving.explicit_dynamics && !(spec.driving.options.seconds_per_load_time > 0.0))
+    throw InputError("dynamics.duration must be positive for the explicit driver (this app has no punch speed)");
   const FiniteStrainSolid<2> solid(spec.model, spec.material, spec.volumetric);
   std::vector<std::unique_ptr<ToolContact<2>>> contacts;
   for (const FormingTool& tool : spec.tools)
@@ -177,6 +190,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   for (const auto& t : spec.tools) columns.push_back("force_" + t.tool->name());
   columns.insert(columns.end(), {"iterations", "cutbacks", "max_radius", "min_radius", "n_nodes",
                                  "min_boundary_spacing", "max_boundary_spacing", "max_spacing", "mean_spacing"});
+  const bool dynamic = spec.driving.explicit_dynamics;
+  if (dynamic) columns.insert(columns.end(), {"kinetic_energy", "internal_energy", "external_work"});
   CsvTable table(columns);
   std::vector<std::vector<double>> rows;  // force.csv's rows (exact, for a checkpoint)
   std::vector<std::pair<double, std::string>> pvd_entries;
@@ -271,6 +286,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   std::vector<double> strokes{0.0}, forces{0.0};
   std::vector<std::vector<double>> residual_histories;
   double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0, bc = 0.0;
+  double max_kinetic_ratio = 0.0;  // explicit dynamics: E_kin / E_int past 10 % of the stroke
   int iterations = 0, cutbacks = 0, steps_since_remap = 0, last_vtu = -1;  // over the whole run
   nlohmann::json remaps = nlohmann::json::array();
   LoadStepReport total;
@@ -290,6 +306,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     const auto& t = rec.at("timings");
     assembly = t.at(0), contact = t.at(1), solve = t.at(2), output = t.at(3), bc = t.at(4);
     cutbacks = rec.at("cutbacks");
+    max_kinetic_ratio = rec.value("max_kinetic_ratio", 0.0);
   } else if (write) {
     write_vtu_now(), last_vtu = 0;
   }
@@ -308,7 +325,8 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                 {"strokes", strokes},
                 {"forces", forces},
                 {"timings", {assembly, contact, solve, output, bc}},
-                {"cutbacks", cutbacks}};
+                {"cutbacks", cutbacks},
+                {"max_kinetic_ratio", max_kinetic_ratio}};
     write_forming_checkpoint(out_dir / "checkpoint.bin", c);
   };
   const double t_end = spec.steps.end_time;
@@ -351,6 +369,12 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
     row.insert(row.end(),
                {static_cast<double>(record.newton.iterations), static_cast<double>(record.cutbacks), max_radius(),
                 min_radius(), static_cast<double>(seg.mesh->n_nodes()), h_min, h_max, cell_max, cell_mean});
+    if (seg.dynamics) {
+      const ExplicitEnergies& e = seg.dynamics->energies();
+      row.insert(row.end(), {e.kinetic, e.internal, e.external});
+      if (spec.stroke(record.time) >= 0.1 * spec.stroke(t_end) && e.internal > 0.0)
+        max_kinetic_ratio = std::max(max_kinetic_ratio, e.kinetic / e.internal);
+    }
     table.add_row_values(row);
     rows.push_back(row);
     strokes.push_back(spec.stroke(record.time)), forces.push_back(press);
@@ -419,7 +443,20 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                                  sources.push_back(x);
                                }
                              });
-    for (auto& p : probe_positions) p += seg.solver->value_at(p, seg.solver->u());
+    // Explicit dynamics: the velocity at the old points too, for the new nodes.
+    std::vector<Vec<2>> point_velocities;
+    if (seg.dynamics)
+      for_each_cell_context<2>(*seg.scheme, *seg.approximation, *seg.dofs, seg.dynamics->velocity(), nullptr,
+                               [&](const CellContext<2>& ctx) {
+                                 for (int q = 0; q < ctx.pv.n_points(); ++q) {
+                                   Vec<2> v = Vec<2>::Zero();
+                                   for (int a = 0; a < ctx.pv.n_shapes(); ++a)
+                                     for (int k = 0; k < 2; ++k)
+                                       v[k] += ctx.pv.shape(a, q) * ctx.u[static_cast<std::size_t>(2 * a + k)];
+                                   point_velocities.push_back(v);
+                                 }
+                               });
+    for (auto& p : probe_positions) p += seg.value_at(p, seg.solver->u());
     const auto positions = seg.node_positions();
     PolygonMeshOptions mesh_options;
     mesh_options.max_edge_length = spec.remap.spacing;
@@ -462,6 +499,20 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
       h[6] = std::max(0.0, h[6]);
     }
     next.solver->state(0).revert();
+    if (seg.dynamics) {  // the velocity field by MLS at the new nodes (their coefficients), then projected
+      if (next.approximation->n_basis() != next.mesh->n_nodes())
+        throw InputError("explicit re-discretisation needs one basis function per node (" + spec.method.name + ")");
+      Matrix velocities(static_cast<Index>(point_velocities.size()), 2);
+      for (Index p = 0; p < velocities.rows(); ++p) velocities.row(p) = point_velocities[static_cast<std::size_t>(p)];
+      const Matrix moved_v = mls_transfer<2>(sources, velocities, next.mesh->nodes);
+      Vector v(next.dofs->n_field_dofs());
+      for (Index i = 0; i < moved_v.rows(); ++i) v[2 * i] = moved_v(i, 0), v[2 * i + 1] = moved_v(i, 1);
+      const double kinetic_before = seg.dynamics->energies().kinetic;
+      next.dynamics->set_velocity(v);
+      next.dynamics->set_energies(seg.dynamics->energies());
+      r["kinetic_energy_change"] =
+          kinetic_before > 0.0 ? next.dynamics->energies().kinetic / kinetic_before - 1.0 : 0.0;
+    }
     seg.solver.reset();  // before the mesh it refers to
     seg = std::move(next);
     const double volume_after = deformed_volume(solid, *seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u());
@@ -484,7 +535,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   bool remap_now = spec.restart && saved.remap_pending;
   for (;;) {
     if (remap_now) re_discretise();
-    const LoadStepReport report = run_load_steps<2>(*seg.solver, steps, on_step);
+    const LoadStepReport report = seg.solver->run_steps(steps, on_step);
     steps.initial_step = planned_step;
     total.time_reached = seg.solver->time();
     if (!report.stopped) {
@@ -501,6 +552,23 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
 
   nlohmann::json summary;
   summary["method"] = spec.method.name;
+  summary["driver"] = dynamic ? "explicit" : "implicit";
+  if (seg.dynamics) {
+    const ExplicitEnergies& e = seg.dynamics->energies();
+    const ExplicitDynamicsOptions& o = spec.driving.options;
+    summary["explicit"] = {{"integrator", to_string(o.integrator.method)},
+                           {"steps", iterations},
+                           {"duration_s", o.seconds_per_load_time},
+                           {"mass_scaling", o.mass_scaling},
+                           {"damping_per_s", o.damping},
+                           {"stable_step_s", seg.dynamics->current_stable_step()},
+                           {"kinetic_energy", e.kinetic},
+                           {"internal_energy", e.internal},
+                           {"damping_energy", e.damping},
+                           {"external_work", e.external},
+                           {"energy_balance_error", e.balance_error()},
+                           {"max_kinetic_to_internal", max_kinetic_ratio}};
+  }
   summary["method_options"] = spec.method.options;
   summary["volumetric"] = spec.volumetric == VolumetricTreatment::CellMean ? "f_bar" : "none";
   summary["n_dofs"] = seg.dofs->n_field_dofs();

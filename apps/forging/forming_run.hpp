@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/assembly/explicit_dynamics.hpp"
 #include "framework/assembly/finite_strain_solid.hpp"
 #include "framework/assembly/quasi_static.hpp"
 #include "framework/contact/rigid_tool.hpp"
@@ -48,6 +49,14 @@ struct RemapSpec {
   [[nodiscard]] bool active() const { return every_steps > 0 || max_stretch > 0.0; }
 };
 
+/// The time integration of a forming run: Newton load steps (quasi-static), or explicit
+/// dynamics with a lumped mass over the press's physical duration (LS-DYNA's way; mass scaling
+/// and damping for quasi-static processes), one force.csv row every steps.max_step of the load.
+struct DrivingSpec {
+  bool explicit_dynamics = false;
+  ExplicitDynamicsOptions options;  ///< options.seconds_per_load_time: the stroke's duration [s]
+};
+
 struct FormingSpec {
   ElasticModel model = ElasticModel::Axisymmetric;
   FiniteStrainJ2 material;
@@ -62,6 +71,7 @@ struct FormingSpec {
   std::function<double(double t)> stroke = [](double t) { return t; };  ///< stroke at load time t
   StepControl steps;
   NewtonOptions newton;
+  DrivingSpec driving;
   BcOptions bc;
   SolverOptions solver;
   std::vector<double> report_strokes;                  ///< strokes at which the summary gives the force

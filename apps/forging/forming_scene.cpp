@@ -59,6 +59,24 @@ void add_forming_run_sections(Schema& s, const Registries& r) {
             "(0: only when a step fails or max_steps stops the run)")
       .non_negative();
   s.add_section("output", o, "output");
+  Schema d("time integration: Newton load steps, or explicit dynamics with a lumped mass");
+  d.add_string("driver", "implicit",
+               "implicit: quasi-static Newton load steps; explicit: dynamics over the press's duration (one "
+               "force.csv row every steps.max_step of the stroke)")
+      .choices({"implicit", "explicit"});
+  d.add_string("integrator", "leapfrog", "explicit integrator: the leapfrog (central differences) or an ARKODE table")
+      .choices(explicit_method_names());
+  d.add_double("density", 7.85e-9, "mass density", "t/mm^3").positive();
+  d.add_double("duration", 0.0,
+               "physical time of the whole stroke (0: the app's own, stroke / punch speed, where it has one)", "s")
+      .non_negative();
+  d.add_double("mass_scaling", 1.0, "factor on the density (larger steps for slow processes)").positive();
+  d.add_double("damping", 0.0, "mass-proportional damping alpha (force alpha M v)", "1/s").non_negative();
+  d.add_double("safety", 0.9, "fraction of the stable step (Gershgorin bound of the highest frequency)")
+      .range_exclusive_min(0.0, 1.0);
+  d.add_int("stable_step_every", 20, "recompute the stable step every n steps").range(1, 1000000);
+  d.add_double("rtol", 1e-4, "relative tolerance of the ARKODE tables (not the leapfrog)").range_exclusive(0.0, 1.0);
+  s.add_section("dynamics", d, "time integration");
 }
 
 Schema remap_schema(double spacing) {
@@ -105,6 +123,21 @@ void read_forming_sections(const Registries& r, const Parameters& p, const RunCo
   spec.show_progress = c.show_progress;
   spec.checkpoint_every = static_cast<int>(out.get_int("checkpoint_every"));
   spec.restart = c.restart;
+  read_driving(p.section("dynamics"), spec);
+}
+
+void read_driving(const Parameters& d, FormingSpec& spec) {
+  spec.driving.explicit_dynamics = d.get_string("driver") == "explicit";
+  ExplicitDynamicsOptions& o = spec.driving.options;
+  o.integrator.method = parse_explicit_method(d.get_string("integrator"));
+  o.integrator.rtol = d.get_double("rtol");
+  o.density = d.get_double("density");
+  o.seconds_per_load_time = d.get_double("duration");  // 0: the app's own (checked by run_forming)
+  o.mass_scaling = d.get_double("mass_scaling");
+  o.damping = d.get_double("damping");
+  o.safety = d.get_double("safety");
+  o.stable_step_every = static_cast<int>(d.get_int("stable_step_every"));
+  o.n_threads = spec.solver.n_threads;
 }
 
 Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size) {

@@ -27,7 +27,6 @@ void register_wheel_forging(Registries& r) {
   g.add_double("thickness", 52.5, "blank thickness T", "mm").positive();
   g.add_double("stroke", 85.0, "punch stroke", "mm").positive();
   g.add_double("punch_speed", 340.0, "punch speed (maps load time to physical time)", "mm/s").positive();
-  g.add_double("density", 7.85e-9, "mass density (for the inertia ratio of the summary)", "t/mm^3").positive();
   g.add_double("punch_radius", 60.0, "punch radius (flat nose plus fillet)", "mm").positive();
   g.add_double("punch_fillet", 20.0, "punch nose fillet radius (< punch_radius)", "mm").positive();
   g.add_double("die_radius", 95.0, "lower die opening radius (< blank_radius - die_fillet)", "mm").positive();
@@ -77,10 +76,12 @@ void register_wheel_forging(Registries& r) {
           if (d < stroke) spec.snapshot_strokes.push_back(d), spec.report_strokes.push_back(d);
         spec.report_strokes.push_back(stroke);
         spec.probes = {{"hub_centre", Vec<2>(0.0, 0.5 * T)}, {"web_mid", Vec<2>(0.5 * (Rp + Rd), 0.5 * T)}};
-        nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
         const double v = g.get_double("punch_speed");
+        if (!(spec.driving.options.seconds_per_load_time > 0.0))
+          spec.driving.options.seconds_per_load_time = stroke / v;
+        nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
         summary["press_time_s"] = summary["stroke_reached"].get<double>() / v;
-        summary["inertia_ratio"] = 0.5 * g.get_double("density") * v * v / spec.material.j2.yield_stress;
+        summary["inertia_ratio"] = 0.5 * spec.driving.options.density * v * v / spec.material.j2.yield_stress;
         summary["initial_spacing"] = {{"radial", h},
                                       {"axial", T / static_cast<double>(p.section("mesh").get_int("nz"))}};
         return summary;

@@ -119,6 +119,7 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
   }
   y_ = Vector::Zero(2 * n_);
   u_ = Vector::Zero(n_);
+  v_ = Vector::Zero(n_);
   residual_ = Vector::Zero(n_);
   constraint_force_ = Vector::Zero(n_);
   reactions_.assign(motions_.size(), Vec<dim>::Zero());
@@ -224,12 +225,101 @@ void ExplicitSolidSolver<dim>::set_velocity(const Vector& v) {
     const Vector correction = S_->solve(rate - C_ * v);
     y_.tail(n_) += inverse_mass_.cwiseProduct(C_.transpose() * correction);
   }
+  v_ = y_.tail(n_);
+  energies_.kinetic = 0.5 * v_.dot(mass_.cwiseProduct(v_));
+  restart_integration();
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::restart_integration() {
   const double tau = time_ * options_.seconds_per_load_time;
   integrator_->reset(tau);
   Vector a(n_);
-  forces(tau, y_.data(), a.data());  // the start's forces (for the energies' trapezoidal rule)
+  forces(tau, y_.data(), a.data());
   for (auto& s : states_) s.revert();
-  energies_.kinetic = 0.5 * y_.tail(n_).dot(mass_.cwiseProduct(y_.tail(n_)));
+  for (auto& r : reactions_) r.setZero();
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::set_u(const Vector& u, double t) {
+  if (u.size() != n_) throw Error("ExplicitSolidSolver::set_u: wrong size");
+  u_ = u, time_ = t;
+  y_.head(n_) = u;
+  set_velocity(v_.size() == n_ ? Vector(v_) : Vector(Vector::Zero(n_)));
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::set_energies(const ExplicitEnergies& e) {
+  const double kinetic = energies_.kinetic;
+  energies_ = e;
+  energies_.kinetic = kinetic;
+}
+
+template <int dim>
+SolverSnapshot ExplicitSolidSolver<dim>::snapshot() const {
+  SolverSnapshot s;
+  s.u = u_, s.time = time_, s.velocity = v_;
+  s.scalars = {stable_,           static_cast<double>(steps_since_stable_),
+               energies_.kinetic, energies_.internal,
+               energies_.damping, energies_.external};
+  for (const auto& state : states_) s.committed.push_back(state.committed_values());
+  return s;
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::restore(const SolverSnapshot& s) {
+  if (s.u.size() != n_ || s.velocity.size() != n_ || s.scalars.size() != 6 || s.committed.size() != states_.size())
+    throw InputError("restart: the saved state does not fit this discretisation (or is not an explicit run's)");
+  for (std::size_t k = 0; k < states_.size(); ++k) {
+    if (s.committed[k].size() != states_[k].committed_values().size())
+      throw InputError("restart: the saved history does not fit this discretisation");
+    states_[k].committed_values() = s.committed[k];
+    states_[k].revert();
+  }
+  u_ = s.u, v_ = s.velocity, time_ = s.time;
+  y_.head(n_) = u_, y_.tail(n_) = v_;
+  stable_ = s.scalars[0], steps_since_stable_ = static_cast<long>(s.scalars[1]);
+  energies_ = {s.scalars[2], s.scalars[3], s.scalars[4], s.scalars[5]};
+  restart_integration();
+}
+
+template <int dim>
+LoadStepReport ExplicitSolidSolver<dim>::run_steps(const StepControl& control, const StepCallback& on_step) {
+  LoadStepReport out;
+  out.time_reached = time_;
+  const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
+  while (time_ < end - eps) {
+    const double start = time_, t = next_load_time(time_, control.max_step, control);
+    ExplicitReport r;
+    try {
+      r = advance(t);
+    } catch (const NumericalError& e) {
+      out.failure = "t = " + std::to_string(t) + ": " + e.what();
+      out.time_reached = time_;
+      return out;
+    }
+    StepRecord record;
+    record.step = ++out.steps;
+    record.time = time_;
+    record.step_size = time_ - start;
+    record.next_step = control.max_step;
+    record.newton.converged = true;
+    record.newton.iterations = static_cast<int>(r.steps);
+    record.newton.assembly_seconds = r.assembly_seconds;
+    record.newton.contact_seconds = r.contact_seconds;
+    record.newton.solve_seconds = r.constraint_seconds;
+    record.newton.bc_seconds = r.stable_step_seconds;
+    out.iterations += record.newton.iterations;
+    out.time_reached = time_;
+    if (on_step && !on_step(record) && time_ < end - eps) {
+      out.stopped = true;
+      return out;
+    }
+  }
+  out.completed = true;
+  return out;
 }
 
 template <int dim>
@@ -255,25 +345,26 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
         report.stable_step_seconds += seconds_since(t0);
       }
       r_old = residual_, f_old = constraint_force_;
-      d_old = options_.damping * mass_.cwiseProduct(y_.tail(n_));
+      d_old = options_.damping * mass_.cwiseProduct(v_);
       const double tau = integrator_->step(tau_end);
       // The histories and forces at the step's final state: the leapfrog's one evaluation is
       // there; an ERK method's last stage is not.
       if (!leapfrog) forces(tau, y_.data(), scratch.data());
       for (auto& s : states_) s.commit();
       const Vector du = y_.head(n_) - u_;
-      u_ = y_.head(n_);
+      u_ = y_.head(n_), v_ = y_.tail(n_);
       time_ = tau >= tau_end ? t : tau / T;
       ++steps_since_stable_, ++report.steps;
       energies_.internal += 0.5 * (r_old + residual_).dot(du);
       energies_.external += 0.5 * (f_old + constraint_force_).dot(du);
-      energies_.damping += 0.5 * (d_old + options_.damping * mass_.cwiseProduct(y_.tail(n_))).dot(du);
-      energies_.kinetic = 0.5 * y_.tail(n_).dot(mass_.cwiseProduct(y_.tail(n_)));
+      energies_.damping += 0.5 * (d_old + options_.damping * mass_.cwiseProduct(v_)).dot(du);
+      energies_.kinetic = 0.5 * v_.dot(mass_.cwiseProduct(v_));
     }
   } catch (...) {
     report_ = nullptr;
     for (auto& s : states_) s.revert();
-    y_.head(n_) = u_;  // positions of the last completed step (its velocities are lost)
+    y_.head(n_) = u_, y_.tail(n_) = v_;  // the last completed step
+    integrator_->reset(time_ * T);
     throw;
   }
   for (auto& r : reactions_) r.setZero();

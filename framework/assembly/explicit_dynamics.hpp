@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "framework/assembly/quasi_static.hpp"
+#include "framework/assembly/solid_solver.hpp"
 #include "framework/solvers/linear_solver.hpp"
 #include "framework/time/explicit_integrator.hpp"
 
@@ -59,7 +60,7 @@ struct ExplicitReport {
 };
 
 template <int dim>
-class ExplicitSolidSolver final : public ExplicitSystem {
+class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim> {
  public:
   ExplicitSolidSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
                       const QuadratureScheme<dim>& domain, const DofMap& dofs, ElasticModel model,
@@ -73,21 +74,32 @@ class ExplicitSolidSolver final : public ExplicitSystem {
   /// the histories after each. Throws NumericalError (a point with J ≤ 0, a failed step); the
   /// solver then holds the last completed step.
   ExplicitReport advance(double t);
-  [[nodiscard]] double time() const { return time_; }  ///< load time
-  [[nodiscard]] const Vector& u() const { return u_; }
-  [[nodiscard]] Vector velocity() const { return y_.tail(n_); }
+  [[nodiscard]] double time() const override { return time_; }  ///< load time
+  [[nodiscard]] const Vector& u() const override { return u_; }
+  /// Positions u at load time t; the velocity is kept (when it fits) and projected anew.
+  void set_u(const Vector& u, double t) override;
+  [[nodiscard]] const Vector& velocity() const { return v_; }
   [[nodiscard]] const Vector& lumped_mass() const { return mass_; }
   /// Sets the velocity, projected onto the motions' rates (C v = ġ) with the least kinetic
   /// energy change; the constructor starts from v = 0 projected so.
   void set_velocity(const Vector& v);
-  [[nodiscard]] double stable_step();  ///< [s], at the committed state
+  [[nodiscard]] double stable_step();                                   ///< [s], at the committed state
+  [[nodiscard]] double current_stable_step() const { return stable_; }  ///< the last one computed [s]
   [[nodiscard]] const ExplicitEnergies& energies() const { return energies_; }
+  /// Continues the energy account of an earlier discretisation (the kinetic energy is this one's).
+  void set_energies(const ExplicitEnergies& e);
   /// The force each prescribed motion's boundary exerts on the body at the last step, −Σ λ.
-  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const { return reactions_; }
-  /// The force a term exerts on the body at the committed state (a tool's contact force).
-  [[nodiscard]] Vec<dim> term_force(std::size_t term);
-  [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
-  [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
+  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const override { return reactions_; }
+  [[nodiscard]] Vec<dim> term_force(std::size_t term) override;
+  [[nodiscard]] QuadratureState& state(std::size_t term) override { return states_[term]; }
+  [[nodiscard]] const QuadratureState& state(std::size_t term) const override { return states_[term]; }
+  /// Bit for bit with the leapfrog and no damping (its one evaluation per step sees the
+  /// predicted velocity); ARKODE restarts its step-size history.
+  [[nodiscard]] SolverSnapshot snapshot() const override;
+  void restore(const SolverSnapshot& s) override;
+  /// advance() to a record every control.max_step of load time (and at the stop times); a
+  /// record's "iterations" are the integrator steps since the last one.
+  LoadStepReport run_steps(const StepControl& control, const StepCallback& on_step) override;
   [[nodiscard]] Index n_constraints() const { return static_cast<Index>(rows_.size()); }
 
   // ExplicitSystem (physical time τ)
@@ -105,6 +117,9 @@ class ExplicitSolidSolver final : public ExplicitSystem {
   void motion_values(double t, Vector& g, Vector* rate, Vector* acceleration) const;
   /// r(u) into residual_ (trial histories written), and the accelerations into a; λ kept.
   void forces(double tau, const double* y, double* a);
+  /// After y_ changed between steps: the integrator restarts, the forces (for the energies)
+  /// and the reactions are those of y_.
+  void restart_integration();
 
   const Approximation<dim>& approximation_;
   const Mesh<dim>& boundary_mesh_;
@@ -121,7 +136,7 @@ class ExplicitSolidSolver final : public ExplicitSystem {
   std::vector<Row> rows_;
   SparseMatrix C_;  ///< constraint rows × field dofs
   std::unique_ptr<SpdFactorisation> S_;
-  Vector y_, u_;  ///< the integrator's state (u, v), and u of the committed step
+  Vector y_, u_, v_;  ///< the integrator's state (u, v), and u, v of the last completed step
   Vector residual_, work_u_, lambda_, g_, g_acceleration_, constraint_force_;
   double time_ = 0.0;  ///< load time
   double stable_ = 0.0;

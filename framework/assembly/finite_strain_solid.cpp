@@ -78,6 +78,27 @@ void derivatives(const Eigen::Matrix<Dual<N>, 3, 3>& t, FMatrix<dim>& dF, FVecto
   }
 }
 
+/// One point's F-bar stress terms (the header's formulas) in any scalar: S = θP̄ − s F⁻ᵀ,
+/// s = θ (P̄ : F) / 3, h = cof F, with θ = (J̄/J)^{1/3} and P̄ = P(θF).
+template <class T>
+struct FBarPoint {
+  Eigen::Matrix<T, 3, 3> S, h;
+  T s;
+};
+
+template <class T>
+FBarPoint<T> f_bar_point(const FiniteStrainJ2& material, const Eigen::Matrix<T, 3, 3>& F, const T& Jbar,
+                         const double* in, double* out) {
+  using std::cbrt;
+  const T theta = cbrt(Jbar / det3(F));
+  const Eigen::Matrix<T, 3, 3> P = finite_strain_j2_stress(material, Eigen::Matrix<T, 3, 3>(F * theta), in, out);
+  T s = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s += P(i, j) * F(i, j);
+  s *= theta / 3.0;
+  return {P * theta - inverse_transpose3(F) * s, cofactor3(F), s};
+}
+
 }  // namespace
 
 template <int dim>
@@ -137,34 +158,37 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
   for (int q = 0; q < nq; ++q) {
     auto& t = terms[static_cast<std::size_t>(q)];
     const Mat<3>& Fv = Fq[static_cast<std::size_t>(q)];
+    const double* in = ctx.history.data() + static_cast<std::size_t>(q * ns);
+    double* out = ctx.trial.data() + static_cast<std::size_t>(q * ns);
+    if (!tangent) {  // the residual alone: plain doubles (explicit dynamics, forces)
+      if (!f_bar) {
+        t.S = components<dim>(finite_strain_j2_stress(material_, Fv, in, out));
+        continue;
+      }
+      const FBarPoint<double> p = f_bar_point(material_, Fv, Jbar, in, out);
+      t.S = components<dim>(p.S), t.h = components<dim>(p.h), t.s = p.s;
+      Lambda += t.w * t.s;
+      continue;
+    }
     M3 F;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) F(i, j) = D(Fv(i, j));
     for (int c = 0; c < nF; ++c) F(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]).d[c] = 1.0;
-    const double* in = ctx.history.data() + static_cast<std::size_t>(q * ns);
-    double* out = ctx.trial.data() + static_cast<std::size_t>(q * ns);
     if (!f_bar) {
       const M3 P = finite_strain_j2_stress(material_, F, in, out);
       t.S = components<dim>(P);
       derivatives<dim>(P, t.dS_dF, t.dS_dJbar);
       continue;
     }
-    const D theta = cbrt(D::variable(Jbar, nF) / det3(F));
-    const M3 P = finite_strain_j2_stress(material_, M3(F * theta), in, out);
-    D s = 0.0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) s += P(i, j) * F(i, j);
-    s *= theta / 3.0;
-    const M3 h = cofactor3(F);
-    const M3 S = P * theta - inverse_transpose3(F) * s;
-    t.S = components<dim>(S);
-    derivatives<dim>(S, t.dS_dF, t.dS_dJbar);
-    t.h = components<dim>(h);
+    const FBarPoint<D> p = f_bar_point(material_, F, D::variable(Jbar, nF), in, out);
+    t.S = components<dim>(p.S);
+    derivatives<dim>(p.S, t.dS_dF, t.dS_dJbar);
+    t.h = components<dim>(p.h);
     FVector<dim> unused;
-    derivatives<dim>(h, t.dh_dF, unused);
-    t.s = s.v;
-    t.ds_dF = s.d.template head<nF>();
-    t.ds_dJbar = s.d[nF];
+    derivatives<dim>(p.h, t.dh_dF, unused);
+    t.s = p.s.v;
+    t.ds_dF = p.s.d.template head<nF>();
+    t.ds_dJbar = p.s.d[nF];
     Lambda += t.w * t.s;
   }
   Lambda /= Jbar;

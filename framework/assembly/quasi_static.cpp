@@ -59,13 +59,12 @@ QuasiStaticSolver<dim>::~QuasiStaticSolver() = default;
 
 template <int dim>
 Vec<dim> QuasiStaticSolver<dim>::value_at(const Vec<dim>& X, const Vector& u) const {
-  thread_local ShapeSet<dim> shapes;
-  approximation_.evaluate(X, {}, shapes);
-  Vec<dim> v = Vec<dim>::Zero();
-  for (int a = 0; a < shapes.size(); ++a)
-    for (int k = 0; k < dim; ++k)
-      v[k] += shapes.values[static_cast<std::size_t>(a)] * u[dofs_.dof(shapes.ids[static_cast<std::size_t>(a)], k)];
-  return v;
+  return field_value_at(approximation_, dofs_, X, u);
+}
+
+template <int dim>
+LoadStepReport QuasiStaticSolver<dim>::run_steps(const StepControl& control, const StepCallback& on_step) {
+  return run_load_steps(*this, control, on_step);
 }
 
 template <int dim>
@@ -117,7 +116,8 @@ Vec<dim> QuasiStaticSolver<dim>::term_force(std::size_t term) {
 
 template <int dim>
 SolverSnapshot QuasiStaticSolver<dim>::snapshot() const {
-  SolverSnapshot s{u_, previous_u_, time_, previous_time_, indefinite_, {}};
+  SolverSnapshot s;
+  s.u = u_, s.previous_u = previous_u_, s.time = time_, s.previous_time = previous_time_, s.indefinite = indefinite_;
   for (const auto& state : states_) s.committed.push_back(state.committed_values());
   return s;
 }
@@ -243,11 +243,7 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
   int cutbacks = 0;
   const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
   while (solver.time() < end - eps) {
-    double target = end;  // the next time to land on
-    for (const double stop : control.stop_times)
-      if (stop > solver.time() + eps && stop < target) target = stop;
-    double t = std::min(solver.time() + h, target);
-    if (target - t < 0.25 * h) t = target;  // no sliver of a step before it
+    const double t = next_load_time(solver.time(), h, control);
     NewtonReport newton = solver.advance(t);
     if (!newton.converged) {
       ++cutbacks, ++out.cutbacks;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "framework/assembly/essential_bc.hpp"
+#include "framework/assembly/solid_solver.hpp"
 #include "framework/assembly/static_elasticity.hpp"
 
 namespace xefg {
@@ -58,53 +59,34 @@ struct NewtonOptions {
   bool symmetric_tangent = true;
 };
 
-struct NewtonReport {
-  bool converged = false;
-  int iterations = 0;             ///< assemblies with a solve
-  std::vector<double> residuals;  ///< relative residual of iterations 1, 2, … (after each correction)
-  double assembly_seconds = 0.0;  ///< domain terms
-  double contact_seconds = 0.0;   ///< the terms labelled "contact"
-  double solve_seconds = 0.0;
-  double bc_seconds = 0.0;  ///< imposing the essential conditions on each correction
-  std::string failure;      ///< why it did not converge
-};
-
-/// What a restart needs of a solver besides its discretisation: the committed and the previous
-/// unknowns (the extrapolated start), their times, the sticky LU choice and every term's
-/// committed history.
-struct SolverSnapshot {
-  Vector u, previous_u;
-  double time = 0.0, previous_time = 0.0;
-  bool indefinite = false;
-  std::vector<std::vector<double>> committed;  ///< per term
-};
-
 template <int dim>
-class QuasiStaticSolver {
+class QuasiStaticSolver final : public SolidSolver<dim> {
  public:
   QuasiStaticSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
                     const QuadratureScheme<dim>& domain, const DofMap& dofs, ElasticModel model, MaterialMap material,
                     std::vector<NonlinearTerm<dim>> terms, std::vector<PrescribedMotion<dim>> motions,
                     const BcOptions& bc, const SolverOptions& solver, NewtonOptions newton);
-  ~QuasiStaticSolver();
+  ~QuasiStaticSolver() override;
 
   /// Newton from the committed state to load time t; commits on convergence, else reverts.
   NewtonReport advance(double t);
-  [[nodiscard]] double time() const { return time_; }
-  [[nodiscard]] const Vector& u() const { return u_; }
+  [[nodiscard]] double time() const override { return time_; }
+  [[nodiscard]] const Vector& u() const override { return u_; }
   /// Replaces the committed unknowns (restart, remap).
-  void set_u(const Vector& u, double t) { u_ = u, time_ = t, previous_u_.resize(0); }
+  void set_u(const Vector& u, double t) override { u_ = u, time_ = t, previous_u_.resize(0); }
   /// The solver's restartable state, and its restoration on a solver built on the same
   /// discretisation (bit for bit the same continuation).
-  [[nodiscard]] SolverSnapshot snapshot() const;
-  void restore(const SolverSnapshot& s);
-  [[nodiscard]] QuadratureState& state(std::size_t term) { return states_[term]; }
-  [[nodiscard]] const QuadratureState& state(std::size_t term) const { return states_[term]; }
+  [[nodiscard]] SolverSnapshot snapshot() const override;
+  void restore(const SolverSnapshot& s) override;
+  [[nodiscard]] QuadratureState& state(std::size_t term) override { return states_[term]; }
+  [[nodiscard]] const QuadratureState& state(std::size_t term) const override { return states_[term]; }
   /// The force each prescribed motion's boundary exerts on the body at the committed state.
-  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const { return reactions_; }
+  [[nodiscard]] const std::vector<Vec<dim>>& reactions() const override { return reactions_; }
   /// The force a term exerts on the body at the committed state, −Σ_a r_a (a tool's contact
   /// force; partition of unity makes it the sum of the point forces).
-  [[nodiscard]] Vec<dim> term_force(std::size_t term);
+  [[nodiscard]] Vec<dim> term_force(std::size_t term) override;
+  /// run_load_steps on this solver.
+  LoadStepReport run_steps(const StepControl& control, const StepCallback& on_step) override;
   /// The current value u_h(X) of the field at a point.
   [[nodiscard]] Vec<dim> value_at(const Vec<dim>& X, const Vector& u) const;
   [[nodiscard]] const Assembler<dim>& assembler() const { return *assembler_; }
@@ -132,34 +114,6 @@ class QuasiStaticSolver {
   double time_ = 0.0, previous_time_ = 0.0;
   bool indefinite_ = false;  ///< a Cholesky factorisation failed once: LU for every later correction
   std::vector<Vec<dim>> reactions_;
-};
-
-struct StepControl {
-  double end_time = 1.0;
-  double initial_step = 0.02;
-  double min_step = 1e-4;
-  double max_step = 0.02;
-  double growth = 1.5;      ///< step growth after an easy step
-  int easy_iterations = 4;  ///< a step that converged in at most this many iterations is easy
-  /// Load times the stepping lands on exactly (snapshots at given strokes), increasing; a step
-  /// that would pass one is shortened to it (and one that would stop just short is lengthened).
-  std::vector<double> stop_times;
-};
-
-struct StepRecord {
-  int step = 0;
-  double time = 0.0, step_size = 0.0;
-  double next_step = 0.0;  ///< the step size the stepping tries next (what a restart continues with)
-  NewtonReport newton;
-  int cutbacks = 0;  ///< failed attempts before this step converged
-};
-
-struct LoadStepReport {
-  bool completed = false;
-  bool stopped = false;  ///< on_step asked to stop (e.g. for a re-discretisation)
-  double time_reached = 0.0;
-  int steps = 0, iterations = 0, cutbacks = 0;
-  std::string failure;  ///< the last failed attempt's reason when not completed
 };
 
 /// Steps from solver.time() to control.end_time with cut-back; after each converged step calls

@@ -1,5 +1,7 @@
 #include "framework/materials/finite_strain_j2.hpp"
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 
 #include "framework/core/small_tensor.hpp"
@@ -29,6 +31,24 @@ Mat<3> values(const Eigen::Matrix<Scalar, 3, 3>& a) {
   return v;
 }
 
+/// The eigen-decomposition b = Q diag(λ) Qᵀ of a symmetric 3×3 matrix. In plane strain and
+/// axisymmetry b_xz = b_yz = 0 exactly: the xy block is diagonalised by one Jacobi rotation
+/// (closed form, exact to rounding; Golub & Van Loan 2013, §8.5.2) and b_zz is an eigenvalue.
+/// Otherwise Eigen's iterative solver.
+void symmetric_eigen(const Mat<3>& b, Mat<3>& Q, Vec<3>& lambda) {
+  if (b(0, 2) == 0.0 && b(1, 2) == 0.0) {
+    const double angle = 0.5 * std::atan2(2.0 * b(0, 1), b(0, 0) - b(1, 1));
+    const double c = std::cos(angle), s = std::sin(angle);
+    Q << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+    lambda << b(0, 0) * c * c + 2.0 * b(0, 1) * c * s + b(1, 1) * s * s,
+        b(0, 0) * s * s - 2.0 * b(0, 1) * c * s + b(1, 1) * c * c, b(2, 2);
+    return;
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat<3>> eig(b);
+  Q = eig.eigenvectors();
+  lambda = eig.eigenvalues();
+}
+
 }  // namespace
 
 void finite_strain_j2_initial_state(std::span<double> state) {
@@ -42,9 +62,9 @@ void finite_strain_j2_initial_state(std::span<double> state) {
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> symmetric_log(const Eigen::Matrix<Scalar, 3, 3>& b) {
   const Mat<3> bv = values(b);
-  Eigen::SelfAdjointEigenSolver<Mat<3>> eig(bv);
-  const Mat<3>& Q = eig.eigenvectors();
-  const Vec<3> lambda = eig.eigenvalues();
+  Mat<3> Q;
+  Vec<3> lambda;
+  symmetric_eigen(bv, Q, lambda);
   const Mat<3> value = Q * lambda.array().log().matrix().asDiagonal() * Q.transpose();
   if constexpr (std::is_same_v<Scalar, double>) {
     return value;
@@ -69,8 +89,10 @@ Eigen::Matrix<Scalar, 3, 3> symmetric_log(const Eigen::Matrix<Scalar, 3, 3>& b) 
 }
 
 Mat<3> symmetric_exp(const Mat<3>& e) {
-  Eigen::SelfAdjointEigenSolver<Mat<3>> eig(e);
-  return eig.eigenvectors() * eig.eigenvalues().array().exp().matrix().asDiagonal() * eig.eigenvectors().transpose();
+  Mat<3> Q;
+  Vec<3> lambda;
+  symmetric_eigen(e, Q, lambda);
+  return Q * lambda.array().exp().matrix().asDiagonal() * Q.transpose();
 }
 
 template <class Scalar>

@@ -35,6 +35,21 @@ std::vector<double> initial_state() {
   return s;
 }
 
+// The logarithm of b = R diag(λ) Rᵀ is R diag(ln λ) Rᵀ: for a rotation about z (the plane
+// strain and axisymmetric block form, closed-form path) and a general one (iterative path),
+// including a repeated eigenvalue; exp undoes it.
+TEST(FiniteStrainJ2, SymmetricLogAndExpOfKnownEigenDecompositions) {
+  Mat<3> general;
+  general = Eigen::AngleAxisd(0.7, Vec<3>(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  for (const Mat<3>& R : {rotation_z(0.3), rotation_z(-2.0), general})
+    for (const Vec<3>& lambda : {Vec<3>(0.5, 1.7, 1.1), Vec<3>(1.2, 1.2, 0.8), Vec<3>(1.0, 1.0, 1.0)}) {
+      const Mat<3> b = R * lambda.asDiagonal() * R.transpose();
+      const Mat<3> expected = R * lambda.array().log().matrix().asDiagonal() * R.transpose();
+      EXPECT_LT((symmetric_log(b) - expected).norm(), 1e-14);
+      EXPECT_LT((symmetric_exp(expected) - b).norm(), 1e-14);
+    }
+}
+
 TEST(FiniteStrainJ2, RigidRotationOf90DegreesStressesNothingAndRotatesAPlasticState) {
   const auto s0 = initial_state();
   const Mat<3> R = rotation_z(std::numbers::pi / 2);
@@ -116,7 +131,8 @@ struct Patch2 {
   }
 };
 
-/// max |K du − (r(u + h du) − r(u − h du)) / 2h| / max |K du| over a random u and du.
+/// max |K du − (r(u + h du) − r(u − h du)) / 2h| / max |K du| over a random u and du (the
+/// residuals alone, without the tangent).
 template <int dim>
 double tangent_error(const Approximation<dim>& approximation, const QuadratureScheme<dim>& scheme,
                      const FiniteStrainSolid<dim>& solid, double amplitude) {
@@ -135,6 +151,11 @@ double tangent_error(const Approximation<dim>& approximation, const QuadratureSc
   Vector rp = Vector::Zero(u.size()), rm = Vector::Zero(u.size());
   assembler.add(scheme, solid, nullptr, &rp, Vector(u + h * du), &state);
   assembler.add(scheme, solid, nullptr, &rm, Vector(u - h * du), &state);
+  // The residual alone (plain doubles: explicit dynamics, forces) equals the one assembled
+  // with the tangent (dual numbers).
+  Vector r_alone = Vector::Zero(u.size());
+  assembler.add(scheme, solid, nullptr, &r_alone, u, &state);
+  EXPECT_LT((r_alone - r).lpNorm<Eigen::Infinity>(), 1e-12 * r.lpNorm<Eigen::Infinity>());
   const Vector Kdu = K * du;
   return (Kdu - (rp - rm) / (2 * h)).lpNorm<Eigen::Infinity>() / Kdu.lpNorm<Eigen::Infinity>();
 }
