@@ -41,6 +41,7 @@ void write_forming_checkpoint(const std::filesystem::path& path, const FormingCh
     for (const auto& h : c.solver.committed) binary::put_vector(out, h);
     put_eigen(out, c.solver.velocity);
     binary::put_vector(out, c.solver.scalars);
+    binary::put_vector(out, c.solver.evaluation);
     binary::put_vector(out, c.probes);
     binary::put_string(out, c.record.dump());
   });
@@ -69,6 +70,7 @@ FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path) {
   for (auto& h : c.solver.committed) binary::get_vector(in, h);
   get_eigen(in, c.solver.velocity);
   binary::get_vector(in, c.solver.scalars);
+  binary::get_vector(in, c.solver.evaluation);
   binary::get_vector(in, c.probes);
   std::string record;
   binary::get_string(in, record);

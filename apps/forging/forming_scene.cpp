@@ -74,7 +74,7 @@ void add_forming_run_sections(Schema& s, const Registries& r) {
   d.add_double("damping", 0.0, "mass-proportional damping alpha (force alpha M v)", "1/s").non_negative();
   d.add_double("safety", 0.9, "fraction of the stable step (Gershgorin bound of the highest frequency)")
       .range_exclusive_min(0.0, 1.0);
-  d.add_int("stable_step_every", 20, "recompute the stable step every n steps").range(1, 1000000);
+  d.add_int("stable_step_every", 50, "recompute the stable step every n steps").range(1, 1000000);
   d.add_double("rtol", 1e-4, "relative tolerance of the ARKODE tables (not the leapfrog)").range_exclusive(0.0, 1.0);
   s.add_section("dynamics", d, "time integration");
 }

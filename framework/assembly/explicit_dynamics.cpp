@@ -265,6 +265,13 @@ SolverSnapshot ExplicitSolidSolver<dim>::snapshot() const {
                energies_.kinetic, energies_.internal,
                energies_.damping, energies_.external};
   for (const auto& state : states_) s.committed.push_back(state.committed_values());
+  // The last evaluation (from the step's history, not the committed one: a return map from the
+  // committed state at the same F rounds differently) and the integrator's cached rate.
+  s.evaluation.assign(residual_.begin(), residual_.end());
+  s.evaluation.insert(s.evaluation.end(), constraint_force_.begin(), constraint_force_.end());
+  s.evaluation.insert(s.evaluation.end(), lambda_.begin(), lambda_.end());
+  const std::vector<double> rate = integrator_->saved_rate();
+  s.evaluation.insert(s.evaluation.end(), rate.begin(), rate.end());
   return s;
 }
 
@@ -283,6 +290,17 @@ void ExplicitSolidSolver<dim>::restore(const SolverSnapshot& s) {
   stable_ = s.scalars[0], steps_since_stable_ = static_cast<long>(s.scalars[1]);
   energies_ = {s.scalars[2], s.scalars[3], s.scalars[4], s.scalars[5]};
   restart_integration();
+  const auto n_rows = static_cast<Index>(rows_.size());
+  const auto size = static_cast<std::size_t>(2 * n_ + n_rows);
+  if (s.evaluation.size() != size && s.evaluation.size() != size + static_cast<std::size_t>(2 * n_))
+    throw InputError("restart: the saved evaluation does not fit this discretisation");
+  residual_ = Eigen::Map<const Vector>(s.evaluation.data(), n_);
+  constraint_force_ = Eigen::Map<const Vector>(s.evaluation.data() + n_, n_);
+  lambda_ = Eigen::Map<const Vector>(s.evaluation.data() + 2 * n_, n_rows);
+  for (auto& r : reactions_) r.setZero();
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+  if (s.evaluation.size() > size) integrator_->restore_rate(std::span<const double>(s.evaluation).subspan(size));
 }
 
 template <int dim>

@@ -34,7 +34,7 @@ struct ExplicitDynamicsOptions {
   double damping = 0.0;                ///< α of the mass-proportional damping αMv [1 / s]
   double seconds_per_load_time = 1.0;  ///< the motions g(X, t) take load time t = τ / this
   double safety = 0.9;                 ///< fraction of the stable step taken
-  int stable_step_every = 20;          ///< the stable step is recomputed every n steps
+  int stable_step_every = 50;          ///< the stable step is recomputed every n steps
   int n_threads = 1;                   ///< assembly threads
   /// The integrator; fixed_step and max_step are physical seconds (0: the stable step).
   ExplicitOptions integrator = leapfrog();
@@ -93,8 +93,8 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   [[nodiscard]] Vec<dim> term_force(std::size_t term) override;
   [[nodiscard]] QuadratureState& state(std::size_t term) override { return states_[term]; }
   [[nodiscard]] const QuadratureState& state(std::size_t term) const override { return states_[term]; }
-  /// Bit for bit with the leapfrog and no damping (its one evaluation per step sees the
-  /// predicted velocity); ARKODE restarts its step-size history.
+  /// Bit for bit with the leapfrog (the snapshot holds its cached rate and the last forces);
+  /// ARKODE restarts its step-size history.
   [[nodiscard]] SolverSnapshot snapshot() const override;
   void restore(const SolverSnapshot& s) override;
   /// advance() to a record every control.max_step of load time (and at the stop times); a

@@ -27,6 +27,7 @@ struct SolverSnapshot {
   std::vector<std::vector<double>> committed;  ///< per term
   Vector velocity;                             ///< explicit dynamics (empty for quasi-static)
   std::vector<double> scalars;                 ///< explicit dynamics: stable step, its age, the energies
+  std::vector<double> evaluation;              ///< explicit dynamics: the last forces and integrator rate
 };
 
 struct StepControl {

@@ -181,18 +181,29 @@ double Leapfrog::step(double t_stop) {
   if (!(stable > 0.0) || !std::isfinite(stable))
     throw NumericalError("leapfrog: the stable step is " + std::to_string(stable) + " at t = " + std::to_string(t_));
   const double dt = std::min(stable, t_stop - t_), half = 0.5 * dt;
+  const double t_new = t_stop - t_ <= stable ? t_stop : t_ + dt;      // exactly t_stop on the last step
   for (std::size_t k = n_x; k < size; ++k) y_[k] += half * rate_[k];  // kick
   for (std::size_t k = 0; k < n_x; ++k) y_[k] += dt * y_[n_x + k];    // drift with v at the half step
   std::copy(y_.begin(), y_.begin() + static_cast<std::ptrdiff_t>(n_x), predicted_.begin());
   for (std::size_t k = n_x; k < size; ++k) predicted_[k] = y_[k] + half * rate_[k];
-  system_.rhs(t_ + dt, predicted_.data(), rate_.data());
+  system_.rhs(t_new, predicted_.data(), rate_.data());
   ++stats_.rhs_evaluations;
   for (std::size_t k = n_x; k < size; ++k) y_[k] += half * rate_[k];  // kick
-  t_ = t_stop - t_ <= stable ? t_stop : t_ + dt;
+  t_ = t_new;
   ++stats_.steps;
   ++stats_.stability_limited;
   stats_.last_step = dt;
   return t_;
+}
+
+std::vector<double> Leapfrog::saved_rate() const {
+  return rate_current_ ? rate_ : std::vector<double>{};
+}
+
+void Leapfrog::restore_rate(std::span<const double> rate) {
+  if (rate.size() != rate_.size()) throw Error("leapfrog: the saved rate does not fit the state");
+  std::copy(rate.begin(), rate.end(), rate_.begin());
+  rate_current_ = true;
 }
 
 ExplicitStats ArkodeExplicit::stats() const {

@@ -70,6 +70,11 @@ class ExplicitIntegrator {
   virtual void reset(double t) = 0;
   [[nodiscard]] virtual ExplicitStats stats() const = 0;
   [[nodiscard]] double time() const { return t_; }
+  /// The rate an integrator carries into its next step (the leapfrog's last evaluation; empty
+  /// when it keeps none), and its restoration after reset() on the same state (a restart that
+  /// continues bit for bit).
+  [[nodiscard]] virtual std::vector<double> saved_rate() const { return {}; }
+  virtual void restore_rate(std::span<const double> /*rate*/) {}
 
  protected:
   double t_ = 0.0;
@@ -107,6 +112,8 @@ class Leapfrog final : public ExplicitIntegrator {
   double step(double t_stop) override;
   void reset(double t) override;
   [[nodiscard]] ExplicitStats stats() const override { return stats_; }
+  [[nodiscard]] std::vector<double> saved_rate() const override;
+  void restore_rate(std::span<const double> rate) override;
 
  private:
   ExplicitSystem& system_;

@@ -190,18 +190,10 @@ TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
 // the uninterrupted run's force.csv, .pvd series and last .vtu bit for bit, and the same forces,
 // probes, step counts and remaps: stopped between two re-discretisations, and at a step that
 // asked for one (the restart re-discretises first). EFG on the fold case, remapped every 4 steps.
-TEST(Upsetting, RestartContinuesTheRunBitForBit) {
-  const std::vector<std::string> sets{"geometry.platen=\"fold\"",
-                                      "method.type=\"efg\"",
-                                      "bc.method=\"transformation\"",
-                                      "mesh.nr=8",
-                                      "mesh.nz=12",
-                                      "geometry.reduction=0.25",
-                                      "steps.max_step=0.05",
-                                      "remap.every_steps=4",
-                                      "remap.spacing=1.5",
-                                      "output.checkpoint_every=5",
-                                      "output.vtk_every=3"};
+/// A run with these overrides, stopped at each of the steps (steps.max_steps) and continued by
+/// a restart, ends as the uninterrupted run: force.csv, forming.pvd and the last .vtu
+/// byte-identical, the same forces, probes, steps, iterations and remaps.
+void expect_restart_continues_bit_for_bit(const std::vector<std::string>& sets, const std::vector<int>& stops) {
   const auto whole = run(scene, sets);
   const auto whole_folder = last_run_folder;
   ASSERT_GE(whole["remaps"].size(), 3u);
@@ -210,7 +202,7 @@ TEST(Upsetting, RestartContinuesTheRunBitForBit) {
     return remaps;
   };
   const std::string last_vtu = "forming_" + std::to_string(whole["steps"].get<int>()) + ".vtu";
-  for (const int stop : {6, 8}) {
+  for (const int stop : stops) {
     auto first = sets;
     first.push_back("steps.max_steps=" + std::to_string(stop));
     const auto partial = run(scene, first);
@@ -232,6 +224,91 @@ TEST(Upsetting, RestartContinuesTheRunBitForBit) {
     EXPECT_TRUE(file_bytes(whole_folder / "forming.pvd") == file_bytes(folder / "forming.pvd")) << stop;
     EXPECT_TRUE(file_bytes(whole_folder / last_vtu) == file_bytes(folder / last_vtu)) << stop << " " << last_vtu;
   }
+}
+
+TEST(Upsetting, RestartContinuesTheRunBitForBit) {
+  expect_restart_continues_bit_for_bit(
+      {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\"", "mesh.nr=8", "mesh.nz=12",
+       "geometry.reduction=0.25", "steps.max_step=0.05", "remap.every_steps=4", "remap.spacing=1.5",
+       "output.checkpoint_every=5", "output.vtk_every=3"},
+      {6, 8});
+}
+
+// Explicit dynamics ([dynamics] driver = "explicit": the leapfrog with a lumped mass) of a slow
+// press gives the quasi-static answer. The press takes 1 ms for 3.75 mm with the density
+// scaled by 10: the wave crosses the billet's half height (15 mm) in 8 µs, so the stroke lasts
+// about 120 transits. Tied, FE Q4 F-bar 10 × 15: the force against the Newton run on the same
+// mesh, the energy balance, and the kinetic energy a small part of the internal one (LS-DYNA's
+// check of a quasi-static explicit run). Measured: 1.4 % at the first tabulated stroke (the
+// impact's ringing), ≤ 0.1 % after; balance 8e-5; E_kin / E_int ≤ 1.7 %. Damping (α M v) then
+// takes its share of the work, and the balance still closes.
+TEST(Upsetting, ExplicitDynamicsOfASlowPressGivesTheQuasiStaticTiedForce) {
+  const std::vector<std::string> common{"mesh.nr=10", "mesh.nz=15", "geometry.reduction=0.25", "output.vtk=false"};
+  auto explicit_sets = common;
+  explicit_sets.insert(explicit_sets.end(),
+                       {"dynamics.driver=\"explicit\"", "dynamics.duration=1e-3", "dynamics.mass_scaling=10",
+                        "dynamics.safety=0.8", "dynamics.stable_step_every=10", "steps.max_step=0.01"});
+  const auto implicit = run(scene, common);
+  const auto dynamic = run(scene, explicit_sets);
+  EXPECT_EQ(dynamic["driver"], "explicit");
+  EXPECT_TRUE(dynamic["completed"].get<bool>());
+  for (const auto& f : implicit["forces"]) {
+    const double d = f["stroke"], quasi_static = f["force"].get<double>() / 1e3;
+    EXPECT_NEAR(force_at(dynamic, d) / quasi_static, 1.0, d < 0.5 ? 0.03 : 0.005) << "stroke " << d;
+  }
+  const auto& e = dynamic["explicit"];
+  EXPECT_GT(e["steps"].get<int>(), 2000);  // set by the stable step (about 0.3 µs), not by the records
+  EXPECT_LT(e["energy_balance_error"].get<double>(), 1e-3);
+  EXPECT_LT(e["max_kinetic_to_internal"].get<double>(), 0.05);
+  EXPECT_NEAR(e["external_work"].get<double>() / e["internal_energy"].get<double>(), 1.0, 0.01);
+
+  auto damped_sets = explicit_sets;
+  damped_sets.emplace_back("dynamics.damping=2e4");
+  const auto damped = run(scene, damped_sets);
+  const auto& ed = damped["explicit"];
+  EXPECT_GT(ed["damping_energy"].get<double>(), 0.02 * ed["external_work"].get<double>());
+  EXPECT_LT(ed["energy_balance_error"].get<double>(), 1e-3);
+  EXPECT_LT(ed["max_kinetic_to_internal"].get<double>(), e["max_kinetic_to_internal"].get<double>());
+}
+
+// The fold case with EFG and R-adaptivity, explicit: at each re-discretisation the velocity is
+// carried to the new nodes by MLS (and projected onto the motions) and the energy account
+// continues. Against the Newton run with the same remaps: the force at the tabulated strokes
+// (measured: 0.9 % at 0.75 mm, ≤ 0.44 % after), the energy balance across 4 remaps (2.2e-4) and
+// E_kin / E_int (6.4 %). Stopped and restarted from checkpoints (between remaps and at one) it
+// continues bit for bit.
+TEST(Upsetting, ExplicitFoldCaseEfgWithRemapsGivesTheQuasiStaticForceAndRestartsBitForBit) {
+  const std::vector<std::string> common{"geometry.platen=\"fold\"",
+                                        "method.type=\"efg\"",
+                                        "bc.method=\"transformation\"",
+                                        "mesh.nr=6",
+                                        "mesh.nz=9",
+                                        "geometry.reduction=0.2",
+                                        "steps.max_step=0.05",
+                                        "remap.every_steps=4",
+                                        "remap.spacing=2.0",
+                                        "output.vtk_every=3"};
+  auto explicit_sets = common;
+  explicit_sets.insert(explicit_sets.end(),
+                       {"dynamics.driver=\"explicit\"", "dynamics.duration=5e-4", "dynamics.mass_scaling=10"});
+  const auto implicit = run(scene, common);
+  const auto dynamic = run(scene, explicit_sets);
+  ASSERT_GE(dynamic["remaps"].size(), 3u);
+  for (const auto& f : implicit["forces"]) {
+    const double d = f["stroke"], quasi_static = f["force"].get<double>() / 1e3;
+    if (d > 0.5) {
+      EXPECT_NEAR(force_at(dynamic, d) / quasi_static, 1.0, 0.015) << "stroke " << d;
+    }
+  }
+  for (const auto& r : dynamic["remaps"]) {
+    EXPECT_LT(std::abs(r["volume_change"].get<double>()), 5e-3);
+    EXPECT_LT(std::abs(r["kinetic_energy_change"].get<double>()), 0.05);
+  }
+  EXPECT_LT(dynamic["explicit"]["energy_balance_error"].get<double>(), 1e-3);
+  EXPECT_LT(dynamic["explicit"]["max_kinetic_to_internal"].get<double>(), 0.1);
+  auto restart_sets = explicit_sets;
+  restart_sets.emplace_back("output.checkpoint_every=5");
+  expect_restart_continues_bit_for_bit(restart_sets, {6, 8});
 }
 
 }  // namespace

@@ -74,6 +74,33 @@ TEST(ExplicitDynamics, StableStepBoundsTheHighestFrequencyOfTheLumpedSystem) {
   }
 }
 
+// A free body moving as a rigid translation with mass-proportional damping α: no strain, so
+// M v' = −αMv and v(t) = v0 e^{−αt}; the kinetic energy decays as e^{−2αt} and the damping
+// takes what the body loses (no work is done on it).
+TEST(ExplicitDynamics, DampingSlowsARigidTranslationExponentially) {
+  BoxSpec<2> box;
+  box.divisions = {3, 3};
+  box.perturbation = 0.2;
+  const Body body(box, false);
+  const FiniteStrainSolid<2> solid(ElasticModel::PlaneStrain, elastic_steel, VolumetricTreatment::None);
+  ExplicitDynamicsOptions options;
+  options.density = rho;
+  options.damping = 2e5;  // 1/s: e^{−αt} = e^{−1} at 5 µs
+  ExplicitSolidSolver<2> solver(*body.approximation, body.mesh, *body.gauss, *body.dofs, ElasticModel::PlaneStrain,
+                                {{body.gauss.get(), &solid, "solid"}}, {}, options);
+  Vector v(body.dofs->n_field_dofs());
+  for (Index i = 0; i < v.size(); ++i) v[i] = i % 2 == 0 ? 300.0 : -400.0;  // mm/s
+  solver.set_velocity(v);
+  const double mass = solver.lumped_mass().sum() / 2.0, e0 = 0.5 * mass * 500.0 * 500.0;
+  EXPECT_NEAR(solver.energies().kinetic, e0, 1e-12 * e0);
+  const long steps = solver.advance(5e-6).steps;
+  EXPECT_GT(steps, 10);
+  EXPECT_NEAR(solver.energies().kinetic / e0, std::exp(-2.0), 1e-3 * std::exp(-2.0));
+  EXPECT_NEAR(solver.velocity()[0] / 300.0, std::exp(-1.0), 1e-3);
+  EXPECT_NEAR(solver.energies().damping, e0 * (1.0 - std::exp(-2.0)), 2e-3 * e0);
+  EXPECT_LT(std::abs(solver.energies().internal), 1e-9 * e0);
+}
+
 struct StrikeResult {
   double ram_before = 0.0, ram_after = 0.0, base_before = 0.0, base_after = 0.0, balance = 0.0;
   long steps = 0;
