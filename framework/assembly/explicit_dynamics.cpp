@@ -121,6 +121,7 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
   u_ = Vector::Zero(n_);
   v_ = Vector::Zero(n_);
   residual_ = Vector::Zero(n_);
+  tool_residual_ = Vector::Zero(n_);
   constraint_force_ = Vector::Zero(n_);
   reactions_.assign(motions_.size(), Vec<dim>::Zero());
   ExplicitOptions integrator = options_.integrator;
@@ -158,18 +159,21 @@ void ExplicitSolidSolver<dim>::forces(double tau, const double* y, double* a) {
   const double t = tau / options_.seconds_per_load_time;
   work_u_ = Eigen::Map<const Vector>(y, n_);
   residual_.setZero(n_);
+  tool_residual_.setZero(n_);
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, nullptr, &residual_, work_u_, &states_[i], t);
+    const bool tool = terms_[i].label == "contact";
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, nullptr, tool ? &tool_residual_ : &residual_, work_u_,
+                    &states_[i], t);
     if (report_)
       (terms_[i].label == "contact" ? report_->contact_seconds : report_->assembly_seconds) += seconds_since(t0);
   }
-  if (!residual_.allFinite())
+  if (!residual_.allFinite() || !tool_residual_.allFinite())
     throw NumericalError("explicit dynamics at load time " + std::to_string(t) +
                          ": a point's deformation gradient has J <= 0 (or the residual is not finite)");
   const Eigen::Map<const Vector> v(y + n_, n_);
   Eigen::Map<Vector> acc(a, n_);
-  acc = (-residual_ - options_.damping * mass_.cwiseProduct(v)).cwiseProduct(inverse_mass_);
+  acc = (-residual_ - tool_residual_ - options_.damping * mass_.cwiseProduct(v)).cwiseProduct(inverse_mass_);
   if (!S_) return;
   const auto t0 = std::chrono::steady_clock::now();
   motion_values(t, g_, nullptr, &g_acceleration_);
@@ -268,6 +272,7 @@ SolverSnapshot ExplicitSolidSolver<dim>::snapshot() const {
   // The last evaluation (from the step's history, not the committed one: a return map from the
   // committed state at the same F rounds differently) and the integrator's cached rate.
   s.evaluation.assign(residual_.begin(), residual_.end());
+  s.evaluation.insert(s.evaluation.end(), tool_residual_.begin(), tool_residual_.end());
   s.evaluation.insert(s.evaluation.end(), constraint_force_.begin(), constraint_force_.end());
   s.evaluation.insert(s.evaluation.end(), lambda_.begin(), lambda_.end());
   const std::vector<double> rate = integrator_->saved_rate();
@@ -291,12 +296,13 @@ void ExplicitSolidSolver<dim>::restore(const SolverSnapshot& s) {
   energies_ = {s.scalars[2], s.scalars[3], s.scalars[4], s.scalars[5]};
   restart_integration();
   const auto n_rows = static_cast<Index>(rows_.size());
-  const auto size = static_cast<std::size_t>(2 * n_ + n_rows);
+  const auto size = static_cast<std::size_t>(3 * n_ + n_rows);
   if (s.evaluation.size() != size && s.evaluation.size() != size + static_cast<std::size_t>(2 * n_))
     throw InputError("restart: the saved evaluation does not fit this discretisation");
   residual_ = Eigen::Map<const Vector>(s.evaluation.data(), n_);
-  constraint_force_ = Eigen::Map<const Vector>(s.evaluation.data() + n_, n_);
-  lambda_ = Eigen::Map<const Vector>(s.evaluation.data() + 2 * n_, n_rows);
+  tool_residual_ = Eigen::Map<const Vector>(s.evaluation.data() + n_, n_);
+  constraint_force_ = Eigen::Map<const Vector>(s.evaluation.data() + 2 * n_, n_);
+  lambda_ = Eigen::Map<const Vector>(s.evaluation.data() + 3 * n_, n_rows);
   for (auto& r : reactions_) r.setZero();
   for (std::size_t r = 0; r < rows_.size(); ++r)
     reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
@@ -362,7 +368,7 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
         steps_since_stable_ = 0;
         report.stable_step_seconds += seconds_since(t0);
       }
-      r_old = residual_, f_old = constraint_force_;
+      r_old = residual_, f_old = constraint_force_ - tool_residual_;
       d_old = options_.damping * mass_.cwiseProduct(v_);
       const double tau = integrator_->step(tau_end);
       // The histories and forces at the step's final state: the leapfrog's one evaluation is
@@ -374,7 +380,7 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
       time_ = tau >= tau_end ? t : tau / T;
       ++steps_since_stable_, ++report.steps;
       energies_.internal += 0.5 * (r_old + residual_).dot(du);
-      energies_.external += 0.5 * (f_old + constraint_force_).dot(du);
+      energies_.external += 0.5 * (f_old + constraint_force_ - tool_residual_).dot(du);
       energies_.damping += 0.5 * (d_old + options_.damping * mass_.cwiseProduct(v_)).dot(du);
       energies_.kinetic = 0.5 * v_.dot(mass_.cwiseProduct(v_));
     }

@@ -13,8 +13,9 @@
 // Stable step: 2/ω_max with ω_max² ≤ max_I Σ_J |K_IJ| / m_I (Gershgorin on M⁻¹K, an upper bound
 // of the undamped system's highest frequency; constraints only lower it) times a safety factor,
 // from the tangent at the committed state, recomputed every n steps.
-// Energies (LS-DYNA's glstat): kinetic ½vᵀMv, internal ∫rᵀdu, damping ∫(αMv)ᵀdu and the
-// work of the prescribed motions ∫(−Cᵀλ)ᵀdu, accumulated by the trapezoidal rule per step.
+// Energies (LS-DYNA's glstat): kinetic ½vᵀMv, internal ∫r_solidᵀdu (the terms not labelled
+// "contact"), damping ∫(αMv)ᵀdu and the external work of the prescribed motions and the tools,
+// ∫(−Cᵀλ − r_contact)ᵀdu, accumulated by the trapezoidal rule per step.
 #pragma once
 
 #include <memory>
@@ -136,8 +137,9 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   std::vector<Row> rows_;
   SparseMatrix C_;  ///< constraint rows × field dofs
   std::unique_ptr<SpdFactorisation> S_;
-  Vector y_, u_, v_;  ///< the integrator's state (u, v), and u, v of the last completed step
-  Vector residual_, work_u_, lambda_, g_, g_acceleration_, constraint_force_;
+  Vector y_, u_, v_;                 ///< the integrator's state (u, v), and u, v of the last completed step
+  Vector residual_, tool_residual_;  ///< the last evaluation: the solid's terms and the "contact" terms
+  Vector work_u_, lambda_, g_, g_acceleration_, constraint_force_;
   double time_ = 0.0;  ///< load time
   double stable_ = 0.0;
   double target_ = 0.0;  ///< physical time the advance in progress ends at

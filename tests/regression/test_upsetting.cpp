@@ -190,6 +190,16 @@ TEST(Upsetting, TiedEfgMatchesTheConvergedForceTo25Percent) {
 // the uninterrupted run's force.csv, .pvd series and last .vtu bit for bit, and the same forces,
 // probes, step counts and remaps: stopped between two re-discretisations, and at a step that
 // asked for one (the restart re-discretises first). EFG on the fold case, remapped every 4 steps.
+// remap.max_remaps bounds the re-discretisations of a run that would remap every 2 steps.
+TEST(Upsetting, RemappingStopsAtMaxRemaps) {
+  const auto s = run(scene, {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\"",
+                             "mesh.nr=6", "mesh.nz=9", "geometry.reduction=0.2", "steps.max_step=0.05",
+                             "remap.every_steps=2", "remap.spacing=2.0", "remap.max_remaps=2", "output.vtk=false"});
+  EXPECT_TRUE(s["completed"].get<bool>());
+  ASSERT_EQ(s["remaps"].size(), 2u);
+  EXPECT_EQ(s["remaps"][1]["step"], 4);
+}
+
 /// A run with these overrides, stopped at each of the steps (steps.max_steps) and continued by
 /// a restart, ends as the uninterrupted run: force.csv, forming.pvd and the last .vtu
 /// byte-identical, the same forces, probes, steps, iterations and remaps.

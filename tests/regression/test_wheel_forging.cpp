@@ -26,6 +26,9 @@ TEST(WheelForging, AdaptiveRRunsTheFullStrokeAndKeepsTheSpacingInItsBand) {
   const auto folder = last_run_folder;
   EXPECT_TRUE(with_r["completed"].get<bool>());
   EXPECT_NEAR(with_r["stroke_reached"].get<double>(), 85.0, 1e-9);
+  // The press: 85 mm at 340 mm/s takes 0.25 s, and ½ρv²/σ_y0 = ½ · 7.85e-9 · 340² / 120 (hot steel).
+  EXPECT_NEAR(with_r["press_time_s"].get<double>(), 0.25, 1e-12);
+  EXPECT_NEAR(with_r["inertia_ratio"].get<double>(), 3.7808e-6, 1e-9);
   ASSERT_EQ(with_r["snapshots"].size(), 4u);
   const double published[4] = {30.6, 47.6, 64.6, 81.6};
   for (std::size_t i = 0; i < 4; ++i) {
