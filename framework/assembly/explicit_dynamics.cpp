@@ -124,6 +124,8 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
   tool_residual_ = Vector::Zero(n_);
   constraint_force_ = Vector::Zero(n_);
   reactions_.assign(motions_.size(), Vec<dim>::Zero());
+  forces_now_.assign(motions_.size() + terms_.size(), Vec<dim>::Zero());
+  reported_ = forces_now_;
   ExplicitOptions integrator = options_.integrator;
   integrator_ =
       make_explicit_integrator(*this, std::span<double>(y_.data(), static_cast<std::size_t>(2 * n_)), 0.0, integrator);
@@ -160,11 +162,13 @@ void ExplicitSolidSolver<dim>::forces(double tau, const double* y, double* a) {
   work_u_ = Eigen::Map<const Vector>(y, n_);
   residual_.setZero(n_);
   tool_residual_.setZero(n_);
+  const std::size_t n_motions = motions_.size();
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const bool tool = terms_[i].label == "contact";
-    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, nullptr, tool ? &tool_residual_ : &residual_, work_u_,
-                    &states_[i], t);
+    Vector& target = terms_[i].label == "contact" ? tool_residual_ : residual_;
+    const Vec<dim> before = component_sums(target);
+    assembler_->add(*terms_[i].scheme, *terms_[i].integrand, nullptr, &target, work_u_, &states_[i], t);
+    forces_now_[n_motions + i] = before - component_sums(target);  // −Σ_a r_a
     if (report_)
       (terms_[i].label == "contact" ? report_->contact_seconds : report_->assembly_seconds) += seconds_since(t0);
   }
@@ -174,12 +178,15 @@ void ExplicitSolidSolver<dim>::forces(double tau, const double* y, double* a) {
   const Eigen::Map<const Vector> v(y + n_, n_);
   Eigen::Map<Vector> acc(a, n_);
   acc = (-residual_ - tool_residual_ - options_.damping * mass_.cwiseProduct(v)).cwiseProduct(inverse_mass_);
+  for (std::size_t m = 0; m < n_motions; ++m) forces_now_[m].setZero();
   if (!S_) return;
   const auto t0 = std::chrono::steady_clock::now();
   motion_values(t, g_, nullptr, &g_acceleration_);
   lambda_ = S_->solve(C_ * acc - g_acceleration_);
   constraint_force_ = -(C_.transpose() * lambda_);
   acc += constraint_force_.cwiseProduct(inverse_mass_);
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    forces_now_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
   if (report_) report_->constraint_seconds += seconds_since(t0);
 }
 
@@ -241,9 +248,7 @@ void ExplicitSolidSolver<dim>::restart_integration() {
   Vector a(n_);
   forces(tau, y_.data(), a.data());
   for (auto& s : states_) s.revert();
-  for (auto& r : reactions_) r.setZero();
-  for (std::size_t r = 0; r < rows_.size(); ++r)
-    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+  set_reported_forces(forces_now_);
 }
 
 template <int dim>
@@ -275,6 +280,7 @@ SolverSnapshot ExplicitSolidSolver<dim>::snapshot() const {
   s.evaluation.insert(s.evaluation.end(), tool_residual_.begin(), tool_residual_.end());
   s.evaluation.insert(s.evaluation.end(), constraint_force_.begin(), constraint_force_.end());
   s.evaluation.insert(s.evaluation.end(), lambda_.begin(), lambda_.end());
+  for (const Vec<dim>& f : forces_now_) s.evaluation.insert(s.evaluation.end(), f.data(), f.data() + dim);
   const std::vector<double> rate = integrator_->saved_rate();
   s.evaluation.insert(s.evaluation.end(), rate.begin(), rate.end());
   return s;
@@ -296,16 +302,17 @@ void ExplicitSolidSolver<dim>::restore(const SolverSnapshot& s) {
   energies_ = {s.scalars[2], s.scalars[3], s.scalars[4], s.scalars[5]};
   restart_integration();
   const auto n_rows = static_cast<Index>(rows_.size());
-  const auto size = static_cast<std::size_t>(3 * n_ + n_rows);
+  const std::size_t n_forces = forces_now_.size() * dim;
+  const auto size = static_cast<std::size_t>(3 * n_ + n_rows) + n_forces;
   if (s.evaluation.size() != size && s.evaluation.size() != size + static_cast<std::size_t>(2 * n_))
     throw InputError("restart: the saved evaluation does not fit this discretisation");
   residual_ = Eigen::Map<const Vector>(s.evaluation.data(), n_);
   tool_residual_ = Eigen::Map<const Vector>(s.evaluation.data() + n_, n_);
   constraint_force_ = Eigen::Map<const Vector>(s.evaluation.data() + 2 * n_, n_);
   lambda_ = Eigen::Map<const Vector>(s.evaluation.data() + 3 * n_, n_rows);
-  for (auto& r : reactions_) r.setZero();
-  for (std::size_t r = 0; r < rows_.size(); ++r)
-    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+  const double* forces = s.evaluation.data() + 3 * n_ + n_rows;
+  for (std::size_t j = 0; j < forces_now_.size(); ++j) forces_now_[j] = Eigen::Map<const Vec<dim>>(forces + j * dim);
+  set_reported_forces(forces_now_);
   if (s.evaluation.size() > size) integrator_->restore_rate(std::span<const double>(s.evaluation).subspan(size));
 }
 
@@ -348,7 +355,20 @@ LoadStepReport ExplicitSolidSolver<dim>::run_steps(const StepControl& control, c
 
 template <int dim>
 Vec<dim> ExplicitSolidSolver<dim>::term_force(std::size_t term) {
-  return nonlinear_term_force(*assembler_, terms_[term], u_, states_[term], time_);
+  return reported_[motions_.size() + term];
+}
+
+template <int dim>
+void ExplicitSolidSolver<dim>::set_reported_forces(const std::vector<Vec<dim>>& forces) {
+  reported_ = forces;
+  std::copy(forces.begin(), forces.begin() + static_cast<std::ptrdiff_t>(motions_.size()), reactions_.begin());
+}
+
+template <int dim>
+Vec<dim> ExplicitSolidSolver<dim>::component_sums(const Vector& v) const {
+  Vec<dim> sums = Vec<dim>::Zero();
+  for (Index i = 0; i < v.size(); ++i) sums[i % dim] += v[i];
+  return sums;
 }
 
 template <int dim>
@@ -360,6 +380,8 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
   const ExplicitStats before = integrator_->stats();
   const bool leapfrog = options_.integrator.method == ExplicitMethod::Leapfrog;
   Vector r_old, f_old, d_old, scratch(n_);
+  std::vector<Vec<dim>> impulse(forces_now_.size(), Vec<dim>::Zero()), moment = impulse, forces_old;
+  const double tau_start = time_ * T, tau_mid = 0.5 * (tau_start + tau_end);
   try {
     while (time_ * T < tau_end - 1e-12 * std::max(1.0, std::abs(tau_end))) {
       if (stable_ <= 0.0 || steps_since_stable_ >= options_.stable_step_every) {
@@ -369,6 +391,8 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
         report.stable_step_seconds += seconds_since(t0);
       }
       r_old = residual_, f_old = constraint_force_ - tool_residual_;
+      forces_old = forces_now_;
+      const double tau_old = time_ * T;
       d_old = options_.damping * mass_.cwiseProduct(v_);
       const double tau = integrator_->step(tau_end);
       // The histories and forces at the step's final state: the leapfrog's one evaluation is
@@ -383,6 +407,11 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
       energies_.external += 0.5 * (f_old + constraint_force_ - tool_residual_).dot(du);
       energies_.damping += 0.5 * (d_old + options_.damping * mass_.cwiseProduct(v_)).dot(du);
       energies_.kinetic = 0.5 * v_.dot(mass_.cwiseProduct(v_));
+      for (std::size_t j = 0; j < impulse.size(); ++j) {
+        const double h = 0.5 * (tau - tau_old);
+        impulse[j] += h * (forces_old[j] + forces_now_[j]);
+        moment[j] += h * ((tau_old - tau_mid) * forces_old[j] + (tau - tau_mid) * forces_now_[j]);
+      }
     }
   } catch (...) {
     report_ = nullptr;
@@ -391,9 +420,16 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
     integrator_->reset(time_ * T);
     throw;
   }
-  for (auto& r : reactions_) r.setZero();
-  for (std::size_t r = 0; r < rows_.size(); ++r)
-    reactions_[rows_[r].motion][rows_[r].component] -= lambda_[static_cast<Index>(r)];
+  // The reported forces: the end value of the least-squares line through each force over this
+  // advance, F = M0/Δ + 6 M1/Δ² with M0 = ∫F dτ and M1 = ∫F (τ − τ_mid) dτ (exact for a linear
+  // trend, so no lag of half the interval), which filters the ringing of explicit contact and
+  // impact; the last values for an empty advance.
+  if (const double span = time_ * T - tau_start; span > 0.0) {
+    for (std::size_t j = 0; j < impulse.size(); ++j) impulse[j] = impulse[j] / span + (6.0 / (span * span)) * moment[j];
+    set_reported_forces(impulse);
+  } else {
+    set_reported_forces(forces_now_);
+  }
   const ExplicitStats after = integrator_->stats();
   report.rhs_evaluations = after.rhs_evaluations - before.rhs_evaluations;
   report.stable_step = stable_;

@@ -89,7 +89,10 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   [[nodiscard]] const ExplicitEnergies& energies() const { return energies_; }
   /// Continues the energy account of an earlier discretisation (the kinetic energy is this one's).
   void set_energies(const ExplicitEnergies& e);
-  /// The force each prescribed motion's boundary exerts on the body at the last step, −Σ λ.
+  /// The force each prescribed motion's boundary exerts on the body (−Σ λ), and each term's
+  /// (a tool's contact force, −Σ_a r_a): at the end of the last advance, from the least-squares
+  /// line through their history over it (filtering the ringing of explicit contact without the
+  /// lag of a plain mean); after a restart or a new velocity, the values at that state.
   [[nodiscard]] const std::vector<Vec<dim>>& reactions() const override { return reactions_; }
   [[nodiscard]] Vec<dim> term_force(std::size_t term) override;
   [[nodiscard]] QuadratureState& state(std::size_t term) override { return states_[term]; }
@@ -121,6 +124,8 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   /// After y_ changed between steps: the integrator restarts, the forces (for the energies)
   /// and the reactions are those of y_.
   void restart_integration();
+  void set_reported_forces(const std::vector<Vec<dim>>& forces);
+  [[nodiscard]] Vec<dim> component_sums(const Vector& v) const;
 
   const Approximation<dim>& approximation_;
   const Mesh<dim>& boundary_mesh_;
@@ -147,6 +152,8 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   std::unique_ptr<ExplicitIntegrator> integrator_;
   ExplicitEnergies energies_;
   std::vector<Vec<dim>> reactions_;
+  std::vector<Vec<dim>> forces_now_;  ///< the last evaluation's forces: the motions', then the terms'
+  std::vector<Vec<dim>> reported_;    ///< their means over the last advance (same layout)
   ExplicitReport* report_ = nullptr;  ///< timings of the advance in progress
 };
 

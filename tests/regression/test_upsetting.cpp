@@ -249,9 +249,11 @@ TEST(Upsetting, RestartContinuesTheRunBitForBit) {
 // scaled by 10: the wave crosses the billet's half height (15 mm) in 8 µs, so the stroke lasts
 // about 120 transits. Tied, FE Q4 F-bar 10 × 15: the force against the Newton run on the same
 // mesh, the energy balance, and the kinetic energy a small part of the internal one (LS-DYNA's
-// check of a quasi-static explicit run). Measured: 1.4 % at the first tabulated stroke (the
-// impact's ringing), ≤ 0.1 % after; balance 8e-5; E_kin / E_int ≤ 1.7 %. Damping (α M v) then
-// takes its share of the work, and the balance still closes.
+// check of a quasi-static explicit run). The reported force is the end value of the
+// least-squares line through its history over each record interval (ExplicitSolidSolver).
+// Measured: 1.3 % at the first tabulated stroke (the impact's ringing), ≤ 0.07 % after; balance
+// 8e-5; E_kin / E_int ≤ 1.7 %. Damping (α M v) then takes 5 % of the work (and adds its force
+// α M v to the platen's, +4.6 % at 25 %), and the balance still closes.
 TEST(Upsetting, ExplicitDynamicsOfASlowPressGivesTheQuasiStaticTiedForce) {
   const std::vector<std::string> common{"mesh.nr=10", "mesh.nz=15", "geometry.reduction=0.25", "output.vtk=false"};
   auto explicit_sets = common;
@@ -284,7 +286,7 @@ TEST(Upsetting, ExplicitDynamicsOfASlowPressGivesTheQuasiStaticTiedForce) {
 // The fold case with EFG and R-adaptivity, explicit: at each re-discretisation the velocity is
 // carried to the new nodes by MLS (and projected onto the motions) and the energy account
 // continues. Against the Newton run with the same remaps: the force at the tabulated strokes
-// (measured: 0.9 % at 0.75 mm, ≤ 0.44 % after), the energy balance across 4 remaps (2.2e-4) and
+// (measured: 0.43 % at 0.75 mm, ≤ 0.33 % after), the energy balance across 4 remaps (2.2e-4) and
 // E_kin / E_int (6.4 %). Stopped and restarted from checkpoints (between remaps and at one) it
 // continues bit for bit.
 TEST(Upsetting, ExplicitFoldCaseEfgWithRemapsGivesTheQuasiStaticForceAndRestartsBitForBit) {
@@ -307,7 +309,7 @@ TEST(Upsetting, ExplicitFoldCaseEfgWithRemapsGivesTheQuasiStaticForceAndRestarts
   for (const auto& f : implicit["forces"]) {
     const double d = f["stroke"], quasi_static = f["force"].get<double>() / 1e3;
     if (d > 0.5) {
-      EXPECT_NEAR(force_at(dynamic, d) / quasi_static, 1.0, 0.015) << "stroke " << d;
+      EXPECT_NEAR(force_at(dynamic, d) / quasi_static, 1.0, 0.01) << "stroke " << d;
     }
   }
   for (const auto& r : dynamic["remaps"]) {
