@@ -283,6 +283,26 @@ TEST(Upsetting, ExplicitDynamicsOfASlowPressGivesTheQuasiStaticTiedForce) {
   EXPECT_LT(ed["max_kinetic_to_internal"].get<double>(), e["max_kinetic_to_internal"].get<double>());
 }
 
+// The ARKODE tables drive the same explicit run through the scene (dynamics.integrator,
+// dynamics.rtol): Bogacki-Shampine 3(2) at rtol 1e-2 against Newton on the tied case to 10 %.
+// Measured: +0.22 % at 0.375 mm, −0.11 % at 0.75, −0.02 % at 1.5 (the leapfrog: +0.15, −0.12,
+// −0.02 %), 1737 steps against the leapfrog's 1156.
+TEST(Upsetting, ExplicitDynamicsWithAnArkodeTableGivesTheQuasiStaticTiedForce) {
+  const std::vector<std::string> common{"mesh.nr=10", "mesh.nz=15", "geometry.reduction=0.1", "output.vtk=false"};
+  auto sets = common;
+  sets.insert(sets.end(), {"dynamics.driver=\"explicit\"", "dynamics.duration=4e-4", "dynamics.mass_scaling=10",
+                           "steps.max_step=0.02", "dynamics.integrator=\"bogacki_shampine\"", "dynamics.rtol=1e-2"});
+  const auto implicit = run(scene, common);
+  const auto dynamic = run(scene, sets);
+  EXPECT_EQ(dynamic["explicit"]["integrator"], "bogacki_shampine");
+  ASSERT_EQ(implicit["forces"].size(), 3u);
+  for (const auto& f : implicit["forces"]) {
+    const double d = f["stroke"], quasi_static = f["force"].get<double>() / 1e3;
+    EXPECT_NEAR(force_at(dynamic, d) / quasi_static, 1.0, 0.005) << "stroke " << d;
+  }
+  EXPECT_LT(dynamic["explicit"]["energy_balance_error"].get<double>(), 1e-3);
+}
+
 // The fold case with EFG and R-adaptivity, explicit: at each re-discretisation the velocity is
 // carried to the new nodes by MLS (and projected onto the motions) and the energy account
 // continues. Against the Newton run with the same remaps: the force at the tabulated strokes
