@@ -6,6 +6,7 @@
 // same way).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -153,6 +154,24 @@ TEST(Upsetting, FoldCaseEfgWithRemapsKeepsTheForceAndTheNodeSpacing) {
   for (std::size_t i = 0; i < table.at("stroke").size(); ++i) {
     EXPECT_LT(table.at("max_boundary_spacing")[i], 1.25 * 0.7) << "stroke " << table.at("stroke")[i];
   }
+}
+
+// Where Lagrangian FE stops (the reference's finer CAX8R meshes fail at 35–37.5 % as the wall
+// folds onto the sticking platen), EFG with R runs the fold case on to 70 % (10.5 mm) on the
+// 20 × 30 node set, each remap conserving volume. Measured: 3 remaps, |ΔV/V| ≤ 8.4e-4, the
+// longest boundary facet ≤ 1.26 mm over the run (1.8 × the 0.7 mm target; 3.4 mm without R,
+// the degradation this run avoids), 1205 kN at 70 % (FE Q4 40 × 60 without remaps: 1250 kN, a
+// gap not explained yet), 35 s.
+TEST(Upsetting, FoldCaseEfgWithRemapsRunsOnTo70Percent) {
+  const auto s = run(scene, {"geometry.platen=\"fold\"", "method.type=\"efg\"", "bc.method=\"transformation\"",
+                             "method.gauss_points=3", "remap.every_steps=15", "remap.spacing=0.7",
+                             "geometry.reduction=0.7", "output.vtk=false"});
+  EXPECT_TRUE(s["completed"].get<bool>());
+  EXPECT_NEAR(s["stroke_reached"].get<double>(), 10.5, 1e-9);
+  ASSERT_GE(s["remaps"].size(), 3u);
+  for (const auto& r : s["remaps"]) EXPECT_LT(std::abs(r["volume_change"].get<double>()), 5e-3);
+  const auto spacing = read_csv_columns(last_run_folder / "force.csv").at("max_boundary_spacing");
+  EXPECT_LT(*std::max_element(spacing.begin(), spacing.end()), 2.0 * 0.7);
 }
 
 // The distortion trigger: re-discretise whenever a point's principal stretch ratio since the
