@@ -1,6 +1,7 @@
 """Figs. 10-11 of the seed paper, axisymmetric: equivalent plastic strain of the wheel forging at
-the four published strokes (30.6, 47.6, 64.6, 81.6 mm), EFG with adaptive R (top row) and
-without (bottom row), and the nodal spacing against the stroke.
+the four published strokes (30.6, 47.6, 64.6, 81.6 mm), EFG with adaptive R (top row), without
+(second row) and, when wheel.sh ran it, by explicit dynamics with adaptive R (third row); the
+nodal spacing and the punch force against the stroke.
 
 Usage: plot_wheel.py OUT_DIR   (OUT_DIR holds with_r/ and without_r/ from wheel.sh)
 Needs Debian's python3 (matplotlib, vtk): run it with /usr/bin/python3 or $PYTHON.
@@ -35,7 +36,8 @@ def read_cells(path):
 
 
 def main(out):
-    runs = [("with_r", "EFG, adaptive R"), ("without_r", "EFG, no R")]
+    runs = [("with_r", "EFG, adaptive R"), ("without_r", "EFG, no R"), ("explicit_r", "EFG explicit, adaptive R")]
+    runs = [(name, label) for name, label in runs if (out / name / "summary.json").exists()]
     summaries = {name: json.loads((out / name / "summary.json").read_text()) for name, _ in runs}
     n_snap = max(len(s["snapshots"]) for s in summaries.values())
     fig, axes = plt.subplots(len(runs), n_snap, figsize=(4.2 * n_snap, 3.6 * len(runs)), squeeze=False)
@@ -72,6 +74,17 @@ def main(out):
     ax.legend()
     fig.tight_layout()
     fig.savefig(out / "wheel_spacing.png", dpi=110)
+
+    fig, ax = plt.subplots(figsize=(6, 4))  # the punch force of each run (Newton and explicit)
+    for name, label in runs:
+        with open(out / name / "force.csv") as f:
+            rows = list(csv.DictReader(f))
+        ax.plot([float(r["stroke"]) for r in rows], [float(r["force"]) / 1e6 for r in rows], label=label)
+    ax.set_xlabel("punch stroke [mm]")
+    ax.set_ylabel("punch force [MN]")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "wheel_force.png", dpi=110)
 
 
 if __name__ == "__main__":
