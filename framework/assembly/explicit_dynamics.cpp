@@ -50,14 +50,7 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
                                               ElasticModel model, std::vector<NonlinearTerm<dim>> terms,
                                               std::vector<PrescribedMotion<dim>> motions,
                                               ExplicitDynamicsOptions options)
-    : approximation_(approximation),
-      boundary_mesh_(boundary_mesh),
-      domain_(domain),
-      dofs_(dofs),
-      model_(model),
-      terms_(std::move(terms)),
-      motions_(std::move(motions)),
-      options_(std::move(options)) {
+    : terms_(std::move(terms)), motions_(std::move(motions)), options_(std::move(options)) {
   if (!(options_.density > 0.0)) throw InputError("explicit dynamics: the density must be positive");
   if (!(options_.mass_scaling > 0.0)) throw InputError("explicit dynamics: mass_scaling must be positive");
   if (!(options_.seconds_per_load_time > 0.0)) throw InputError("explicit dynamics: the duration must be positive");
@@ -70,7 +63,7 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
   for (const auto& t : terms_) {
     if (!t.integrand->uses_cell_context())
       throw Error("ExplicitSolidSolver: term '" + t.integrand->name() + "' is not a nonlinear (cell-context) term");
-    schemes.push_back(t.scheme);
+    if (std::find(schemes.begin(), schemes.end(), t.scheme) == schemes.end()) schemes.push_back(t.scheme);
     states_.emplace_back(*t.scheme, *t.integrand);
   }
   assembler_->build_pattern(schemes);

@@ -127,11 +127,6 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   void set_reported_forces(const std::vector<Vec<dim>>& forces);
   [[nodiscard]] Vec<dim> component_sums(const Vector& v) const;
 
-  const Approximation<dim>& approximation_;
-  const Mesh<dim>& boundary_mesh_;
-  const QuadratureScheme<dim>& domain_;
-  const DofMap& dofs_;
-  ElasticModel model_;
   std::vector<NonlinearTerm<dim>> terms_;
   std::vector<PrescribedMotion<dim>> motions_;
   ExplicitDynamicsOptions options_;
