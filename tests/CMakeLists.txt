@@ -74,13 +74,16 @@ add_test(NAME app.griffith.study COMMAND $<TARGET_FILE:xefg> study ${PROJECT_SOU
 set_tests_properties(app.griffith.study PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "work_precision.png \\([0-9]+ runs, 0 failed\\)")
 
-# CLI robustness (tests/cli/robustness.sh): exit codes, messages and leftovers of hostile input.
-foreach(case parse_error_exit_2 out_is_a_file out_cannot_be_created unknown_simd_value simd_recorded inf_is_refused
-    non_finite_is_failure extreme_scale_keeps_relative_errors run_owns_its_folder failed_run_replaces_old_summary
-    interrupt_writes_failed_summary study_shell_injection study_label_is_not_a_path study_duplicate_labels
-    study_unknown_variant_key study_unknown_y_key study_empty_levels study_bad_set_names_the_study
-    study_failed_chart_is_not_announced size_guard huge_value_is_not_echoed methods_offered_run)
-  add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/robustness.sh $<TARGET_FILE:xefg>
-    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli-out ${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed")
+# CLI cases (tests/cli/*.sh): exit codes, messages and leftovers of hostile input. Each script
+# holds its cases as `  name)` labels of one case statement; every label is a test cli.name.
+file(GLOB cli_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+list(REMOVE_ITEM cli_scripts ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_lib.sh)
+foreach(script ${cli_scripts})
+  file(STRINGS ${script} labels REGEX "^  [a-z0-9_]+\\)")
+  foreach(label ${labels})
+    string(REGEX REPLACE "^  ([a-z0-9_]+)\\).*" "\\1" case "${label}")
+    add_test(NAME cli.${case} COMMAND bash ${script} $<TARGET_FILE:xefg> ${PROJECT_SOURCE_DIR}
+      ${CMAKE_BINARY_DIR}/cli-out ${case})
+    set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed")
+  endforeach()
 endforeach()

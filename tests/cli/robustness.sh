@@ -4,18 +4,8 @@
 # WORK CASE. Prints "1 passed, 0 failed" or the reason and exits 1.
 set -u
 xefg=$1 src=$2 work=$3 case=$4
-dir="$work/$case"
-rm -rf "$dir" && mkdir -p "$dir"
+source "$(dirname "$0")/cli_lib.sh"
 q4="$src/apps/cantilever/fem-q4.toml"
-fail() { echo "FAIL $case: $*"; echo "0 passed, 1 failed"; exit 1; }
-# expect CODE REGEX command...: runs, checks the exit code and that the output matches.
-expect() {
-  local code=$1 regex=$2; shift 2
-  "$@" > "$dir/out.txt" 2>&1
-  local got=$?
-  [ "$got" -eq "$code" ] || fail "exit $got, expected $code: $(head -c 600 "$dir/out.txt")"
-  grep -Eq -- "$regex" "$dir/out.txt" || fail "output does not match '$regex': $(head -c 600 "$dir/out.txt")"
-}
 study_file() {  # a tiny study of the Q4 cantilever; $1 holds extra top-level lines, $2 variants
   cat > "$dir/study.toml" <<TOML
 scene = "$q4"

@@ -1,0 +1,16 @@
+# Shared by the CLI case scripts (robustness.sh, hostile_*.sh): a fresh work folder per case,
+# fail, and expect CODE REGEX command... (runs, checks the exit code and that the output
+# matches). The caller sets xefg, src, work and case before sourcing this file.
+dir="$work/$case"
+rm -rf "$dir" && mkdir -p "$dir"
+hostile="$src/tests/scenes/hostile"  # the hostile-user reproducers (copied from shared/hostile)
+fail() { echo "FAIL $case: $*"; echo "0 passed, 1 failed"; exit 1; }
+expect() {
+  local code=$1 regex=$2; shift 2
+  "$@" > "$dir/out.txt" 2>&1
+  local got=$?
+  [ "$got" -eq "$code" ] || fail "exit $got, expected $code: $(head -c 600 "$dir/out.txt")"
+  grep -Eq -- "$regex" "$dir/out.txt" || fail "output does not match '$regex': $(head -c 600 "$dir/out.txt")"
+}
+# json_get FILE EXPR: prints a Python expression of the parsed JSON `s` (e.g. s['status']).
+json_get() { /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print($2)" "$1"; }
