@@ -27,7 +27,10 @@ target_include_directories(xefg_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/xefg>)
 target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=${XEFG_PLUGIN_ABI_VERSION})
-target_compile_definitions(xefg_framework PRIVATE XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# The scripts folder is an absolute path: only the one file that needs it sees it (outside the
+# precompiled header), so the other objects stay identical across checkouts (ccache hits).
+set_source_files_properties(study/study.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+  COMPILE_DEFINITIONS XEFG_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML

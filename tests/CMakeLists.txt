@@ -4,16 +4,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The source folder reaches the tests through one object (support/source_dir.cpp).
+set_source_files_properties(support/source_dir.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+  COMPILE_DEFINITIONS XEFG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 function(xefg_test_layer layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(xefg_${layer}_tests ${sources})
+  add_executable(xefg_${layer}_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/source_dir.cpp)
   target_link_libraries(xefg_${layer}_tests PRIVATE xefg_framework xefg_apps GTest::gtest_main)
   xefg_precompile(xefg_${layer}_tests)
-  target_compile_definitions(xefg_${layer}_tests PRIVATE
-    XEFG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" XEFG_REFERENCES_DIR="${PROJECT_SOURCE_DIR}/../shared/references")
   gtest_discover_tests(xefg_${layer}_tests TEST_PREFIX "${layer}." PROPERTIES LABELS ${layer}
     DISCOVERY_TIMEOUT 60)
 endfunction()

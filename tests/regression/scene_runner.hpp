@@ -16,10 +16,11 @@
 #include "apps/register_apps.hpp"
 #include "framework/core/allocator_tuning.hpp"
 #include "framework/study/run_scene.hpp"
+#include "tests/support/source_dir.hpp"
 
 namespace xefg::apps {
 
-inline const std::filesystem::path source_dir = XEFG_SOURCE_DIR;
+inline const std::filesystem::path source_dir = xefg::test::source_dir();
 
 /// The folder of the last run() (its CSV and VTK output).
 inline std::filesystem::path last_run_folder;

@@ -12,11 +12,12 @@
 
 #include "apps/register_apps.hpp"
 #include "framework/study/study.hpp"
+#include "tests/support/source_dir.hpp"
 
 namespace xefg {
 namespace {
 
-const std::filesystem::path source_dir = XEFG_SOURCE_DIR;
+const std::filesystem::path source_dir = xefg::test::source_dir();
 
 TEST(MainJob, CantileverStudyRatesMatchTheTheory) {
   Registries r;

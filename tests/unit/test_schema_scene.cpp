@@ -16,6 +16,7 @@
 #include "framework/io/schema.hpp"
 #include "framework/plugin/plugin_loader.hpp"
 #include "framework/plugin/registry.hpp"
+#include "tests/support/source_dir.hpp"
 
 namespace xefg {
 namespace {
@@ -221,7 +222,7 @@ TEST(SceneErrors, SeveralProblemsAreAllReportedInSourceOrder) {
 // --- bad scenes on disk -----------------------------------------------------------------------
 
 std::string bad_scene(const std::string& name) {
-  return std::string(XEFG_SOURCE_DIR) + "/tests/scenes/bad/" + name;
+  return std::string(xefg::test::source_dir()) + "/tests/scenes/bad/" + name;
 }
 
 std::string file_error(const std::string& name) {
