@@ -12,6 +12,7 @@
 #include "apps/register_apps.hpp"
 #include "framework/core/allocator_tuning.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 #include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/io/scene.hpp"
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   try {
     xefg::simd::check_environment();
+    xefg::check_memory_environment();
     xefg::Registries registries;
     xefg::apps::register_builtin(registries);
     for (const auto& p : plugins) xefg::load_plugin(p, registries);

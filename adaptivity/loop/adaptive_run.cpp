@@ -8,6 +8,7 @@
 #include "adaptivity/estimate/residual_estimator.hpp"
 #include "adaptivity/refine/longest_edge_bisection.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/field_output.hpp"
@@ -176,6 +177,11 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     row.refine_s = clock.lap();
     if (refined->n_nodes() > options.max_nodes) {
       finish("budget");
+      break;
+    }
+    // The next solve would not fit the memory limit (XEFG_MAX_MEMORY_MB): this one is the last.
+    if (!problem_fits(static_cast<double>(refined->n_nodes()), 2)) {
+      finish("memory");
       break;
     }
     finish("");

@@ -4,11 +4,10 @@
 // (Dörfler or maximum, or every cell for uniform refinement) → refine (longest-edge bisection:
 // for EFG this inserts nodes at the split edges' midpoints) or, for strategy "r", relocate the
 // same nodes towards the error → solve again, until the relative estimate reaches the target,
-// the node budget is spent, or the cycles run out. Each cycle is a row of cycles.csv (nodes,
-// dofs, estimate, true error when known, effectivity, time per phase) and, when the spec writes
-// VTK, a cycle_NNN.vtu of adaptivity.pvd (the field, the indicator per cell and node, the
-// marked cells).
-// Invariant: the spec built for a mesh refers to that mesh only (it is rebuilt per cycle).
+// the node budget is spent, the next solve would pass the memory limit, or the cycles run out. Each cycle is a row of
+// cycles.csv (nodes, dofs, estimate, true error when known, effectivity, time per phase) and, when the spec writes VTK,
+// a cycle_NNN.vtu of adaptivity.pvd (the field, the indicator per cell and node, the marked cells). Invariant: the spec
+// built for a mesh refers to that mesh only (it is rebuilt per cycle).
 #pragma once
 
 #include <filesystem>
@@ -73,7 +72,7 @@ struct AdaptiveCycle {
 struct AdaptiveResult {
   std::vector<AdaptiveCycle> cycles;
   nlohmann::json last;  ///< the last solve's summary
-  std::string stop;     ///< "target", "budget" or "cycles"
+  std::string stop;     ///< "target", "budget", "memory" (the next solve would pass the limit) or "cycles"
 };
 
 /// Runs the loop from `mesh`; spec_of builds the run for each mesh. Writes cycles.csv into

@@ -26,7 +26,8 @@ struct FormingCheckpoint {
 };
 
 void write_forming_checkpoint(const std::filesystem::path& path, const FormingCheckpoint& c);
-/// InputError naming the file when it is missing, truncated or not a forming checkpoint.
+/// InputError naming the file when it is missing, not a forming checkpoint (of this format
+/// version), or corrupt: a checksum or length mismatch, an index out of range, a non-finite state.
 FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path);
 
 }  // namespace xefg::apps

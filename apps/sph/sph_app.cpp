@@ -9,11 +9,13 @@
 //               particles.pvd (.vtp frames), energy.csv, probes.csv (pressure at [[probe]]
 //               points by Shepard interpolation) and front.csv (the surge front).
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
 #include "apps/register_apps.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 #include "framework/io/expression.hpp"
 #include "meshfree/search/cell_list.hpp"
 #include "meshfree/sph/sph_run.hpp"
@@ -176,6 +178,13 @@ void check_no_overlap(const std::vector<Vec<dim>>& x, const std::vector<std::siz
     });
 }
 
+/// Memory per particle for the size guard: the state, the derived fields and the neighbour
+/// list (summary.json bytes_per_particle: 300 B for dam-break.toml, 1.3 kB for the 3D
+/// taylor-bar-quarter.toml), about three times that with the integrator's stages and output.
+constexpr double sph_bytes_per_particle(int dim) {
+  return dim == 2 ? 1.0e3 : 4.0e3;
+}
+
 template <int dim>
 void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& positions) {
   const bool cylinder = block.get_string("shape") == "cylinder";
@@ -217,13 +226,22 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
   const double pad = container ? static_cast<double>(block.get_int("layers")) * d0 : 0.0;
   Vec<dim> outer_lo = lo.array() - pad, outer_hi = hi.array() + pad;
   if (container) outer_hi[dim - 1] = hi[dim - 1];  // open top
+  // The lattice size in floating point (no integer overflow), refused before anything is allocated.
+  double estimate = 1.0;
+  for (int k = 0; k < dim; ++k) estimate *= std::max(1.0, std::round((outer_hi[k] - outer_lo[k]) / d0));
+  char size[96];
+  std::snprintf(size, sizeof size, "holds about %.3g particles at sph.spacing = %.3g m", estimate, d0);
+  if (!(estimate <= 50'000'000)) block.fail("box", std::string(size) + "; too many (at most 5e7 per block)");
+  if (const auto why = memory_refusal((static_cast<double>(positions.size()) + estimate) * sph_bytes_per_particle(dim),
+                                      "the particles so far");
+      !why.empty())
+    block.fail("box", std::string(size) + ": " + why + "; raise sph.spacing");
   std::array<long, dim> count{};
   long total = 1;
   for (int k = 0; k < dim; ++k) {
     count[static_cast<std::size_t>(k)] = std::lround((outer_hi[k] - outer_lo[k]) / d0);
     total *= std::max(1L, count[static_cast<std::size_t>(k)]);
   }
-  if (total > 50'000'000) block.fail("box", "holds " + std::to_string(total) + " particles at spacing d0; too many");
   const double g = std::abs(b.options.gravity[dim - 1]);
   const double surface = block.has("surface") ? block.get_double("surface") : hi[dim - 1];
   const Vec<dim> velocity = first<dim>(block.get_list("velocity"));
@@ -334,6 +352,13 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
     o.materials.push_back(material);
   }
   if (o.materials.empty()) o.materials.emplace_back();
+  for (std::size_t k = 0; k < o.materials.size(); ++k)
+    if (const double mass = o.materials[k].eos.rho0 * std::pow(o.spacing, dim); !std::isnormal(mass)) {
+      char why[160];
+      std::snprintf(why, sizeof why, "gives a particle mass rho0 d0^%d = %.3g kg (material %zu): no usable spacing",
+                    dim, mass, k);
+      s.fail("spacing", why);
+    }
   const auto& blocks = p.table_array("block");
   if (blocks.empty()) throw InputError(p.where() + ": the scene needs at least one [[block]] of particles");
   // Which block made each particle, to name overlapping blocks.

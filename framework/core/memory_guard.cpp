@@ -2,12 +2,25 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "framework/core/error.hpp"
 
 namespace xefg {
+
+namespace {
+
+/// Whole megabytes, or three significant digits below 100 MB (a limit of 0.001 MB is no "0 MB").
+std::string megabytes(double bytes) {
+  const double mb = bytes / 1048576.0;
+  char text[48];
+  std::snprintf(text, sizeof text, mb >= 100.0 ? "%.0f MB" : "%.3g MB", mb);
+  return text;
+}
+
+}  // namespace
 
 double memory_limit_bytes() {
   if (const char* v = std::getenv("XEFG_MAX_MEMORY_MB"); v && *v) {
@@ -22,19 +35,28 @@ double memory_limit_bytes() {
   return 0.8 * pages * page;
 }
 
-void check_problem_size(double n_nodes, int dim, const std::string& what) {
+double problem_bytes(double n_nodes, int dim) {
   // Sparse matrix and its Cholesky/LU factor dominate: ~2 kB per dof in 2D, ~20 kB in 3D
   // (measured orders: Q4 132k dofs peak 0.3 GB; H8 fill is far larger).
-  const double n_dofs = n_nodes * dim;
-  const double bytes = n_dofs * (dim == 2 ? 2.0e3 : 2.0e4);
+  return n_nodes * dim * (dim == 2 ? 2.0e3 : 2.0e4);
+}
+
+std::string memory_refusal(double bytes, const std::string& what) {
   const double limit = memory_limit_bytes();
-  if (bytes <= limit) return;
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "%s: about %.3g nodes and %.3g dofs need an estimated %.0f MB, above the memory limit of %.0f MB "
-                "(XEFG_MAX_MEMORY_MB, default 80 %% of RAM); use a coarser discretisation",
-                what.c_str(), n_nodes, n_dofs, bytes / 1048576.0, limit / 1048576.0);
-  throw InputError(text);
+  if (bytes <= limit) return {};
+  return what + " need an estimated " + megabytes(bytes) + ", above the memory limit of " + megabytes(limit) +
+         " (XEFG_MAX_MEMORY_MB, default 80 % of RAM)";
+}
+
+void check_problem_size(double n_nodes, int dim, const std::string& what) {
+  char counts[96];
+  std::snprintf(counts, sizeof counts, ": about %.3g nodes and %.3g dofs", n_nodes, n_nodes * dim);
+  if (const std::string why = memory_refusal(problem_bytes(n_nodes, dim), what + counts); !why.empty())
+    throw InputError(why + "; use a coarser discretisation");
+}
+
+bool problem_fits(double n_nodes, int dim) {
+  return problem_bytes(n_nodes, dim) <= memory_limit_bytes();
 }
 
 }  // namespace xefg

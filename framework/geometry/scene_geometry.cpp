@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/geometry/curved_polygon.hpp"
 #include "framework/geometry/gmsh_mesh.hpp"
@@ -161,9 +162,21 @@ void add_geometry_section(Schema& s) {
       .required();
 }
 
+namespace {
+
+/// The memory guard on the mesh as built (the meshers' estimates before meshing are lower
+/// bounds; a Gmsh mesh has none): InputError naming the section.
 template <int dim>
-Mesh<dim> scene_mesh(const Parameters& g, const MethodInfo& method, const std::filesystem::path& scene_dir,
-                     bool show_progress) {
+Mesh<dim> checked_size(Mesh<dim> mesh, const Parameters& g) {
+  check_problem_size(static_cast<double>(mesh.n_nodes()), dim,
+                     g.where() + ": [" + g.path() + "]: the " + g.selected() + " mesh of " +
+                         std::to_string(mesh.n_cells()) + " cells");
+  return mesh;
+}
+
+template <int dim>
+Mesh<dim> unchecked_scene_mesh(const Parameters& g, const MethodInfo& method, const std::filesystem::path& scene_dir,
+                               bool show_progress) {
   const std::string& type = g.selected();
   if (type == "box") return box_mesh<dim>(g, method);
   if (type == "polygon") {
@@ -191,6 +204,14 @@ Mesh<dim> scene_mesh(const Parameters& g, const MethodInfo& method, const std::f
   } catch (const InputError& e) {
     throw InputError(g.where("file") + ": " + e.what());
   }
+}
+
+}  // namespace
+
+template <int dim>
+Mesh<dim> scene_mesh(const Parameters& g, const MethodInfo& method, const std::filesystem::path& scene_dir,
+                     bool show_progress) {
+  return checked_size(unchecked_scene_mesh<dim>(g, method, scene_dir, show_progress), g);
 }
 
 std::function<Vec<2>(const std::string&, const Vec<2>&)> scene_boundary_projection(const Parameters& g) {

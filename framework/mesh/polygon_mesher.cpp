@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "framework/core/error.hpp"
+#include "framework/core/memory_guard.hpp"
 #include "framework/mesh/reference_element.hpp"
 
 namespace xefg {
@@ -307,6 +308,10 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
     throw InputError("mesh_polygon: max_edge_length = " + fmt(h) + " needs at least " + fmt(min_vertices) +
                      " vertices for a domain of area " + fmt(area) + ", more than PolygonMeshOptions::max_vertices = " +
                      std::to_string(options.max_vertices) + "; increase the size or raise max_vertices");
+  // The memory guard on the same lower bound, before anything is allocated (T6: about four
+  // nodes per vertex).
+  check_problem_size(min_vertices * (options.quadratic ? 4.0 : 1.0), 2,
+                     "mesh_polygon: max_edge_length = " + fmt(h) + " on a domain of area " + fmt(area));
 
   // ---- constrained Delaunay triangulation and refinement ----
   CDT cdt;

@@ -72,39 +72,39 @@ Energy energy_of(const ParticleSet<dim>& particles, const SphOptions& options) {
   return e;
 }
 
-/// What a checkpoint holds besides the particle arrays: the time, the counters and the
-/// integrator's planned step.
+/// What a checkpoint holds besides the particle arrays: the time, the counters (cumulative
+/// over the run and its restarts) and the integrator's planned step.
 struct Checkpoint {
   double t = 0.0;
   long steps = 0, frame = 0;
   double next_output = 0.0, next_track = 0.0, next_step = 0.0;
   double clump_onset = -1.0, last_front = 0.0, mean_neighbours_initial = 0.0;
+  ExplicitStats stats;  ///< the integrators' counts up to the checkpoint
   std::vector<double> state, mass;
   std::vector<ParticleKind> kind;
   std::vector<int> material;
   std::vector<Index> original;
 };
 
-constexpr char checkpoint_magic[8] = {'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'};
+// Version 2: the checksummed frame of binary_io.hpp, and the integrator counts.
+constexpr binary::CheckpointFormat checkpoint_format{{'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'}, 2, "an SPH run"};
 
-using binary::get;
-using binary::get_array;
 using binary::put;
 using binary::put_array;
 
-/// Binary, native byte order: magic, dim, n, n_stress, the counters, then the arrays.
+/// Binary, native byte order: dim, n, n_stress, the times, the counters, then the arrays.
 template <int dim>
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, const ParticleSet<dim>& particles) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.write(checkpoint_magic, sizeof checkpoint_magic);
+  binary::write_checkpoint_file(path, checkpoint_format, [&](std::ostream& out) {
     put(out, static_cast<std::int32_t>(dim));
     put(out, static_cast<std::int64_t>(particles.n()));
     put(out, static_cast<std::int32_t>(particles.layout().n_stress));
-    for (const double v :
-         {c.t, c.next_output, c.next_track, c.next_step, c.clump_onset, c.last_front, c.mean_neighbours_initial})
+    for (const double v : {c.t, c.next_output, c.next_track, c.next_step, c.clump_onset, c.last_front,
+                           c.mean_neighbours_initial, c.stats.last_step})
       put(out, v);
-    put(out, static_cast<std::int64_t>(c.steps));
-    put(out, static_cast<std::int64_t>(c.frame));
+    for (const long v : {c.steps, c.frame, c.stats.steps, c.stats.rhs_evaluations, c.stats.stability_limited,
+                         c.stats.accuracy_limited, c.stats.error_test_failures})
+      put(out, static_cast<std::int64_t>(v));
     put_array(out, particles.state_array().data(), particles.state_array().size());
     put_array(out, particles.masses().data(), particles.masses().size());
     put_array(out, particles.kinds().data(), particles.kinds().size());
@@ -113,35 +113,57 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, co
   });
 }
 
-/// Reads a checkpoint written for a particle set like this one (InputError naming the file when
-/// it is missing, truncated or of another set).
+bool all_finite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double x) { return std::isfinite(x); });
+}
+
+/// Reads a checkpoint written for a particle set like this one, with n_materials materials.
+/// InputError naming the file when it is missing, of another set or format version, or corrupt
+/// (checksum, lengths, a non-finite state, a kind, material or particle index out of range).
 template <int dim>
-Checkpoint read_checkpoint(const std::filesystem::path& path, const ParticleSet<dim>& particles) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("restart: no checkpoint " + path.string() + " (set time.checkpoint_every)");
-  char magic[8];
-  in.read(magic, sizeof magic);
-  std::int32_t d = 0, n_stress = 0;
-  std::int64_t n = 0, steps = 0, frame = 0;
-  get(in, d), get(in, n), get(in, n_stress);
-  if (!in || std::memcmp(magic, checkpoint_magic, sizeof magic) != 0 || d != dim || n != particles.n() ||
-      n_stress != particles.layout().n_stress)
+Checkpoint read_checkpoint(const std::filesystem::path& path, const ParticleSet<dim>& particles,
+                           std::size_t n_materials) {
+  binary::CheckpointReader in = binary::read_checkpoint_file(path, checkpoint_format, "set time.checkpoint_every");
+  const auto d = in.get<std::int32_t>("the dimension");
+  const auto n = in.get<std::int64_t>("the particle count");
+  const auto n_stress = in.get<std::int32_t>("the stress width");
+  if (d != dim || n != particles.n() || n_stress != particles.layout().n_stress)
     throw InputError("restart: " + path.string() + " is not a checkpoint of this scene's " +
                      std::to_string(particles.n()) + " particles in " + std::to_string(dim) + "D");
   Checkpoint c;
-  for (double* v :
-       {&c.t, &c.next_output, &c.next_track, &c.next_step, &c.clump_onset, &c.last_front, &c.mean_neighbours_initial})
-    get(in, *v);
-  get(in, steps), get(in, frame);
-  c.steps = static_cast<long>(steps), c.frame = static_cast<long>(frame);
+  for (double* v : {&c.t, &c.next_output, &c.next_track, &c.next_step, &c.clump_onset, &c.last_front,
+                    &c.mean_neighbours_initial, &c.stats.last_step}) {
+    in.get(*v, "a time");
+    in.require(!std::isnan(*v), "a time is NaN");
+  }
+  for (long* v : {&c.steps, &c.frame, &c.stats.steps, &c.stats.rhs_evaluations, &c.stats.stability_limited,
+                  &c.stats.accuracy_limited, &c.stats.error_test_failures}) {
+    *v = static_cast<long>(in.get<std::int64_t>("a counter"));
+    in.require(*v >= 0, "a negative counter");
+  }
+  in.require(std::isfinite(c.t) && c.t >= 0.0 && std::isfinite(c.next_step) && c.next_step >= 0.0,
+             "the time or the planned step is negative or not finite");
   const auto count = static_cast<std::size_t>(n);
-  get_array(in, c.state, particles.state_array().size());
-  get_array(in, c.mass, count);
-  get_array(in, c.kind, count);
-  std::vector<std::int32_t> material, original;
-  get_array(in, material, count);
-  get_array(in, original, count);
-  if (!in) throw InputError("restart: " + path.string() + " is truncated");
+  c.state = in.get_array<double>(particles.state_array().size(), "the particle state");
+  in.require(all_finite(c.state), "a particle's state is not finite");
+  c.mass = in.get_array<double>(count, "the masses");
+  in.require(std::all_of(c.mass.begin(), c.mass.end(), [](double m) { return std::isfinite(m) && m > 0.0; }),
+             "a particle mass is not positive and finite");
+  c.kind = in.get_array<ParticleKind>(count, "the particle kinds");
+  in.require(std::all_of(c.kind.begin(), c.kind.end(), [](ParticleKind k) { return k <= ParticleKind::Boundary; }),
+             "a particle kind is out of range");
+  const std::vector<std::int32_t> material = in.get_array<std::int32_t>(count, "the materials");
+  in.require(std::all_of(material.begin(), material.end(),
+                         [&](std::int32_t m) { return m >= 0 && static_cast<std::size_t>(m) < n_materials; }),
+             "a material index lies outside the scene's " + std::to_string(n_materials) + " materials");
+  const std::vector<std::int32_t> original = in.get_array<std::int32_t>(count, "the particle indices");
+  std::vector<char> seen(count, 0);
+  for (const std::int32_t i : original) {
+    if (i < 0 || static_cast<std::size_t>(i) >= count || seen[static_cast<std::size_t>(i)])
+      in.corrupt("the particle indices are no permutation of 0 ... " + std::to_string(count - 1));
+    seen[static_cast<std::size_t>(i)] = 1;
+  }
+  in.expect_end();
   c.material.assign(material.begin(), material.end());
   c.original.assign(original.begin(), original.end());
   return c;
@@ -192,6 +214,37 @@ Index first_non_finite(const ParticleSet<dim>& particles) {
   return -1;
 }
 
+/// The integrators' counts of a run so far: those replaced at checkpoints (or saved in the
+/// checkpoint a restart continues from) plus the current one's.
+ExplicitStats accumulated(const ExplicitStats& earlier, const ExplicitStats& now) {
+  ExplicitStats sum = now.steps > 0 ? now : earlier;  // the last and the planned step
+  sum.steps = earlier.steps + now.steps, sum.rhs_evaluations = earlier.rhs_evaluations + now.rhs_evaluations;
+  sum.stability_limited = earlier.stability_limited + now.stability_limited;
+  sum.accuracy_limited = earlier.accuracy_limited + now.accuracy_limited;
+  sum.error_test_failures = earlier.error_test_failures + now.error_test_failures;
+  return sum;
+}
+
+/// count / seconds, or null when no time was measured (a restart with nothing left to do).
+nlohmann::json rate(double count, double seconds) {
+  return seconds > 0.0 ? nlohmann::json(count / seconds) : nlohmann::json(nullptr);
+}
+
+/// A distance that is infinite when there are no pairs: null then.
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string seconds(double t) {
+  std::ostringstream text;
+  text << t << " s";
+  return text.str();
+}
+
+/// The most output frames a run may write (each a .vtp file and a row of every table):
+/// more is almost surely a mistaken time.output_interval.
+constexpr double max_output_frames = 10000.0;
+
 }  // namespace
 
 template <int dim>
@@ -199,10 +252,23 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
                        const std::vector<SphProbe<dim>>& probes, const std::filesystem::path& out_dir, bool progress,
                        bool restart) {
   Stopwatch total_clock;
+  if (const double frames = run.end_time / run.output_interval; frames > max_output_frames)
+    throw InputError("time.output_interval = " + seconds(run.output_interval) + " gives about " +
+                     std::to_string(std::llround(std::min(frames, 1e18))) +
+                     " output frames up to time.end = " + seconds(run.end_time) + ", more than " +
+                     std::to_string(std::lround(max_output_frames)) + "; raise time.output_interval");
   SphSystem<dim> system(particles, options, run.threads);
   system.reorder_by_cell();
   Checkpoint saved;
-  if (restart) saved = read_checkpoint(out_dir / "checkpoint.bin", particles);
+  if (restart) {
+    saved = read_checkpoint(out_dir / "checkpoint.bin", particles, options.materials.size());
+    if (run.end_time < saved.t * (1.0 - 1e-12))
+      throw InputError("restart: time.end = " + seconds(run.end_time) + " precedes the time t = " + seconds(saved.t) +
+                       " of the checkpoint " + (out_dir / "checkpoint.bin").string() +
+                       "; set time.end after it to continue");
+    if (saved.t >= run.end_time * (1.0 - 1e-12))
+      std::cerr << "restart: the checkpoint is at time.end = " << seconds(run.end_time) << "; nothing to do\n";
+  }
 
   std::vector<std::string> probe_columns{"t_s"};
   for (const auto& p : probes) probe_columns.push_back(p.name + "_Pa");
@@ -258,10 +324,10 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
   }
 
   double last_output_time = -1.0;
-  bool stopped_early = false;
+  bool stopped_early = false, output_written = false;
   auto output = [&](double t) {
     Stopwatch io;
-    last_output_time = t;
+    last_output_time = t, output_written = true;
     diagnostics = system.update_derived();
     if (frame == 0) first_diagnostics = diagnostics;
     if (diagnostics.clumped_pairs > 0 && clump_onset < 0.0) clump_onset = t;
@@ -321,6 +387,15 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     }
     ++frame;
     io_seconds += io.elapsed();
+    // An overflowed velocity or position gives finite particles but an infinite energy: no
+    // result to trust (the frame and the tables that show it are written).
+    std::string non_finite;
+    for (const auto& [name, value] :
+         {std::pair{"kinetic", e.kinetic}, std::pair{"internal", e.internal}, std::pair{"potential", e.potential}})
+      if (!std::isfinite(value)) non_finite += (non_finite.empty() ? "" : ", ") + std::string(name);
+    if (!non_finite.empty())
+      throw NumericalError("SPH: the " + non_finite + " energy is not finite at t = " + seconds(t) +
+                           " (energy.csv): a velocity or position overflowed");
   };
 
   ExplicitOptions integrator_options = run.integrator;
@@ -336,6 +411,7 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     const auto& rows = energy_table;
     if (rows.n_rows() > 0) {
       const auto energy = read_csv_columns(out_dir / "energy.csv");
+      last_output_time = energy.at(0).back();  // one row per frame
       initial = {energy.at(1).front(), energy.at(2).front(), energy.at(3).front()};
       for (std::size_t k = 0; k < energy.at(0).size(); ++k) {
         max_kinetic = std::max(max_kinetic, energy.at(1)[k]);
@@ -349,7 +425,8 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     }
   }
   auto stepper = make_explicit_integrator(system, particles.state_array(), t, integrator_options);
-  ExplicitStats earlier;  ///< the counts of integrators replaced at checkpoints
+  /// The counts of integrators replaced at checkpoints, and of the run a restart continues.
+  ExplicitStats earlier = restart ? saved.stats : ExplicitStats{};
   if (!restart) output(0.0);
   // A checkpoint restarts the integrator from the saved state in this run as in a restarted
   // one (a fresh ERKStep with the planned step, or the leapfrog's first evaluation) and
@@ -358,9 +435,13 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     const ExplicitStats now = stepper->stats();
     Checkpoint c;
     c.t = t, c.steps = steps, c.frame = frame, c.next_output = next_output, c.next_track = next_track;
-    c.next_step = now.next_step > 0.0 ? now.next_step : now.last_step;
+    // The step planned next: the integrator's, or, before its first step, the one it was given.
+    c.next_step = now.steps == 0        ? integrator_options.initial_step
+                  : now.next_step > 0.0 ? now.next_step
+                                        : now.last_step;
     c.clump_onset = clump_onset, c.last_front = last_front;
     c.mean_neighbours_initial = first_diagnostics.mean_neighbours;
+    c.stats = accumulated(earlier, now);
     if (write) {
       energy_table.write(out_dir / "energy.csv");
       if (!probes.empty()) probe_table.write(out_dir / "probes.csv");
@@ -369,9 +450,7 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
       write_checkpoint(out_dir / "checkpoint.bin", c, particles);
     }
     if (restart_integrator) {
-      earlier.steps += now.steps, earlier.rhs_evaluations += now.rhs_evaluations;
-      earlier.stability_limited += now.stability_limited, earlier.accuracy_limited += now.accuracy_limited;
-      earlier.error_test_failures += now.error_test_failures;
+      earlier = c.stats;
       system.invalidate_neighbours();
       integrator_options.initial_step = c.next_step;
       stepper = make_explicit_integrator(system, particles.state_array(), t, integrator_options);
@@ -384,12 +463,6 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     while (t < run.end_time * (1.0 - 1e-12)) {
       Stopwatch s;
       const double t_stop = std::min(next_output, run.end_time);
-      if (run.integrator.fixed_step > 0.0 && steps > 0 && run.integrator.fixed_step > system.last_stable_step())
-        throw NumericalError(
-            "SPH: the time step " + std::to_string(run.integrator.fixed_step) + " s exceeds the stable step " +
-            std::to_string(system.last_stable_step()) + " s (CFL and force limits) set by particle " +
-            std::to_string(particles.original_index(system.limiting_particle())) + " at step " + std::to_string(steps) +
-            ", t = " + std::to_string(t) + " s; lower time.step or leave it 0 (the stable step)");
       try {
         t = stepper->step(t_stop);
       } catch (const NumericalError& e) {
@@ -399,6 +472,13 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
       }
       ++steps;
       integrate_seconds += s.elapsed();
+      // The stable step of the evaluations of this step (step 1 included: there is none before it).
+      if (run.integrator.fixed_step > 0.0 && run.integrator.fixed_step > system.last_stable_step())
+        throw NumericalError("SPH: time.step = " + seconds(run.integrator.fixed_step) + " exceeds the stable step " +
+                             seconds(system.last_stable_step()) + " (CFL and force limits) set by particle " +
+                             std::to_string(particles.original_index(system.limiting_particle())) + " at step " +
+                             std::to_string(steps) + ", t = " + seconds(t) +
+                             "; lower time.step or leave it 0 (the stable step)");
       if (const Index bad = first_non_finite(particles); bad >= 0)
         throw NumericalError("SPH: particle " + std::to_string(particles.original_index(bad)) +
                              " has a non-finite state at step " + std::to_string(steps) + ", t = " + std::to_string(t) +
@@ -459,10 +539,8 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
     if (t != last_output_time) output(t);
     if (run.checkpoint_every > 0) checkpoint(false);
   }
-  ExplicitStats stats = stepper->stats();
-  stats.steps += earlier.steps, stats.rhs_evaluations += earlier.rhs_evaluations;
-  stats.stability_limited += earlier.stability_limited, stats.accuracy_limited += earlier.accuracy_limited;
-  stats.error_test_failures += earlier.error_test_failures;
+  if (!output_written) diagnostics = system.update_derived();  // a restart that wrote no frame
+  const ExplicitStats stats = accumulated(earlier, stepper->stats());
   const SphTimings& timing = system.timings();
   const double n = particles.n();
   nlohmann::json summary;
@@ -477,23 +555,27 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
   summary["steps_accuracy_limited"] = stats.accuracy_limited;
   summary["error_test_failures"] = stats.error_test_failures;
   summary["last_step_s"] = stats.last_step;
-  summary["particle_steps_per_s"] = n * static_cast<double>(steps) / integrate_seconds;
-  summary["particle_evaluations_per_s"] = n * static_cast<double>(timing.evaluations) / integrate_seconds;
-  summary["pair_interactions_per_s"] = timing.pair_interactions / timing.pair_loop;
+  // Rates of this run's own work (a restart's: the continuation's), null when it did none.
+  summary["particle_steps_per_s"] =
+      rate(n * static_cast<double>(steps - (restart ? saved.steps : 0)), integrate_seconds);
+  summary["particle_evaluations_per_s"] = rate(n * static_cast<double>(timing.evaluations), integrate_seconds);
+  summary["pair_interactions_per_s"] = rate(timing.pair_interactions, timing.pair_loop);
   summary["pairs_per_particle"] = timing.pair_interactions / (n * std::max<long>(1, timing.evaluations));
   summary["bytes_per_particle"] = system.bytes_per_particle();
   summary["energy_drift_rel"] = max_drift / std::max(max_kinetic, std::numeric_limits<double>::min());
   summary["fragments"] = system.count_fragments(run.fragment_link);
   if (!options.walls.empty())
     summary["wall_impulse_Ns"] = std::vector<double>(wall_impulse.data(), wall_impulse.data() + dim);
-  summary["diagnostics"] = {{"min_pair_distance_m", diagnostics.min_pair_distance},
-                            {"min_pair_distance_over_d0", diagnostics.min_pair_distance / options.spacing},
-                            {"clumped_pairs", diagnostics.clumped_pairs},
-                            {"clumping_onset_s", clump_onset},
-                            {"mean_neighbours_initial", first_diagnostics.mean_neighbours},
-                            {"mean_neighbours", diagnostics.mean_neighbours},
-                            {"min_neighbours", diagnostics.min_neighbours},
-                            {"particles_at_h_limit", diagnostics.at_h_limit}};
+  // No pairs (a single particle, distant blocks): no closest pair, null.
+  summary["diagnostics"] = {
+      {"min_pair_distance_m", finite_or_null(diagnostics.min_pair_distance)},
+      {"min_pair_distance_over_d0", finite_or_null(diagnostics.min_pair_distance / options.spacing)},
+      {"clumped_pairs", diagnostics.clumped_pairs},
+      {"clumping_onset_s", clump_onset},
+      {"mean_neighbours_initial", first_diagnostics.mean_neighbours},
+      {"mean_neighbours", diagnostics.mean_neighbours},
+      {"min_neighbours", diagnostics.min_neighbours},
+      {"particles_at_h_limit", diagnostics.at_h_limit}};
   if (run.front.enabled) summary["front_final_m"] = last_front;
   summary["timings"] = {
       {"neighbour_search_s", timing.neighbour_search},

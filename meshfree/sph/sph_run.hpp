@@ -2,11 +2,14 @@
 // time, reordering particles by cell every few steps; every output interval it writes a .vtp
 // particle file (particles.pvd), the probe pressures (Shepard interpolation, probes.csv), the
 // surge front (front.csv: t_s,x_m) and the energy balance (energy.csv), and prints progress.
-// A non-finite state, or a moving particle leaving the domain, stops the run with the particle
-// and step named, after writing the last finite output. Every checkpoint_every steps it writes checkpoint.bin (state,
-// counters, the tables so far); restart continues from it and equals the uninterrupted run bit for bit (same thread
-// count): at a checkpoint both restart the integrator from the saved state. The returned summary holds particles,
-// steps, threads, particle_steps_per_s, pair_interactions_per_s, energy_drift_rel, the diagnostics and the timings.
+// A non-finite state or energy, a fixed step above the stable one, or a moving particle leaving
+// the domain stops the run with the particle and step named, after writing the last finite
+// output. Every checkpoint_every steps it writes checkpoint.bin (state, cumulative counters,
+// the tables so far; untrusted on reading, framework/io/binary_io.hpp); restart continues from
+// it and equals the uninterrupted run bit for bit (same thread count): at a checkpoint both
+// restart the integrator from the saved state. The returned summary holds particles, steps,
+// threads, particle_steps_per_s, pair_interactions_per_s (the run's own work; null without
+// any), energy_drift_rel, the diagnostics (null distances without pairs) and the timings.
 #pragma once
 
 #include <filesystem>
