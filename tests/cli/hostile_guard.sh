@@ -87,14 +87,21 @@ case "$case" in
       env XEFG_MAX_MEMORY_MB=50 "$xefg" run "$scenes/lshape.toml" --out "$dir/o" --set geometry.size=0.01 \
       --set output.vtk=false
     [ ! -e "$dir/o/summary.json" ] || fail "a refused run left a summary.json" ;;
+  # M09 (Gmsh): a Gmsh mesh has no estimate before meshing; the mesh as built is checked.
+  hostile_guard_gmsh_mesh_over_memory)
+    expect 2 "bracket-gmsh\.toml:[0-9]+:[0-9]+: \[geometry\]: the gmsh mesh of [0-9]+ cells: about [0-9.e+]+ nodes.*above the memory limit of 0\.5 MB" \
+      env XEFG_MAX_MEMORY_MB=0.5 "$xefg" run "$src/apps/solid/bracket-gmsh.toml" --out "$dir/o"
+    [ ! -e "$dir/o/summary.json" ] || fail "a refused run left a summary.json" ;;
   # AD08: uniform refinement stops before the solve that would pass the limit.
   hostile_guard_adaptive_stops_at_memory)
-    expect 0 "status ok" env XEFG_MAX_MEMORY_MB=100 "$xefg" run "$scenes/lshape.toml" --out "$dir/o" \
+    expect 0 "status ok" env XEFG_MAX_MEMORY_MB=20 "$xefg" run "$scenes/lshape.toml" --out "$dir/o" \
       --set adaptivity.strategy=uniform --set adaptivity.max_cycles=11 --set output.vtk=false
     [ "$(json_get "$dir/o/summary.json" "s['adaptivity']['stop']")" = memory ] || fail "adaptivity.stop is not memory"
     dofs=$(json_get "$dir/o/summary.json" "s['dofs']")
-    # 100 MB at the guard's 2 kB per dof: at most 52 428 dofs.
-    [ "$dofs" -le 52428 ] || fail "the last solve has $dofs dofs, above the limit" ;;
+    # 20 MB at the guard's 2 kB per dof (100 MB in the report; smaller here to be fast): at
+    # most 10 485 dofs, and the refinement after the last solve would pass them.
+    [ "$dofs" -le 10485 ] || fail "the last solve has $dofs dofs, above the limit"
+    [ "$(json_get "$dir/o/summary.json" "s['adaptivity']['cycles']")" -lt 11 ] || fail "all 11 cycles ran" ;;
   # R08b: a node count of 2^30 — the checksum refuses the flipped count; behind the checksum
   # the count is bounded by the bytes that remain.
   hostile_guard_forging_checkpoint_node_count)
