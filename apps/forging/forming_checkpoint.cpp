@@ -11,7 +11,8 @@ namespace xefg::apps {
 
 namespace {
 
-// Version 3: the checksummed frame of binary_io.hpp around the payload of "XEFGFRM2".
+// Version 3: the checksummed frame of binary_io.hpp around the payload of "XEFGFRM2" (whose
+// unversioned files read their mesh dimension, 2, as the version).
 constexpr binary::CheckpointFormat forming_format{{'X', 'E', 'F', 'G', 'F', 'R', 'M', '2'}, 3, "a forming run"};
 
 void put_eigen(std::ostream& out, const Vector& v) {

@@ -86,8 +86,9 @@ struct Checkpoint {
   std::vector<Index> original;
 };
 
-// Version 2: the checksummed frame of binary_io.hpp, and the integrator counts.
-constexpr binary::CheckpointFormat checkpoint_format{{'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'}, 2, "an SPH run"};
+// Version 4: the checksummed frame of binary_io.hpp and the integrator counts (a file of the
+// unversioned format reads its dimension, 2 or 3, as the version).
+constexpr binary::CheckpointFormat checkpoint_format{{'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'}, 4, "an SPH run"};
 
 using binary::put;
 using binary::put_array;
