@@ -113,6 +113,14 @@ case "$case" in
     patch_checkpoint "$dir/r/checkpoint.bin" 8 Q $((1 << 30)) fix
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the node count: a count of 1073741824 exceeds" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0 ;;
+  # Restarts: the checkpoint's mesh goes through the size guard too. A remap made it finer than
+  # the scene's 4 x 6 cells (35 nodes fit 1 MB; the checkpoint's hundreds do not).
+  hostile_guard_restart_through_memory_guard)
+    expect 0 "status ok" "$xefg" run "$scenes/ups.toml" --out "$dir/r" --set steps.max_steps=2 \
+      --set remap.every_steps=1 --set remap.spacing=1.0
+    expect 2 "restart: .*/r/checkpoint\.bin: the checkpoint's mesh: about [0-9]+ nodes and [0-9]+ dofs need an estimated [0-9.]+ MB, above the memory limit of 1 MB" \
+      env XEFG_MAX_MEMORY_MB=1 "$xefg" run --restart "$dir/r" --set steps.max_steps=3
+    expect 0 "status ok" "$xefg" run --restart "$dir/r" --set steps.max_steps=3 ;;
   # R08c: an out-of-range connectivity index (a segfault before) is refused.
   hostile_guard_forging_checkpoint_connectivity)
     forging_checkpoint
