@@ -1,6 +1,7 @@
 // xefg: the command-line front end. Subcommands: run (one scene), study (a sweep), list
 // (everything registered), describe NAME (parameters, defaults, units). Global --plugin LIB
-// loads out-of-tree components before anything else. Exit codes: 0 ok, 1 run failed
+// loads out-of-tree components before anything else (the only way code is loaded: a scene
+// may name the plugins it needs, never load them). Exit codes: 0 ok, 1 run failed
 // (summary.json holds the diagnostic), 2 bad input.
 #include <unistd.h>
 
@@ -25,7 +26,9 @@ template <class R>
 void list_registry(const R& registry) {
   std::cout << registry.kind() << "s:\n";
   for (const auto& name : registry.names())
-    std::cout << "  " << std::left << std::setw(18) << name << registry.get(name).description << "\n";
+    // At least two spaces between a long name and its description.
+    std::cout << "  " << std::left << std::setw(18) << name << (name.size() >= 18 ? "  " : "")
+              << registry.get(name).description << "\n";
 }
 
 template <class R>
@@ -109,12 +112,20 @@ int main(int argc, char** argv) {
         for (const auto& n : r.names()) all.push_back(n);
       });
       if (found) return 0;
-      std::cerr << "error: nothing registered as '" << describe_name << "'"
+      std::cerr << "error: nothing registered as '" << xefg::shown(describe_name) << "'"
                 << xefg::did_you_mean_suffix(describe_name, all) << " (see `xefg list`)\n";
       return 2;
     }
     if (*run) {
       if (!restart_dir.empty()) {
+        // The restart's folder, scene and earlier overrides all come from DIR/run.json.
+        if (!scene_file.empty())
+          throw xefg::InputError("run --restart " + xefg::shown(restart_dir) + ": a scene file ('" +
+                                 xefg::shown(scene_file) +
+                                 "') cannot be given too; the run's own scene is read from its run.json");
+        if (run->count("--out") > 0)
+          throw xefg::InputError("run --restart " + xefg::shown(restart_dir) +
+                                 ": --out cannot be given too; a restart continues in DIR itself");
         const auto record = xefg::read_run_record(restart_dir);
         scene_file = record.scene_file.string();
         overrides.insert(overrides.begin(), record.overrides.begin(), record.overrides.end());
@@ -124,13 +135,6 @@ int main(int argc, char** argv) {
       }
       xefg::SceneSource scene = xefg::parse_scene_file(scene_file);
       for (const auto& o : overrides) xefg::apply_override(scene, o);
-      // plugins = ["lib.so", ...] in the scene, relative to the scene file, load before validation.
-      if (const auto* libs = scene.table["plugins"].as_array())
-        for (const auto& lib : *libs)
-          if (const auto path = lib.value<std::string>()) {
-            const std::filesystem::path p(*path);
-            xefg::load_plugin(p.is_absolute() ? p : std::filesystem::path(scene_file).parent_path() / p, registries);
-          }
       const auto summary = xefg::run_scene(registries, scene, out_dir, tty, force, overrides, !restart_dir.empty());
       print_summary(summary);
       std::cout << "wrote " << (std::filesystem::path(out_dir) / "summary.json").string() << "\n";

@@ -17,15 +17,20 @@ Schema finite_strain_material_schema(double E, double nu, double yield_stress, d
 
 Schema load_stepping_schema(double max_step) {
   Schema s("load stepping (fractions of the total stroke) and Newton's method");
-  s.add_double("initial_step", max_step, "first step").range_exclusive_min(0.0, 1.0);
+  s.add_double("initial_step", max_step, "first step").range_exclusive_min(0.0, 1.0).continuable();
   s.add_double("max_step", max_step, "largest step (steps grow by 1.5 after an easy step)")
-      .range_exclusive_min(0.0, 1.0);
+      .range_exclusive_min(0.0, 1.0)
+      .continuable();
   s.add_double("min_step", 1e-4, "smallest step before the run stops (after halving on failure)")
-      .range_exclusive_min(0.0, 1.0);
-  s.add_int("max_iterations", 20, "Newton iterations per attempt").range(2, 200);
-  s.add_double("tolerance", 1e-9, "relative residual ||r|| / ||f_int|| of a converged step").range_exclusive(0.0, 1.0);
+      .range_exclusive_min(0.0, 1.0)
+      .continuable();
+  s.add_int("max_iterations", 20, "Newton iterations per attempt").range(2, 200).continuable();
+  s.add_double("tolerance", 1e-9, "relative residual ||r|| / ||f_int|| of a converged step")
+      .range_exclusive(0.0, 1.0)
+      .continuable();
   s.add_int("max_steps", 0, "stop after this many converged steps in all, leaving a checkpoint (0: to the end)")
-      .non_negative();
+      .non_negative()
+      .continuable();
   s.add_string("volumetric", "f_bar", "locking remedy: f_bar (cell-mean dilatation) or none")
       .choices({"f_bar", "none"});
   return s;
@@ -58,7 +63,7 @@ void add_forming_run_sections(Schema& s, const Registries& r) {
             "write checkpoint.bin every n converged steps and at the end, for xefg run --restart DIR "
             "(0: only when a step fails or max_steps stops the run)")
       .non_negative();
-  s.add_section("output", o, "output");
+  s.add_section("output", o, "output").continuable();
   Schema d("time integration: Newton load steps, or explicit dynamics with a lumped mass");
   d.add_string("driver", "implicit",
                "implicit: quasi-static Newton load steps; explicit: dynamics over the press's duration (one "

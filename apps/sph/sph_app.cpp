@@ -121,18 +121,20 @@ Schema block_schema() {
 
 Schema time_schema() {
   Schema t("time integration (SUNDIALS ARKODE ERKStep)");
-  t.required_double("end", "end time", "s").positive();
-  t.add_double("output_interval", 0.05, "time between output frames", "s").positive();
+  t.required_double("end", "end time", "s").positive().continuable();
+  t.add_double("output_interval", 0.05, "time between output frames", "s").positive().continuable();
   t.add_string("method", "heun_euler", "ERKStep Butcher table").choices(explicit_method_names());
   t.add_double("step", 0.0, "a fixed time step (checked against the stable step each step); 0: the stable step", "s")
-      .non_negative();
+      .non_negative()
+      .continuable();
   t.add_double("rtol", 1e-3, "relative tolerance of the error control (the stable step caps the step)").positive();
   t.add_int("reorder_every", 50, "steps between particle reorderings by cell (0: never)").non_negative();
   t.add_int("checkpoint_every", 0, "steps between checkpoints (checkpoint.bin, for xefg run --restart DIR; 0: none)")
-      .non_negative();
-  t.add_int("max_steps", 0, "stop after this many steps in all (0: run to the end time)").non_negative();
-  t.add_double("track_interval", 1e-3, "time between track.csv rows", "s").positive();
-  t.add_int("threads", 2, "threads of the pair loop").range(1, 256);
+      .non_negative()
+      .continuable();
+  t.add_int("max_steps", 0, "stop after this many steps in all (0: run to the end time)").non_negative().continuable();
+  t.add_double("track_interval", 1e-3, "time between track.csv rows", "s").positive().continuable();
+  t.add_int("threads", 2, "threads of the pair loop").range(1, 256).continuable();
   return t;
 }
 
@@ -458,7 +460,7 @@ void register_sph(Registries& r) {
   s.add_section("domain", domain, "the domain particles must stay in");
   Schema output("output");
   output.add_bool("vtk", true, "write particles.pvd with one .vtp frame per output interval");
-  s.add_section("output", output, "output");
+  s.add_section("output", output, "output").continuable();
   r.apps.add("sph", "SPH fluids and elastic solids on particle blocks (dam break, hydrostatic tank, plate, rings)",
              std::move(s), [](const Parameters& p, const RunContext& c) {
                return p.get_int("dimension") == 2 ? run<2>(p, c) : run<3>(p, c);

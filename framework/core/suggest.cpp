@@ -66,8 +66,30 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 
 std::string shown(std::string_view text) {
   constexpr std::size_t max_shown = 120;
-  if (text.size() <= max_shown) return std::string(text);
-  return std::string(text.substr(0, max_shown)) + "... (" + std::to_string(text.size()) + " characters)";
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out;
+  std::size_t k = 0;
+  for (; k < text.size() && k < max_shown; ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    // C1 controls (U+0080..U+009F) are 0xC2 0x80..0x9F in UTF-8; terminals obey some of them.
+    const bool c1 = c == 0xc2 && k + 1 < text.size() && static_cast<unsigned char>(text[k + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(text[k + 1]) <= 0x9f;
+    if (c < 0x20 || c == 0x7f || c1) {
+      const unsigned code = c1 ? static_cast<unsigned char>(text[++k]) : c;
+      out += "\\u00";
+      out += hex[code >> 4];
+      out += hex[code & 0xf];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (k >= text.size()) return out;
+  // Cut at a character boundary: never half of a UTF-8 sequence.
+  if ((static_cast<unsigned char>(text[k]) & 0xc0) == 0x80) {
+    while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xc0) == 0x80) out.pop_back();
+    if (!out.empty()) out.pop_back();  // the lead byte
+  }
+  return out + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates) {

@@ -18,11 +18,13 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 /// Ties go to the earliest candidate.
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
 
-/// "; did you mean 'x'?" when nearest_name finds one, else "".
-/// Text the user gave, as messages show it: at most 120 characters, longer text cut with its
-/// length said ("aaaa... (10485760 characters)"), so an error never echoes a huge value.
+/// Text the user gave, as messages show it: control characters (ESC, NUL, C1 controls)
+/// escaped as \u001b, so nothing reaches the terminal raw and a NUL cuts no message; at most
+/// 120 characters, longer text cut with its length said ("aaaa... (10485760 characters)"), so
+/// an error never echoes a huge value. Every message that echoes user text goes through it.
 std::string shown(std::string_view text);
 
+/// "; did you mean 'x'?" when nearest_name finds one, else "".
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates);
 
 /// The names joined by separator: "a, b, c".

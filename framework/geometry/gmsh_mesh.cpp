@@ -3,7 +3,9 @@
 // .msh file, which this process then reads: Gmsh 4.8 throws from inside its OpenMP regions on
 // bad geometry (which terminates the process) and can crash on some inputs, and neither may
 // take the run down. Gmsh reports most other failures through its logger, so each step checks
-// the logger's last error too.
+// the logger's last error too. A .geo file is a program (Gmsh 4.8 has no option that forbids
+// its shell and file commands), so before Gmsh sees one it is scanned, with the files it
+// includes, and refused when it runs a command or writes files.
 #include "framework/geometry/gmsh_mesh.hpp"
 
 #include <gmsh.h>
@@ -12,14 +14,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
 #include "framework/mesh/reference_element.hpp"
 
 namespace xefg {
@@ -251,6 +256,90 @@ void mesh_in_child(const GmshOptions& o, CellType wanted, const std::filesystem:
   throw InputError(o.file.string() + ": gmsh could not mesh it: " + why);
 }
 
+// The .geo commands that run programs or touch files other than the mesh.
+bool is_forbidden_geo_command(std::string_view word) {
+  static const std::set<std::string_view> forbidden = {"SystemCall", "NonBlockingSystemCall",
+                                                       "System",     "Shell",
+                                                       "OnelabRun",  "DeleteFile",
+                                                       "RenameFile", "CreateDir",
+                                                       "CreateFile", "Save",
+                                                       "Print"};
+  return forbidden.count(word) != 0;
+}
+
+// Refuses a .geo file (and the .geo files it includes or merges) that runs shell commands or
+// writes files: InputError naming the file, line and command. depth bounds an include cycle.
+void refuse_active_geo(const std::filesystem::path& file, int depth = 0) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  const std::string text = contents.str();
+  int line = 1;
+  const auto refuse = [&](const std::string& why) {
+    throw InputError(shown(file.string()) + ":" + std::to_string(line) + ": " + why +
+                     "; xefg refuses .geo files that run commands or write files (a scene never executes code)");
+  };
+  if (depth > 16) refuse("Include/Merge nested more than 16 deep");
+  std::string previous;        // the last word, for Include/Merge/Printf
+  int printf_depth = -1;       // paren depth inside a Printf(...) statement, -1 outside one
+  bool printf_closed = false;  // Printf's parentheses are closed: a '>' next redirects it
+  for (std::size_t k = 0; k < text.size();) {
+    const char c = text[k];
+    if (c == '\n') ++line;
+    if (c == '/' && k + 1 < text.size() && text[k + 1] == '/') {
+      k = text.find('\n', k);
+      if (k == std::string::npos) break;
+      continue;
+    }
+    if (c == '/' && k + 1 < text.size() && text[k + 1] == '*') {
+      const std::size_t end = text.find("*/", k + 2);
+      const std::size_t stop = end == std::string::npos ? text.size() : end + 2;
+      line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(k),
+                                          text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+      k = stop;
+      continue;
+    }
+    if (c == '"') {
+      std::string literal;
+      for (++k; k < text.size() && text[k] != '"'; ++k) {
+        if (text[k] == '\\' && k + 1 < text.size()) ++k;
+        if (text[k] == '\n') ++line;
+        literal += text[k];
+      }
+      ++k;
+      if (previous == "Include" || (previous == "Merge" && std::filesystem::path(literal).extension() == ".geo"))
+        refuse_active_geo(file.parent_path() / literal, depth + 1);
+      previous = "\"";
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      std::size_t end = k;
+      while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+      const std::string word = text.substr(k, end - k);
+      if (is_forbidden_geo_command(word)) refuse("the Gmsh command '" + word + "' runs a program or writes files");
+      if (word == "Printf") {
+        printf_depth = 0;
+        printf_closed = false;
+      }
+      previous = word;
+      k = end;
+      continue;
+    }
+    if (!std::isspace(static_cast<unsigned char>(c))) {
+      if ((previous == "Include" || previous == "Merge") && c != '"')
+        refuse("'" + previous + "' with a computed file name cannot be checked; give the name as a string");
+      if (printf_depth >= 0) {
+        if (c == '(') ++printf_depth;
+        if (c == ')' && --printf_depth == 0) printf_closed = true;
+        if (c == '>' && printf_closed) refuse("'Printf' redirected with '>' writes a file");
+        if (c == ';') printf_depth = -1;
+      }
+      previous = std::string(1, c);
+    }
+    ++k;
+  }
+}
+
 }  // namespace
 
 template <int dim>
@@ -269,6 +358,7 @@ Mesh<dim> gmsh_mesh(const GmshOptions& o, CellType wanted) {
     }
   } cleanup{scratch};
   if (!is_mesh_file(o.file)) {
+    refuse_active_geo(o.file);
     std::filesystem::create_directories(scratch);
     msh = scratch / "mesh.msh";
     mesh_in_child<dim>(o, wanted, msh, scratch / "gmsh.log");

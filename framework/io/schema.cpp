@@ -207,6 +207,28 @@ ParamBuilder& ParamBuilder::min_length(std::size_t lo) {
   return *this;
 }
 
+ParamBuilder& ParamBuilder::continuable() {
+  mutable_spec().continuable = true;
+  return *this;
+}
+
+bool Schema::is_continuable(std::string_view key_path) const {
+  const auto dot = key_path.find('.');
+  std::string_view name = key_path.substr(0, dot);
+  name = name.substr(0, name.find('['));  // "block[0]" -> "block"
+  const ParamSpec* spec = find(name);
+  if (spec == nullptr) return false;
+  if (spec->continuable) return true;
+  if (dot == std::string_view::npos || spec->type != ParamType::Table) return false;
+  const std::string_view rest = key_path.substr(dot + 1);
+  if (spec->section) return spec->section->is_continuable(rest);
+  if (!spec->alternatives) return false;
+  for (const auto& alternative : spec->alternatives->names())
+    if (const Schema* schema = spec->alternatives->find(alternative); schema && schema->is_continuable(rest))
+      return true;
+  return false;
+}
+
 ParamBuilder& ParamBuilder::expression() {
   ParamSpec& s = mutable_spec();
   if (s.type != ParamType::String && s.type != ParamType::StringList)

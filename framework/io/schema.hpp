@@ -55,6 +55,7 @@ struct ParamSpec {
   bool required = false;    // absent → error (otherwise absent → default, or not present)
   std::optional<std::size_t> min_length;
   std::optional<std::size_t> max_length;
+  bool continuable = false;  // `xefg run --restart` may change it (an end time, output intervals)
 
   // type == Table only.
   bool is_array = false;                  // [[name]]: a list of tables, each validated alike
@@ -104,6 +105,9 @@ class ParamBuilder {
   ParamBuilder& optional();
   /// Absent → error.
   ParamBuilder& required();
+  /// A key (or a whole section) that `xefg run --restart DIR` may change: the end time, step
+  /// limits, output and checkpoint intervals; every other input is fixed by the checkpoint.
+  ParamBuilder& continuable();
   /// Selector sections: the alternative used when the selector key (or the section) is absent.
   ParamBuilder& default_selection(std::string name);
 
@@ -174,6 +178,9 @@ class Schema {
 
   const std::vector<ParamSpec>& params() const { return params_; }
   const ParamSpec* find(std::string_view name) const;
+  /// Whether `xefg run --restart` may change the key at a dotted path ("time.end",
+  /// "block[0].box"): the key or a section holding it is continuable (in any alternative).
+  bool is_continuable(std::string_view key_path) const;
   std::vector<std::string> names() const;
   bool empty() const { return params_.empty(); }
 

@@ -3,16 +3,26 @@
 #include <fstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
+#include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
+#include "framework/io/atomic_file.hpp"
 #include "framework/io/json_file.hpp"
+#include "framework/plugin/plugin_loader.hpp"
 
 namespace xefg {
 
@@ -42,7 +52,9 @@ namespace {
 Schema scene_schema(const Registry<AppRunner>::Entry& app) {
   Schema s(app.schema.description());
   s.add_string("app", app.name, "experiment app");
-  s.add_string_list("plugins", {}, "plugin libraries the scene needs (loaded by `xefg run`, relative to the scene)");
+  s.add_string_list("plugins", {},
+                    "plugin libraries the scene needs, by file name; each must be loaded with xefg --plugin (a "
+                    "scene never loads code)");
   s.extend(app.schema);
   return s;
 }
@@ -50,19 +62,6 @@ Schema scene_schema(const Registry<AppRunner>::Entry& app) {
 }  // namespace
 
 namespace {
-
-// An entry an earlier run wrote: stale temporaries always; outputs (VTK, JSON, CSV, charts, the
-// study's runs/) only when the folder holds an xefg run (its summary.json or study.csv), so a
-// user's own data.csv in --out is never taken for ours.
-bool is_run_output(const std::filesystem::directory_entry& e, bool holds_a_run) {
-  const std::string name = e.path().filename().string();
-  const std::string ext = e.path().extension().string();
-  if (name.find(".tmp.") != std::string::npos) return true;
-  if (!holds_a_run) return false;
-  if (e.is_directory()) return name == "runs";
-  return ext == ".vtu" || ext == ".vtp" || ext == ".pvd" || ext == ".json" || ext == ".csv" || ext == ".png" ||
-         ext == ".bin";
-}
 
 void collect_non_finite(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
   if (j.is_object()) {
@@ -84,6 +83,7 @@ struct InterruptRecord {
 InterruptRecord* volatile interrupt_record = nullptr;
 
 extern "C" void on_interrupt(int signal) {
+  remove_in_flight_temporaries();
   if (const InterruptRecord* r = interrupt_record) {
     const int fd = ::open(r->tmp_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
@@ -121,29 +121,155 @@ class InterruptGuard {
 
 }  // namespace
 
-void prepare_run_folder(const std::filesystem::path& out_dir, bool force) {
+namespace {
+
+// Bookkeeping names in a run folder: the manifest, and the earlier run set aside.
+constexpr const char* aside_name = ".xefg-previous";
+
+// Whether folder is path itself or one of its parents (after resolving symbolic links).
+bool holds(const std::filesystem::path& folder, const std::filesystem::path& path) {
   std::error_code ec;
-  const std::string named = "output directory '" + out_dir.string() + "'";
+  const auto inner = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (ec) return false;
+  const auto relative = inner.lexically_relative(folder);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+// The targets no run may clear, even with --force: the root, the home folder, the current
+// directory, a folder holding an input of the run; "" when out_dir is none of them.
+std::string dangerous_target(const std::filesystem::path& out_dir, const std::vector<std::filesystem::path>& inputs) {
+  std::error_code ec;
+  const auto folder = std::filesystem::weakly_canonical(std::filesystem::absolute(out_dir, ec), ec);
+  if (ec) return {};
+  if (folder == folder.root_path()) return "is the root folder";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != 0 && holds(folder, home))
+    return "is the home folder or holds it";
+  if (holds(folder, std::filesystem::current_path(ec))) return "is the current directory or one of its parents";
+  for (const auto& input : inputs)
+    if (!input.empty() && holds(folder, input)) return "holds the run's input '" + shown(input.string()) + "'";
+  return {};
+}
+
+void remove_empty_parents(const std::filesystem::path& root, std::set<std::filesystem::path> dirs) {
+  std::error_code ec;
+  // Deepest first: a set orders a parent before its children.
+  for (auto it = dirs.rbegin(); it != dirs.rend(); ++it)
+    for (auto d = *it; d != root && holds(root, d); d = d.parent_path())
+      if (!std::filesystem::is_empty(d, ec) || !std::filesystem::remove(d, ec)) break;
+}
+
+void move_into(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::error_code ec;
+  std::filesystem::create_directories(to.parent_path(), ec);
+  std::filesystem::rename(from, to, ec);
+  if (ec) throw Error("cannot move '" + from.string() + "' to '" + to.string() + "': " + ec.message());
+}
+
+}  // namespace
+
+RunFolder::RunFolder(const std::filesystem::path& out_dir, bool force, bool keep_contents,
+                     const std::vector<std::filesystem::path>& inputs)
+    : dir_(std::filesystem::absolute(out_dir).lexically_normal()) {
+  std::error_code ec;
+  const std::string named = "output directory '" + shown(out_dir.string()) + "'";
+  if (const std::string why = dangerous_target(out_dir, inputs); !why.empty())
+    throw InputError(named + " " + why +
+                     "; a run clears its --out, so it must be a folder of its own (even "
+                     "--force does not clear this one)");
   if (std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec))
     throw InputError(named + " is a file, not a directory; choose another --out");
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(named + " cannot be created: " + ec.message() + "; choose another --out");
-  std::vector<std::filesystem::path> ours, foreign;
-  // run.json is written before the app runs, so a run that stopped with a bad-input error is
-  // recognised too.
-  const bool holds_a_run = std::filesystem::exists(out_dir / "summary.json", ec) ||
-                           std::filesystem::exists(out_dir / "study.csv", ec) ||
-                           std::filesystem::exists(out_dir / "run.json", ec);
-  for (const auto& e : std::filesystem::directory_iterator(out_dir, ec))
-    (is_run_output(e, holds_a_run) ? ours : foreign).push_back(e.path());
-  if (ec) throw InputError(named + " cannot be read: " + ec.message());
-  if (!foreign.empty() && !force)
-    throw InputError(named + " holds files that are not an xefg run's (e.g. '" + foreign.front().filename().string() +
-                     "'); a run owns its folder: choose another --out, or pass --force to clear it");
-  if (force) ours.insert(ours.end(), foreign.begin(), foreign.end());
-  if (ours.empty()) return;
-  for (const auto& p : ours) std::filesystem::remove_all(p, ec);
-  std::cerr << "xefg: cleared the earlier run in " << out_dir.string() << " (" << ours.size() << " entries)\n";
+  lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_fd_ < 0) throw InputError(named + " cannot be opened: " + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    throw InputError(named +
+                     " is in use by another xefg run (it holds the folder's lock); wait for it or choose "
+                     "another --out");
+  }
+  try {
+    if (!keep_contents) {
+      // Ours: the files the manifest lists and the manifests of nested runs (moved aside), and
+      // stale temporaries (deleted); anything else is the user's.
+      std::set<std::string> listed;
+      for (const auto& p : read_manifest(dir_)) listed.insert(p.lexically_normal().string());
+      std::vector<std::filesystem::path> ours, stale, foreign;
+      std::filesystem::remove_all(dir_ / aside_name, ec);
+      for (auto it = std::filesystem::recursive_directory_iterator(dir_, ec);
+           !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        const auto status = it->symlink_status(ec);
+        if (std::filesystem::is_directory(status)) continue;
+        const auto relative = it->path().lexically_relative(dir_);
+        const std::string name = it->path().filename().string();
+        if (listed.count(relative.string()) != 0 || name == manifest_name)
+          ours.push_back(relative);
+        else if (std::filesystem::is_regular_file(status) && is_temporary_name(name))
+          stale.push_back(relative);
+        else
+          foreign.push_back(relative);
+      }
+      if (ec) throw InputError(named + " cannot be read: " + ec.message());
+      if (!foreign.empty() && !force)
+        throw InputError(named + " holds files that are not an xefg run's (e.g. '" + shown(foreign.front().string()) +
+                         "'); a run owns its folder and clears only what xefg wrote there: choose another "
+                         "--out, or pass --force to clear it");
+      std::set<std::filesystem::path> emptied;
+      for (const auto& p : stale) {
+        std::filesystem::remove(dir_ / p, ec);
+        emptied.insert((dir_ / p).parent_path());
+      }
+      if (force)
+        for (const auto& p : foreign) {
+          std::filesystem::remove(dir_ / p, ec);
+          emptied.insert((dir_ / p).parent_path());
+        }
+      if (!ours.empty()) aside_ = dir_ / aside_name;
+      for (const auto& p : ours) {
+        move_into(dir_ / p, aside_ / p);
+        emptied.insert((dir_ / p).parent_path());
+      }
+      remove_empty_parents(dir_, std::move(emptied));
+      const std::size_t cleared = ours.size() + stale.size() + (force ? foreign.size() : 0);
+      if (cleared > 0)
+        std::cerr << "xefg: cleared the earlier run in " << out_dir.string() << " (" << cleared << " files)\n";
+    }
+    record_written_files(dir_);
+  } catch (...) {
+    ::close(lock_fd_);
+    throw;
+  }
+}
+
+RunFolder::~RunFolder() {
+  stop_recording_written_files(dir_);
+  std::error_code ec;
+  if (!aside_.empty()) std::filesystem::remove_all(aside_, ec);
+  ::close(lock_fd_);
+}
+
+std::size_t RunFolder::files_written() const {
+  return files_noted(dir_);
+}
+
+void RunFolder::restore_earlier() {
+  stop_recording_written_files(dir_);
+  std::error_code ec;
+  std::set<std::filesystem::path> emptied;
+  for (const auto& p : read_manifest(dir_)) {
+    std::filesystem::remove(dir_ / p, ec);
+    emptied.insert((dir_ / p).parent_path());
+  }
+  std::filesystem::remove(dir_ / manifest_name, ec);
+  remove_empty_parents(dir_, std::move(emptied));
+  if (aside_.empty()) return;
+  std::vector<std::filesystem::path> saved;
+  for (auto it = std::filesystem::recursive_directory_iterator(aside_, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (!it->is_directory(ec)) saved.push_back(it->path().lexically_relative(aside_));
+  for (const auto& p : saved) move_into(aside_ / p, dir_ / p);
+  std::filesystem::remove_all(aside_, ec);
+  aside_.clear();
 }
 
 std::vector<std::string> non_finite_keys(const nlohmann::json& summary) {
@@ -152,18 +278,116 @@ std::vector<std::string> non_finite_keys(const nlohmann::json& summary) {
   return out;
 }
 
+namespace {
+
+// A scene may name the plugins it needs; each must have been loaded by --plugin (matched by
+// file name), since nothing is ever loaded because a scene says so.
+void check_scene_plugins(const Parameters& params) {
+  const auto loaded = loaded_plugins();
+  for (const auto& name : params.get_string_list("plugins")) {
+    const auto wanted = std::filesystem::path(name).filename();
+    const bool found = std::any_of(loaded.begin(), loaded.end(),
+                                   [&](const std::filesystem::path& p) { return p.filename() == wanted; });
+    if (!found)
+      params.fail("plugins", "names the plugin '" + shown(name) + "', which is not loaded: pass --plugin " +
+                                 shown(name) + " (a scene never loads code; plugins come from the command line)");
+  }
+}
+
+std::vector<std::string> loaded_plugin_paths() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& p : loaded_plugins()) {
+    const auto absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
+    out.push_back((ec ? p : absolute).string());
+  }
+  return out;
+}
+
+// Leaves of a JSON value by dotted path ("time.end", "block[0].box"), arrays of numbers or
+// strings as one leaf.
+void flatten_inputs(const nlohmann::json& j, const std::string& prefix, std::map<std::string, nlohmann::json>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten_inputs(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+  } else if (j.is_array() && std::any_of(j.begin(), j.end(), [](const auto& e) { return e.is_object(); })) {
+    for (std::size_t i = 0; i < j.size(); ++i) flatten_inputs(j[i], prefix + "[" + std::to_string(i) + "]", out);
+    if (j.empty()) out[prefix] = j;
+  } else {
+    out[prefix] = j;
+  }
+}
+
+// A restart continues the run as it was: the same scene bytes, the same plugins, and the same
+// inputs except those the app declares continuable (end time, step limits, output intervals).
+void check_restart(const Schema& schema, const SceneSource& scene, const Parameters& params,
+                   const std::filesystem::path& out_dir) {
+  const RunRecord record = read_run_record(out_dir);
+  const std::string folder = "--restart " + shown(out_dir.string());
+  const auto loaded = loaded_plugin_paths();
+  for (const auto& p : record.plugins)
+    if (std::find(loaded.begin(), loaded.end(), p) == loaded.end())
+      throw InputError(folder + ": the run used the plugin '" + shown(p) + "'; pass --plugin " + shown(p) +
+                       " again (a restart loads no code by itself)");
+  if (!record.scene_hash.empty() && record.scene_hash != scene_text_hash(scene.text))
+    throw InputError(scene.file.string() + ": the scene file changed since the run in " + shown(out_dir.string()) +
+                     " started (run.json keeps a hash of its bytes); a restart continues the same physics: restore "
+                     "the file, or start a new run");
+  if (record.inputs.is_null()) return;
+  std::map<std::string, nlohmann::json> before, now;
+  flatten_inputs(record.inputs, "", before);
+  flatten_inputs(params.to_json(), "", now);
+  std::vector<std::string> changed;
+  for (const auto& [key, value] : now) {
+    const auto it = before.find(key);
+    if ((it == before.end() || it->second != value) && !schema.is_continuable(key)) changed.push_back(key);
+  }
+  for (const auto& [key, value] : before)
+    if (now.count(key) == 0 && !schema.is_continuable(key)) changed.push_back(key);
+  if (changed.empty()) return;
+  const std::string& key = changed.front();
+  const auto it = before.find(key);
+  const std::string saved = it == before.end() ? "absent" : shown(it->second.dump());
+  const std::string given = now.count(key) != 0 ? shown(now.at(key).dump()) : "absent";
+  throw InputError(folder + ": key '" + key + "' = " + given + " differs from the run's " + saved +
+                   ", and the checkpoint fixes it (" + std::to_string(changed.size()) +
+                   " such key(s)); a restart may change only continuable keys (end times, step limits, output "
+                   "and checkpoint intervals): start a new run to change it");
+}
+
+}  // namespace
+
+std::string scene_text_hash(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
 nlohmann::json run_scene(const Registries& registries, const SceneSource& scene, const std::filesystem::path& out_dir,
                          bool show_progress, bool force, const std::vector<std::string>& overrides, bool restart) {
   const auto& app = scene_app(registries, scene);
-  const Parameters params = validate(scene_schema(app), scene);
+  const Schema schema = scene_schema(app);
+  const Parameters params = validate(schema, scene);
+  check_scene_plugins(params);
   if (restart) {
     if (!std::filesystem::is_directory(out_dir))
-      throw InputError("--restart " + out_dir.string() + ": no such run folder");
-  } else {
-    prepare_run_folder(out_dir, force);
+      throw InputError("--restart " + shown(out_dir.string()) + ": no such run folder");
+    check_restart(schema, scene, params, out_dir);
   }
-  write_json(out_dir / "run.json",
-             nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()}, {"overrides", overrides}});
+  RunFolder folder(out_dir, force, restart, {scene.file});
+  write_json(out_dir / "run.json", nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()},
+                                                  {"scene_fnv1a64", scene_text_hash(scene.text)},
+                                                  {"overrides", overrides},
+                                                  {"plugins", loaded_plugin_paths()},
+                                                  {"inputs", params.to_json()}});
+  // summary.json is the run's even when an interrupt handler writes it.
+  note_written_file(out_dir / "summary.json");
+  const std::size_t written_before_app = folder.files_written();
   RunContext context{out_dir, scene.file, show_progress, restart};
   nlohmann::json summary;
   Stopwatch clock;
@@ -176,7 +400,7 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
                             .dump(2) +
                         "\n";
   record.final_path = (out_dir / "summary.json").string();
-  record.tmp_path = (out_dir / ".summary.json.interrupted").string();
+  record.tmp_path = temporary_sibling(out_dir / "summary.json").string();
   const InterruptGuard guard(record);
   try {
     summary = app.factory(params, context);
@@ -190,7 +414,20 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
                          "): the solve broke down or the scales are extreme (check E, loads and sizes; "
                          "values near 1e-300 or 1e300 overflow in energies and norms)";
     }
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    // Refused before it produced anything: the earlier run stays as it was (a restart keeps
+    // its folder as it is). Found after results were written: they stay, beside a failed
+    // summary that says why.
+    if (restart || folder.files_written() == written_before_app) {
+      if (!restart) folder.restore_earlier();
+      throw;
+    }
+    write_json(out_dir / "summary.json", nlohmann::json{{"status", "failed"},
+                                                        {"error", e.what()},
+                                                        {"app", app.name},
+                                                        {"scene", scene.file.string()},
+                                                        {"inputs", params.to_json()},
+                                                        {"timings", {{"total_s", clock.elapsed()}}}});
     throw;
   } catch (const std::exception& e) {
     summary["status"] = "failed";
@@ -208,13 +445,16 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
 RunRecord read_run_record(const std::filesystem::path& out_dir) {
   const auto file = out_dir / "run.json";
   std::ifstream in(file);
-  if (!in) throw InputError("--restart " + out_dir.string() + ": no run.json there (not an xefg run folder)");
+  if (!in) throw InputError("--restart " + shown(out_dir.string()) + ": no run.json there (not an xefg run folder)");
   nlohmann::json j;
   try {
     in >> j;
-    return {j.at("scene").get<std::string>(), j.at("overrides").get<std::vector<std::string>>()};
+    RunRecord r{j.at("scene").get<std::string>(), j.value("scene_fnv1a64", std::string()),
+                j.at("overrides").get<std::vector<std::string>>(), j.value("plugins", std::vector<std::string>()),
+                j.value("inputs", nlohmann::json())};
+    return r;
   } catch (const std::exception& e) {
-    throw InputError(file.string() + ": unreadable (" + e.what() + ")");
+    throw InputError(file.string() + ": unreadable (" + shown(e.what()) + ")");
   }
 }
 

@@ -11,6 +11,7 @@
 #include "framework/core/subprocess.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
+#include "framework/io/atomic_file.hpp"
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/json_file.hpp"
 #include "framework/io/scene.hpp"
@@ -52,8 +53,23 @@ struct Variant {
   std::vector<std::string> overrides;
   std::vector<std::string> override_where;  ///< "study.toml:12:9: " of each override
   std::vector<std::pair<std::string, std::vector<std::string>>> levels;
+  std::vector<std::string> level_where;  ///< "study.toml:4:1: " of each level key
   std::size_t n_levels = 1;
 };
+
+// Limits that keep a study's folders and its run count sane (documented in README.md).
+constexpr std::size_t max_label_length = 64;
+constexpr std::size_t max_runs = 10000;
+
+// Where in the study file the override a sub-run's InputError names was written: the
+// variant's `set` entry or the level key ("study.toml:7:8: "), or "" when none.
+std::string override_location(const Variant& var, const std::string& message) {
+  for (std::size_t i = 0; i < var.overrides.size(); ++i)
+    if (message.find("--set " + shown(var.overrides[i])) != std::string::npos) return var.override_where[i];
+  for (std::size_t i = 0; i < var.levels.size(); ++i)
+    if (message.find("--set " + var.levels[i].first + "=") != std::string::npos) return var.level_where[i];
+  return {};
+}
 
 struct Row {
   std::string variant, status, error;
@@ -105,7 +121,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     bool ok = false;
     for (const char* k : known) ok = ok || key.str() == k;
     if (!ok)
-      throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) +
+      throw InputError(at(study_file, node) + "unknown key '" + shown(key.str()) +
                        "' in a study; known: scene, title, y, x_extra, levels, variant, target");
   }
   const auto scene_name = t["scene"].value<std::string>();
@@ -140,9 +156,11 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   // Levels: zipped lists, global or per variant (a variant's own [variant.levels] replaces
   // the global table, so cheap and expensive methods can sweep different resolutions).
   using Levels = std::vector<std::pair<std::string, std::vector<std::string>>>;
-  auto read_levels = [&](const toml::table& levels, const std::string& prefix, std::size_t& n) {
+  auto read_levels = [&](const toml::table& levels, const std::string& prefix, std::size_t& n,
+                         std::vector<std::string>& where) {
     Levels out;
     n = 0;
+    where.clear();
     for (const auto& [key, node] : levels) {
       const auto* arr = node.as_array();
       const std::string name = prefix + std::string(key.str());
@@ -154,15 +172,17 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       std::vector<std::string> values;
       for (const auto& v : *arr) values.push_back(toml_text(v));
       out.emplace_back(std::string(key.str()), std::move(values));
+      where.push_back(at(study_file, node));
     }
     return out;
   };
   Levels global_levels;
+  std::vector<std::string> global_where;
   std::size_t global_n = 1;
   if (const auto* levels = t["levels"].as_table()) {
     if (levels->empty())
       throw InputError(at(study_file, *levels) + "[levels] is empty: give zipped lists, e.g. \"mesh.nx\" = [8, 16]");
-    global_levels = read_levels(*levels, "levels.", global_n);
+    global_levels = read_levels(*levels, "levels.", global_n, global_where);
   }
   // Target accuracy: report each variant's interpolated cost to reach it.
   const double target = t["target"].value_or(0.0);
@@ -173,17 +193,20 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       if (!vt) throw InputError(at(study_file, v) + "each [[variant]] must be a table");
       for (const auto& [key, node] : *vt)
         if (key.str() != "label" && key.str() != "set" && key.str() != "levels")
-          throw InputError(at(study_file, node) + "unknown key '" + std::string(key.str()) + "' in [[variant]]" +
+          throw InputError(at(study_file, node) + "unknown key '" + shown(key.str()) + "' in [[variant]]" +
                            did_you_mean_suffix(key.str(), {"label", "set", "levels"}) + "; known: label, set, levels");
       Variant var;
       var.label = (*vt)["label"].value_or(std::string("variant") + std::to_string(variants.size()));
       const toml::node& label_node = (*vt)["label"] ? *vt->get("label") : v;
+      if (var.label.size() > max_label_length)
+        throw InputError(at(study_file, label_node) + "variant label '" + shown(var.label) + "' is longer than " +
+                         std::to_string(max_label_length) + " characters (it names a run folder)");
       const bool label_ok =
           !var.label.empty() && var.label.front() != '.' &&
           var.label.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
               std::string::npos;
       if (!label_ok)
-        throw InputError(at(study_file, label_node) + "variant label '" + var.label +
+        throw InputError(at(study_file, label_node) + "variant label '" + shown(var.label) +
                          "' names a run folder: use letters, digits, '.', '_' and '-' (not starting with '.')");
       for (const auto& other : variants)
         if (other.label == var.label)
@@ -199,27 +222,33 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
           var.override_where.push_back(at(study_file, s));
         }
       if (const auto* own = (*vt)["levels"].as_table()) {
-        var.levels = read_levels(*own, "variant." + var.label + ".levels.", var.n_levels);
+        var.levels = read_levels(*own, "variant." + var.label + ".levels.", var.n_levels, var.level_where);
       } else {
         var.levels = global_levels;
+        var.level_where = global_where;
         var.n_levels = global_n;
       }
       variants.push_back(std::move(var));
     }
   }
-  if (variants.empty()) variants.push_back({"base", {}, {}, global_levels, global_n});
+  if (variants.empty()) variants.push_back({"base", {}, {}, global_levels, global_where, global_n});
 
   if (!x_extra.empty()) {
     bool found = false;
     for (const auto& var : variants)
       for (const auto& [key, values] : var.levels) found = found || key == x_extra;
-    if (!found) throw InputError(at(study_file, *t.get("x_extra")) + "x_extra '" + x_extra + "' is not a level key");
+    if (!found)
+      throw InputError(at(study_file, *t.get("x_extra")) + "x_extra '" + shown(x_extra) + "' is not a level key");
   }
-  prepare_run_folder(out_dir, force);
+  std::size_t total = 0;
+  for (const auto& var : variants) total += var.n_levels;
+  if (total > max_runs)
+    throw InputError((t.get("levels") ? at(study_file, *t.get("levels")) : study_file.string() + ": ") +
+                     "the study has " + std::to_string(total) + " runs (variants x levels), " +
+                     "more than the limit of " + std::to_string(max_runs) + "; split it into smaller studies");
+  RunFolder folder(out_dir, force, false, {study_file, base_scene});
   std::vector<Row> rows;
   StudyResult result;
-  int total = 0;
-  for (const auto& var : variants) total += static_cast<int>(var.n_levels);
   Stopwatch clock;
   for (const auto& var : variants) {
     for (std::size_t level = 0; level < var.n_levels; ++level) {
@@ -229,6 +258,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
         try {
           apply_override(scene, var.overrides[i]);
         } catch (const InputError& e) {
+          if (result.n_runs == 0) folder.restore_earlier();
           throw InputError(var.override_where[i] + "[[variant]] '" + var.label + "', set: " + e.what());
         }
       }
@@ -242,17 +272,30 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
       try {
         summary = run_scene(registries, scene, dir, false, true);
       } catch (const InputError& e) {
-        throw InputError(study_file.string() + ": [[variant]] '" + var.label + "', level " + std::to_string(level) +
-                         " (base scene " + base_scene.string() + "): " + e.what());
+        if (result.n_runs == 0) folder.restore_earlier();
+        const std::string where = override_location(var, e.what());
+        throw InputError((where.empty() ? study_file.string() + ": " : where) + "[[variant]] '" + var.label +
+                         "', level " + std::to_string(level) + " (base scene " + base_scene.string() +
+                         "): " + e.what());
       }
       flatten(summary, "", row.values);
       row.status = summary.value("status", "ok");
       if (summary.contains("error")) row.error = summary["error"].get<std::string>();
       ++result.n_runs;
       if (row.status != "ok") ++result.n_failed;
+      // A y key the first good run does not report is a typo: say so before the other runs.
+      if (row.status == "ok" && result.n_runs == result.n_failed + 1 && total > 1)
+        for (const auto& y : y_keys)
+          if (std::isnan(row.get(y))) {
+            std::vector<std::string> keys;
+            for (const auto& [k, v] : row.values) keys.push_back(k);
+            throw InputError(at(study_file, *t.get("y")) + "y key '" + shown(y) +
+                             "' is in no run's summary (not in the first good run's, " + var.label + " level " +
+                             std::to_string(level) + "; checked before the other runs)" + did_you_mean_suffix(y, keys));
+          }
       if (show_progress) {
         const double elapsed = clock.elapsed();
-        const double eta = elapsed / result.n_runs * (total - result.n_runs);
+        const double eta = elapsed / result.n_runs * (static_cast<double>(total) - result.n_runs);
         std::cerr << "[" << result.n_runs << "/" << total << "] " << var.label << " level " << level << ": "
                   << row.status << "  elapsed " << std::fixed << std::setprecision(1) << elapsed << " s, ETA " << eta
                   << " s\n";
@@ -297,7 +340,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
     bool seen = false;
     for (const auto& r : rows) seen = seen || !std::isnan(r.get(y));
     if (!seen && result.n_failed < result.n_runs)
-      throw InputError(at(study_file, *t.get("y")) + "y key '" + y + "' is in no run's summary" +
+      throw InputError(at(study_file, *t.get("y")) + "y key '" + shown(y) + "' is in no run's summary" +
                        did_you_mean_suffix(y, numeric) + "; study.csv lists the keys");
   }
   // Rates per variant and quantity, in terms of h when the app reports it, else dofs.
@@ -345,6 +388,7 @@ StudyResult run_study(const Registries& registries, const std::filesystem::path&
   if (!x_extra.empty()) argv.insert(argv.end(), {"--x-extra", "level." + x_extra});
   const int status = run_program(argv);
   result.chart_written = status == 0 && std::filesystem::exists(result.chart);
+  if (result.chart_written) note_written_file(result.chart);
   if (!result.chart_written)
     std::cerr << "xefg study: the chart could not be drawn (" << argv[0] << " " << argv[1] << " exited with " << status
               << "); study.csv and rates.json are written\n";

@@ -16,10 +16,10 @@
 //   label = "Q4"
 //   set = ["method.type=\"fem-q4\""]  --set style overrides
 //   [variant.levels]                  optional: this variant's own levels (replaces [levels])
-// Labels name run folders: letters, digits, '.', '_', '-' (not starting with '.'), unique.
-// Errors name the study file, line and variant; the out folder is the study's own
-// (prepare_run_folder). y keys missing from every run's summary are an InputError after the
-// runs (study.csv is written first).
+// Labels name run folders: letters, digits, '.', '_', '-' (not starting with '.'), unique, at
+// most 64 characters; a study has at most 10000 runs. Errors name the study file, line and
+// variant; the out folder is the study's own (RunFolder). A y key the first good run does not
+// report is an InputError before the other runs.
 #pragma once
 
 #include <filesystem>

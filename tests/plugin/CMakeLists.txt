@@ -28,17 +28,15 @@ add_test(NAME plugin.wrong_abi COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/li
 set_tests_properties(plugin.wrong_abi PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "built for xefg plugin ABI 99, this xefg has ABI ${XEFG_PLUGIN_ABI_VERSION}")
 
-# A scene that names its plugin (plugins = [...]) runs without --plugin.
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/bar_with_plugin_key.toml ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml @ONLY)
-add_test(NAME plugin.scene_key COMMAND $<TARGET_FILE:xefg> run ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml
+# A scene that names its plugin (plugins = [...]) is refused without --plugin, naming the key
+# and the option (a scene never loads code), and runs with it.
+add_test(NAME plugin.scene_key COMMAND $<TARGET_FILE:xefg> run ${CMAKE_CURRENT_SOURCE_DIR}/bar_with_plugin_key.toml
   --out ${CMAKE_BINARY_DIR}/plugin-out-scene)
 set_tests_properties(plugin.scene_key PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
-  PASS_REGULAR_EXPRESSION "status ok  method fem-q4")
-
-# The same plugin by --plugin and by the scene's plugins key is loaded once (not "duplicate app").
-add_test(NAME plugin.given_twice COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so
-  run ${CMAKE_BINARY_DIR}/plugin-scene/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-twice)
-set_tests_properties(plugin.given_twice PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "bar_with_plugin_key.toml:4:[0-9]+: key 'plugins' names the plugin 'libxefg_plugin_bar.so', which is not loaded: pass --plugin")
+add_test(NAME plugin.scene_key_with_plugin COMMAND $<TARGET_FILE:xefg> --plugin ${pbuild}/libxefg_plugin_bar.so
+  run ${CMAKE_CURRENT_SOURCE_DIR}/bar_with_plugin_key.toml --out ${CMAKE_BINARY_DIR}/plugin-out-twice)
+set_tests_properties(plugin.scene_key_with_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "status ok  method fem-q4")
 
 # The plugin app uses the installed scene sections and run path, so every registered method and
