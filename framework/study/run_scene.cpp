@@ -280,17 +280,26 @@ std::vector<std::string> non_finite_keys(const nlohmann::json& summary) {
 
 namespace {
 
-// A scene may name the plugins it needs; each must have been loaded by --plugin (matched by
-// file name), since nothing is ever loaded because a scene says so.
-void check_scene_plugins(const Parameters& params) {
+// A scene may name the plugins it needs (its app may come from one); each must have been
+// loaded by --plugin (matched by file name), since nothing is ever loaded because a scene says
+// so. Checked before the app is looked up, so the message says what to do; the key's type is
+// the schema's to check.
+void check_scene_plugins(const SceneSource& scene) {
+  const auto* names = scene.table["plugins"].as_array();
+  if (names == nullptr) return;
   const auto loaded = loaded_plugins();
-  for (const auto& name : params.get_string_list("plugins")) {
-    const auto wanted = std::filesystem::path(name).filename();
-    const bool found = std::any_of(loaded.begin(), loaded.end(),
-                                   [&](const std::filesystem::path& p) { return p.filename() == wanted; });
-    if (!found)
-      params.fail("plugins", "names the plugin '" + shown(name) + "', which is not loaded: pass --plugin " +
-                                 shown(name) + " (a scene never loads code; plugins come from the command line)");
+  for (const auto& node : *names) {
+    const auto name = node.value<std::string>();
+    if (!name) continue;
+    const auto wanted = std::filesystem::path(*name).filename();
+    if (std::any_of(loaded.begin(), loaded.end(), [&](const auto& p) { return p.filename() == wanted; })) continue;
+    const auto& at = node.source().begin;
+    const std::string where =
+        at.line > 0 ? scene.file.string() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column)
+                    : "--set plugins";
+    throw InputError(where + ": key 'plugins' names the plugin '" + shown(*name) +
+                     "', which is not loaded: pass --plugin " + shown(*name) +
+                     " (a scene never loads code; plugins come from the command line)");
   }
 }
 
@@ -320,15 +329,18 @@ void flatten_inputs(const nlohmann::json& j, const std::string& prefix, std::map
 
 // A restart continues the run as it was: the same scene bytes, the same plugins, and the same
 // inputs except those the app declares continuable (end time, step limits, output intervals).
-void check_restart(const Schema& schema, const SceneSource& scene, const Parameters& params,
-                   const std::filesystem::path& out_dir) {
-  const RunRecord record = read_run_record(out_dir);
-  const std::string folder = "--restart " + shown(out_dir.string());
+// Checked before the app is looked up (a plugin's app is unknown until it is loaded).
+void check_restart_plugins(const RunRecord& record, const std::filesystem::path& out_dir) {
   const auto loaded = loaded_plugin_paths();
   for (const auto& p : record.plugins)
     if (std::find(loaded.begin(), loaded.end(), p) == loaded.end())
-      throw InputError(folder + ": the run used the plugin '" + shown(p) + "'; pass --plugin " + shown(p) +
-                       " again (a restart loads no code by itself)");
+      throw InputError("--restart " + shown(out_dir.string()) + ": the run used the plugin '" + shown(p) +
+                       "'; pass --plugin " + shown(p) + " again (a restart loads no code by itself)");
+}
+
+void check_restart(const RunRecord& record, const Schema& schema, const SceneSource& scene, const Parameters& params,
+                   const std::filesystem::path& out_dir) {
+  const std::string folder = "--restart " + shown(out_dir.string());
   if (!record.scene_hash.empty() && record.scene_hash != scene_text_hash(scene.text))
     throw InputError(scene.file.string() + ": the scene file changed since the run in " + shown(out_dir.string()) +
                      " started (run.json keeps a hash of its bytes); a restart continues the same physics: restore "
@@ -370,15 +382,18 @@ std::string scene_text_hash(std::string_view text) {
 
 nlohmann::json run_scene(const Registries& registries, const SceneSource& scene, const std::filesystem::path& out_dir,
                          bool show_progress, bool force, const std::vector<std::string>& overrides, bool restart) {
-  const auto& app = scene_app(registries, scene);
-  const Schema schema = scene_schema(app);
-  const Parameters params = validate(schema, scene);
-  check_scene_plugins(params);
+  RunRecord saved;
   if (restart) {
     if (!std::filesystem::is_directory(out_dir))
       throw InputError("--restart " + shown(out_dir.string()) + ": no such run folder");
-    check_restart(schema, scene, params, out_dir);
+    saved = read_run_record(out_dir);
+    check_restart_plugins(saved, out_dir);
   }
+  check_scene_plugins(scene);
+  const auto& app = scene_app(registries, scene);
+  const Schema schema = scene_schema(app);
+  const Parameters params = validate(schema, scene);
+  if (restart) check_restart(saved, schema, scene, params, out_dir);
   RunFolder folder(out_dir, force, restart, {scene.file});
   write_json(out_dir / "run.json", nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()},
                                                   {"scene_fnv1a64", scene_text_hash(scene.text)},

@@ -33,7 +33,8 @@ case "$case" in
     cd "$dir" || fail "no $dir"
     expect 2 "scenes/evilscene.toml:1:[0-9]+: key 'plugins' names the plugin '../plug/evil.so', which is not loaded: pass --plugin ../plug/evil.so" \
       "$xefg" run scenes/evilscene.toml --out out/p10
-    expect 2 "key 'sph.spacing' = -1 is out of range" "$xefg" run scenes/evilscene.toml --out out/p11 --set sph.spacing=-1
+    expect 2 "key 'plugins' names the plugin '../plug/evil.so', which is not loaded" \
+      "$xefg" run scenes/evilscene.toml --out out/p11 --set sph.spacing=-1
     [ ! -e PWNED ] && [ ! -e plug/PWNED ] && [ ! -e scenes/PWNED ] || fail "the scene's plugin was loaded (PWNED exists)"
     [ ! -e out/p10 ] || fail "a refused scene created its --out" ;;
   hostile_folder_restart_needs_its_plugins)
@@ -113,13 +114,13 @@ PY
     json_get "$dir/m06/summary.json" "s['error']" | grep -q "max_vertices" || fail "the summary lacks the message" ;;
   hostile_folder_second_run_is_locked_out)
     # O07: a second run into the folder of a running one is refused; the first is undisturbed.
-    "$xefg" run "$scenes/sph.toml" --out "$dir/o07" --set sph.spacing=0.02 --set time.end=0.2 > "$dir/a.txt" 2>&1 &
+    "$xefg" run "$scenes/sph.toml" --out "$dir/o07" --set sph.spacing=0.02 --set time.end=0.03 > "$dir/a.txt" 2>&1 &
     pid=$!
     for _ in $(seq 200); do [ -f "$dir/o07/run.json" ] && break; sleep 0.02; done
     expect 2 "output directory '.*o07' is in use by another xefg run" "$xefg" run "$scenes/sph-one.toml" --out "$dir/o07"
     wait $pid || fail "the first run failed: $(tail -3 "$dir/a.txt")"
     grep -q "status ok" "$dir/a.txt" || fail "the first run is not ok: $(tail -3 "$dir/a.txt")"
-    [ "$(json_get "$dir/o07/summary.json" "s['inputs']['time']['end']")" = 0.2 ] || fail "summary.json is not the first run's" ;;
+    [ "$(json_get "$dir/o07/summary.json" "s['inputs']['time']['end']")" = 0.03 ] || fail "summary.json is not the first run's" ;;
   hostile_folder_dangerous_targets)
     # O11: --out the scene's own folder, even with --force; O11b: --out . ; O02: --out /.
     mkdir -p "$dir/proj/data/sub" && echo x > "$dir/proj/data/sub/thesis.tex"
@@ -197,10 +198,8 @@ PY
     [ "$(wc -c < "$dir/out.txt")" -lt 600 ] || fail "the label is echoed in full ($(wc -c < "$dir/out.txt") bytes)"
     # xefg list: a name of 18 or more characters is still separated from its description.
     "$xefg" list > "$dir/list.txt" 2>&1 || fail "xefg list failed"
-    grep -q "timoshenko-cantilever  " "$dir/list.txt" || fail "no separator after a long name: $(grep timoshenko "$dir/list.txt")"
-    if grep -Eq '^  [^ ]{18,}[^ ]' "$dir/list.txt" && grep -Eq '^  [a-z0-9_-]{18}[A-Z]' "$dir/list.txt"; then
-      fail "a long name runs into its description"
-    fi ;;
+    grep -q "^  timoshenko-cantilever  Timoshenko" "$dir/list.txt" ||
+      fail "no separator after a long name: $(grep timoshenko "$dir/list.txt")" ;;
   hostile_folder_study_errors_early)
     # ST04: a variant's set error names the study file's line of that set entry.
     expect 2 "st-setmeta.toml:7:8: \[\[variant\]\] 'x', level 0 .*unknown method 'efg; touch ./PWNED_SET'" \

@@ -62,3 +62,11 @@ ${PROJECT_SOURCE_DIR}/apps/cantilever/efg.toml --out ${CMAKE_BINARY_DIR}/plugin-
 && grep '\"bc_method\"' ${CMAKE_BINARY_DIR}/plugin-out-bc/summary.json")
 set_tests_properties(plugin.bc_method PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "\"bc_method\": \"plugin-nitsche\"")
+
+# run.json records the --plugin libraries; a restart without them is refused (exit 2), loading
+# nothing by itself.
+add_test(NAME plugin.restart_needs_the_plugin COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${PLUGIN_PATH} run \
+${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-restart > /dev/null && \
+$<TARGET_FILE:xefg> run --restart ${CMAKE_BINARY_DIR}/plugin-out-restart; echo exit $?")
+set_tests_properties(plugin.restart_needs_the_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "the run used the plugin '[^']*libxefg_plugin_bar.so'; pass --plugin [^ ]*libxefg_plugin_bar.so again[^\n]*\nexit 2")
