@@ -51,11 +51,11 @@ nlohmann::json run_cantilever_scene(const Registries& r, const Parameters& p, co
   o.method = method.selected();
   o.method_info = read_method(r, method);
   const Parameters& mesh = p.section("mesh");
-  o.nx = static_cast<int>(mesh.get_int("nx"));
-  o.ny = static_cast<int>(mesh.get_int("ny"));
+  o.nx = mesh.get_int_as<int>("nx");
+  o.ny = mesh.get_int_as<int>("ny");
   o.perturbation = mesh.get_double("perturbation");
-  o.seed = static_cast<unsigned>(mesh.get_int("seed"));
-  o.error_gauss_points = static_cast<int>(mesh.get_int("error_gauss_points"));
+  o.seed = mesh.get_int_as<unsigned>("seed");
+  o.error_gauss_points = mesh.get_int_as<int>("error_gauss_points");
   o.bc = read_bc(r, p.section("bc"));
   o.solver = read_solver(r, p.section("solver"));
   const bool vtk = p.section("output").get_bool("vtk");

@@ -1,5 +1,9 @@
 #include "apps/forging/forming_scene.hpp"
 
+#include <cmath>
+#include <sstream>
+
+#include "framework/mesh/polygon_mesher.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "framework/run/scene_sections.hpp"
 
@@ -36,10 +40,10 @@ void read_load_stepping(const Parameters& p, FormingSpec& spec) {
   spec.steps.max_step = p.get_double("max_step");
   spec.steps.min_step = p.get_double("min_step");
   if (spec.steps.min_step > spec.steps.initial_step) p.fail("min_step", "must not exceed initial_step");
-  spec.newton.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+  spec.newton.max_iterations = p.get_int_as<int>("max_iterations");
   spec.newton.tolerance = p.get_double("tolerance");
   spec.volumetric = parse_volumetric_treatment(p.get_string("volumetric"));
-  spec.max_steps = static_cast<int>(p.get_int("max_steps"));
+  spec.max_steps = p.get_int_as<int>("max_steps");
 }
 
 void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
@@ -91,12 +95,12 @@ Schema remap_schema(double spacing) {
 }
 
 void read_remap(const Parameters& p, FormingSpec& spec) {
-  spec.remap.every_steps = static_cast<int>(p.get_int("every_steps"));
+  spec.remap.every_steps = p.get_int_as<int>("every_steps");
   spec.remap.max_stretch = p.get_double("max_stretch");
   if (spec.remap.max_stretch > 0.0 && spec.remap.max_stretch <= 1.0)
     p.fail("max_stretch", "must exceed 1 (or be 0: off)");
   spec.remap.spacing = p.get_double("spacing");
-  spec.remap.max_remaps = static_cast<int>(p.get_int("max_remaps"));
+  spec.remap.max_remaps = p.get_int_as<int>("max_remaps");
 }
 
 void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::int64_t nz) {
@@ -119,9 +123,9 @@ void read_forming_sections(const Registries& r, const Parameters& p, const RunCo
   spec.bc = read_bc(r, p.section("bc"));
   spec.solver = read_solver(r, p.section("solver"));
   const Parameters& out = p.section("output");
-  spec.vtk_every = out.get_bool("vtk") ? static_cast<int>(out.get_int("vtk_every")) : 0;
+  spec.vtk_every = out.get_bool("vtk") ? out.get_int_as<int>("vtk_every") : 0;
   spec.show_progress = c.show_progress;
-  spec.checkpoint_every = static_cast<int>(out.get_int("checkpoint_every"));
+  spec.checkpoint_every = out.get_int_as<int>("checkpoint_every");
   spec.restart = c.restart;
   read_driving(p.section("dynamics"), spec);
 }
@@ -136,16 +140,37 @@ void read_driving(const Parameters& d, FormingSpec& spec) {
   o.mass_scaling = d.get_double("mass_scaling");
   o.damping = d.get_double("damping");
   o.safety = d.get_double("safety");
-  o.stable_step_every = static_cast<int>(d.get_int("stable_step_every"));
+  o.stable_step_every = d.get_int_as<int>("stable_step_every");
   o.n_threads = spec.solver.n_threads;
 }
 
+void check_remap_spacing(const Parameters& remap, const FormingSpec& spec, const Vec<2>& size) {
+  if (!spec.remap.active()) return;
+  const double h = spec.remap.spacing;
+  const double coarsest = remap_spacing_fraction * size.minCoeff();
+  const std::size_t max_vertices = PolygonMeshOptions{}.max_vertices;
+  const double vertices = polygon_mesh_min_vertices(size.prod(), h, 0);
+  // The bound falls as 1/h^2: the finest spacing within the mesher's limit.
+  const double finest = h * std::sqrt(vertices / static_cast<double>(max_vertices));
+  if (h <= coarsest && vertices <= static_cast<double>(max_vertices)) return;
+  std::ostringstream why;
+  why.precision(6);
+  why << "= " << h << " mm is outside [" << finest << ", " << coarsest << "] mm for this body (" << size[0] << " x "
+      << size[1] << " mm): "
+      << (h > coarsest
+              ? "a re-discretisation needs at least " + std::to_string(static_cast<int>(1.0 / remap_spacing_fraction)) +
+                    " spacings across the body's smallest side"
+              : "the new mesh would need at least " + std::to_string(static_cast<long long>(vertices)) +
+                    " vertices, more than the mesher's limit of " + std::to_string(max_vertices));
+  remap.fail("spacing", why.str());
+}
+
 Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size) {
+  check_remap_spacing(p.section("remap"), spec, size);
   BoxSpec<2> box;
   box.origin = origin;
   box.size = size;
-  box.divisions = {static_cast<int>(p.section("mesh").get_int("nr")),
-                   static_cast<int>(p.section("mesh").get_int("nz"))};
+  box.divisions = {p.section("mesh").get_int_as<int>("nr"), p.section("mesh").get_int_as<int>("nz")};
   box.cell_type = spec.method.cell_type;
   return structured_mesh(box);
 }

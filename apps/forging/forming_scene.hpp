@@ -22,7 +22,16 @@ void read_driving(const Parameters& d, FormingSpec& spec);
 void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::int64_t nz);
 /// Reads them into spec (all but the mesh, the motions and the tools, which the app sets).
 void read_forming_sections(const Registries& r, const Parameters& p, const RunContext& c, FormingSpec& spec);
-/// The nr × nz structured mesh of [mesh] on the box origin + size, in the method's cell type.
+/// A re-discretisation at a spacing above this fraction of the body's smallest side leaves too
+/// few nodes across it (remap.spacing = 100 mm on a 10 mm billet remeshed it to 4 nodes and
+/// 5.3 times the force): at least four spacings across.
+constexpr double remap_spacing_fraction = 0.25;
+/// With re-discretisation on: InputError naming remap.spacing and its allowed range unless the
+/// spacing is at most remap_spacing_fraction of the body's smallest side and the initial body
+/// (size[0] × size[1]) meshed at it stays within the polygon mesher's vertex limit.
+void check_remap_spacing(const Parameters& remap, const FormingSpec& spec, const Vec<2>& size);
+/// The nr × nz structured mesh of [mesh] on the box origin + size, in the method's cell type
+/// (after check_remap_spacing on the body).
 Mesh<2> forming_mesh(const Parameters& p, const FormingSpec& spec, const Vec<2>& origin, const Vec<2>& size);
 
 }  // namespace xefg::apps

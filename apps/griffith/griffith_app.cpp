@@ -46,8 +46,8 @@ void register_griffith(Registries& r) {
                if (std::abs(o.tip[0]) >= 0.5 || std::abs(o.tip[1]) >= 0.5)
                  p.section("load").fail("tip", "must lie inside the square ]-0.5, 0.5[^2");
                o.method = read_method(r, p.section("method"));
-               o.nx = static_cast<int>(p.section("mesh").get_int("nx"));
-               o.error_degree = 2 * static_cast<int>(p.section("mesh").get_int("error_gauss_points")) - 1;
+               o.nx = p.section("mesh").get_int_as<int>("nx");
+               o.error_degree = 2 * p.section("mesh").get_int_as<int>("error_gauss_points") - 1;
                o.crack = read_crack_options(p.section("crack"));
                o.bc = read_bc(r, p.section("bc"));
                o.solver = read_solver(r, p.section("solver"));

@@ -32,8 +32,8 @@ void register_inclusion(Registries& r) {
                o.b = p.section("geometry").get_double("b");
                o.inclusion = read_material(p.section("inclusion"));
                o.matrix = read_material(p.section("matrix"));
-               o.n = static_cast<int>(p.section("mesh").get_int("n"));
-               o.error_degree = 2 * static_cast<int>(p.section("mesh").get_int("error_gauss_points")) - 1;
+               o.n = p.section("mesh").get_int_as<int>("n");
+               o.error_degree = 2 * p.section("mesh").get_int_as<int>("error_gauss_points") - 1;
                o.solver = read_solver(r, p.section("solver"));
                return run_inclusion(o, p.section("output").get_bool("vtk") ? c.out_dir : std::filesystem::path{});
              });

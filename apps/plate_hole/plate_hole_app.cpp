@@ -51,7 +51,7 @@ void register_plate_hole(Registries& r) {
                o.method = read_method(r, m);
                o.mesh_size = p.section("mesh").get_double("size");
                o.hole_size_ratio = p.section("mesh").get_double("hole_size_ratio");
-               o.error_degree = static_cast<int>(p.section("mesh").get_int("error_degree"));
+               o.error_degree = p.section("mesh").get_int_as<int>("error_degree");
                o.bc = read_bc(r, p.section("bc"));
                o.solver = read_solver(r, p.section("solver"));
                return run_plate_hole(o, p.section("output").get_bool("vtk") ? c.out_dir : std::filesystem::path{});

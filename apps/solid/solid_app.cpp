@@ -13,11 +13,13 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <sstream>
 
 #include "adaptivity/loop/adaptive_run.hpp"
 #include "apps/register_apps.hpp"
 #include "enrichment/crack/crack_growth.hpp"
 #include "enrichment/crack/interaction_integral.hpp"
+#include "framework/approx/lagrange_fe.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
@@ -288,6 +290,11 @@ ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, 
     if (l.has("at") == !point.empty()) l.fail("at", "give either `at` or `point` (one of them)");
     if (l.has("at")) {
       load.x = vec_of<dim>(l, "at");
+      if (!LagrangeFE<dim>(mesh).locate(load.x)) {
+        std::ostringstream where;
+        where << "(" << load.x.transpose() << ") lies outside the mesh; a point load acts at a point of the body";
+        l.fail("at", where.str());
+      }
     } else {
       const auto it = mesh.node_sets.find(point);
       if (it == mesh.node_sets.end() || it->second.size() != 1) {
@@ -430,7 +437,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
             return Vec<dim>(stress_tensor<dim>(model, sigma) * n);
           });
     }
-    spec.error_degree = 2 * static_cast<int>(p.section("output").get_int("error_gauss_points")) - 1;
+    spec.error_degree = 2 * p.section("output").get_int_as<int>("error_gauss_points") - 1;
     for (const Parameters& q : p.table_array("probe"))
       spec.probes.emplace_back(q.get_string("name"), vec_of<dim>(q, "at"));
     if (p.section("output").get_bool("vtk")) spec.vtu = context.out_dir / "solid.vtu";
@@ -450,14 +457,14 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
       a.marking = parse_marking(adaptivity.get_string("marking"));
       a.theta = adaptivity.get_double("theta");
       a.target = adaptivity.get_double("target");
-      a.max_cycles = static_cast<int>(adaptivity.get_int("max_cycles"));
+      a.max_cycles = adaptivity.get_int_as<int>("max_cycles");
       a.max_nodes = adaptivity.get_int("max_nodes");
       if (adaptivity.get_double("exact_energy") > 0.0) a.exact_energy = adaptivity.get_double("exact_energy");
-      a.recovery.degree = static_cast<int>(adaptivity.get_int("recovery_degree"));
+      a.recovery.degree = adaptivity.get_int_as<int>("recovery_degree");
       a.recovery.projection = adaptivity.get_string("recovery_projection");
       a.relocation.order = method.order;
       a.project_boundary = scene_boundary_projection(p.section("geometry"));
-      a.relocation.sweeps = static_cast<int>(adaptivity.get_int("sweeps"));
+      a.relocation.sweeps = adaptivity.get_int_as<int>("sweeps");
       a.relocation.relaxation = adaptivity.get_double("relaxation");
       const std::vector<GeometricTip> tips = read_crack_tips(p);
       if (!tips.empty()) {
@@ -482,7 +489,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
     if constexpr (dim == 2) {
       if (c.get_int("growth_steps") > 0) {
         GrowthOptions g;
-        g.max_steps = static_cast<int>(c.get_int("growth_steps"));
+        g.max_steps = c.get_int_as<int>("growth_steps");
         g.increment = c.get_double("growth_increment");
         if (!(g.increment > 0.0)) c.fail("growth_increment", "crack growth needs an increment > 0");
         g.min_K_eq = c.get_double("growth_min_K_eq");

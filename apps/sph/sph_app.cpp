@@ -14,8 +14,9 @@
 
 #include "apps/register_apps.hpp"
 #include "framework/core/error.hpp"
-#include "framework/io/expression.hpp"
+#include "framework/run/scene_expressions.hpp"
 #include "meshfree/search/cell_list.hpp"
+#include "meshfree/sph/mirror_ghosts.hpp"
 #include "meshfree/sph/sph_run.hpp"
 
 namespace xefg::apps {
@@ -158,22 +159,92 @@ double density_for_pressure(const EquationOfState& eos, double p) {
   return eos.rho0 + p / (eos.c0 * eos.c0);
 }
 
-/// Particles of different blocks closer than d0 / 2 (a fluid box reaching into a wall, two
-/// solids placed into each other): InputError naming both blocks and the place.
+template <int dim>
+std::string point_text(const Vec<dim>& x) {
+  std::ostringstream out;
+  out << "(" << x.transpose() << ")";
+  return out.str();
+}
+
+/// Two blocks whose volumes overlap put two lattices into one volume (twice the mass there). A
+/// point of one lattice is at most √dim/2 d0 (0.87 d0 in 3D) from the nearest of another
+/// lattice of spacing d0, so particles of different blocks closer than this fraction of d0 mean
+/// overlapping volumes; blocks that only touch keep their particles d0 apart.
+constexpr double block_overlap_fraction = 0.9;
+
+/// InputError naming both blocks and the place when two blocks overlap (a fluid box reaching
+/// into a wall, two bodies placed into each other).
 template <int dim>
 void check_no_overlap(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
                       const std::vector<Parameters>& blocks, double d0) {
-  CellList<dim> cells(x, d0);
+  const double reach = block_overlap_fraction * d0;
+  CellList<dim> cells(x, reach);
   for (std::size_t i = 0; i < x.size(); ++i)
-    cells.for_each_in_box(x[i].array() - 0.5 * d0, x[i].array() + 0.5 * d0, [&](Index j) {
+    cells.for_each_in_box(x[i].array() - reach, x[i].array() + reach, [&](Index j) {
       const auto uj = static_cast<std::size_t>(j);
-      if (uj <= i || block_of[uj] == block_of[i] || (x[i] - x[uj]).norm() >= 0.5 * d0) return;
-      std::ostringstream where;
-      where << "(" << x[i].transpose() << ")";
-      blocks[block_of[uj]].fail("box", "overlaps block[" + std::to_string(block_of[i]) + "]" +
-                                           ": particles closer than d0/2 at " + where.str() +
-                                           "; a fluid or solid must not reach into a wall or another body");
+      if (uj <= i || block_of[uj] == block_of[i] || (x[i] - x[uj]).norm() >= reach) return;
+      std::ostringstream why;
+      why << "overlaps block[" << block_of[i] << "]: particles " << point_text<dim>(x[i]) << " and "
+          << point_text<dim>(x[uj]) << " are " << (x[i] - x[uj]).norm() / d0 << " d0 apart (less than "
+          << block_overlap_fraction << " d0: the volumes overlap); a fluid or solid must not reach into a wall or "
+          << "another body";
+      blocks[block_of[uj]].fail("box", why.str());
     });
+}
+
+/// Mirror ghosts stand for the other side of each symmetry plane, so every particle must lie
+/// strictly on one side of it, the same for all blocks: a block through a plane (no `keep`
+/// cutting it there) would meet its own mirror image.
+template <int dim>
+void check_symmetry_sides(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
+                          const std::vector<Parameters>& blocks, const std::vector<Parameters>& planes,
+                          const std::vector<WallPlane>& symmetry) {
+  for (std::size_t j = 0; j < symmetry.size(); ++j) {
+    const Vec<dim> n = symmetry[j].normal.template head<dim>().normalized();
+    const Vec<dim> point = symmetry[j].point.template head<dim>();
+    const auto side = [&](std::size_t i) { return (x[i] - point).dot(n) > 0.0 ? 1 : -1; };
+    const auto on_plane = [&](std::size_t i) { return (x[i] - point).dot(n) == 0.0; };
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (!on_plane(i) && side(i) == side(0)) continue;
+      const Parameters& block = blocks[block_of[i]];
+      const std::string name = "block[" + std::to_string(block_of[i]) + "]";
+      const std::string where =
+          point_text<dim>(x[i]) + (on_plane(i) ? " lies on it"
+                                               : " and " + point_text<dim>(x[0]) + " (block[" +
+                                                     std::to_string(block_of[0]) + "]) lie on either side");
+      if (block_of[i] != block_of[0])
+        planes[j].fail("point", "puts " + name + " and block[" + std::to_string(block_of[0]) +
+                                    "] on different sides of the symmetry plane: particles " + where +
+                                    "; the mirror ghosts of one would overlap the other");
+      if (block.has("keep"))
+        block.fail("keep", "keeps particles on both sides of symmetry plane " + std::to_string(j) + ": " + where +
+                               "; keep only the side the plane does not mirror");
+      planes[j].fail("point", "cuts " + name + " (no `keep`): particles " + where +
+                                  "; the mirror ghosts would sit on the block's own particles. Give the block a "
+                                  "`keep` expression for one side (e.g. \"x > 0\"), or move the plane to its edge");
+    }
+  }
+}
+
+/// Along a periodic axis (of some extent) every particle must start inside [periodic_lo,
+/// periodic_hi): a box smaller than a block would fold its particles onto each other.
+template <int dim>
+void check_inside_periodic_box(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
+                               const Parameters& sph, const SphOptions& o) {
+  for (int k = 0; k < dim; ++k) {
+    if (!o.periodic[static_cast<std::size_t>(k)]) continue;
+    const double lo = o.periodic_lo[k], hi = o.periodic_hi[k];
+    if (!(hi > lo)) continue;  // no extent: periodic_box_problem names it
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i][k] >= lo && x[i][k] < hi) continue;
+      std::ostringstream why;
+      why.precision(12);
+      why << "with periodic_lo makes the periodic box [" << lo << ", " << hi << ") m along axis " << k
+          << ", which does not hold block[" << block_of[i] << "]: its particle " << point_text<dim>(x[i])
+          << " lies outside, and the periodic images would fold the block onto itself; the box must hold every block";
+      sph.fail(x[i][k] < lo ? "periodic_lo" : "periodic_hi", why.str());
+    }
+  }
 }
 
 template <int dim>
@@ -232,15 +303,10 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
                                                        : ParticleKind::Boundary;
   if (particle_kind == ParticleKind::Solid && !b.options.materials[material].is_solid())
     block.fail("material", "a solid block needs a material with shear_modulus > 0");
-  std::vector<Expression> velocity_field;
-  if (block.has("velocity_expression")) {
-    const auto& e = block.get_string_list("velocity_expression");
-    if (e.size() != dim) block.fail("velocity_expression", "needs " + std::to_string(dim) + " expressions");
-    for (std::size_t k = 0; k < e.size(); ++k)
-      velocity_field.emplace_back(e[k], block.where("velocity_expression") + "[" + std::to_string(k) + "]");
-  }
+  std::optional<VectorExpression<dim>> velocity_field;
+  if (block.has("velocity_expression")) velocity_field = vector_expression<dim>(block, "velocity_expression");
   std::optional<Expression> keep;
-  if (block.has("keep")) keep.emplace(block.get_string("keep"), block.where("keep"));
+  if (block.has("keep")) keep = expression_of(block, "keep");
   for (long flat = 0; flat < total; ++flat) {
     Vec<dim> x;
     long rest = flat;
@@ -260,8 +326,7 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
     if (block.get_bool("hydrostatic") && x[dim - 1] < surface)
       rho = density_for_pressure(eos, eos.rho0 * g * (surface - x[dim - 1]));
     Vec<dim> v = velocity + block.get_double("expansion_rate") * (x - 0.5 * (lo + hi));
-    if (!velocity_field.empty())
-      for (int k = 0; k < dim; ++k) v[k] = velocity_field[static_cast<std::size_t>(k)].at<dim>(x);
+    if (velocity_field) v = velocity_field->at(x);
     positions.push_back(x);
     b.particles.add(x, particle_kind != ParticleKind::Boundary ? v : Vec<dim>::Zero(), rho, mass, h0, particle_kind,
                     static_cast<int>(material));
@@ -305,6 +370,8 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
     return plane;
   };
   for (const Parameters& plane : p.table_array("symmetry")) o.symmetry.push_back(plane_of(plane));
+  if (const auto problem = symmetry_planes_problem<dim>(o.symmetry))
+    p.table_array("symmetry")[problem->index].fail("normal", problem->message);
   for (const Parameters& wall : p.table_array("wall")) o.walls.push_back(plane_of(wall));
   for (std::size_t k = 0; k < 3; ++k) {
     o.periodic[k] = s.get_list("periodic")[k] != 0.0;
@@ -347,6 +414,9 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
       blocks[k].fail("box", "holds no lattice point at spacing d0 = " + std::to_string(o.spacing) + " m");
   }
   check_no_overlap<dim>(positions, made_by, blocks, o.spacing);
+  check_symmetry_sides<dim>(positions, made_by, blocks, p.table_array("symmetry"), o.symmetry);
+  check_inside_periodic_box<dim>(positions, made_by, s, o);
+  if (const auto problem = periodic_box_problem(o, dim)) s.fail("periodic_hi", problem->message);
   if (b.particles.count(ParticleKind::Fluid) + b.particles.count(ParticleKind::Solid) == 0)
     throw InputError(p.where() + ": no [[block]] holds moving (fluid or solid) particles");
   b.particles.finalise(o.has_solids() ? n_stress_components<dim> : 0);
@@ -365,10 +435,10 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   SphRunOptions<dim>& r = b.run;
   r.end_time = t.get_double("end");
   r.output_interval = t.get_double("output_interval");
-  r.reorder_every = static_cast<int>(t.get_int("reorder_every"));
-  r.checkpoint_every = t.get_int("checkpoint_every");
-  r.max_steps = t.get_int("max_steps");
-  r.threads = static_cast<int>(t.get_int("threads"));
+  r.reorder_every = t.get_int_as<int>("reorder_every");
+  r.checkpoint_every = t.get_int_as<long>("checkpoint_every");
+  r.max_steps = t.get_int_as<long>("max_steps");
+  r.threads = t.get_int_as<int>("threads");
   r.integrator.method = parse_explicit_method(t.get_string("method"));
   r.integrator.rtol = t.get_double("rtol");
   r.integrator.fixed_step = t.get_double("step");
@@ -377,7 +447,7 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   const Parameters& f = p.section("front");
   r.front.enabled = f.get_bool("enabled");
   r.front.y_max = f.get_double("y_max");
-  r.front.min_neighbours = static_cast<int>(f.get_int("min_neighbours"));
+  r.front.min_neighbours = f.get_int_as<int>("min_neighbours");
   const Parameters& d = p.section("domain");
   const auto& lo = d.get_list("lo");
   const auto& hi = d.get_list("hi");

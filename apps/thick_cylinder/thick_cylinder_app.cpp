@@ -35,8 +35,8 @@ void register_thick_cylinder(Registries& r) {
                o.material = read_material(p.section("material"));
                o.method = p.section("method").selected();
                o.method_info = read_method(r, p.section("method"));
-               o.nr = static_cast<int>(p.section("mesh").get_int("nr"));
-               o.nz = static_cast<int>(p.section("mesh").get_int("nz"));
+               o.nr = p.section("mesh").get_int_as<int>("nr");
+               o.nz = p.section("mesh").get_int_as<int>("nz");
                o.bc = read_bc(r, p.section("bc"));
                o.solver = read_solver(r, p.section("solver"));
                return run_thick_cylinder(o, p.section("output").get_bool("vtk") ? c.out_dir : std::filesystem::path{});

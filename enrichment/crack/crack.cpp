@@ -1,8 +1,10 @@
 #include "enrichment/crack/crack.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "framework/core/error.hpp"
 
@@ -26,7 +28,61 @@ Crack::Crack(std::vector<Vec<2>> points, bool first_is_tip, bool last_is_tip)
   for (std::size_t i = 0; i + 1 < points_.size(); ++i)
     if ((points_[i + 1] - points_[i]).norm() <= 1e-14 * extent || extent == 0.0)
       throw InputError("crack segment " + std::to_string(i) + " has zero length");
+  check_not_self_intersecting(1e-12 * extent);
   update_tips();
+}
+
+namespace {
+
+double cross(const Vec<2>& a, const Vec<2>& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+
+// Whether the closed segments ab and cd share a point (crossing or touching), with distances
+// below `tolerance` taken as contact.
+bool segments_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d, double tolerance) {
+  const double ab = (b - a).norm(), cd = (d - c).norm();
+  const double c_side = cross(b - a, c - a) / ab, d_side = cross(b - a, d - a) / ab;
+  const double a_side = cross(d - c, a - c) / cd, b_side = cross(d - c, b - c) / cd;
+  if (((c_side > tolerance && d_side < -tolerance) || (c_side < -tolerance && d_side > tolerance)) &&
+      ((a_side > tolerance && b_side < -tolerance) || (a_side < -tolerance && b_side > tolerance)))
+    return true;  // a proper crossing
+  // Touching: an end within the tolerance of the other segment.
+  const auto near = [tolerance](const Vec<2>& p, const Vec<2>& s0, const Vec<2>& s1) {
+    const Vec<2> t = s1 - s0;
+    const double u = std::clamp((p - s0).dot(t) / t.squaredNorm(), 0.0, 1.0);
+    return (p - (s0 + u * t)).norm() <= tolerance;
+  };
+  return near(a, c, d) || near(b, c, d) || near(c, a, b) || near(d, a, b);
+}
+
+}  // namespace
+
+void Crack::check_not_self_intersecting(double tolerance) const {
+  const std::size_t m = points_.size() - 1;
+  const bool loop = points_.front() == points_.back();  // Crack::closed's polyline
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec<2>& a = points_[i];
+    const Vec<2>& b = points_[i + 1];
+    // Consecutive segments share their joint: they meet elsewhere only by folding back on themselves.
+    const std::size_t next = (i + 1 < m) ? i + 1 : (loop ? 0 : m);
+    if (next < m && next != i) {
+      const Vec<2> t0 = (b - a).normalized(), t1 = (points_[next + 1] - points_[next]).normalized();
+      if (std::abs(cross(t0, t1)) <= 1e-12 && t0.dot(t1) < 0.0)
+        throw InputError("the crack folds back on itself: segments " + std::to_string(i) + " and " +
+                         std::to_string(next) + " overlap (a crack polyline must not intersect itself)");
+    }
+    for (std::size_t j = i + 2; j < m; ++j) {
+      if (loop && i == 0 && j + 1 == m) continue;  // the loop's last segment joins its first
+      if (segments_meet(a, b, points_[j], points_[j + 1], tolerance)) {
+        std::ostringstream where;
+        where << "segments " << i << " ((" << a[0] << ", " << a[1] << ") to (" << b[0] << ", " << b[1] << ")) and " << j
+              << " ((" << points_[j][0] << ", " << points_[j][1] << ") to (" << points_[j + 1][0] << ", "
+              << points_[j + 1][1] << ")) of the crack meet";
+        throw InputError(where.str() + "; a crack polyline must not intersect itself");
+      }
+    }
+  }
 }
 
 Crack Crack::closed(std::vector<Vec<2>> points) {

@@ -3,7 +3,8 @@
 // the left of the direction x_0 → x_m; each tip has a frame (e1 ahead of the tip along its last segment, e2 = e1 turned
 // +90°) and ψ(x) = (x − x_tip)·e1, so near a tip the crack is {φ = 0, ψ ≤ 0}. Either end may be
 // a tip; an end that is not (an edge crack's mouth) should lie outside the body.
-// Invariants: at least two points, no segment shorter than 1e-14 of the crack's extent.
+// Invariants: at least two points, no segment shorter than 1e-14 of the crack's extent, and the
+// polyline does not intersect or touch itself (a closed one only where its ends join).
 #pragma once
 
 #include <vector>
@@ -61,6 +62,8 @@ class Crack {
 
  private:
   void update_tips();
+  /// InputError naming the segments when two of them meet (beyond a shared joint).
+  void check_not_self_intersecting(double tolerance) const;
   std::vector<Vec<2>> points_;
   bool first_is_tip_, last_is_tip_;
   bool closed_ = false;

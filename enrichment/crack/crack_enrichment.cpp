@@ -9,6 +9,22 @@
 
 namespace xefg {
 
+namespace {
+
+// Whether the crack separates material inside some cell: a cut or tip cell with sub-triangles on
+// both of its sides.
+bool splits_a_cell(const CrackCells& cells) {
+  for (Index c = 0; c < cells.mesh().n_cells(); ++c) {
+    const auto sides = cells.sides(c);
+    if (std::find(sides.begin(), sides.end(), 1) != sides.end() &&
+        std::find(sides.begin(), sides.end(), -1) != sides.end())
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::unique_ptr<Enriched<2>> enrich_crack(std::unique_ptr<Approximation<2>> base, const QuadratureScheme<2>& scheme,
                                           const CrackCells& cells, const CrackEnrichmentOptions& options,
                                           CrackEnrichmentReport& report) {
@@ -131,6 +147,10 @@ std::unique_ptr<Enriched<2>> enrich_crack(std::unique_ptr<Approximation<2>> base
     h.nodes.push_back(I);
   }
   report.heaviside_nodes = static_cast<Index>(h.nodes.size());
+  if (h.nodes.empty() && !splits_a_cell(cells))
+    throw InputError(
+        "the crack cuts no cell's interior and splits no node's support: it runs along the boundary "
+        "(or outside the body), where it separates no material (a crack must run through the body)");
   report.tip_support_cells.assign(static_cast<std::size_t>(mesh.n_cells()), 0);
   for (Index c = 0; c < mesh.n_cells(); ++c) {
     if (cells.kind(c) != CrackCells::Kind::uncut) continue;

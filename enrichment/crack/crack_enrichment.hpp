@@ -15,6 +15,8 @@
 //                  fraction 0).
 // The support of a nodal function is read from the method's scheme: the cells whose support
 // lists it (cell nodes for FE, the MLS supports that reach the cell for EFG).
+// A crack that lies outside the mesh, or only along its boundary (it splits no cell and no
+// node's support), is an InputError.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,6 @@
 #include "enrichment/crack/crack_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "enrichment/crack/crack_output.hpp"
@@ -50,11 +51,15 @@ CrackOptions read_crack_options(const Parameters& p) {
   if (o.enrichment.tip == "geometric" && !(o.enrichment.radius > 0.0))
     p.fail("radius", "geometric tip enrichment needs a radius > 0");
   o.enrichment.sliver = p.get_double("sliver");
-  o.quadrature.cut_degree = static_cast<int>(p.get_int("cut_degree"));
-  o.quadrature.tip_points = static_cast<int>(p.get_int("tip_points"));
+  o.quadrature.cut_degree = p.get_int_as<int>("cut_degree");
+  o.quadrature.tip_points = p.get_int_as<int>("tip_points");
   o.q_radius = p.get_double("q_radius");
   if (p.has("K_I_exact")) o.K_I_exact = p.get_double("K_I_exact");
   if (p.has("K_II_exact")) o.K_II_exact = p.get_double("K_II_exact");
+  const auto keys = p.names();
+  o.where = std::find(keys.begin(), keys.end(), "points") != keys.end()
+                ? p.where("points") + ": key '" + p.key_path("points") + "'"
+                : p.where();
   return o;
 }
 
@@ -77,7 +82,12 @@ DiscretisationDecorator<2> CrackSetup::decorator() {
     cells_ = std::make_unique<CrackCells>(mesh, crack_);
     uncut_domain_ = std::move(d.domain);
     uncut_errors_ = std::move(d.errors);
-    d.approximation = enrich_crack(std::move(d.approximation), *uncut_domain_, *cells_, options_.enrichment, report_);
+    try {
+      d.approximation = enrich_crack(std::move(d.approximation), *uncut_domain_, *cells_, options_.enrichment, report_);
+    } catch (const InputError& e) {  // the crack misses the body: name the key that placed it
+      if (options_.where.empty()) throw;
+      throw InputError(options_.where + ": " + e.what());
+    }
     // cut_degree 0: 4 over an interpolating (FE) base, 8 over MLS, whose rational shape
     // functions times the branch functions need it (measured on the Griffith patch, X-EFG at
     // nx = 65: energy error 8.9e-2 with degree 4, 8.4e-4 with 8, 7.8e-4 with 12).

@@ -23,6 +23,9 @@ struct CrackOptions {
   CrackQuadratureOptions quadrature{0, 7};  ///< cut_degree 0: chosen by the base (4 FE, 8 MLS)
   double q_radius = 0.0;                    ///< 0: four times the tip cell's size, at least twice a geometric radius
   std::optional<double> K_I_exact, K_II_exact;
+  /// Where the crack's points were given ("scene.toml:25:1: key 'crack[0].points'"), the prefix of
+  /// the messages about where the crack lies in the mesh; empty: none.
+  std::string where;
 };
 
 /// The [[crack]] table's keys (without the points, for apps that place the crack themselves).

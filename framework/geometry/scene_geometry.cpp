@@ -108,7 +108,7 @@ CurvedPolygon curved_polygon(const Parameters& g) {
       e.name = ep.get_string("name");
       if (ep.has("center")) e.center = point2(ep.get_list("center"));
       e.clockwise = ep.get_bool("clockwise");
-      e.segments = static_cast<int>(ep.get_int("segments"));
+      e.segments = ep.get_int_as<int>("segments");
       loop.edges.push_back(e);
     }
     (l == 0 ? domain.outer : domain.holes.emplace_back()) = std::move(loop);

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <unordered_map>
 
 #include <muParser.h>
@@ -81,7 +82,18 @@ double Expression::operator()(const std::array<double, 3>& x) const {
   if (constant_) return value_;
   Compiled& c = compiled_for_this_thread(id_, source_);
   c.x = x;
-  return c.parser.Eval();
+  const double value = c.parser.Eval();
+  if (!std::isfinite(value)) throw_not_finite(x, value);
+  return value;
+}
+
+void Expression::throw_not_finite(const std::array<double, 3>& x, double value) const {
+  std::ostringstream message;
+  message.precision(12);
+  message << (where_.empty() ? std::string() : where_ + ": ") << "expression '" << shorten(source_)
+          << "' is not finite (" << value << ") at (x, y, z) = (" << x[0] << ", " << x[1] << ", " << x[2]
+          << "); give an expression that is finite wherever the run evaluates it";
+  throw InputError(message.str());
 }
 
 }  // namespace xefg

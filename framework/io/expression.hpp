@@ -1,9 +1,9 @@
 // A scalar expression of the coordinates x, y, z (scene values that vary in space: imposed
 // displacements, tractions, pressures, exact solutions), parsed by muParser once and then
 // evaluated per point. Invariants: a constructed Expression has parsed and evaluated once at
-// the origin (so syntax errors and unknown names surface as InputError at load time), and
-// evaluation is thread-safe (each thread evaluates its own compiled copy). muParser stays
-// inside expression.cpp.
+// the origin (so syntax errors and unknown names surface as InputError at load time), every
+// value it returns is finite (else InputError at the point), and evaluation is thread-safe
+// (each thread evaluates its own compiled copy). muParser stays inside expression.cpp.
 #pragma once
 
 #include <array>
@@ -27,7 +27,8 @@ class Expression {
   /// A constant (no parsing).
   explicit Expression(double value);
 
-  /// The value at the point (missing coordinates are 0); thread-safe.
+  /// The value at the point (missing coordinates are 0); thread-safe. A non-finite value
+  /// (1/(x - 0.01) at x = 0.01) is an InputError naming `where`, the expression and the point.
   [[nodiscard]] double operator()(const std::array<double, 3>& x) const;
   template <int dim>
   [[nodiscard]] double at(const Vec<dim>& x) const {
@@ -43,6 +44,8 @@ class Expression {
   [[nodiscard]] const std::vector<std::string>& variables() const { return variables_; }
 
  private:
+  [[noreturn]] void throw_not_finite(const std::array<double, 3>& x, double value) const;
+
   std::string source_;
   std::string where_;
   bool constant_ = true;

@@ -88,6 +88,11 @@ void Parameters::fail(std::string_view name, std::string_view message) const {
   throw InputError(where(name) + ": key '" + key_path(name) + "' " + std::string(message));
 }
 
+void Parameters::fail_int_range(std::string_view name, std::int64_t v, std::intmax_t lo, std::uintmax_t hi) const {
+  fail(name, "= " + std::to_string(v) + " is outside the range this program holds it in, [" + std::to_string(lo) +
+                 ", " + std::to_string(hi) + "]");
+}
+
 std::vector<std::string> Parameters::names() const {
   std::vector<std::string> out;
   out.reserve(entries_.size());

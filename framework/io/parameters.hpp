@@ -4,7 +4,9 @@
 // the schema does not declare, or with the wrong type, is a programming error (xefg::Error).
 #pragma once
 
+#include <concepts>
 #include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -25,6 +27,15 @@ class Parameters {
 
   bool get_bool(std::string_view name) const;
   std::int64_t get_int(std::string_view name) const;
+  /// An int key held in a narrower integer type T (an int count of steps or cells): InputError
+  /// naming the key's file:line and T's range when the value does not fit, never a truncation.
+  template <std::integral T>
+  T get_int_as(std::string_view name) const {
+    const std::int64_t v = get_int(name);
+    if (!int_fits(v, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()))
+      fail_int_range(name, v, std::numeric_limits<T>::min(), std::numeric_limits<T>::max());
+    return static_cast<T>(v);
+  }
   double get_double(std::string_view name) const;
   const std::string& get_string(std::string_view name) const;
   const std::vector<double>& get_list(std::string_view name) const;
@@ -79,6 +90,10 @@ class Parameters {
   };
 
   const Entry& entry(std::string_view name, const char* accessor) const;
+  static bool int_fits(std::int64_t v, std::intmax_t lo, std::uintmax_t hi) {
+    return v >= lo && (v < 0 || static_cast<std::uintmax_t>(v) <= hi);
+  }
+  [[noreturn]] void fail_int_range(std::string_view name, std::int64_t v, std::intmax_t lo, std::uintmax_t hi) const;
   template <class T>
   const T& value(std::string_view name, ParamType type, const char* accessor) const;
 

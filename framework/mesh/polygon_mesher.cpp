@@ -269,6 +269,13 @@ double polygon_area(const std::vector<Point>& p) {
 
 }  // namespace
 
+// A triangle whose edges are at most h has area at most sqrt(3)/4 h^2 (the equilateral one), so
+// F >= A / (sqrt(3)/4 h^2); Euler's formula for a triangulated region with k holes,
+// F = 2V - V_boundary - 2 + 2k, gives V > F/2 - k.
+double polygon_mesh_min_vertices(double area, double h, std::size_t n_holes) {
+  return area / (std::sqrt(3.0) / 2.0 * h * h) - static_cast<double>(n_holes);
+}
+
 Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& options) {
   // ---- options and loops ----
   const double h = options.max_edge_length;
@@ -297,12 +304,10 @@ Mesh<2> mesh_polygon(const PolygonDomain& domain, const PolygonMeshOptions& opti
     seeds.push_back(interior_point(loops[k]));
   }
 
-  // Fail fast on a size that is far too small. A triangle whose edges are at most h has area
-  // at most sqrt(3)/4 h^2 (the equilateral one), so F >= A / (sqrt(3)/4 h^2); Euler's formula
-  // for a triangulated region with k holes, F = 2V - V_boundary - 2 + 2k, gives V > F/2 - k.
+  // Fail fast on a size that is far too small.
   double area = polygon_area(outer.pts);
   for (std::size_t k = 1; k < loops.size(); ++k) area -= polygon_area(loops[k].pts);
-  const double min_vertices = area / (std::sqrt(3.0) / 2.0 * h * h) - static_cast<double>(domain.holes.size());
+  const double min_vertices = polygon_mesh_min_vertices(area, h, domain.holes.size());
   if (min_vertices > static_cast<double>(options.max_vertices))
     throw InputError("mesh_polygon: max_edge_length = " + fmt(h) + " needs at least " + fmt(min_vertices) +
                      " vertices for a domain of area " + fmt(area) + ", more than PolygonMeshOptions::max_vertices = " +

@@ -51,6 +51,10 @@ struct PolygonMeshOptions {
   std::size_t max_vertices = 2'000'000;
 };
 
+/// The fewest vertices a mesh of a region of `area` with `n_holes` holes needs at max_edge_length
+/// h (the bound mesh_polygon checks against max_vertices before meshing).
+double polygon_mesh_min_vertices(double area, double h, std::size_t n_holes);
+
 /// Meshes the domain. Boundary group and node set names are the edge names: the group holds
 /// every (cell, local face) whose face, in face_nodes order, lies on an input edge of that
 /// name (input edges are split into several facets); the node set holds all nodes on those

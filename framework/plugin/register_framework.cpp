@@ -64,10 +64,9 @@ MethodInfo fem_method(const std::string& name, int gauss_points) {
 void register_framework(Registries& r) {
   for (const FeKind& k : fe_kinds) {
     const std::string name = k.name;
-    r.methods.add(name, k.description, fe_method_schema(k.description, k.default_points),
-                  [name](const Registries&, const Parameters& p) {
-                    return fem_method(name, static_cast<int>(p.get_int("gauss_points")));
-                  });
+    r.methods.add(
+        name, k.description, fe_method_schema(k.description, k.default_points),
+        [name](const Registries&, const Parameters& p) { return fem_method(name, p.get_int_as<int>("gauss_points")); });
   }
   auto solver = [](std::string n) { return [n](const MatrixTraits& traits) { return make_linear_solver(n, traits); }; };
   r.solvers.add("auto", "CHOLMOD for SPD systems, UMFPACK otherwise", Schema{}, solver("auto"));

@@ -74,7 +74,7 @@ SolverOptions read_solver(const Registries& r, const Parameters& p) {
   SolverOptions s;
   s.solver = p.get_string("type");
   s.make = r.solvers.get(s.solver).factory;
-  s.n_threads = static_cast<int>(p.get_int("threads"));
+  s.n_threads = p.get_int_as<int>("threads");
   s.enriched_preconditioner = p.get_bool("enriched_preconditioner");
   s.condition_estimate = p.get_bool("condition_estimate");
   return s;
@@ -86,7 +86,7 @@ BcOptions read_bc(const Registries& r, const Parameters& p) {
   bc.factory = r.bc_methods.get(bc.method).factory;
   bc.penalty_factor = p.get_double("penalty_factor");
   bc.nitsche_factor = p.get_double("nitsche_factor");
-  bc.quadrature_degree = static_cast<int>(p.get_int("quadrature_degree"));
+  bc.quadrature_degree = p.get_int_as<int>("quadrature_degree");
   return bc;
 }
 

@@ -84,12 +84,12 @@ void register_meshfree(Registries& r) {
   r.methods.add("efg", "element-free Galerkin (MLS), linear or quadratic basis", std::move(s),
                 [](const Registries&, const Parameters& p) {
                   MlsOptions o;
-                  o.basis_order = static_cast<int>(p.get_int("basis_order"));
+                  o.basis_order = p.get_int_as<int>("basis_order");
                   o.dilation = p.get_double("dilation");
                   o.kernel = parse_kernel(p.get_string("kernel"));
                   o.rectangular = p.get_string("support") == "rectangular";
                   o.mean_spacing = p.get_string("spacing") == "mean";
-                  return efg_method(o, static_cast<int>(p.get_int("gauss_points")), p.get_string("integration"),
+                  return efg_method(o, p.get_int_as<int>("gauss_points"), p.get_string("integration"),
                                     p.get_double("background_size"));
                 });
 }

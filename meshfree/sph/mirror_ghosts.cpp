@@ -8,21 +8,31 @@
 namespace xefg {
 
 template <int dim>
+std::optional<SphInputProblem> symmetry_planes_problem(const std::vector<WallPlane>& planes) {
+  if (planes.size() > static_cast<std::size_t>(dim))
+    return SphInputProblem{static_cast<std::size_t>(dim),
+                           "symmetry plane " + std::to_string(dim) + " is one too many: a " + std::to_string(dim) +
+                               "D model takes at most " + std::to_string(dim) + " mutually orthogonal planes"};
+  std::vector<Vec<dim>> normals;
+  for (std::size_t a = 0; a < planes.size(); ++a) {
+    const Vec<dim> n = planes[a].normal.template head<dim>();
+    if (!(n.norm() > 0.0)) return SphInputProblem{a, "symmetry plane " + std::to_string(a) + " has a zero normal"};
+    normals.push_back(n.normalized());
+  }
+  for (std::size_t b = 1; b < normals.size(); ++b)
+    for (std::size_t a = 0; a < b; ++a)
+      if (std::abs(normals[a].dot(normals[b])) > 1e-9)
+        return SphInputProblem{b, "symmetry planes " + std::to_string(a) + " and " + std::to_string(b) +
+                                      " are not orthogonal (their reflections must commute)"};
+  return std::nullopt;
+}
+
+template <int dim>
 void MirrorGhosts<dim>::set_planes(const std::vector<WallPlane>& planes) {
+  if (const auto problem = symmetry_planes_problem<dim>(planes)) throw InputError("SPH: " + problem->message);
   planes_ = planes;
   reflections_.clear();
-  if (planes_.size() > static_cast<std::size_t>(dim))
-    throw InputError("SPH: at most " + std::to_string(dim) + " symmetry planes (mutually orthogonal)");
-  for (auto& p : planes_) {
-    const double length = p.normal.template head<dim>().norm();
-    if (!(length > 0.0)) throw InputError("SPH: a symmetry plane has a zero normal");
-    p.normal /= length;
-  }
-  for (std::size_t a = 0; a < planes_.size(); ++a)
-    for (std::size_t b = a + 1; b < planes_.size(); ++b)
-      if (std::abs(planes_[a].normal.template head<dim>().dot(planes_[b].normal.template head<dim>())) > 1e-9)
-        throw InputError("SPH: symmetry planes " + std::to_string(a) + " and " + std::to_string(b) +
-                         " are not orthogonal (their reflections must commute)");
+  for (auto& p : planes_) p.normal /= p.normal.template head<dim>().norm();
   const auto count = static_cast<unsigned>(planes_.size());
   for (unsigned subset = 1; subset < (1u << count); ++subset) {
     Reflection r{Mat<dim>::Identity(), Vec<dim>::Zero(), {}};
@@ -106,6 +116,8 @@ void MirrorGhosts<dim>::mirror_to_ghosts(std::vector<Mat<dim>>& a) const {
   }
 }
 
+template std::optional<SphInputProblem> symmetry_planes_problem<2>(const std::vector<WallPlane>&);
+template std::optional<SphInputProblem> symmetry_planes_problem<3>(const std::vector<WallPlane>&);
 template class MirrorGhosts<2>;
 template class MirrorGhosts<3>;
 

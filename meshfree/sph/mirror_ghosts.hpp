@@ -7,6 +7,7 @@
 // particle set's layout for n + ghosts; ghosts follow in the order select() chose them.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,6 +16,11 @@
 #include "meshfree/sph/sph_options.hpp"
 
 namespace xefg {
+
+/// Why `planes` cannot be the symmetry planes of a dim-D model, with the first plane that
+/// breaks it, or nothing: more than dim planes, a zero normal, two planes not orthogonal.
+template <int dim>
+std::optional<SphInputProblem> symmetry_planes_problem(const std::vector<WallPlane>& planes);
 
 template <int dim>
 class MirrorGhosts {

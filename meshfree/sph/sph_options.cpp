@@ -1,6 +1,7 @@
 #include "meshfree/sph/sph_options.hpp"
 
 #include <array>
+#include <sstream>
 
 #include "framework/core/enum_names.hpp"
 
@@ -52,6 +53,30 @@ std::string to_string(MomentumForm form) {
 
 std::vector<std::string> momentum_form_names() {
   return enum_names(form_names);
+}
+
+std::optional<SphInputProblem> periodic_box_problem(const SphOptions& options, int dim) {
+  const double h = options.h0() * (options.variable_h ? options.h_max : 1.0);
+  const double reach = (1.0 + options.skin) * support_per_h(options.kernel) * h;
+  for (int k = 0; k < dim; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    if (!options.periodic[uk]) continue;
+    const double length = options.periodic_hi[k] - options.periodic_lo[k];
+    std::ostringstream why;
+    why.precision(12);
+    if (!(length > 0.0)) {
+      why << "the periodic box has no extent along axis " << k << " (periodic_lo " << options.periodic_lo[k]
+          << " m, periodic_hi " << options.periodic_hi[k] << " m); periodic_hi must exceed periodic_lo";
+      return SphInputProblem{uk, why.str()};
+    }
+    if (!(length > 2.0 * reach)) {
+      why << "the periodic box is " << length << " m along axis " << k
+          << ", not more than twice the pair search radius " << reach
+          << " m: a particle would meet its own image; make the box longer than " << 2.0 * reach << " m";
+      return SphInputProblem{uk, why.str()};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace xefg

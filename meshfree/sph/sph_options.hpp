@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -127,5 +128,17 @@ struct SphOptions {
 
   [[nodiscard]] double h0() const { return cslh * spacing; }
 };
+
+/// A scene inconsistency the SPH checks found before a run: the index of the entry it concerns
+/// (an axis, a symmetry plane) and why, so an app can name the scene key that gave it.
+struct SphInputProblem {
+  std::size_t index = 0;
+  std::string message;
+};
+
+/// Why the periodic box of `options` cannot work in dim dimensions, or nothing: a periodic axis
+/// of no extent, or one not longer than twice the widest pair search radius (1 + skin) κ h
+/// (h up to h_max h0 with variable h), where a particle would meet its own image.
+std::optional<SphInputProblem> periodic_box_problem(const SphOptions& options, int dim);
 
 }  // namespace xefg

@@ -65,9 +65,8 @@ SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int t
     box_.periodic[static_cast<std::size_t>(k)] = options_.periodic[static_cast<std::size_t>(k)];
     box_.lo[k] = options_.periodic_lo[k];
     box_.length[k] = options_.periodic_hi[k] - options_.periodic_lo[k];
-    if (box_.periodic[static_cast<std::size_t>(k)] && !(box_.length[k] > 0.0))
-      throw InputError("SPH: the periodic box has no extent along axis " + std::to_string(k));
   }
+  if (const auto problem = periodic_box_problem(options_, dim)) throw InputError("SPH: " + problem->message);
   list_.set_periodic(box_);
   ghosts_.set_planes(options_.symmetry);
   if (ghosts_.active() && box_.any()) throw InputError("SPH: symmetry planes and periodic axes do not combine");
