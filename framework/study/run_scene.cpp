@@ -178,7 +178,7 @@ RunFolder::RunFolder(const std::filesystem::path& out_dir, bool force, bool keep
                      "--force does not clear this one)");
   if (std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec))
     throw InputError(named + " is a file, not a directory; choose another --out");
-  std::filesystem::create_directories(out_dir, ec);
+  created_ = std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(named + " cannot be created: " + ec.message() + "; choose another --out");
   lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (lock_fd_ < 0) throw InputError(named + " cannot be opened: " + std::strerror(errno));
@@ -262,6 +262,7 @@ void RunFolder::restore_earlier() {
   }
   std::filesystem::remove(dir_ / manifest_name, ec);
   remove_empty_parents(dir_, std::move(emptied));
+  if (created_) std::filesystem::remove(dir_, ec);  // a folder this run made: gone again if empty
   if (aside_.empty()) return;
   std::vector<std::filesystem::path> saved;
   for (auto it = std::filesystem::recursive_directory_iterator(aside_, ec);

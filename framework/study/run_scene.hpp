@@ -37,14 +37,16 @@ class RunFolder {
   RunFolder& operator=(const RunFolder&) = delete;
   ~RunFolder();
 
-  /// Deletes what this run wrote and puts the earlier run's files back: for a run refused
-  /// (bad input found by the app) before it produced a result.
+  /// Deletes what this run wrote and puts the earlier run's files back (a folder the run
+  /// created goes again): for a run refused (bad input found by the app) before it produced a
+  /// result.
   void restore_earlier();
   /// Files written into the folder since it was taken (its manifest entries).
   std::size_t files_written() const;
 
  private:
   std::filesystem::path dir_, aside_;
+  bool created_ = false;  // out_dir did not exist before
   int lock_fd_ = -1;
 };
 

@@ -105,7 +105,10 @@ PY
     expect 2 "inner_diameter" "$xefg" run "$ring" --out "$dir/o10c" --set geometry.inner_diameter=70 \
       --set mesh.nr=4 --set mesh.nz=4
     [ "$(json_get "$dir/o10c/summary.json" "s['inputs']['steps']['max_steps']")" = 1 ] || fail "the earlier ring run is gone"
-    [ -f "$dir/o10c/force.csv" ] || fail "the earlier force.csv is gone" ;;
+    [ -f "$dir/o10c/force.csv" ] || fail "the earlier force.csv is gone"
+    # Into a new folder, the same refusal leaves no folder behind.
+    expect 2 "overlap" "$xefg" run "$scenes/sph-overlap.toml" --out "$dir/new"
+    [ ! -e "$dir/new" ] || fail "a refused run left its new folder: $(ls -A "$dir/new")" ;;
   hostile_folder_input_error_mid_run_leaves_summary)
     # M06: an input error found mid-run, after results were written, leaves a failed summary.
     expect 2 "max_vertices" "$xefg" run "$scenes/ups.toml" --out "$dir/m06" --set remap.every_steps=1 \
