@@ -49,7 +49,7 @@ void print_summary(const nlohmann::json& s) {
     for (const auto& [k, v] : s["errors"].items()) std::cout << "  " << k << " " << v;
   if (s.contains("timings") && s["timings"].contains("total_s")) std::cout << "  total_s " << s["timings"]["total_s"];
   std::cout << "\n";
-  if (s.contains("error")) std::cerr << "error: " << s["error"].get<std::string>() << "\n";
+  if (s.contains("error")) std::cerr << "error: " << xefg::printable(s["error"].get<std::string>()) << "\n";
 }
 
 }  // namespace
@@ -157,10 +157,10 @@ int main(int argc, char** argv) {
       return r.n_failed == 0 ? 0 : 1;
     }
   } catch (const xefg::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << xefg::printable(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << xefg::printable(e.what()) << "\n";
     return 1;
   }
   return 0;

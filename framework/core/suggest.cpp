@@ -64,17 +64,19 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return {};
 }
 
-std::string shown(std::string_view text) {
-  constexpr std::size_t max_shown = 120;
+namespace {
+
+// Appends text up to byte `limit` to out, control characters escaped (\u001b), newlines kept
+// when keep_newlines; returns where it stopped.
+std::size_t append_escaped(std::string& out, std::string_view text, std::size_t limit, bool keep_newlines) {
   static constexpr char hex[] = "0123456789abcdef";
-  std::string out;
   std::size_t k = 0;
-  for (; k < text.size() && k < max_shown; ++k) {
+  for (; k < text.size() && k < limit; ++k) {
     const auto c = static_cast<unsigned char>(text[k]);
     // C1 controls (U+0080..U+009F) are 0xC2 0x80..0x9F in UTF-8; terminals obey some of them.
     const bool c1 = c == 0xc2 && k + 1 < text.size() && static_cast<unsigned char>(text[k + 1]) >= 0x80 &&
                     static_cast<unsigned char>(text[k + 1]) <= 0x9f;
-    if (c < 0x20 || c == 0x7f || c1) {
+    if ((c < 0x20 && !(keep_newlines && c == '\n')) || c == 0x7f || c1) {
       const unsigned code = c1 ? static_cast<unsigned char>(text[++k]) : c;
       out += "\\u00";
       out += hex[code >> 4];
@@ -83,6 +85,15 @@ std::string shown(std::string_view text) {
       out += static_cast<char>(c);
     }
   }
+  return k;
+}
+
+}  // namespace
+
+std::string shown(std::string_view text) {
+  constexpr std::size_t max_shown = 120;
+  std::string out;
+  const std::size_t k = append_escaped(out, text, max_shown, false);
   if (k >= text.size()) return out;
   // Cut at a character boundary: never half of a UTF-8 sequence.
   if ((static_cast<unsigned char>(text[k]) & 0xc0) == 0x80) {
@@ -90,6 +101,12 @@ std::string shown(std::string_view text) {
     if (!out.empty()) out.pop_back();  // the lead byte
   }
   return out + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+std::string printable(std::string_view text) {
+  std::string out;
+  append_escaped(out, text, text.size(), true);
+  return out;
 }
 
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates) {

@@ -24,6 +24,10 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 /// an error never echoes a huge value. Every message that echoes user text goes through it.
 std::string shown(std::string_view text);
 
+/// A whole message as the terminal gets it: control characters escaped like shown's, newlines
+/// (between the issues of one message) kept, nothing cut. The CLI prints every error through it.
+std::string printable(std::string_view text);
+
 /// "; did you mean 'x'?" when nearest_name finds one, else "".
 std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates);
 

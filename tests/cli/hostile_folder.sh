@@ -78,7 +78,10 @@ PY
     if raw_control "$dir/out.txt"; then fail "describe echoed a raw control character"; fi
     expect 2 "unikey.toml:37:1: unknown key 'ключ💥\\\\u0000' in \[output\] \(known: vtk\)" \
       "$xefg" run "$scenes/unikey.toml" --out "$dir/a13"
-    if raw_control "$dir/out.txt"; then fail "the NUL reached the message"; fi ;;
+    if raw_control "$dir/out.txt"; then fail "the NUL reached the message"; fi
+    # Every error is printed escaped, whichever message echoes the text (here a file name).
+    expect 2 "scene file '\\\\u001b\[2Jmissing.toml': no such file" "$xefg" run $'\e[2Jmissing.toml' --out "$dir/o"
+    if raw_control "$dir/out.txt"; then fail "a file name reached the terminal raw"; fi ;;
   hostile_folder_foreign_temporaries_kept)
     # O09: files named *.tmp.* that xefg did not write are the user's, not stale temporaries.
     mkdir -p "$dir/d/my.tmp.d" && echo x > "$dir/d/notes.tmp.txt" && echo y > "$dir/d/my.tmp.d/data"
