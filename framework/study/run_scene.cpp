@@ -158,6 +158,20 @@ void remove_empty_parents(const std::filesystem::path& root, std::set<std::files
       if (!std::filesystem::is_empty(d, ec) || !std::filesystem::remove(d, ec)) break;
 }
 
+// A folder of an xefg from before the manifest: its run.json and summary.json are recognised
+// (JSON objects naming the scene); everything else there needs --force once.
+std::set<std::string> legacy_run_records(const std::filesystem::path& dir) {
+  std::set<std::string> out;
+  for (const char* name : {"run.json", "summary.json"}) {
+    try {
+      const auto j = read_json(dir / name);
+      if (j.is_object() && j.contains("scene")) out.insert(name);
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
 void move_into(const std::filesystem::path& from, const std::filesystem::path& to) {
   std::error_code ec;
   std::filesystem::create_directories(to.parent_path(), ec);
@@ -194,6 +208,7 @@ RunFolder::RunFolder(const std::filesystem::path& out_dir, bool force, bool keep
       // stale temporaries (deleted); anything else is the user's.
       std::set<std::string> listed;
       for (const auto& p : read_manifest(dir_)) listed.insert(p.lexically_normal().string());
+      if (!std::filesystem::exists(dir_ / manifest_name, ec)) listed.merge(legacy_run_records(dir_));
       std::vector<std::filesystem::path> ours, stale, foreign;
       std::filesystem::remove_all(dir_ / aside_name, ec);
       for (auto it = std::filesystem::recursive_directory_iterator(dir_, ec);

@@ -90,6 +90,16 @@ TEST_F(RunFolderTest, ClearsOnlyWhatItsManifestListsAndKeepsTheUsersFiles) {
   EXPECT_TRUE(fs::exists(dir_ / "notes.tmp.txt"));
 }
 
+TEST_F(RunFolderTest, ARunRecordOfAnXefgBeforeTheManifestIsRecognised) {
+  write_text(dir_ / "run.json", R"({"scene": "a.toml", "overrides": []})");
+  write_text(dir_ / "summary.json", R"({"not": "ours"})");
+  EXPECT_THROW(RunFolder(dir_, false, false, {}), InputError);  // summary.json names no scene
+  write_text(dir_ / "summary.json", R"({"status": "ok", "scene": "a.toml"})");
+  { RunFolder folder(dir_, false, false, {}); }
+  EXPECT_FALSE(fs::exists(dir_ / "run.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json"));
+}
+
 TEST_F(RunFolderTest, RestoreBringsTheEarlierRunBack) {
   {
     RunFolder folder(dir_, false, false, {});
