@@ -78,7 +78,10 @@ PY
     if raw_control "$dir/out.txt"; then fail "describe echoed a raw control character"; fi
     expect 2 "unikey.toml:37:1: unknown key 'ключ💥\\\\u0000' in \[output\] \(known: vtk\)" \
       "$xefg" run "$scenes/unikey.toml" --out "$dir/a13"
-    if raw_control "$dir/out.txt"; then fail "the NUL reached the message"; fi ;;
+    if raw_control "$dir/out.txt"; then fail "the NUL reached the message"; fi
+    # Every error is printed escaped, whichever message echoes the text (here a file name).
+    expect 2 "scene file '\\\\u001b\[2Jmissing.toml': no such file" "$xefg" run $'\e[2Jmissing.toml' --out "$dir/o"
+    if raw_control "$dir/out.txt"; then fail "a file name reached the terminal raw"; fi ;;
   hostile_folder_foreign_temporaries_kept)
     # O09: files named *.tmp.* that xefg did not write are the user's, not stale temporaries.
     mkdir -p "$dir/d/my.tmp.d" && echo x > "$dir/d/notes.tmp.txt" && echo y > "$dir/d/my.tmp.d/data"
@@ -105,7 +108,10 @@ PY
     expect 2 "inner_diameter" "$xefg" run "$ring" --out "$dir/o10c" --set geometry.inner_diameter=70 \
       --set mesh.nr=4 --set mesh.nz=4
     [ "$(json_get "$dir/o10c/summary.json" "s['inputs']['steps']['max_steps']")" = 1 ] || fail "the earlier ring run is gone"
-    [ -f "$dir/o10c/force.csv" ] || fail "the earlier force.csv is gone" ;;
+    [ -f "$dir/o10c/force.csv" ] || fail "the earlier force.csv is gone"
+    # Into a new folder, the same refusal leaves no folder behind.
+    expect 2 "overlap" "$xefg" run "$scenes/sph-overlap.toml" --out "$dir/new"
+    [ ! -e "$dir/new" ] || fail "a refused run left its new folder: $(ls -A "$dir/new")" ;;
   hostile_folder_input_error_mid_run_leaves_summary)
     # M06: an input error found mid-run, after results were written, leaves a failed summary.
     expect 2 "max_vertices" "$xefg" run "$scenes/ups.toml" --out "$dir/m06" --set remap.every_steps=1 \
