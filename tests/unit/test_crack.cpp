@@ -73,6 +73,26 @@ TEST(Crack, RejectsDegeneratePolylines) {
   EXPECT_THROW(Crack({Vec<2>(0, 0), Vec<2>(0, 0)}, false, true), InputError);
 }
 
+TEST(Crack, RejectsPolylinesThatMeetThemselves) {
+  const auto message = [](std::vector<Vec<2>> points) -> std::string {
+    try {
+      Crack(std::move(points), false, true);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  // Segments 0 and 2 cross (the hostile report's C03), an end touches segment 0, a segment folds back.
+  EXPECT_NE(message({{-1, 0}, {3, 0}, {3, 2}, {2, -2}}).find("segments 0 ((-1, 0) to (3, 0)) and 2"),
+            std::string::npos);
+  EXPECT_NE(message({{0, 0}, {2, 0}, {2, 1}, {1, 0}}).find("segments 0"), std::string::npos);
+  EXPECT_NE(message({{0, 0}, {2, 0}, {1, 0}}).find("folds back"), std::string::npos);
+  // A kinked crack, a zig-zag close to itself and a closed loop are fine.
+  EXPECT_EQ(message({{0, 0}, {1, 0}, {2, 1}}), "accepted");
+  EXPECT_EQ(message({{0, 0}, {2, 0}, {2, 0.1}, {0, 0.1}}), "accepted");
+  EXPECT_NO_THROW(Crack::closed({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+}
+
 // Central differences of the values at x (step h) against the reported gradients.
 template <class Eval>
 void expect_gradients_match(Eval eval, int n, const Vec<2>& x, double tol) {
