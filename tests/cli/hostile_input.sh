@@ -82,7 +82,8 @@ case "$case" in
       "$scenes/ups.toml" --set remap.every_steps=1 --set remap.spacing=1e-4
     grep -q "PolygonMeshOptions" "$dir/out.txt" && fail "the message names the mesher's option, not the key"
     # A spacing inside the range remaps.
-    runs "$scenes/ups.toml" --set remap.every_steps=1 --set remap.spacing=2.0
+    runs "$scenes/ups.toml" --set remap.every_steps=1 --set remap.spacing=2.0 --set steps.max_steps=2 \
+      --set output.vtk=false
     [ "$(json_get "$dir/o/summary.json" "len(s['remaps'])")" -ge 1 ] || fail "no re-discretisation" ;;
   # C01: a crack outside the body, now with the key that placed it.
   hostile_input_c01_crack_outside)
