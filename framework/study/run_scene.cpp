@@ -172,6 +172,12 @@ std::set<std::string> legacy_run_records(const std::filesystem::path& dir) {
   return out;
 }
 
+// The run folder as an absolute path; an empty --out is an input error (not a filesystem one).
+std::filesystem::path absolute_run_folder(const std::filesystem::path& out_dir) {
+  if (out_dir.empty()) throw InputError("output directory '' is empty; give --out a folder");
+  return std::filesystem::absolute(out_dir).lexically_normal();
+}
+
 void move_into(const std::filesystem::path& from, const std::filesystem::path& to) {
   std::error_code ec;
   std::filesystem::create_directories(to.parent_path(), ec);
@@ -183,7 +189,7 @@ void move_into(const std::filesystem::path& from, const std::filesystem::path& t
 
 RunFolder::RunFolder(const std::filesystem::path& out_dir, bool force, bool keep_contents,
                      const std::vector<std::filesystem::path>& inputs)
-    : dir_(std::filesystem::absolute(out_dir).lexically_normal()) {
+    : dir_(absolute_run_folder(out_dir)) {
   std::error_code ec;
   const std::string named = "output directory '" + shown(out_dir.string()) + "'";
   if (const std::string why = dangerous_target(out_dir, inputs); !why.empty())

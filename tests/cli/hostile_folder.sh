@@ -114,10 +114,13 @@ PY
     [ ! -e "$dir/new" ] || fail "a refused run left its new folder: $(ls -A "$dir/new")" ;;
   hostile_folder_input_error_mid_run_leaves_summary)
     # M06: an input error found mid-run, after results were written, leaves a failed summary.
-    expect 2 "max_vertices" "$xefg" run "$scenes/ups.toml" --out "$dir/m06" --set remap.every_steps=1 \
-      --set remap.spacing=1e-4
+    # (remap.spacing=1e-4 itself is refused before the run now: hostile_input_m06_remap_spacing_tiny;
+    # here the first remap's mesh is refused by the size guard, after step 1 was written.)
+    expect 2 "above the memory limit of 50 MB" env XEFG_MAX_MEMORY_MB=50 "$xefg" run "$scenes/ups.toml" \
+      --out "$dir/m06" --set remap.every_steps=1 --set remap.spacing=0.05
     [ "$(json_get "$dir/m06/summary.json" "s['status']")" = failed ] || fail "no failed summary.json"
-    json_get "$dir/m06/summary.json" "s['error']" | grep -q "max_vertices" || fail "the summary lacks the message" ;;
+    [ -f "$dir/m06/forming_0.vtu" ] || fail "the results written before the error are gone"
+    json_get "$dir/m06/summary.json" "s['error']" | grep -q "above the memory limit" || fail "the summary lacks the message" ;;
   hostile_folder_second_run_is_locked_out)
     # O07: a second run into the folder of a running one is refused; the first is undisturbed.
     "$xefg" run "$scenes/sph.toml" --out "$dir/o07" --set sph.spacing=0.02 --set time.end=0.03 > "$dir/a.txt" 2>&1 &
@@ -182,7 +185,7 @@ PY
     # G02: SIGTERM during frame writes (a frame every step), a few times at different moments.
     for delay in 0.3 0.45 0.6 0.75 0.9; do
       rm -rf "$dir/g02"
-      "$xefg" run "$scenes/sph.toml" --out "$dir/g02" --set sph.spacing=0.01 --set time.output_interval=1e-6 \
+      "$xefg" run "$scenes/sph.toml" --out "$dir/g02" --set sph.spacing=0.01 --set time.output_interval=1e-5 \
         > "$dir/out.txt" 2>&1 &
       pid=$!
       for _ in $(seq 200); do [ -n "$(ls "$dir/g02" 2>/dev/null | grep vtp)" ] && break; sleep 0.02; done
