@@ -197,7 +197,14 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   if (spec.restart) saved = read_forming_checkpoint(out_dir / "checkpoint.bin");
   Segment seg = spec.restart ? make_segment(std::move(saved.mesh), spec, solid, contacts, saved.t_ref)
                              : make_segment(initial_mesh, spec, solid, contacts, 0.0);
-  if (spec.restart) seg.solver->restore(saved.solver);
+  if (spec.restart) {
+    try {
+      seg.solver->restore(saved.solver);
+    } catch (const InputError& e) {  // the solver knows what does not fit, the run which file
+      throw InputError(std::string(e.what()) + " (" + (out_dir / "checkpoint.bin").string() +
+                       ": a checkpoint of another scene or app)");
+    }
+  }
   if (seg.dynamics && !spec.restart) check_explicit_step_count(seg, spec);
   const double setup_seconds = clock.lap();
   std::vector<Vec<2>> probe_positions;  // material points, in the current reference

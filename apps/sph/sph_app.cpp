@@ -553,7 +553,8 @@ void register_sph(Registries& r) {
   Schema domain("the domain: a moving particle outside [lo, hi] stops the run (named, with a checkpoint)");
   domain.add_list("lo", {}, "lower corner (dimension entries; empty: unbounded)", "m");
   domain.add_list("hi", {}, "upper corner", "m");
-  s.add_section("domain", domain, "the domain particles must stay in");
+  // A check only (no physics): a restart may widen it for a run that stopped at its edge.
+  s.add_section("domain", domain, "the domain particles must stay in").continuable();
   Schema output("output");
   output.add_bool("vtk", true, "write particles.pvd with one .vtp frame per output interval");
   s.add_section("output", output, "output").continuable();

@@ -379,14 +379,22 @@ void check_restart(const RunRecord& record, const Schema& schema, const SceneSou
   for (const auto& [key, value] : before)
     if (now.count(key) == 0 && !schema.is_continuable(key)) changed.push_back(key);
   if (changed.empty()) return;
-  const std::string& key = changed.front();
-  const auto it = before.find(key);
-  const std::string saved = it == before.end() ? "absent" : shown(it->second.dump());
-  const std::string given = now.count(key) != 0 ? shown(now.at(key).dump()) : "absent";
-  throw InputError(folder + ": key '" + key + "' = " + given + " differs from the run's " + saved +
-                   ", and the checkpoint fixes it (" + std::to_string(changed.size()) +
-                   " such key(s)); a restart may change only continuable keys (end times, step limits, output "
-                   "and checkpoint intervals): start a new run to change it");
+  // Keys whose value changed come before keys that only appear or vanish (those follow from a
+  // changed choice, such as the parameters of another method), so the message names the cause.
+  std::stable_partition(changed.begin(), changed.end(),
+                        [&](const std::string& key) { return before.count(key) != 0 && now.count(key) != 0; });
+  std::string named;
+  for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 3); ++i) {
+    const std::string& key = changed[i];
+    const auto it = before.find(key);
+    const std::string saved = it == before.end() ? "absent" : shown(it->second.dump());
+    const std::string given = now.count(key) != 0 ? shown(now.at(key).dump()) : "absent";
+    named += (named.empty() ? "" : ", ") + ("key '" + key + "' = " + given + " (the run's " + saved + ")");
+  }
+  throw InputError(folder + ": " + named +
+                   (changed.size() > 3 ? " and " + std::to_string(changed.size() - 3) + " more" : "") +
+                   " differ from the run, and the checkpoint fixes them; a restart may change only continuable "
+                   "keys (end times, step limits, output and checkpoint intervals): start a new run to change them");
 }
 
 }  // namespace

@@ -163,12 +163,12 @@ PY
     # R14: --restart --set mesh.nr=8 on a forging checkpoint; R07c: an SPH block moved.
     expect 0 "status" "$xefg" run "$scenes/ups.toml" --out "$dir/r14" --set steps.max_steps=2
     [ -f "$dir/r14/checkpoint.bin" ] || fail "no forging checkpoint"
-    expect 2 "--restart .*r14: key 'mesh.nr' = 8 differs from the run's 4, and the checkpoint fixes it" \
+    expect 2 "--restart .*r14: key 'mesh.nr' = 8 \(the run's 4\) differ from the run, and the checkpoint fixes them" \
       "$xefg" run --restart "$dir/r14" --set mesh.nr=8 --set steps.max_steps=0
     [ "$(json_get "$dir/r14/summary.json" "s['inputs']['mesh']['nr']")" = 4 ] || fail "the summary echoes the refused value"
     cp "$scenes/sph-edit.toml" "$dir/sph.toml"
     sph_checkpointed "$dir/r07c"
-    expect 2 "key 'block\[0\].box' = \[0.5,0.0,1.5,2.0\] differs from the run's" \
+    expect 2 "key 'block\[0\].box' = \[0.5,0.0,1.5,2.0\] \(the run's" \
       "$xefg" run --restart "$dir/r07c" --set 'block[0].box=[0.5,0.0,1.5,2.0]' --set time.max_steps=0
     # Continuable keys (step limits, end time, output) may change.
     expect 0 "status ok" "$xefg" run --restart "$dir/r07c" --set time.max_steps=0 --set time.end=0.06 ;;
