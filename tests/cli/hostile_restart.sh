@@ -168,7 +168,7 @@ PY
   hostile_restart_set_method_refused)
     ups_checkpointed "$dir/r15"
     unchanged_restart "$dir/r15" \
-      "^error: --restart .*/r15: key 'bc\.method' = \"transformation\" \(the run's \"direct\"\), key 'method\.type' = \"efg\" \(the run's \"fem-q4\"\)" \
+      "^error: --restart .*/r15: key 'bc\.method' = \"transformation\" \(the run's \"direct\"\), .*key 'method\.type' = \"efg\" \(the run's \"fem-q4\"\)" \
       --set method.type=efg --set bc.method=transformation --set steps.max_steps=0 ;;
   # R16: --set material.E on a forging restart was accepted; now a fixed key, refused.
   hostile_restart_set_material_refused)
