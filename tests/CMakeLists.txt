@@ -86,6 +86,7 @@ foreach(script ${cli_scripts})
     string(REGEX REPLACE "^  ([a-z0-9_]+)\\).*" "\\1" case "${label}")
     add_test(NAME cli.${case} COMMAND bash ${script} $<TARGET_FILE:xefg> ${PROJECT_SOURCE_DIR}
       ${CMAKE_BINARY_DIR}/cli-out ${case})
-    set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed")
+    set_tests_properties(cli.${case} PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "^1 passed, 0 failed|\n1 passed, 0 failed"
+      SKIP_REGULAR_EXPRESSION "^SKIPPED: ")
   endforeach()
 endforeach()
