@@ -47,8 +47,9 @@ echo "building the unmutated tree ($build)"
 "${quiet[@]}" ninja -C "$build" -j "$jobs" > "$scratch/build.log" 2>&1 || { echo "build failed: $scratch/build.log"; exit 1; }
 echo "built in $((SECONDS - start_all)) s"
 
-# The names of the tests that failed in a ctest log (its summary lines "  12 - name (Failed)").
-failed_tests() { sed -n 's/^[[:space:]]*[0-9]\+ - \([^ ]*\) (.*)$/\1/p' "$1" | head -4 | paste -sd ' '; }
+# The names of the tests that failed in a ctest log (its summary lines "  12 - name (Failed)";
+# a parametrised test has "  # GetParam() = …" before the parenthesis).
+failed_tests() { sed -n 's/^[[:space:]]*[0-9]\+ - \([^ ]*\) .*(.*)$/\1/p' "$1" | head -4 | paste -sd ' '; }
 
 missed=0
 for patch in "${patches[@]}"; do
