@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -155,26 +154,6 @@ double integrate_history(const Segment& s, const FiniteStrainSolid<2>& solid, F&
   return total;
 }
 
-/// The most explicit steps a run may plan: more is almost surely a mistaken dynamics.duration
-/// (1e8 steps take hours even on a small mesh).
-constexpr double max_explicit_steps = 1e8;
-
-/// Explicit dynamics from the start: InputError naming dynamics.duration when the stroke needs
-/// more than max_explicit_steps of the stable step there (a lower bound: the stable step
-/// shrinks as the body deforms). The stable step computed here is the one the first step uses.
-void check_explicit_step_count(const Segment& seg, const FormingSpec& spec) {
-  const ExplicitDynamicsOptions& o = spec.driving.options;
-  const double step = o.integrator.fixed_step > 0.0 ? o.integrator.fixed_step : seg.dynamics->stable_step();
-  const double steps = spec.steps.end_time * o.seconds_per_load_time / step;
-  if (steps <= max_explicit_steps) return;
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "dynamics.duration = %g s needs about %.3g explicit steps of %.3g s (the stable step at the start), "
-                "more than %.0e; shorten dynamics.duration, raise dynamics.mass_scaling or use driver = \"implicit\"",
-                o.seconds_per_load_time, steps, step, max_explicit_steps);
-  throw InputError(text);
-}
-
 }  // namespace
 
 nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec, const std::filesystem::path& out_dir) {
@@ -205,7 +184,13 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                        ": a checkpoint of another scene or app)");
     }
   }
-  if (seg.dynamics && !spec.restart) check_explicit_step_count(seg, spec);
+  if (seg.dynamics && !spec.restart) {
+    const ExplicitDynamicsOptions& o = spec.driving.options;
+    check_explicit_step_count(spec.steps.end_time * o.seconds_per_load_time,
+                              o.integrator.fixed_step > 0.0 ? o.integrator.fixed_step : seg.dynamics->stable_step(),
+                              "dynamics.duration",
+                              "shorten dynamics.duration, raise dynamics.mass_scaling or use driver = \"implicit\"");
+  }
   const double setup_seconds = clock.lap();
   std::vector<Vec<2>> probe_positions;  // material points, in the current reference
   for (const auto& p : spec.probes) probe_positions.push_back(p.second);

@@ -283,6 +283,7 @@ ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, 
       return Vec<dim>(-e.at<dim>(x) * n);
     });
   }
+  std::optional<LagrangeFE<dim>> locator;  // built once, for the loads given by position
   for (const Parameters& l : p.table_array("point_load")) {
     PointLoad<dim> load;
     load.force = vec_of<dim>(l, "force");
@@ -290,7 +291,8 @@ ElasticityProblem<dim> read_problem(const Parameters& p, const Mesh<dim>& mesh, 
     if (l.has("at") == !point.empty()) l.fail("at", "give either `at` or `point` (one of them)");
     if (l.has("at")) {
       load.x = vec_of<dim>(l, "at");
-      if (!LagrangeFE<dim>(mesh).locate(load.x)) {
+      if (!locator) locator.emplace(mesh);
+      if (!locator->locate(load.x)) {
         std::ostringstream where;
         where << "(" << load.x.transpose() << ") lies outside the mesh; a point load acts at a point of the body";
         l.fail("at", where.str());

@@ -18,7 +18,7 @@
 #include "framework/core/memory_guard.hpp"
 #include "framework/io/expression.hpp"
 #include "framework/run/scene_expressions.hpp"
-#include "meshfree/search/cell_list.hpp"
+#include "meshfree/sph/block_placement_checks.hpp"
 #include "meshfree/sph/mirror_ghosts.hpp"
 #include "meshfree/sph/sph_run.hpp"
 
@@ -164,99 +164,11 @@ double density_for_pressure(const EquationOfState& eos, double p) {
   return eos.rho0 + p / (eos.c0 * eos.c0);
 }
 
-template <int dim>
-std::string point_text(const Vec<dim>& x) {
-  std::ostringstream out;
-  out << "(" << x.transpose() << ")";
-  return out.str();
-}
-
-/// Two blocks whose volumes overlap put two lattices into one volume (twice the mass there). A
-/// point of one lattice is at most √dim/2 d0 (0.87 d0 in 3D) from the nearest of another
-/// lattice of spacing d0, so particles of different blocks closer than this fraction of d0 mean
-/// overlapping volumes; blocks that only touch keep their particles d0 apart.
-constexpr double block_overlap_fraction = 0.9;
-
-/// InputError naming both blocks and the place when two blocks overlap (a fluid box reaching
-/// into a wall, two bodies placed into each other).
-template <int dim>
-void check_no_overlap(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
-                      const std::vector<Parameters>& blocks, double d0) {
-  const double reach = block_overlap_fraction * d0;
-  CellList<dim> cells(x, reach);
-  for (std::size_t i = 0; i < x.size(); ++i)
-    cells.for_each_in_box(x[i].array() - reach, x[i].array() + reach, [&](Index j) {
-      const auto uj = static_cast<std::size_t>(j);
-      if (uj <= i || block_of[uj] == block_of[i] || (x[i] - x[uj]).norm() >= reach) return;
-      std::ostringstream why;
-      why << "overlaps block[" << block_of[i] << "]: particles " << point_text<dim>(x[i]) << " and "
-          << point_text<dim>(x[uj]) << " are " << (x[i] - x[uj]).norm() / d0 << " d0 apart (less than "
-          << block_overlap_fraction << " d0: the volumes overlap); a fluid or solid must not reach into a wall or "
-          << "another body";
-      blocks[block_of[uj]].fail("box", why.str());
-    });
-}
-
 /// Memory per particle for the size guard: the state, the derived fields and the neighbour
 /// list (summary.json bytes_per_particle: 300 B for dam-break.toml, 1.3 kB for the 3D
 /// taylor-bar-quarter.toml), about three times that with the integrator's stages and output.
 constexpr double sph_bytes_per_particle(int dim) {
   return dim == 2 ? 1.0e3 : 4.0e3;
-}
-
-/// Mirror ghosts stand for the other side of each symmetry plane, so every particle must lie
-/// strictly on one side of it, the same for all blocks: a block through a plane (no `keep`
-/// cutting it there) would meet its own mirror image.
-template <int dim>
-void check_symmetry_sides(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
-                          const std::vector<Parameters>& blocks, const std::vector<Parameters>& planes,
-                          const std::vector<WallPlane>& symmetry) {
-  for (std::size_t j = 0; j < symmetry.size(); ++j) {
-    const Vec<dim> n = symmetry[j].normal.template head<dim>().normalized();
-    const Vec<dim> point = symmetry[j].point.template head<dim>();
-    const auto side = [&](std::size_t i) { return (x[i] - point).dot(n) > 0.0 ? 1 : -1; };
-    const auto on_plane = [&](std::size_t i) { return (x[i] - point).dot(n) == 0.0; };
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (!on_plane(i) && side(i) == side(0)) continue;
-      const Parameters& block = blocks[block_of[i]];
-      const std::string name = "block[" + std::to_string(block_of[i]) + "]";
-      const std::string where =
-          point_text<dim>(x[i]) + (on_plane(i) ? " lies on it"
-                                               : " and " + point_text<dim>(x[0]) + " (block[" +
-                                                     std::to_string(block_of[0]) + "]) lie on either side");
-      if (block_of[i] != block_of[0])
-        planes[j].fail("point", "puts " + name + " and block[" + std::to_string(block_of[0]) +
-                                    "] on different sides of the symmetry plane: particles " + where +
-                                    "; the mirror ghosts of one would overlap the other");
-      if (block.has("keep"))
-        block.fail("keep", "keeps particles on both sides of symmetry plane " + std::to_string(j) + ": " + where +
-                               "; keep only the side the plane does not mirror");
-      planes[j].fail("point", "cuts " + name + " (no `keep`): particles " + where +
-                                  "; the mirror ghosts would sit on the block's own particles. Give the block a "
-                                  "`keep` expression for one side (e.g. \"x > 0\"), or move the plane to its edge");
-    }
-  }
-}
-
-/// Along a periodic axis (of some extent) every particle must start inside [periodic_lo,
-/// periodic_hi): a box smaller than a block would fold its particles onto each other.
-template <int dim>
-void check_inside_periodic_box(const std::vector<Vec<dim>>& x, const std::vector<std::size_t>& block_of,
-                               const Parameters& sph, const SphOptions& o) {
-  for (int k = 0; k < dim; ++k) {
-    if (!o.periodic[static_cast<std::size_t>(k)]) continue;
-    const double lo = o.periodic_lo[k], hi = o.periodic_hi[k];
-    if (!(hi > lo)) continue;  // no extent: periodic_box_problem names it
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (x[i][k] >= lo && x[i][k] < hi) continue;
-      std::ostringstream why;
-      why.precision(12);
-      why << "with periodic_lo makes the periodic box [" << lo << ", " << hi << ") m along axis " << k
-          << ", which does not hold block[" << block_of[i] << "]: its particle " << point_text<dim>(x[i])
-          << " lies outside, and the periodic images would fold the block onto itself; the box must hold every block";
-      sph.fail(x[i][k] < lo ? "periodic_lo" : "periodic_hi", why.str());
-    }
-  }
 }
 
 template <int dim>

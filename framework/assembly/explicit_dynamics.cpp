@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <utility>
 
@@ -429,6 +430,17 @@ ExplicitReport ExplicitSolidSolver<dim>::advance(double t) {
   report.last_step = after.last_step;
   report_ = nullptr;
   return report;
+}
+
+void check_explicit_step_count(double duration_s, double step_s, const std::string& duration_key,
+                               const std::string& hint) {
+  const double steps = duration_s / step_s;
+  if (steps <= max_explicit_steps) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                " = %g s needs about %.3g explicit steps of %.3g s (the stable step at the start), more than %.0e; ",
+                duration_s, steps, step_s, max_explicit_steps);
+  throw InputError(duration_key + text + hint);
 }
 
 template class ExplicitSolidSolver<2>;

@@ -152,6 +152,16 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   ExplicitReport* report_ = nullptr;  ///< timings of the advance in progress
 };
 
+/// The most explicit steps a run may plan: more is almost surely a mistaken duration (1e8 steps
+/// take hours even on a small mesh).
+inline constexpr double max_explicit_steps = 1e8;
+
+/// InputError naming duration_key when duration_s needs more than max_explicit_steps of step_s
+/// (the stable step at the start: a lower bound, as the stable step shrinks as a body deforms);
+/// hint says what to change instead.
+void check_explicit_step_count(double duration_s, double step_s, const std::string& duration_key,
+                               const std::string& hint);
+
 extern template class ExplicitSolidSolver<2>;
 extern template class ExplicitSolidSolver<3>;
 

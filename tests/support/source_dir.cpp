@@ -2,6 +2,8 @@
 
 namespace xefg::test {
 
-const char* source_dir() { return XEFG_SOURCE_DIR; }
+const char* source_dir() {
+  return XEFG_SOURCE_DIR;
+}
 
 }  // namespace xefg::test
