@@ -3,8 +3,8 @@
 // each documented once with units and defaults, and their readers into a FormingSpec.
 #pragma once
 
-#include "apps/forging/forming_run.hpp"
 #include "framework/io/schema.hpp"
+#include "framework/run/forming_spec.hpp"
 
 namespace xefg::apps {
 

@@ -7,10 +7,11 @@
 //               u_z = 0 on the mid-plane; the platen touches the top face and the walls (which
 //               fold onto it) through penalty contact with friction. force.csv's min_radius is
 //               the smallest inner radius (at the mid-plane once the inner wall bulges inwards).
-#include "apps/forging/forming_run.hpp"
+#include "adaptivity/remesh/forming_remesh.hpp"
 #include "apps/forging/forming_scene.hpp"
 #include "apps/register_apps.hpp"
 #include "framework/mesh/structured_mesh.hpp"
+#include "framework/run/forming_run.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
@@ -51,7 +52,7 @@ void register_ring_compression(Registries& r) {
                for (const double fraction : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6})
                  if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
                spec.probes = {{"inner_mid_plane", Vec<2>(Ri, 0.0)}};
-               nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
+               nlohmann::json summary = run_forming(mesh, spec, c.out_dir, rediscretise_deformed_body);
                summary["inner_diameter_change"] = summary["min_radius"].get<double>() / Ri - 1.0;
                return summary;
              });

@@ -7,10 +7,11 @@
 //               adds frictionless penalty contact of the side wall with the platen plane, so
 //               the wall folds onto the die as in the physical test. Finite-strain J2 with
 //               linear hardening; the force is that of the full 360° billet.
-#include "apps/forging/forming_run.hpp"
+#include "adaptivity/remesh/forming_remesh.hpp"
 #include "apps/forging/forming_scene.hpp"
 #include "apps/register_apps.hpp"
 #include "framework/mesh/structured_mesh.hpp"
+#include "framework/run/forming_run.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
@@ -54,7 +55,7 @@ void register_upsetting(Registries& r) {
         for (const double fraction : {0.025, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7})
           if (fraction * H <= stroke * (1 + 1e-12)) spec.report_strokes.push_back(fraction * H);
         spec.probes = {{"centre", Vec<2>(0.0, 0.0)}, {"outer_equator", Vec<2>(R, 0.0)}};
-        nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
+        nlohmann::json summary = run_forming(mesh, spec, c.out_dir, rediscretise_deformed_body);
         summary["reduction_reached"] = summary["stroke_reached"].get<double>() / H;
         return summary;
       });

@@ -13,9 +13,10 @@
 //               valid. The section is r ∈ [0, R], z ∈ [0, T], with u_r = 0 on the axis.
 #include <numbers>
 
-#include "apps/forging/forming_run.hpp"
+#include "adaptivity/remesh/forming_remesh.hpp"
 #include "apps/forging/forming_scene.hpp"
 #include "apps/register_apps.hpp"
+#include "framework/run/forming_run.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
@@ -79,7 +80,7 @@ void register_wheel_forging(Registries& r) {
         const double v = g.get_double("punch_speed");
         if (!(spec.driving.options.seconds_per_load_time > 0.0))
           spec.driving.options.seconds_per_load_time = stroke / v;
-        nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
+        nlohmann::json summary = run_forming(mesh, spec, c.out_dir, rediscretise_deformed_body);
         summary["press_time_s"] = summary["stroke_reached"].get<double>() / v;
         summary["inertia_ratio"] = 0.5 * spec.driving.options.density * v * v / spec.material.j2.yield_stress;
         summary["initial_spacing"] = {{"radial", h},

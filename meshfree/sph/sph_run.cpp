@@ -246,311 +246,412 @@ std::string seconds(double t) {
 /// more is almost surely a mistaken time.output_interval.
 constexpr double max_output_frames = 10000.0;
 
-}  // namespace
+/// The columns of probes.csv and track.csv.
+template <int dim>
+std::vector<std::string> probe_columns(const std::vector<SphProbe<dim>>& probes) {
+  std::vector<std::string> columns{"t_s"};
+  for (const auto& p : probes) columns.push_back(p.name + "_Pa");
+  return columns;
+}
 
 template <int dim>
-nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, const SphRunOptions<dim>& run,
-                       const std::vector<SphProbe<dim>>& probes, const std::filesystem::path& out_dir, bool progress,
-                       bool restart) {
-  Stopwatch total_clock;
-  if (const double frames = run.end_time / run.output_interval; frames > max_output_frames)
-    throw InputError("time.output_interval = " + seconds(run.output_interval) + " gives about " +
-                     std::to_string(std::llround(std::min(frames, 1e18))) +
-                     " output frames up to time.end = " + seconds(run.end_time) + ", more than " +
-                     std::to_string(std::lround(max_output_frames)) + "; raise time.output_interval");
-  SphSystem<dim> system(particles, options, run.threads);
-  system.reorder_by_cell();
-  Checkpoint saved;
-  if (restart) {
-    saved = read_checkpoint(out_dir / "checkpoint.bin", particles, options.materials.size());
-    if (run.end_time < saved.t * (1.0 - 1e-12))
-      throw InputError("restart: time.end = " + seconds(run.end_time) + " precedes the time t = " + seconds(saved.t) +
-                       " of the checkpoint " + (out_dir / "checkpoint.bin").string() +
-                       "; set time.end after it to continue");
-    if (saved.t >= run.end_time * (1.0 - 1e-12))
-      std::cerr << "restart: the checkpoint is at time.end = " << seconds(run.end_time) << "; nothing to do\n";
+std::vector<std::string> track_columns(const SphRunOptions<dim>& run) {
+  std::vector<std::string> columns{"t_s"};
+  for (const auto& track : run.tracks) {
+    for (int k = 0; k < dim; ++k) columns.push_back(track.name + "_" + "xyz"[k] + "_m");
+    for (int k = 0; k < dim; ++k) columns.push_back(track.name + "_v" + "xyz"[k] + "_m_s");
   }
+  return columns;
+}
 
-  std::vector<std::string> probe_columns{"t_s"};
-  for (const auto& p : probes) probe_columns.push_back(p.name + "_Pa");
-  CsvTable probe_table(probe_columns), front_table({"t_s", "x_m"}),
-      energy_table({"t_s", "kinetic_J", "internal_J", "potential_J", "total_J"});
-  PvdSeries series(out_dir / "particles.pvd");
-  const bool write = !out_dir.empty();
-  Energy initial = energy_of(particles, options);
-  double max_kinetic = initial.kinetic, max_drift = 0.0, io_seconds = 0.0;
+/// The state the stages of run_sph pass on: the inputs, the system and its integrator, the
+/// output tables and series, and the counters and extremes over the run and its restarts.
+template <int dim>
+struct SphRunState {
+  SphRunState(ParticleSet<dim>& p, const SphOptions& o, const SphRunOptions<dim>& r,
+              const std::vector<SphProbe<dim>>& pr, const std::filesystem::path& out, bool restarting)
+      : particles(p),
+        options(o),
+        run(r),
+        probes(pr),
+        out_dir(out),
+        write(!out.empty()),
+        restart(restarting),
+        system(p, o, r.threads),
+        probe_table(probe_columns(pr)),
+        track_table(track_columns(r)),
+        series(out / "particles.pvd"),
+        integrator_options(r.integrator) {}
+  ParticleSet<dim>& particles;
+  const SphOptions& options;
+  const SphRunOptions<dim>& run;
+  const std::vector<SphProbe<dim>>& probes;
+  std::filesystem::path out_dir;
+  bool write, restart;
+  SphSystem<dim> system;
+  Checkpoint saved;  ///< the checkpoint a restart continues from
+  CsvTable probe_table, front_table{std::vector<std::string>{"t_s", "x_m"}},
+      energy_table{std::vector<std::string>{"t_s", "kinetic_J", "internal_J", "potential_J", "total_J"}}, track_table;
+  PvdSeries series;
+  Energy initial;
+  double max_kinetic = 0.0, max_drift = 0.0, io_seconds = 0.0;
   SphDiagnostics first_diagnostics, diagnostics;
   double clump_onset = -1.0, last_front = 0.0;
   int frame = 0;
-
-  // Tracked particles: the moving particle nearest each point now, followed by its original index.
-  std::vector<Index> tracked;
-  std::vector<std::string> track_columns{"t_s"};
-  for (const auto& track : run.tracks) {
-    Index best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (Index i = 0; i < particles.n(); ++i)
-      if (particles.kind(i) != ParticleKind::Boundary && (particles.state().x(i) - track.at).norm() < best_d)
-        best_d = (particles.state().x(i) - track.at).norm(), best = i;
-    tracked.push_back(particles.original_index(best));
-    for (int k = 0; k < dim; ++k) track_columns.push_back(track.name + "_" + "xyz"[k] + "_m");
-    for (int k = 0; k < dim; ++k) track_columns.push_back(track.name + "_v" + "xyz"[k] + "_m_s");
-  }
-  CsvTable track_table(track_columns);
+  std::vector<Index> tracked;  ///< original indices of the tracked particles
   double next_track = 0.0;
-  auto record_tracks = [&](double t) {
-    if (tracked.empty()) return;
-    std::vector<double> row{t};
-    const auto s = particles.state();
-    for (const Index original : tracked)
-      for (Index i = 0; i < particles.n(); ++i)
-        if (particles.original_index(i) == original) {
-          for (int k = 0; k < dim; ++k) row.push_back(s.x(i)[k]);
-          for (int k = 0; k < dim; ++k) row.push_back(s.v(i)[k]);
-          break;
-        }
-    track_table.add_row_values(row);
-    next_track = t + run.track_interval;
-  };
-  if (restart) {
-    // The run's tables so far, the particle state and counters of the checkpoint.
-    restore_particles(saved, particles);
-    reload(out_dir / "energy.csv", energy_table);
-    if (!probes.empty()) reload(out_dir / "probes.csv", probe_table);
-    if (run.front.enabled) reload(out_dir / "front.csv", front_table);
-    if (!tracked.empty()) reload(out_dir / "track.csv", track_table);
-    next_track = saved.next_track;
-  } else {
-    record_tracks(0.0);
-  }
-
   double last_output_time = -1.0;
   bool stopped_early = false, output_written = false;
-  auto output = [&](double t) {
-    Stopwatch io;
-    last_output_time = t, output_written = true;
-    diagnostics = system.update_derived();
-    if (frame == 0) first_diagnostics = diagnostics;
-    if (diagnostics.clumped_pairs > 0 && clump_onset < 0.0) clump_onset = t;
-    const Energy e = energy_of(particles, options);
-    max_kinetic = std::max(max_kinetic, e.kinetic);
-    max_drift = std::max(max_drift, std::abs(e.total() - initial.total()));
-    energy_table.add_row_values({t, e.kinetic, e.internal, e.potential, e.total()});
-    const auto s = particles.state();
-    if (!probes.empty()) {
-      std::vector<Vec<dim>> points;
-      std::vector<double> volumes, h, p;
-      for (Index i = 0; i < particles.n(); ++i) {
-        if (particles.kind(i) != ParticleKind::Fluid) continue;
-        points.emplace_back(s.x(i));
-        volumes.push_back(particles.mass(i) / system.density()[static_cast<std::size_t>(i)]);
-        h.push_back(s.h(i));
-        p.push_back(system.pressure()[static_cast<std::size_t>(i)]);
-      }
-      const KernelInterpolant<dim> field(points, volumes, h, options.kernel);
-      ShapeSet<dim> shape;
-      std::vector<double> row{t};
-      for (const auto& probe : probes) {
-        double value = std::numeric_limits<double>::quiet_NaN();
-        try {
-          field.evaluate(probe.at, {}, shape);
-          value = 0.0;
-          for (int k = 0; k < shape.size(); ++k)
-            value += shape.values[static_cast<std::size_t>(k)] *
-                     p[static_cast<std::size_t>(shape.ids[static_cast<std::size_t>(k)])];
-        } catch (const NumericalError&) {
-          // the probe is dry: NaN in the table
-        }
-        row.push_back(value);
-      }
-      probe_table.add_row_values(row);
-    }
-    if (run.front.enabled) {
-      double front = -std::numeric_limits<double>::infinity();
-      for (Index i = 0; i < particles.n(); ++i)
-        if (particles.kind(i) == ParticleKind::Fluid && s.x(i)[1] <= run.front.y_max &&
-            system.neighbours(i) >= run.front.min_neighbours)
-          front = std::max(front, s.x(i)[0]);
-      front_table.add_row_values({t, front});
-      last_front = front;
-    }
-    if (write) {
-      if (run.vtk) {
-        const auto file = out_dir / ("particles_" + std::to_string(frame) + ".vtp");
-        write_particles(file, particles, system);
-        series.add(t, file);
-        series.write();
-      }
-      energy_table.write(out_dir / "energy.csv");
-      if (!probes.empty()) probe_table.write(out_dir / "probes.csv");
-      if (run.front.enabled) front_table.write(out_dir / "front.csv");
-      if (!tracked.empty()) track_table.write(out_dir / "track.csv");
-    }
-    ++frame;
-    io_seconds += io.elapsed();
-    // An overflowed velocity or position gives finite particles but an infinite energy: no
-    // result to trust (the frame and the tables that show it are written).
-    std::string non_finite;
-    for (const auto& [name, value] :
-         {std::pair{"kinetic", e.kinetic}, std::pair{"internal", e.internal}, std::pair{"potential", e.potential}})
-      if (!std::isfinite(value)) non_finite += (non_finite.empty() ? "" : ", ") + std::string(name);
-    if (!non_finite.empty())
-      throw NumericalError("SPH: the " + non_finite + " energy is not finite at t = " + seconds(t) +
-                           " (energy.csv): a velocity or position overflowed");
-  };
-
-  ExplicitOptions integrator_options = run.integrator;
-  const bool plastic = system.has_plasticity();
+  ExplicitOptions integrator_options;
+  bool plastic = false;  ///< a material with a yield stress: the plastic return after each step
   Vec<dim> wall_impulse = Vec<dim>::Zero();
   long steps = 0;
-  double t = 0.0, next_output = run.output_interval;
-  if (restart) {
-    t = saved.t, steps = saved.steps, frame = static_cast<int>(saved.frame), next_output = saved.next_output;
-    integrator_options.initial_step = saved.next_step;
-    clump_onset = saved.clump_onset, last_front = saved.last_front;
-    first_diagnostics.mean_neighbours = saved.mean_neighbours_initial;
-    const auto& rows = energy_table;
-    if (rows.n_rows() > 0) {
-      const auto energy = read_csv_columns(out_dir / "energy.csv");
-      last_output_time = energy.at(0).back();  // one row per frame
-      initial = {energy.at(1).front(), energy.at(2).front(), energy.at(3).front()};
-      for (std::size_t k = 0; k < energy.at(0).size(); ++k) {
-        max_kinetic = std::max(max_kinetic, energy.at(1)[k]);
-        max_drift = std::max(max_drift, std::abs(energy.at(4)[k] - initial.total()));
+  double t = 0.0, next_output = 0.0;
+  std::unique_ptr<ExplicitIntegrator> stepper;
+  ExplicitStats earlier;  ///< the counts of integrators replaced at checkpoints, and of the run a restart continues
+  double integrate_seconds = 0.0;
+};
+
+void check_output_frames(double end_time, double output_interval) {
+  if (const double frames = end_time / output_interval; frames > max_output_frames)
+    throw InputError("time.output_interval = " + seconds(output_interval) + " gives about " +
+                     std::to_string(std::llround(std::min(frames, 1e18))) +
+                     " output frames up to time.end = " + seconds(end_time) + ", more than " +
+                     std::to_string(std::lround(max_output_frames)) + "; raise time.output_interval");
+}
+
+template <int dim>
+void read_restart_checkpoint(SphRunState<dim>& s) {
+  s.saved = read_checkpoint(s.out_dir / "checkpoint.bin", s.particles, s.options.materials.size());
+  if (s.run.end_time < s.saved.t * (1.0 - 1e-12))
+    throw InputError("restart: time.end = " + seconds(s.run.end_time) + " precedes the time t = " + seconds(s.saved.t) +
+                     " of the checkpoint " + (s.out_dir / "checkpoint.bin").string() +
+                     "; set time.end after it to continue");
+  if (s.saved.t >= s.run.end_time * (1.0 - 1e-12))
+    std::cerr << "restart: the checkpoint is at time.end = " << seconds(s.run.end_time) << "; nothing to do\n";
+}
+
+/// Tracked particles: the moving particle nearest each point now, followed by its original index.
+template <int dim>
+void find_tracked_particles(SphRunState<dim>& s) {
+  for (const auto& track : s.run.tracks) {
+    Index best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (Index i = 0; i < s.particles.n(); ++i)
+      if (s.particles.kind(i) != ParticleKind::Boundary && (s.particles.state().x(i) - track.at).norm() < best_d)
+        best_d = (s.particles.state().x(i) - track.at).norm(), best = i;
+    s.tracked.push_back(s.particles.original_index(best));
+  }
+}
+
+template <int dim>
+void record_tracks(SphRunState<dim>& s, double t) {
+  if (s.tracked.empty()) return;
+  std::vector<double> row{t};
+  const auto p = s.particles.state();
+  for (const Index original : s.tracked)
+    for (Index i = 0; i < s.particles.n(); ++i)
+      if (s.particles.original_index(i) == original) {
+        for (int k = 0; k < dim; ++k) row.push_back(p.x(i)[k]);
+        for (int k = 0; k < dim; ++k) row.push_back(p.v(i)[k]);
+        break;
       }
-    }
-    if (run.vtk) {
-      const auto frame_times = read_csv_columns(out_dir / "energy.csv").at(0);  // one row per frame
-      for (int k = 0; k < frame && k < static_cast<int>(frame_times.size()); ++k)
-        series.add(frame_times[static_cast<std::size_t>(k)], out_dir / ("particles_" + std::to_string(k) + ".vtp"));
+  s.track_table.add_row_values(row);
+  s.next_track = t + s.run.track_interval;
+}
+
+/// A restart: the particle state, the tables so far, the counters and the energy extremes of
+/// the checkpoint, and the .pvd series of the frames written before it.
+template <int dim>
+void restore_from_checkpoint(SphRunState<dim>& s) {
+  const Checkpoint& saved = s.saved;
+  restore_particles(saved, s.particles);
+  reload(s.out_dir / "energy.csv", s.energy_table);
+  if (!s.probes.empty()) reload(s.out_dir / "probes.csv", s.probe_table);
+  if (s.run.front.enabled) reload(s.out_dir / "front.csv", s.front_table);
+  if (!s.tracked.empty()) reload(s.out_dir / "track.csv", s.track_table);
+  s.next_track = saved.next_track;
+  s.t = saved.t, s.steps = saved.steps, s.frame = static_cast<int>(saved.frame), s.next_output = saved.next_output;
+  s.integrator_options.initial_step = saved.next_step;
+  s.clump_onset = saved.clump_onset, s.last_front = saved.last_front;
+  s.first_diagnostics.mean_neighbours = saved.mean_neighbours_initial;
+  if (s.energy_table.n_rows() > 0) {
+    const auto energy = read_csv_columns(s.out_dir / "energy.csv");
+    s.last_output_time = energy.at(0).back();  // one row per frame
+    s.initial = {energy.at(1).front(), energy.at(2).front(), energy.at(3).front()};
+    for (std::size_t k = 0; k < energy.at(0).size(); ++k) {
+      s.max_kinetic = std::max(s.max_kinetic, energy.at(1)[k]);
+      s.max_drift = std::max(s.max_drift, std::abs(energy.at(4)[k] - s.initial.total()));
     }
   }
-  auto stepper = make_explicit_integrator(system, particles.state_array(), t, integrator_options);
-  /// The counts of integrators replaced at checkpoints, and of the run a restart continues.
-  ExplicitStats earlier = restart ? saved.stats : ExplicitStats{};
-  if (!restart) output(0.0);
-  // A checkpoint restarts the integrator from the saved state in this run as in a restarted
-  // one (a fresh ERKStep with the planned step, or the leapfrog's first evaluation) and
-  // rebuilds the neighbour list, so the two continue bit for bit.
-  auto checkpoint = [&](bool restart_integrator) {
-    const ExplicitStats now = stepper->stats();
-    Checkpoint c;
-    c.t = t, c.steps = steps, c.frame = frame, c.next_output = next_output, c.next_track = next_track;
-    // The step planned next: the integrator's, or, before its first step, the one it was given.
-    c.next_step = now.steps == 0        ? integrator_options.initial_step
-                  : now.next_step > 0.0 ? now.next_step
-                                        : now.last_step;
-    c.clump_onset = clump_onset, c.last_front = last_front;
-    c.mean_neighbours_initial = first_diagnostics.mean_neighbours;
-    c.stats = accumulated(earlier, now);
-    if (write) {
-      energy_table.write(out_dir / "energy.csv");
-      if (!probes.empty()) probe_table.write(out_dir / "probes.csv");
-      if (run.front.enabled) front_table.write(out_dir / "front.csv");
-      if (!tracked.empty()) track_table.write(out_dir / "track.csv");
-      write_checkpoint(out_dir / "checkpoint.bin", c, particles);
+  if (s.run.vtk) {
+    const auto frame_times = read_csv_columns(s.out_dir / "energy.csv").at(0);  // one row per frame
+    for (int k = 0; k < s.frame && k < static_cast<int>(frame_times.size()); ++k)
+      s.series.add(frame_times[static_cast<std::size_t>(k)], s.out_dir / ("particles_" + std::to_string(k) + ".vtp"));
+  }
+}
+
+/// The probe pressures at t (Shepard interpolation of the fluid particles; NaN where dry).
+template <int dim>
+void add_probe_row(SphRunState<dim>& s, double t) {
+  const auto state = s.particles.state();
+  std::vector<Vec<dim>> points;
+  std::vector<double> volumes, h, p;
+  for (Index i = 0; i < s.particles.n(); ++i) {
+    if (s.particles.kind(i) != ParticleKind::Fluid) continue;
+    points.emplace_back(state.x(i));
+    volumes.push_back(s.particles.mass(i) / s.system.density()[static_cast<std::size_t>(i)]);
+    h.push_back(state.h(i));
+    p.push_back(s.system.pressure()[static_cast<std::size_t>(i)]);
+  }
+  const KernelInterpolant<dim> field(points, volumes, h, s.options.kernel);
+  ShapeSet<dim> shape;
+  std::vector<double> row{t};
+  for (const auto& probe : s.probes) {
+    double value = std::numeric_limits<double>::quiet_NaN();
+    try {
+      field.evaluate(probe.at, {}, shape);
+      value = 0.0;
+      for (int k = 0; k < shape.size(); ++k)
+        value += shape.values[static_cast<std::size_t>(k)] *
+                 p[static_cast<std::size_t>(shape.ids[static_cast<std::size_t>(k)])];
+    } catch (const NumericalError&) {
+      // the probe is dry: NaN in the table
     }
-    if (restart_integrator) {
-      earlier = c.stats;
-      system.invalidate_neighbours();
-      integrator_options.initial_step = c.next_step;
-      stepper = make_explicit_integrator(system, particles.state_array(), t, integrator_options);
+    row.push_back(value);
+  }
+  s.probe_table.add_row_values(row);
+}
+
+/// The surge front at t (FrontOptions).
+template <int dim>
+void add_front_row(SphRunState<dim>& s, double t) {
+  const auto state = s.particles.state();
+  double front = -std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < s.particles.n(); ++i)
+    if (s.particles.kind(i) == ParticleKind::Fluid && state.x(i)[1] <= s.run.front.y_max &&
+        s.system.neighbours(i) >= s.run.front.min_neighbours)
+      front = std::max(front, state.x(i)[0]);
+  s.front_table.add_row_values({t, front});
+  s.last_front = front;
+}
+
+template <int dim>
+void write_tables(const SphRunState<dim>& s) {
+  s.energy_table.write(s.out_dir / "energy.csv");
+  if (!s.probes.empty()) s.probe_table.write(s.out_dir / "probes.csv");
+  if (s.run.front.enabled) s.front_table.write(s.out_dir / "front.csv");
+  if (!s.tracked.empty()) s.track_table.write(s.out_dir / "track.csv");
+}
+
+/// An overflowed velocity or position gives finite particles but an infinite energy: no
+/// result to trust (the frame and the tables that show it are written).
+void check_energy_finite(const Energy& e, double t) {
+  std::string non_finite;
+  for (const auto& [name, value] :
+       {std::pair{"kinetic", e.kinetic}, std::pair{"internal", e.internal}, std::pair{"potential", e.potential}})
+    if (!std::isfinite(value)) non_finite += (non_finite.empty() ? "" : ", ") + std::string(name);
+  if (!non_finite.empty())
+    throw NumericalError("SPH: the " + non_finite + " energy is not finite at t = " + seconds(t) +
+                         " (energy.csv): a velocity or position overflowed");
+}
+
+/// One output frame at t: the diagnostics, the energy balance, the probes, the front, the .vtp
+/// file and the tables.
+template <int dim>
+void write_output_frame(SphRunState<dim>& s, double t) {
+  Stopwatch io;
+  s.last_output_time = t, s.output_written = true;
+  s.diagnostics = s.system.update_derived();
+  if (s.frame == 0) s.first_diagnostics = s.diagnostics;
+  if (s.diagnostics.clumped_pairs > 0 && s.clump_onset < 0.0) s.clump_onset = t;
+  const Energy e = energy_of(s.particles, s.options);
+  s.max_kinetic = std::max(s.max_kinetic, e.kinetic);
+  s.max_drift = std::max(s.max_drift, std::abs(e.total() - s.initial.total()));
+  s.energy_table.add_row_values({t, e.kinetic, e.internal, e.potential, e.total()});
+  if (!s.probes.empty()) add_probe_row(s, t);
+  if (s.run.front.enabled) add_front_row(s, t);
+  if (s.write) {
+    if (s.run.vtk) {
+      const auto file = s.out_dir / ("particles_" + std::to_string(s.frame) + ".vtp");
+      write_particles(file, s.particles, s.system);
+      s.series.add(t, file);
+      s.series.write();
     }
-  };
-  Stopwatch step_clock;
-  const double t_begin = t;  // a restart's first time, for the ETA
-  double integrate_seconds = 0.0;
+    write_tables(s);
+  }
+  ++s.frame;
+  s.io_seconds += io.elapsed();
+  check_energy_finite(e, t);
+}
+
+/// checkpoint.bin and the tables at the current step. A checkpoint restarts the integrator
+/// from the saved state in this run as in a restarted one (a fresh ERKStep with the planned
+/// step, or the leapfrog's first evaluation) and rebuilds the neighbour list, so the two
+/// continue bit for bit.
+template <int dim>
+void save_checkpoint(SphRunState<dim>& s, bool restart_integrator) {
+  const ExplicitStats now = s.stepper->stats();
+  Checkpoint c;
+  c.t = s.t, c.steps = s.steps, c.frame = s.frame, c.next_output = s.next_output, c.next_track = s.next_track;
+  // The step planned next: the integrator's, or, before its first step, the one it was given.
+  c.next_step = now.steps == 0        ? s.integrator_options.initial_step
+                : now.next_step > 0.0 ? now.next_step
+                                      : now.last_step;
+  c.clump_onset = s.clump_onset, c.last_front = s.last_front;
+  c.mean_neighbours_initial = s.first_diagnostics.mean_neighbours;
+  c.stats = accumulated(s.earlier, now);
+  if (s.write) {
+    write_tables(s);
+    write_checkpoint(s.out_dir / "checkpoint.bin", c, s.particles);
+  }
+  if (restart_integrator) {
+    s.earlier = c.stats;
+    s.system.invalidate_neighbours();
+    s.integrator_options.initial_step = c.next_step;
+    s.stepper = make_explicit_integrator(s.system, s.particles.state_array(), s.t, s.integrator_options);
+  }
+}
+
+/// One integrator step towards t_stop; a failing step writes the last finite state first.
+template <int dim>
+void advance_one_step(SphRunState<dim>& s, double t_stop) {
+  Stopwatch clock;
   try {
-    while (t < run.end_time * (1.0 - 1e-12)) {
-      Stopwatch s;
-      const double t_stop = std::min(next_output, run.end_time);
-      try {
-        t = stepper->step(t_stop);
-      } catch (const NumericalError& e) {
-        output(t);
-        throw NumericalError(std::string(e.what()) + " at step " + std::to_string(steps + 1) +
-                             ", t = " + std::to_string(t) + " s (last finite state written)");
-      }
-      ++steps;
-      integrate_seconds += s.elapsed();
-      // The stable step of the evaluations of this step (step 1 included: there is none before it).
-      if (run.integrator.fixed_step > 0.0 && run.integrator.fixed_step > system.last_stable_step())
-        throw NumericalError("SPH: time.step = " + seconds(run.integrator.fixed_step) + " exceeds the stable step " +
-                             seconds(system.last_stable_step()) + " (CFL and force limits) set by particle " +
-                             std::to_string(particles.original_index(system.limiting_particle())) + " at step " +
-                             std::to_string(steps) + ", t = " + seconds(t) +
-                             "; lower time.step or leave it 0 (the stable step)");
-      if (const Index bad = first_non_finite(particles); bad >= 0)
-        throw NumericalError("SPH: particle " + std::to_string(particles.original_index(bad)) +
-                             " has a non-finite state at step " + std::to_string(steps) + ", t = " + std::to_string(t) +
-                             " s (output up to the previous frame is written)");
-      if (run.bounded)
-        for (Index i = 0; i < particles.n(); ++i) {
-          const Vec<dim> x = particles.state().x(i);
-          if (particles.kind(i) == ParticleKind::Boundary ||
-              ((x.array() >= run.domain_lo.array()).all() && (x.array() <= run.domain_hi.array()).all()))
-            continue;
-          output(t);
-          std::ostringstream where;
-          where << x.transpose();
-          throw NumericalError("SPH: particle " + std::to_string(particles.original_index(i)) +
-                               " left the domain at step " + std::to_string(steps) + ", t = " + std::to_string(t) +
-                               " s, at x = (" + where.str() + ") m (this state is written as the last frame)");
-        }
-      // Projections after the step (plastic return, wall contact): ARKODE must see the projected
-      // state; the leapfrog reads it anyway.
-      bool projected = plastic && system.return_to_yield() > 0;
-      projected = system.enforce_walls(wall_impulse) > 0 || projected;
-      if (projected && run.integrator.method != ExplicitMethod::Leapfrog) stepper->reset(t);
-      if (t >= next_track) record_tracks(t);
-      if (run.reorder_every > 0 && steps % run.reorder_every == 0) {
-        system.reorder_by_cell();
-        stepper->reset(t);
-      }
-      if (t >= t_stop * (1.0 - 1e-12) && t_stop == next_output) {
-        output(t);
-        next_output += run.output_interval;
-        if (run.stop_at_h_limit && diagnostics.at_h_limit > 0)
-          throw NumericalError("SPH: particle " +
-                               std::to_string(particles.original_index(diagnostics.first_at_h_limit)) +
-                               " reached the smoothing-length bound (HMIN or HMAX) by step " + std::to_string(steps) +
-                               ", t = " + std::to_string(t) + " s; " + std::to_string(diagnostics.at_h_limit) +
-                               " particles are at a bound");
-        if (progress) {
-          const double elapsed = step_clock.elapsed();
-          std::cerr << "sph: step " << steps << ", t = " << t << " s of " << run.end_time
-                    << " s, dt = " << stepper->stats().last_step << " s, ETA "
-                    << elapsed / (t - t_begin) * (run.end_time - t) << " s\n";
-        }
-      }
-      if (run.checkpoint_every > 0 && steps % run.checkpoint_every == 0) checkpoint(true);
-      if (run.max_steps > 0 && steps >= run.max_steps) {
-        stopped_early = true;
+    s.t = s.stepper->step(t_stop);
+  } catch (const NumericalError& e) {
+    write_output_frame(s, s.t);
+    throw NumericalError(std::string(e.what()) + " at step " + std::to_string(s.steps + 1) +
+                         ", t = " + std::to_string(s.t) + " s (last finite state written)");
+  }
+  ++s.steps;
+  s.integrate_seconds += clock.elapsed();
+}
+
+/// NumericalError when the step broke a limit: a fixed step above the stable one, a
+/// non-finite particle, a moving particle outside the domain (that state written first).
+template <int dim>
+void check_step(SphRunState<dim>& s) {
+  const SphRunOptions<dim>& run = s.run;
+  // The stable step of the evaluations of this step (step 1 included: there is none before it).
+  if (run.integrator.fixed_step > 0.0 && run.integrator.fixed_step > s.system.last_stable_step())
+    throw NumericalError("SPH: time.step = " + seconds(run.integrator.fixed_step) + " exceeds the stable step " +
+                         seconds(s.system.last_stable_step()) + " (CFL and force limits) set by particle " +
+                         std::to_string(s.particles.original_index(s.system.limiting_particle())) + " at step " +
+                         std::to_string(s.steps) + ", t = " + seconds(s.t) +
+                         "; lower time.step or leave it 0 (the stable step)");
+  if (const Index bad = first_non_finite(s.particles); bad >= 0)
+    throw NumericalError("SPH: particle " + std::to_string(s.particles.original_index(bad)) +
+                         " has a non-finite state at step " + std::to_string(s.steps) + ", t = " + std::to_string(s.t) +
+                         " s (output up to the previous frame is written)");
+  if (!run.bounded) return;
+  for (Index i = 0; i < s.particles.n(); ++i) {
+    const Vec<dim> x = s.particles.state().x(i);
+    if (s.particles.kind(i) == ParticleKind::Boundary ||
+        ((x.array() >= run.domain_lo.array()).all() && (x.array() <= run.domain_hi.array()).all()))
+      continue;
+    write_output_frame(s, s.t);
+    std::ostringstream where;
+    where << x.transpose();
+    throw NumericalError("SPH: particle " + std::to_string(s.particles.original_index(i)) +
+                         " left the domain at step " + std::to_string(s.steps) + ", t = " + std::to_string(s.t) +
+                         " s, at x = (" + where.str() + ") m (this state is written as the last frame)");
+  }
+}
+
+/// After the step: the projections (plastic return, wall contact: ARKODE must see the
+/// projected state; the leapfrog reads it anyway), the tracks, the reordering by cell.
+template <int dim>
+void finish_step(SphRunState<dim>& s) {
+  bool projected = s.plastic && s.system.return_to_yield() > 0;
+  projected = s.system.enforce_walls(s.wall_impulse) > 0 || projected;
+  if (projected && s.run.integrator.method != ExplicitMethod::Leapfrog) s.stepper->reset(s.t);
+  if (s.t >= s.next_track) record_tracks(s, s.t);
+  if (s.run.reorder_every > 0 && s.steps % s.run.reorder_every == 0) {
+    s.system.reorder_by_cell();
+    s.stepper->reset(s.t);
+  }
+}
+
+/// At an output time: the frame, the smoothing-length stop, the progress line.
+template <int dim>
+void write_output_if_due(SphRunState<dim>& s, double t_stop, const Stopwatch& step_clock, double t_begin,
+                         bool progress) {
+  if (!(s.t >= t_stop * (1.0 - 1e-12) && t_stop == s.next_output)) return;
+  write_output_frame(s, s.t);
+  s.next_output += s.run.output_interval;
+  if (s.run.stop_at_h_limit && s.diagnostics.at_h_limit > 0)
+    throw NumericalError("SPH: particle " + std::to_string(s.particles.original_index(s.diagnostics.first_at_h_limit)) +
+                         " reached the smoothing-length bound (HMIN or HMAX) by step " + std::to_string(s.steps) +
+                         ", t = " + std::to_string(s.t) + " s; " + std::to_string(s.diagnostics.at_h_limit) +
+                         " particles are at a bound");
+  if (progress) {
+    const double elapsed = step_clock.elapsed();
+    std::cerr << "sph: step " << s.steps << ", t = " << s.t << " s of " << s.run.end_time
+              << " s, dt = " << s.stepper->stats().last_step << " s, ETA "
+              << elapsed / (s.t - t_begin) * (s.run.end_time - s.t) << " s\n";
+  }
+}
+
+/// The steps to time.end (or max_steps), checkpoints when due; a numerical failure leaves a
+/// checkpoint of the last finite state. Then the last frame.
+template <int dim>
+void step_to_end(SphRunState<dim>& s, bool progress) {
+  Stopwatch step_clock;
+  const double t_begin = s.t;  // a restart's first time, for the ETA
+  try {
+    while (s.t < s.run.end_time * (1.0 - 1e-12)) {
+      const double t_stop = std::min(s.next_output, s.run.end_time);
+      advance_one_step(s, t_stop);
+      check_step(s);
+      finish_step(s);
+      write_output_if_due(s, t_stop, step_clock, t_begin, progress);
+      if (s.run.checkpoint_every > 0 && s.steps % s.run.checkpoint_every == 0) save_checkpoint(s, true);
+      if (s.run.max_steps > 0 && s.steps >= s.run.max_steps) {
+        s.stopped_early = true;
         break;
       }
     }
   } catch (const NumericalError& e) {
     // Keep what the run reached: a finite state becomes the checkpoint to continue from.
-    if (!write || first_non_finite(particles) >= 0) throw;
-    checkpoint(false);
-    throw NumericalError(std::string(e.what()) + " (checkpoint written at t = " + std::to_string(t) +
-                         " s: xefg run --restart " + out_dir.string() + " --set ...)");
+    if (!s.write || first_non_finite(s.particles) >= 0) throw;
+    save_checkpoint(s, false);
+    throw NumericalError(std::string(e.what()) + " (checkpoint written at t = " + std::to_string(s.t) +
+                         " s: xefg run --restart " + s.out_dir.string() + " --set ...)");
   }
-  if (!stopped_early) {
-    if (t != last_output_time) output(t);
-    if (run.checkpoint_every > 0) checkpoint(false);
+  if (!s.stopped_early) {
+    if (s.t != s.last_output_time) write_output_frame(s, s.t);
+    if (s.run.checkpoint_every > 0) save_checkpoint(s, false);
   }
-  if (!output_written) diagnostics = system.update_derived();  // a restart that wrote no frame
-  const ExplicitStats stats = accumulated(earlier, stepper->stats());
-  const SphTimings& timing = system.timings();
-  const double n = particles.n();
+  if (!s.output_written) s.diagnostics = s.system.update_derived();  // a restart that wrote no frame
+}
+
+/// No pairs (a single particle, distant blocks): no closest pair, null.
+template <int dim>
+nlohmann::json diagnostics_summary(const SphRunState<dim>& s) {
+  const SphDiagnostics& d = s.diagnostics;
+  return {{"min_pair_distance_m", finite_or_null(d.min_pair_distance)},
+          {"min_pair_distance_over_d0", finite_or_null(d.min_pair_distance / s.options.spacing)},
+          {"clumped_pairs", d.clumped_pairs},
+          {"clumping_onset_s", s.clump_onset},
+          {"mean_neighbours_initial", s.first_diagnostics.mean_neighbours},
+          {"mean_neighbours", d.mean_neighbours},
+          {"min_neighbours", d.min_neighbours},
+          {"particles_at_h_limit", d.at_h_limit}};
+}
+
+template <int dim>
+nlohmann::json summarise(const SphRunState<dim>& s, const Stopwatch& total_clock) {
+  const ExplicitStats stats = accumulated(s.earlier, s.stepper->stats());
+  const SphTimings& timing = s.system.timings();
+  const double n = s.particles.n();
   nlohmann::json summary;
-  summary["particles"] = particles.n();
-  summary["fluid_particles"] = particles.count(ParticleKind::Fluid);
-  summary["boundary_particles"] = particles.count(ParticleKind::Boundary);
-  summary["steps"] = steps;
-  summary["threads"] = system.threads();
-  summary["end_time_s"] = t;
+  summary["particles"] = s.particles.n();
+  summary["fluid_particles"] = s.particles.count(ParticleKind::Fluid);
+  summary["boundary_particles"] = s.particles.count(ParticleKind::Boundary);
+  summary["steps"] = s.steps;
+  summary["threads"] = s.system.threads();
+  summary["end_time_s"] = s.t;
   summary["rhs_evaluations"] = stats.rhs_evaluations;
   summary["steps_stability_limited"] = stats.stability_limited;
   summary["steps_accuracy_limited"] = stats.accuracy_limited;
@@ -558,35 +659,53 @@ nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, c
   summary["last_step_s"] = stats.last_step;
   // Rates of this run's own work (a restart's: the continuation's), null when it did none.
   summary["particle_steps_per_s"] =
-      rate(n * static_cast<double>(steps - (restart ? saved.steps : 0)), integrate_seconds);
-  summary["particle_evaluations_per_s"] = rate(n * static_cast<double>(timing.evaluations), integrate_seconds);
+      rate(n * static_cast<double>(s.steps - (s.restart ? s.saved.steps : 0)), s.integrate_seconds);
+  summary["particle_evaluations_per_s"] = rate(n * static_cast<double>(timing.evaluations), s.integrate_seconds);
   summary["pair_interactions_per_s"] = rate(timing.pair_interactions, timing.pair_loop);
   summary["pairs_per_particle"] = timing.pair_interactions / (n * std::max<long>(1, timing.evaluations));
-  summary["bytes_per_particle"] = system.bytes_per_particle();
-  summary["energy_drift_rel"] = max_drift / std::max(max_kinetic, std::numeric_limits<double>::min());
-  summary["fragments"] = system.count_fragments(run.fragment_link);
-  if (!options.walls.empty())
-    summary["wall_impulse_Ns"] = std::vector<double>(wall_impulse.data(), wall_impulse.data() + dim);
-  // No pairs (a single particle, distant blocks): no closest pair, null.
-  summary["diagnostics"] = {
-      {"min_pair_distance_m", finite_or_null(diagnostics.min_pair_distance)},
-      {"min_pair_distance_over_d0", finite_or_null(diagnostics.min_pair_distance / options.spacing)},
-      {"clumped_pairs", diagnostics.clumped_pairs},
-      {"clumping_onset_s", clump_onset},
-      {"mean_neighbours_initial", first_diagnostics.mean_neighbours},
-      {"mean_neighbours", diagnostics.mean_neighbours},
-      {"min_neighbours", diagnostics.min_neighbours},
-      {"particles_at_h_limit", diagnostics.at_h_limit}};
-  if (run.front.enabled) summary["front_final_m"] = last_front;
+  summary["bytes_per_particle"] = s.system.bytes_per_particle();
+  summary["energy_drift_rel"] = s.max_drift / std::max(s.max_kinetic, std::numeric_limits<double>::min());
+  summary["fragments"] = s.system.count_fragments(s.run.fragment_link);
+  if (!s.options.walls.empty())
+    summary["wall_impulse_Ns"] = std::vector<double>(s.wall_impulse.data(), s.wall_impulse.data() + dim);
+  summary["diagnostics"] = diagnostics_summary(s);
+  if (s.run.front.enabled) summary["front_final_m"] = s.last_front;
   summary["timings"] = {
       {"neighbour_search_s", timing.neighbour_search},
       {"particle_pass_s", timing.particle_pass},
       {"pair_loop_s", timing.pair_loop},
-      {"integrator_other_s", integrate_seconds - timing.neighbour_search - timing.particle_pass - timing.pair_loop},
-      {"output_s", io_seconds},
+      {"integrator_other_s", s.integrate_seconds - timing.neighbour_search - timing.particle_pass - timing.pair_loop},
+      {"output_s", s.io_seconds},
       {"total_s", total_clock.elapsed()},
       {"peak_rss_mb", peak_rss_mb()}};
   return summary;
+}
+
+}  // namespace
+
+template <int dim>
+nlohmann::json run_sph(ParticleSet<dim>& particles, const SphOptions& options, const SphRunOptions<dim>& run,
+                       const std::vector<SphProbe<dim>>& probes, const std::filesystem::path& out_dir, bool progress,
+                       bool restart) {
+  Stopwatch total_clock;
+  check_output_frames(run.end_time, run.output_interval);
+  SphRunState<dim> s(particles, options, run, probes, out_dir, restart);
+  s.system.reorder_by_cell();
+  if (restart) read_restart_checkpoint(s);
+  s.initial = energy_of(particles, options);
+  s.max_kinetic = s.initial.kinetic;
+  find_tracked_particles(s);
+  s.next_output = run.output_interval;
+  if (restart)
+    restore_from_checkpoint(s);
+  else
+    record_tracks(s, 0.0);
+  s.plastic = s.system.has_plasticity();
+  s.stepper = make_explicit_integrator(s.system, particles.state_array(), s.t, s.integrator_options);
+  if (restart) s.earlier = s.saved.stats;
+  if (!restart) write_output_frame(s, 0.0);
+  step_to_end(s, progress);
+  return summarise(s, total_clock);
 }
 
 template nlohmann::json run_sph<2>(ParticleSet<2>&, const SphOptions&, const SphRunOptions<2>&,

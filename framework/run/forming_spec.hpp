@@ -1,23 +1,14 @@
-// One quasi-static forming run shared by the forging apps (upsetting, ring compression, wheel
-// forging): a finite-strain J2 body (any 2D method of the registry: FE cells or EFG nodes with
-// their background) driven by prescribed motions of boundary groups (tied tool faces,
-// symmetry) and pressed by rigid tools in penalty contact, stepped with cut-back. It writes
-// force.csv (one row per converged step: stroke, the axial force of each motion and tool, the
-// Newton iterations), a .pvd series of the deformed body (equivalent plastic strain, von Mises
-// stress), and a summary (forces at the requested strokes, Newton residuals, timings per
-// iteration). A run that stops early keeps all of these and reports status "failed" with the
-// reason, and leaves checkpoint.bin (apps/forging/forming_checkpoint.hpp) at its last converged
-// step; checkpoints every n steps and a restart from one continue the run bit for bit.
-// Units are the scene's (the forging scenes use mm, N, MPa).
+// The description of one quasi-static or explicit forming run of a 2D finite-strain J2 body
+// (framework/run/forming_run): the method, the material, the prescribed motions and rigid
+// tools, the stepping, the output and the R-adaptivity. Units are the scene's (the forging
+// scenes use mm, N, MPa). A plain value type: the apps fill it from their scene sections.
 #pragma once
 
-#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "framework/assembly/explicit_dynamics.hpp"
 #include "framework/assembly/finite_strain_solid.hpp"
@@ -25,7 +16,7 @@
 #include "framework/contact/rigid_tool.hpp"
 #include "framework/plugin/registries.hpp"
 
-namespace xefg::apps {
+namespace xefg {
 
 struct FormingTool {
   std::shared_ptr<const RigidTool<2>> tool;
@@ -38,9 +29,9 @@ struct FormingTool {
 /// since the last discretisation exceeds a bound, the deformed body is re-discretised (its
 /// current boundary meshed anew by the CGAL mesher at the target spacing, the method's
 /// approximation and integration rebuilt on it) and the history of the integration points is
-/// carried over by an MLS fit in the current configuration (adaptivity/transfer/mls_transfer);
-/// the new reference is the current configuration. Prescribed motions must be translations
-/// (independent of X): they continue as increments from the re-discretisation.
+/// carried over by an MLS fit in the current configuration (adaptivity/remesh/forming_remesh,
+/// adaptivity/transfer/history_transfer); the new reference is the current configuration. Prescribed motions must be
+/// translations (independent of X): they continue as increments from the re-discretisation.
 struct RemapSpec {
   int every_steps = 0;       ///< 0: not by step count
   double max_stretch = 0.0;  ///< λ_max / λ_min of F since the last discretisation (0: not by distortion)
@@ -89,6 +80,4 @@ struct FormingSpec {
   bool restart = false;  ///< continue from out_dir/checkpoint.bin
 };
 
-nlohmann::json run_forming(const Mesh<2>& mesh, const FormingSpec& spec, const std::filesystem::path& out_dir);
-
-}  // namespace xefg::apps
+}  // namespace xefg

@@ -1,4 +1,4 @@
-#include "apps/forging/forming_checkpoint.hpp"
+#include "framework/run/forming_checkpoint.hpp"
 
 #include <algorithm>
 #include <cmath>
