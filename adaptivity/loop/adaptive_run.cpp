@@ -11,7 +11,7 @@
 #include "framework/core/memory_guard.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/csv_writer.hpp"
-#include "framework/io/field_output.hpp"
+#include "framework/field/field_output.hpp"
 #include "framework/io/vtk_output.hpp"
 
 namespace xefg {

@@ -14,7 +14,7 @@
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/csv_writer.hpp"
-#include "framework/io/field_output.hpp"
+#include "framework/field/field_output.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "framework/mesh/reference_element.hpp"
 

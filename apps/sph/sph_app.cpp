@@ -17,7 +17,7 @@
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
 #include "framework/io/expression.hpp"
-#include "framework/run/scene_expressions.hpp"
+#include "framework/io/scene_expressions.hpp"
 #include "meshfree/sph/block_placement_checks.hpp"
 #include "meshfree/sph/mirror_ghosts.hpp"
 #include "meshfree/sph/sph_run.hpp"

@@ -1,6 +1,6 @@
 #include "framework/assembly/linear_elasticity.hpp"
 
-#include "framework/assembly/kinematics.hpp"
+#include "framework/materials/kinematics.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "framework/assembly/kinematics.hpp"
+#include "framework/materials/kinematics.hpp"
 
 namespace xefg {
 

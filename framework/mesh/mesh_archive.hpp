@@ -1,4 +1,4 @@
-// A mesh as a binary record of a checkpoint (framework/io/binary_io.hpp): cell type, nodes,
+// A mesh as a binary record of a checkpoint (framework/core/binary_io.hpp): cell type, nodes,
 // connectivity, boundary groups, node sets and regions, exactly (bit for bit), so that a run
 // restarted on a re-discretised body rebuilds the same approximation. The reader validates
 // what it reads (a checkpoint is untrusted): a known cell type, finite nodes, every index in
@@ -7,7 +7,7 @@
 
 #include <iosfwd>
 
-#include "framework/io/binary_io.hpp"
+#include "framework/core/binary_io.hpp"
 #include "framework/mesh/mesh.hpp"
 
 namespace xefg {

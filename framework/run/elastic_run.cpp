@@ -5,7 +5,7 @@
 
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
-#include "framework/io/field_output.hpp"
+#include "framework/field/field_output.hpp"
 #include "framework/quadrature/singular_vertex_gauss.hpp"
 
 namespace xefg {

@@ -16,11 +16,13 @@
 #include <map>
 #include <set>
 
+#include "framework/core/binary_io.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/atomic_file.hpp"
+#include "framework/io/checkpoint.hpp"
 #include "framework/io/json_file.hpp"
 #include "framework/plugin/plugin_loader.hpp"
 
@@ -400,13 +402,8 @@ void check_restart(const RunRecord& record, const Schema& schema, const SceneSou
 }  // namespace
 
 std::string scene_text_hash(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
   char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(binary::fnv1a_64(text)));
   return buffer;
 }
 
@@ -448,6 +445,8 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
   record.tmp_path = temporary_sibling(out_dir / "summary.json").string();
   const InterruptGuard guard(record);
   try {
+    // The checkpoints the app writes and reads belong to this app and these scene bytes.
+    const checkpoint::RunScope checkpoint_run({app.name, scene_text_hash(scene.text)});
     summary = app.factory(params, context);
     // An app may report its own failure with partial results (a load-stepping run that stopped).
     if (!summary.contains("status")) summary["status"] = "ok";

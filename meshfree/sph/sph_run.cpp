@@ -12,7 +12,7 @@
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/io/atomic_file.hpp"
-#include "framework/io/binary_io.hpp"
+#include "framework/io/checkpoint.hpp"
 #include "framework/io/csv_writer.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "meshfree/sph/kernel_interpolant.hpp"
@@ -86,17 +86,18 @@ struct Checkpoint {
   std::vector<Index> original;
 };
 
-// Version 4: the checksummed frame of binary_io.hpp and the integrator counts (a file of the
-// unversioned format reads its dimension, 2 or 3, as the version).
-constexpr binary::CheckpointFormat checkpoint_format{{'X', 'E', 'F', 'G', 'S', 'P', 'H', '1'}, 4, "an SPH run"};
+constexpr checkpoint::Kind checkpoint_kind{"sph", "an SPH run", "set time.checkpoint_every"};
 
 using binary::put;
 using binary::put_array;
 
-/// Binary, native byte order: dim, n, n_stress, the times, the counters, then the arrays.
+/// Two sections of the one checkpoint format (framework/io/checkpoint.hpp): "run" — dim, n,
+/// n_stress, the times, the counters — and "particles" — the state, masses, kinds, materials
+/// and original indices.
 template <int dim>
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, const ParticleSet<dim>& particles) {
-  binary::write_checkpoint_file(path, checkpoint_format, [&](std::ostream& out) {
+  checkpoint::Writer file(checkpoint_kind);
+  file.section("run", [&](std::ostream& out) {
     put(out, static_cast<std::int32_t>(dim));
     put(out, static_cast<std::int64_t>(particles.n()));
     put(out, static_cast<std::int32_t>(particles.layout().n_stress));
@@ -106,12 +107,15 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, co
     for (const long v : {c.steps, c.frame, c.stats.steps, c.stats.rhs_evaluations, c.stats.stability_limited,
                          c.stats.accuracy_limited, c.stats.error_test_failures})
       put(out, static_cast<std::int64_t>(v));
+  });
+  file.section("particles", [&](std::ostream& out) {
     put_array(out, particles.state_array().data(), particles.state_array().size());
     put_array(out, particles.masses().data(), particles.masses().size());
     put_array(out, particles.kinds().data(), particles.kinds().size());
     for (Index i = 0; i < particles.n(); ++i) put(out, static_cast<std::int32_t>(particles.material(i)));
     for (Index i = 0; i < particles.n(); ++i) put(out, static_cast<std::int32_t>(particles.original_index(i)));
   });
+  file.write(path);
 }
 
 bool all_finite(const std::vector<double>& values) {
@@ -124,7 +128,8 @@ bool all_finite(const std::vector<double>& values) {
 template <int dim>
 Checkpoint read_checkpoint(const std::filesystem::path& path, const ParticleSet<dim>& particles,
                            std::size_t n_materials) {
-  binary::CheckpointReader in = binary::read_checkpoint_file(path, checkpoint_format, "set time.checkpoint_every");
+  checkpoint::Reader file(path, checkpoint_kind);
+  binary::CheckpointReader in = file.section("run");
   const auto d = in.get<std::int32_t>("the dimension");
   const auto n = in.get<std::int64_t>("the particle count");
   const auto n_stress = in.get<std::int32_t>("the stress width");
@@ -144,6 +149,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const ParticleSet<
   }
   in.require(std::isfinite(c.t) && c.t >= 0.0 && std::isfinite(c.next_step) && c.next_step >= 0.0,
              "the time or the planned step is negative or not finite");
+  in.expect_end();
+  in = file.section("particles");
   const auto count = static_cast<std::size_t>(n);
   c.state = in.get_array<double>(particles.state_array().size(), "the particle state");
   in.require(all_finite(c.state), "a particle's state is not finite");
@@ -165,6 +172,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const ParticleSet<
     seen[static_cast<std::size_t>(i)] = 1;
   }
   in.expect_end();
+  file.finish();
   c.material.assign(material.begin(), material.end());
   c.original.assign(original.begin(), original.end());
   return c;

@@ -5,7 +5,7 @@
 // A non-finite state or energy, a fixed step above the stable one, or a moving particle leaving
 // the domain stops the run with the particle and step named, after writing the last finite
 // output. Every checkpoint_every steps it writes checkpoint.bin (state, cumulative counters,
-// the tables so far; untrusted on reading, framework/io/binary_io.hpp); restart continues from
+// the tables so far; untrusted on reading, framework/io/checkpoint.hpp); restart continues from
 // it and equals the uninterrupted run bit for bit (same thread count): at a checkpoint both
 // restart the integrator from the saved state. The returned summary holds particles, steps,
 // threads, particle_steps_per_s, pair_interactions_per_s (the run's own work; null without

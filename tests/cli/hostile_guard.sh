@@ -10,39 +10,28 @@ source "$(dirname "$0")/cli_lib.sh"
 scenes="$hostile/scenes"
 py=/usr/bin/python3
 
-# patch_checkpoint FILE OFFSET FORMAT VALUE [fix]: packs VALUE (struct FORMAT, native order) at
-# OFFSET of the checkpoint's payload (after the 28-byte frame of framework/io/binary_io.hpp:
-# magic, uint32 version, uint64 length, uint64 FNV-1a 64); with "fix" the checksum is
+# patch_checkpoint FILE SECTION OFFSET FORMAT VALUE [fix]: packs VALUE (struct FORMAT, native
+# order) at OFFSET of the records of SECTION of the checkpoint (the format of
+# framework/io/checkpoint.hpp, read by checkpoint_tool.py); with "fix" the checksum is
 # recomputed, so that the reader's checks behind the checksum are reached.
-patch_checkpoint() {
-  "$py" - "$@" <<'PY' || fail "patching $1 failed"
-import struct, sys
-path, offset, fmt, value = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
-fix = len(sys.argv) > 5 and sys.argv[5] == "fix"
-data = bytearray(open(path, "rb").read())
-frame = 28
-value = float(value) if fmt in "dfe" else int(value, 0)
-struct.pack_into("=" + fmt, data, frame + offset, value)
-if fix:
-    h = 0xcbf29ce484222325
-    for b in data[frame:]:
-        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
-    struct.pack_into("=Q", data, 20, h)
-open(path, "wb").write(bytes(data))
-PY
-}
-# The forging checkpoint's payload (forming_checkpoint.cpp, mesh_archive.cpp): int32 dim,
-# int32 cell type, uint64 node count, the nodes (2 doubles each), uint64 connectivity length,
-# int32 entries.
+checkpoint_tool="$(dirname "$0")/checkpoint_tool.py"
+patch_checkpoint() { "$py" "$checkpoint_tool" patch "$@" || fail "patching $1 failed"; }
+# section_offset FILE SECTION: where the records of SECTION begin in FILE.
+section_offset() { "$py" "$checkpoint_tool" sections "$1" | awk -v s="$2" '$1 == s { print $2 }'; }
+# The forging checkpoint's section "mesh" (forming_checkpoint.cpp, mesh_archive.cpp): int32
+# dim, int32 cell type, uint64 node count, the nodes (2 doubles each), uint64 connectivity
+# length, int32 entries.
 forging_checkpoint() {
   expect 0 "status ok" "$xefg" run "$scenes/ups.toml" --out "$dir/r" --set output.checkpoint_every=1
   [ -f "$dir/r/checkpoint.bin" ] || fail "no forging checkpoint.bin"
   cp "$dir/r/checkpoint.bin" "$dir/good.bin"
 }
-n_forging_nodes() { "$py" -c "import struct,sys; print(struct.unpack_from('=Q', open(sys.argv[1],'rb').read(), 28 + 8)[0])" "$1"; }
-# The SPH checkpoint's payload (sph_run.cpp): int32 dim, int64 n, int32 n_stress, 8 doubles,
-# 7 int64 counters, then the state (x of particle 0 first).
-sph_state_offset=$((4 + 8 + 4 + 8 * 8 + 7 * 8))
+n_forging_nodes() {
+  "$py" -c "import struct,sys; print(struct.unpack_from('=Q', open(sys.argv[1],'rb').read(), int(sys.argv[2]) + 8)[0])" \
+    "$1" "$(section_offset "$1" mesh)"
+}
+# The SPH checkpoint's sections (sph_run.cpp): "run" — int32 dim, int64 n, int32 n_stress,
+# 8 doubles, 7 int64 counters — and "particles" — the state (x of particle 0 first), ...
 sph_checkpoint() {  # the dam break stopped at step 40, a checkpoint every 10 steps
   expect 0 "status ok" "$xefg" run "$scenes/sph.toml" --out "$dir/r" --set time.checkpoint_every=10 \
     --set time.max_steps=40 --set output.vtk=false
@@ -106,11 +95,11 @@ case "$case" in
   # the count is bounded by the bytes that remain.
   hostile_guard_forging_checkpoint_node_count)
     forging_checkpoint
-    patch_checkpoint "$dir/r/checkpoint.bin" 8 Q $((1 << 30))
+    patch_checkpoint "$dir/r/checkpoint.bin" mesh 8 Q $((1 << 30))
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the checksum does not match" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"
-    patch_checkpoint "$dir/r/checkpoint.bin" 8 Q $((1 << 30)) fix
+    patch_checkpoint "$dir/r/checkpoint.bin" mesh 8 Q $((1 << 30)) fix
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the node count: a count of 1073741824 exceeds" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0 ;;
   # Restarts: the checkpoint's mesh goes through the size guard too. A remap made it finer than
@@ -125,7 +114,7 @@ case "$case" in
   hostile_guard_forging_checkpoint_connectivity)
     forging_checkpoint
     nodes=$(n_forging_nodes "$dir/r/checkpoint.bin")
-    patch_checkpoint "$dir/r/checkpoint.bin" $((16 + 16 * nodes + 8 + 4 * 5)) i 100000 fix
+    patch_checkpoint "$dir/r/checkpoint.bin" mesh $((16 + 16 * nodes + 8 + 4 * 5)) i 100000 fix
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(a connectivity entry lies outside the $nodes nodes\)" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"
@@ -133,24 +122,24 @@ case "$case" in
   # R08a, R08d: a cell type of 99 and a NaN node name the checkpoint file.
   hostile_guard_forging_checkpoint_values)
     forging_checkpoint
-    patch_checkpoint "$dir/r/checkpoint.bin" 4 i 99 fix
+    patch_checkpoint "$dir/r/checkpoint.bin" mesh 4 i 99 fix
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(cell type 99 is no 2D cell\)" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"
-    patch_checkpoint "$dir/r/checkpoint.bin" 16 d nan fix
+    patch_checkpoint "$dir/r/checkpoint.bin" mesh 16 d nan fix
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(a node coordinate is not finite\)" \
       "$xefg" run --restart "$dir/r" --set steps.max_steps=0 ;;
   # R04: a flipped byte in an SPH checkpoint (a particle at about 1e300) is refused.
   hostile_guard_sph_checkpoint_bit_flip)
     sph_checkpoint
     cp "$dir/r/checkpoint.bin" "$dir/good.bin"
-    patch_checkpoint "$dir/r/checkpoint.bin" $((sph_state_offset + 7)) B 0x7f
+    patch_checkpoint "$dir/r/checkpoint.bin" particles 7 B 0x7f
     expect 2 "restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the checksum does not match" \
       "$xefg" run --restart "$dir/r" --set time.max_steps=0
-    patch_checkpoint "$dir/r/checkpoint.bin" $((sph_state_offset + 7)) B 0x7f fix
-    "$py" -c "import struct,sys; x=struct.unpack_from('=d', open(sys.argv[1],'rb').read(), 28+$sph_state_offset)[0]; assert abs(x) > 1e300, x" \
-      "$dir/r/checkpoint.bin" || fail "the patch did not move particle 0 to about 1e300"
-    patch_checkpoint "$dir/r/checkpoint.bin" 4 q 7 fix  # another particle count
+    patch_checkpoint "$dir/r/checkpoint.bin" particles 7 B 0x7f fix
+    "$py" -c "import struct,sys; x=struct.unpack_from('=d', open(sys.argv[1],'rb').read(), int(sys.argv[2]))[0]; assert abs(x) > 1e300, x" \
+      "$dir/r/checkpoint.bin" "$(section_offset "$dir/r/checkpoint.bin" particles)" || fail "the patch did not move particle 0 to about 1e300"
+    patch_checkpoint "$dir/r/checkpoint.bin" run 4 q 7 fix  # another particle count
     expect 2 "restart: .*/r/checkpoint\.bin is not a checkpoint of this scene's" \
       "$xefg" run --restart "$dir/r" --set time.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"

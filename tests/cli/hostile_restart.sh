@@ -132,13 +132,14 @@ PY
     cp "$dir/ups/checkpoint.bin" "$dir/r09b/checkpoint.bin"
     unchanged_restart "$dir/r09b" "^error: restart: .*/r09b/checkpoint\.bin is not the checkpoint of an SPH run" \
       --set time.max_steps=0 ;;
-  # R09c: a ring-compression checkpoint (4 x 4 ring) in an upsetting folder (4 x 6 billet).
+  # R09c: a ring-compression checkpoint (4 x 4 ring) in an upsetting folder (4 x 6 billet): the
+  # checkpoint's header names its app (framework/io/checkpoint.hpp).
   hostile_restart_ring_checkpoint_in_upsetting)
     expect 0 "status ok" "$xefg" run "$forging/ring-compression.toml" --out "$dir/ring" --set mesh.nr=4 \
       --set mesh.nz=4 --set steps.max_steps=2
     ups_checkpointed "$dir/r09c"
     cp "$dir/ring/checkpoint.bin" "$dir/r09c/checkpoint.bin"
-    unchanged_restart "$dir/r09c" "^error: restart: the saved state does not fit this discretisation \(.*/r09c/checkpoint.bin: a checkpoint of another scene or app\)" \
+    unchanged_restart "$dir/r09c" "^error: restart: .*/r09c/checkpoint\.bin is the checkpoint of the app 'ring-compression', not of this scene's app 'upsetting'" \
       --set steps.max_steps=0 ;;
   # R12: a forging restart across remaps (every 3 steps; stopped at step 7) ends as the
   # uninterrupted run: force.csv, the .pvd series and the last .vtu are byte-identical.

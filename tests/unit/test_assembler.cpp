@@ -11,7 +11,7 @@
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
-#include "framework/assembly/kinematics.hpp"
+#include "framework/materials/kinematics.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
 #include "framework/core/error.hpp"
 #include "framework/mesh/structured_mesh.hpp"

@@ -1,6 +1,6 @@
-#include "framework/run/expression_exact.hpp"
+#include "framework/plugin/expression_exact.hpp"
 
-#include "framework/run/scene_expressions.hpp"
+#include "framework/io/scene_expressions.hpp"
 
 namespace xefg {
 

@@ -1,4 +1,4 @@
-#include "framework/run/scene_expressions.hpp"
+#include "framework/io/scene_expressions.hpp"
 
 namespace xefg {
 

@@ -1,4 +1,4 @@
-#include "framework/io/field_output.hpp"
+#include "framework/field/field_output.hpp"
 
 #include "framework/mesh/reference_element.hpp"
 

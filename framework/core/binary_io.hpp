@@ -1,28 +1,22 @@
-// Raw binary records for checkpoints, which are untrusted input on a restart. A checkpoint
-// file is a frame — magic (8 bytes), format version (uint32), payload length (uint64), FNV-1a 64
-// checksum of the payload (uint64) — around a payload of values and arrays of trivially
-// copyable types in native byte order (read back on the machine kind that wrote it), strings
-// and vectors with a 64-bit length in front. The reader verifies the frame before anything is
-// used, bounds every length by the bytes that remain, and throws InputError
+// Raw binary records, the layer under the checkpoint format (framework/io/checkpoint.hpp):
+// values and arrays of trivially copyable types in native byte order (read back on the
+// machine kind that wrote it), strings and vectors with a 64-bit length in front, and the
+// FNV-1a 64 hash. A checkpoint is untrusted input on a restart: CheckpointReader bounds every
+// length by the bytes that remain and throws InputError
 // "restart: <file>: corrupt checkpoint (<why>)" (exit 2) on any inconsistency.
 #pragma once
 
-#include <array>
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <iterator>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
 #include "framework/core/error.hpp"
-#include "framework/io/atomic_file.hpp"
 
 namespace xefg::binary {
 
@@ -63,33 +57,7 @@ inline std::uint64_t fnv1a_64(std::string_view bytes) {
   return hash;
 }
 
-/// Which checkpoint a file must be: its magic, the format version this build writes and reads,
-/// and what it is a checkpoint of (for messages).
-struct CheckpointFormat {
-  std::array<char, 8> magic;
-  std::uint32_t version;
-  std::string_view what;  ///< "an SPH run", "a forming run"
-};
-
-/// The frame around a payload: magic, version, length, checksum.
-inline constexpr std::size_t frame_bytes = 8 + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
-
-/// Writes path atomically: the frame of `format` around the payload that `payload` writes.
-inline void write_checkpoint_file(const std::filesystem::path& path, const CheckpointFormat& format,
-                                  const std::function<void(std::ostream&)>& payload) {
-  std::ostringstream buffer(std::ios::binary);
-  payload(buffer);
-  const std::string bytes = std::move(buffer).str();
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.write(format.magic.data(), static_cast<std::streamsize>(format.magic.size()));
-    put(out, format.version);
-    put(out, static_cast<std::uint64_t>(bytes.size()));
-    put(out, fnv1a_64(bytes));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  });
-}
-
-/// The verified payload of a checkpoint, read front to back. Every read is bounded by the bytes
+/// Verified bytes of a checkpoint (a section of it), read front to back. Every read is bounded by the bytes
 /// that remain; a short record, a length beyond the end or a failed check throws InputError
 /// "restart: <file>: corrupt checkpoint (<why>)".
 class CheckpointReader {
@@ -106,6 +74,17 @@ class CheckpointReader {
   }
   [[nodiscard]] std::size_t remaining() const { return payload_.size() - at_; }
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+  /// Bytes read so far.
+  [[nodiscard]] std::size_t position() const { return at_; }
+  /// n bytes further on, bounded by the bytes that remain.
+  void skip(std::uint64_t n, const char* what) {
+    if (n > remaining()) too_long(what, n, 1);
+    at_ += static_cast<std::size_t>(n);
+  }
+  /// The bytes [offset, offset + n) of those read so far (a record skipped over).
+  [[nodiscard]] std::string_view read_bytes(std::size_t offset, std::size_t n) const {
+    return std::string_view(payload_).substr(offset, std::min(n, at_ - std::min(offset, at_)));
+  }
 
   template <class T>
   T get(const char* what) {
@@ -163,32 +142,5 @@ class CheckpointReader {
   std::string payload_;
   std::size_t at_ = 0;
 };
-
-/// Opens path and verifies its frame against `format` before anything of the payload is used:
-/// InputError "restart: no checkpoint <file> (<missing_hint>)" when it is missing, one naming
-/// the file when its magic or version is another, "corrupt checkpoint" when its length or
-/// checksum does not match.
-inline CheckpointReader read_checkpoint_file(const std::filesystem::path& path, const CheckpointFormat& format,
-                                             const std::string& missing_hint) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("restart: no checkpoint " + path.string() + " (" + missing_hint + ")");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  CheckpointReader frame(path, bytes.substr(0, frame_bytes));
-  if (bytes.size() < format.magic.size() || std::memcmp(bytes.data(), format.magic.data(), format.magic.size()) != 0)
-    throw InputError("restart: " + path.string() + " is not the checkpoint of " + std::string(format.what));
-  frame.get_array<char>(format.magic.size(), "the magic");
-  const auto version = frame.get<std::uint32_t>("the format version");
-  if (version != format.version)
-    throw InputError("restart: " + path.string() + " is a checkpoint of format version " + std::to_string(version) +
-                     "; this xefg reads version " + std::to_string(format.version) + " (run it again)");
-  const auto length = frame.get<std::uint64_t>("the payload length");
-  const auto checksum = frame.get<std::uint64_t>("the checksum");
-  frame.require(length == bytes.size() - frame_bytes, "the payload is " + std::to_string(bytes.size() - frame_bytes) +
-                                                          " bytes, the header says " + std::to_string(length) +
-                                                          ": truncated or extended");
-  std::string payload = bytes.substr(frame_bytes);
-  frame.require(fnv1a_64(payload) == checksum, "the checksum does not match the contents");
-  return {path, std::move(payload)};
-}
 
 }  // namespace xefg::binary
