@@ -90,3 +90,9 @@ foreach(script ${cli_scripts})
       SKIP_REGULAR_EXPRESSION "^SKIPPED: ")
   endforeach()
 endforeach()
+
+# The include check (scripts/check_includes.py): no folder loop inside framework/ and no include
+# that runs upward (framework < meshfree, enrichment, adaptivity < apps < cli).
+add_test(NAME scripts.check_includes COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes.py
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.check_includes PROPERTIES LABELS unit)

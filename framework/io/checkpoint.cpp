@@ -156,7 +156,7 @@ void Reader::finish() const {
   for (const Section& s : sections_)
     if (!s.taken)
       payload_.corrupt("section '" + s.name + "' is not one that " + header_.what +
-                       " of this xefg reads (a checkpoint of another layout)");
+                       " of this xefg reads: a checkpoint of another layout");
 }
 
 }  // namespace xefg::checkpoint
