@@ -22,16 +22,6 @@ ups_checkpointed() {
   expect 0 "status ok" "$xefg" run "$scenes/ups.toml" --out "$1" --set steps.max_steps=2
   [ -f "$1/checkpoint.bin" ] || fail "no forging checkpoint in $1"
 }
-# refused DIR REGEX ARGS...: a restart of DIR refused with exit 2 and REGEX, DIR as it was.
-refused() {
-  local out=$1 regex=$2; shift 2
-  cp "$out/summary.json" "$dir/summary.before" && cp "$out/checkpoint.bin" "$dir/checkpoint.before"
-  ls -A "$out" | sort > "$dir/files.before"
-  expect 2 "$regex" "$xefg" run --restart "$out" "$@"
-  cmp -s "$dir/summary.before" "$out/summary.json" || fail "the refused restart changed summary.json"
-  cmp -s "$dir/checkpoint.before" "$out/checkpoint.bin" || fail "the refused restart changed checkpoint.bin"
-  ls -A "$out" | sort | diff -q - "$dir/files.before" > /dev/null || fail "the refused restart changed the files"
-}
 header() { "$py" "$tool" header "$1" | sed -n "s/^$2=//p"; }
 
 case "$case" in
@@ -57,7 +47,7 @@ case "$case" in
     cp "$dir/r/checkpoint.bin" "$dir/good.bin"
     "$py" "$tool" patch "$dir/r/checkpoint.bin" particles 3 B 0x5a || fail "patching failed"
     cmp -s "$dir/good.bin" "$dir/r/checkpoint.bin" && fail "the patch changed nothing"
-    refused "$dir/r" "^error: restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the checksum does not match the contents\)" \
+    unchanged_restart "$dir/r" "^error: restart: .*/r/checkpoint\.bin: corrupt checkpoint \(the checksum does not match the contents\)" \
       --set time.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"
     expect 0 "status ok" "$xefg" run --restart "$dir/r" --set time.max_steps=0 ;;
@@ -65,13 +55,13 @@ case "$case" in
   ckpt_wrong_version)
     ups_checkpointed "$dir/r"
     "$py" "$tool" version "$dir/r/checkpoint.bin" 4 || fail "patching failed"
-    refused "$dir/r" "^error: restart: .*/r/checkpoint\.bin is a checkpoint of format version 4; this xefg reads version 5 \(run it again\)" \
+    unchanged_restart "$dir/r" "^error: restart: .*/r/checkpoint\.bin is a checkpoint of format version 4; this xefg reads version 5 \(run it again\)" \
       --set steps.max_steps=0 ;;
   # A checkpoint of the per-run format before this one (magic XEFGSPH1, version 4).
   ckpt_earlier_format)
     sph_checkpointed "$scenes/sph-one.toml" "$dir/r"
     printf 'XEFGSPH1\004\000\000\000' > "$dir/r/checkpoint.bin"
-    refused "$dir/r" "^error: restart: .*/r/checkpoint\.bin is a checkpoint of an earlier xefg \(format XEFGSPH1\); this xefg reads format version 5" \
+    unchanged_restart "$dir/r" "^error: restart: .*/r/checkpoint\.bin is a checkpoint of an earlier xefg \(format XEFGSPH1\); this xefg reads format version 5" \
       --set time.max_steps=0 ;;
   # The checkpoint of another scene: the same physics, but a scene file whose bytes differ (a
   # comment) — the hash that run.json keeps decides, as for the scene file of a restart.
@@ -83,7 +73,7 @@ case "$case" in
     cp "$dir/a/checkpoint.bin" "$dir/b/checkpoint.bin"
     ha=$(json_get "$dir/a/run.json" "s['scene_fnv1a64']") hb=$(json_get "$dir/b/run.json" "s['scene_fnv1a64']")
     [ "$ha" != "$hb" ] || fail "the two scenes have one hash"
-    refused "$dir/b" "^error: restart: .*/b/checkpoint\.bin is the checkpoint of another scene \(its scene hash $ha, this scene's $hb\): a restart continues the run that wrote it" \
+    unchanged_restart "$dir/b" "^error: restart: .*/b/checkpoint\.bin is the checkpoint of another scene \(its scene hash $ha, this scene's $hb\): a restart continues the run that wrote it" \
       --set time.max_steps=0 ;;
   # The checkpoint of another app: a forming checkpoint given to an SPH restart, and an
   # upsetting checkpoint whose header says another forming app.
@@ -91,17 +81,17 @@ case "$case" in
     ups_checkpointed "$dir/u"
     sph_checkpointed "$scenes/sph-one.toml" "$dir/s"
     cp "$dir/u/checkpoint.bin" "$dir/s/checkpoint.bin"
-    refused "$dir/s" "^error: restart: .*/s/checkpoint\.bin is not the checkpoint of an SPH run \(it is the checkpoint of a forming run\)" \
+    unchanged_restart "$dir/s" "^error: restart: .*/s/checkpoint\.bin is not the checkpoint of an SPH run \(it is the checkpoint of a forming run\)" \
       --set time.max_steps=0
     "$py" "$tool" header-field "$dir/u/checkpoint.bin" app wheel-forging || fail "patching failed"
-    refused "$dir/u" "^error: restart: .*/u/checkpoint\.bin is the checkpoint of the app 'wheel-forging', not of this scene's app 'upsetting'" \
+    unchanged_restart "$dir/u" "^error: restart: .*/u/checkpoint\.bin is the checkpoint of the app 'wheel-forging', not of this scene's app 'upsetting'" \
       --set steps.max_steps=0 ;;
   # A section this build does not read is refused, not skipped: its state would be lost.
   ckpt_unknown_section)
     ups_checkpointed "$dir/r"
     cp "$dir/r/checkpoint.bin" "$dir/good.bin"
     "$py" "$tool" add-section "$dir/r/checkpoint.bin" damage 16 || fail "patching failed"
-    refused "$dir/r" "^error: restart: .*/r/checkpoint\.bin: corrupt checkpoint \(section 'damage' is not one that a forming run of this xefg reads: a checkpoint of another layout\)" \
+    unchanged_restart "$dir/r" "^error: restart: .*/r/checkpoint\.bin: corrupt checkpoint \(section 'damage' is not one that a forming run of this xefg reads: a checkpoint of another layout\)" \
       --set steps.max_steps=0
     cp "$dir/good.bin" "$dir/r/checkpoint.bin"
     expect 0 "status ok" "$xefg" run --restart "$dir/r" --set steps.max_steps=0 ;;

@@ -14,3 +14,14 @@ expect() {
 }
 # json_get FILE EXPR: prints a Python expression of the parsed JSON `s` (e.g. s['status']).
 json_get() { /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# unchanged_restart DIR REGEX ARGS...: a restart refused with exit 2 and REGEX, leaving DIR's
+# files (summary.json, checkpoint.bin) as they were (hostile_restart.sh, checkpoint_format.sh).
+unchanged_restart() {
+  local out=$1 regex=$2; shift 2
+  cp "$out/summary.json" "$dir/summary.before" && cp "$out/checkpoint.bin" "$dir/checkpoint.before"
+  ls -A "$out" | sort > "$dir/files.before"
+  expect 2 "$regex" "$xefg" run --restart "$out" "$@"
+  cmp -s "$dir/summary.before" "$out/summary.json" || fail "the refused restart changed summary.json"
+  cmp -s "$dir/checkpoint.before" "$out/checkpoint.bin" || fail "the refused restart changed checkpoint.bin"
+  ls -A "$out" | sort | diff -q - "$dir/files.before" > /dev/null || fail "the refused restart changed the files: $(ls -A "$out")"
+}

@@ -23,17 +23,6 @@ ups_checkpointed() {
   expect 0 "status ok" "$xefg" run "$scenes/ups.toml" --out "$out" --set steps.max_steps=2 "$@"
   [ -f "$out/checkpoint.bin" ] || fail "no forging checkpoint in $out"
 }
-# unchanged_restart DIR REGEX ARGS...: a restart refused with exit 2 and REGEX, leaving DIR's
-# files (summary.json, checkpoint.bin) as they were.
-unchanged_restart() {
-  local out=$1 regex=$2; shift 2
-  cp "$out/summary.json" "$dir/summary.before" && cp "$out/checkpoint.bin" "$dir/checkpoint.before"
-  ls -A "$out" | sort > "$dir/files.before"
-  expect 2 "$regex" "$xefg" run --restart "$out" "$@"
-  cmp -s "$dir/summary.before" "$out/summary.json" || fail "the refused restart changed summary.json"
-  cmp -s "$dir/checkpoint.before" "$out/checkpoint.bin" || fail "the refused restart changed checkpoint.bin"
-  ls -A "$out" | sort | diff -q - "$dir/files.before" > /dev/null || fail "the refused restart changed the files: $(ls -A "$out")"
-}
 # status DIR: the status in DIR/summary.json.
 status() { json_get "$1/summary.json" "s['status']"; }
 # signalled SIGNAL FILE DIR ARGS...: runs xefg run ARGS... into DIR in the background, sends
