@@ -5,7 +5,7 @@
 
 #include "framework/assembly/cell_visitor.hpp"
 #include "framework/core/error.hpp"
-#include "framework/io/field_output.hpp"
+#include "framework/field/field_output.hpp"
 #include "framework/mesh/reference_element.hpp"
 
 namespace xefg {

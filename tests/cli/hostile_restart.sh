@@ -23,17 +23,6 @@ ups_checkpointed() {
   expect 0 "status ok" "$xefg" run "$scenes/ups.toml" --out "$out" --set steps.max_steps=2 "$@"
   [ -f "$out/checkpoint.bin" ] || fail "no forging checkpoint in $out"
 }
-# unchanged_restart DIR REGEX ARGS...: a restart refused with exit 2 and REGEX, leaving DIR's
-# files (summary.json, checkpoint.bin) as they were.
-unchanged_restart() {
-  local out=$1 regex=$2; shift 2
-  cp "$out/summary.json" "$dir/summary.before" && cp "$out/checkpoint.bin" "$dir/checkpoint.before"
-  ls -A "$out" | sort > "$dir/files.before"
-  expect 2 "$regex" "$xefg" run --restart "$out" "$@"
-  cmp -s "$dir/summary.before" "$out/summary.json" || fail "the refused restart changed summary.json"
-  cmp -s "$dir/checkpoint.before" "$out/checkpoint.bin" || fail "the refused restart changed checkpoint.bin"
-  ls -A "$out" | sort | diff -q - "$dir/files.before" > /dev/null || fail "the refused restart changed the files: $(ls -A "$out")"
-}
 # status DIR: the status in DIR/summary.json.
 status() { json_get "$1/summary.json" "s['status']"; }
 # signalled SIGNAL FILE DIR ARGS...: runs xefg run ARGS... into DIR in the background, sends
@@ -132,13 +121,14 @@ PY
     cp "$dir/ups/checkpoint.bin" "$dir/r09b/checkpoint.bin"
     unchanged_restart "$dir/r09b" "^error: restart: .*/r09b/checkpoint\.bin is not the checkpoint of an SPH run" \
       --set time.max_steps=0 ;;
-  # R09c: a ring-compression checkpoint (4 x 4 ring) in an upsetting folder (4 x 6 billet).
+  # R09c: a ring-compression checkpoint (4 x 4 ring) in an upsetting folder (4 x 6 billet): the
+  # checkpoint's header names its app (framework/io/checkpoint.hpp).
   hostile_restart_ring_checkpoint_in_upsetting)
     expect 0 "status ok" "$xefg" run "$forging/ring-compression.toml" --out "$dir/ring" --set mesh.nr=4 \
       --set mesh.nz=4 --set steps.max_steps=2
     ups_checkpointed "$dir/r09c"
     cp "$dir/ring/checkpoint.bin" "$dir/r09c/checkpoint.bin"
-    unchanged_restart "$dir/r09c" "^error: restart: the saved state does not fit this discretisation \(.*/r09c/checkpoint.bin: a checkpoint of another scene or app\)" \
+    unchanged_restart "$dir/r09c" "^error: restart: .*/r09c/checkpoint\.bin is the checkpoint of the app 'ring-compression', not of this scene's app 'upsetting'" \
       --set steps.max_steps=0 ;;
   # R12: a forging restart across remaps (every 3 steps; stopped at step 7) ends as the
   # uninterrupted run: force.csv, the .pvd series and the last .vtu are byte-identical.
