@@ -10,8 +10,8 @@
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
 #include "framework/core/timer.hpp"
-#include "framework/io/csv_writer.hpp"
 #include "framework/field/field_output.hpp"
+#include "framework/io/csv_writer.hpp"
 #include "framework/io/vtk_output.hpp"
 
 namespace xefg {

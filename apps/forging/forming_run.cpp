@@ -13,8 +13,8 @@
 #include "framework/contact/tool_contact.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/timer.hpp"
-#include "framework/io/csv_writer.hpp"
 #include "framework/field/field_output.hpp"
+#include "framework/io/csv_writer.hpp"
 #include "framework/io/vtk_output.hpp"
 #include "framework/mesh/reference_element.hpp"
 

@@ -25,8 +25,8 @@
 #include "framework/core/timer.hpp"
 #include "framework/geometry/scene_geometry.hpp"
 #include "framework/io/expression.hpp"
-#include "framework/run/elastic_run.hpp"
 #include "framework/io/scene_expressions.hpp"
+#include "framework/run/elastic_run.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {

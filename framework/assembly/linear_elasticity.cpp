@@ -1,8 +1,8 @@
 #include "framework/assembly/linear_elasticity.hpp"
 
-#include "framework/materials/kinematics.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/simd.hpp"
+#include "framework/materials/kinematics.hpp"
 
 #include <algorithm>
 #include <array>

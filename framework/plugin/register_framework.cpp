@@ -1,5 +1,5 @@
-#include "framework/plugin/registries.hpp"
 #include "framework/plugin/expression_exact.hpp"
+#include "framework/plugin/registries.hpp"
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/core/error.hpp"

@@ -11,9 +11,9 @@
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/assembler.hpp"
-#include "framework/materials/kinematics.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
 #include "framework/core/error.hpp"
+#include "framework/materials/kinematics.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 #include "tests/unit/simd_widths.hpp"
