@@ -1,8 +1,9 @@
-// A mesh as a binary record of a checkpoint (framework/core/binary_io.hpp): cell type, nodes,
-// connectivity, boundary groups, node sets and regions, exactly (bit for bit), so that a run
-// restarted on a re-discretised body rebuilds the same approximation. The reader validates
-// what it reads (a checkpoint is untrusted): a known cell type, finite nodes, every index in
-// range, and a size the memory guard accepts.
+// A mesh as the records of a checkpoint section ("mesh", framework/io/checkpoint.hpp; the
+// records of framework/core/binary_io.hpp): cell type, nodes, connectivity, boundary groups,
+// node sets and regions, exactly (bit for bit), so that a run restarted on a re-discretised
+// body rebuilds the same approximation. The reader validates what it reads (a checkpoint is
+// untrusted): a known cell type, finite nodes, every index in range, and a size the memory
+// guard accepts.
 #pragma once
 
 #include <iosfwd>
