@@ -1,5 +1,5 @@
-// Registration of the meshfree methods (EFG today) with the registries: explicit, called from
-// apps' register_builtin.
+// Registration of the meshfree methods (EFG) and the SPH model choices with the registries:
+// explicit, called from apps' register_builtin.
 #pragma once
 
 #include "framework/plugin/registries.hpp"
@@ -8,6 +8,9 @@
 namespace xefg {
 
 void register_meshfree(Registries& registries);
+/// The SPH momentum forms, density updates, delta forms and solid formulations (called by
+/// register_meshfree).
+void register_sph_choices(Registries& registries);
 
 /// EFG as an app uses it: MLS on the nodes of a structured Q4 node mesh whose cells are the
 /// background integration cells (LS-DYNA's choice), gauss_points per direction per cell.

@@ -10,6 +10,8 @@
 //               points by Shepard interpolation) and front.csv (the surge front).
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -26,13 +28,13 @@ namespace xefg::apps {
 
 namespace {
 
-Schema sph_schema() {
+Schema sph_schema(const Registries& r) {
   Schema s("the SPH model (seed eqs. 1-9; LS-DYNA's *CONTROL_SPH names where it has them)");
   s.add_string("kernel", "wendland_c2", "smoothing kernel (normalised per dimension)").choices(kernel_names());
   s.add_string("form", "symmetric", "momentum equation: standard (7b), symmetric (9a), normalised (9b), fluid (9c)")
-      .choices(momentum_form_names());
+      .choices_from(r.sph_momentum_forms.names_function());
   s.add_string("density", "continuity", "density update: continuity (7a) or summation")
-      .choices({"continuity", "summation"});
+      .choices_from(r.sph_density_updates.names_function());
   s.required_double("spacing", "initial particle spacing d0", "m").positive();
   s.add_double("cslh", 1.2, "h0 = cslh * d0 (CSLH)").range(0.5, 3.0);
   s.add_bool("variable_h", false, "evolve h by dh/dt = -h/(dim rho) drho/dt (else h stays h0)");
@@ -45,7 +47,7 @@ Schema sph_schema() {
   s.add_string("delta_form", "fourtakas",
                "delta-SPH term: molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019, the "
                "hydrostatic part removed)")
-      .choices(delta_form_names());
+      .choices_from(r.sph_delta_forms.names_function());
   s.add_bool("kernel_correction", false, "Bonet & Lok kernel-gradient correction");
   s.add_bool("velocity_gradient_correction", false,
              "solids: corrected kernel gradients in the velocity gradient only (exact for linear velocity)");
@@ -58,7 +60,7 @@ Schema sph_schema() {
   s.add_string("solid_formulation", "updated_lagrangian",
                "solids: updated_lagrangian (hypo-elastic Jaumann rate, plasticity) or total_lagrangian (Saint "
                "Venant-Kirchhoff on reference bonds, elastic)")
-      .choices(solid_formulation_names());
+      .choices_from(r.sph_solid_formulations.names_function());
   s.add_double("shifting", 0.0,
                "particle shifting D (Sun et al. 2017 delta+-SPH as a velocity; 4 typical, 0: off; fluids)")
       .range(0.0, 20.0);
@@ -73,23 +75,54 @@ Schema sph_schema() {
   return s;
 }
 
-Schema material_schema_sph() {
-  Schema m("an equation of state; particles name it by index (0-based)");
-  m.add_string("eos", "tait", "equation of state").choices(equation_of_state_names());
+/// The keys of every [[material]] beside its equation of state's own: the EOS's reference state,
+/// the background pressure, the strength model and the keys of every registered one (as today's
+/// scenes give them without naming the model), and the viscosity.
+Schema material_common_schema(const Registries& r) {
+  Schema m("an SPH material: an equation of state (selected by eos), a strength part and a viscosity");
   m.add_double("rho0", 1000.0, "reference density", "kg/m^3").positive();
   m.add_double("c0", 10.0, "reference sound speed", "m/s").positive();
-  m.add_double("gamma", 7.0, "Tait exponent").positive();
-  m.add_double("s", 1.5, "Mie-Gruneisen Hugoniot slope").non_negative();
-  m.add_double("gruneisen", 2.0, "Mie-Gruneisen Gamma0").non_negative();
   m.add_double("background_pressure", 0.0, "added to every pressure (internal flows against the tensile instability)",
                "Pa");
   m.add_double("viscosity", 0.0, "kinematic viscosity nu (Morris et al. 1997 laminar term); 0: none", "m^2/s")
       .non_negative();
-  m.add_double("yield_stress", 0.0, "J2 initial yield stress of a solid (radial return); 0: elastic", "Pa")
-      .non_negative();
-  m.add_double("hardening", 0.0, "J2 linear hardening modulus", "Pa").non_negative();
-  m.add_double("shear_modulus", 0.0, "G of a hypo-elastic solid (Jaumann rate); 0: a fluid", "Pa").non_negative();
+  m.optional_string("strength",
+                    "strength model (strength_models); default: none, elastic or j2 as shear_modulus and "
+                    "yield_stress say")
+      .choices_from(r.strength_models.names_function());
+  for (const std::string& name : r.strength_models.names())
+    for (const ParamSpec& key : r.strength_models.get(name).schema.params())
+      if (m.find(key.name) == nullptr) m.add(key);
   return m;
+}
+
+/// The strength part: the named model, or the one today's keys imply.
+J2Material read_strength(const Registries& r, const Parameters& m) {
+  std::string name = "none";
+  if (m.has("strength"))
+    name = m.get_string("strength");
+  else if (m.get_double("shear_modulus") > 0.0)
+    name = m.get_double("yield_stress") > 0.0 ? "j2" : "elastic";
+  return r.strength_models.get(name).factory(m);
+}
+
+/// [[material]] tables selected by `eos` from the equations_of_state registry: each alternative
+/// is the common keys plus the registered entry's Schema (composed once per name, on first use,
+/// so a plugin's EOS is offered too).
+SchemaAlternatives material_alternatives(const Registries& r) {
+  const SchemaAlternatives eos = r.equations_of_state.alternatives();
+  auto composed = std::make_shared<std::map<std::string, Schema, std::less<>>>();
+  return SchemaAlternatives(
+      eos.kind(), [eos] { return eos.names(); },
+      [eos, composed, &r](std::string_view name) -> const Schema* {
+        if (const auto it = composed->find(name); it != composed->end()) return &it->second;
+        const Schema* own = eos.find(name);
+        if (own == nullptr) return nullptr;
+        Schema material = material_common_schema(r);
+        material.extend(*own);
+        material.set_description(own->description());
+        return &composed->emplace(std::string(name), std::move(material)).first->second;
+      });
 }
 
 Schema block_schema() {
@@ -157,13 +190,6 @@ Vec<dim> first(const std::vector<double>& v) {
   return out;
 }
 
-/// ρ with p(ρ) = p through the material's EOS (inverse of the closed forms; Mie–Grüneisen as linear).
-double density_for_pressure(const EquationOfState& eos, double p) {
-  if (eos.type == EosType::Tait)
-    return eos.rho0 * std::pow(1.0 + p * eos.gamma / (eos.rho0 * eos.c0 * eos.c0), 1.0 / eos.gamma);
-  return eos.rho0 + p / (eos.c0 * eos.c0);
-}
-
 /// Memory per particle for the size guard: the state, the derived fields and the neighbour
 /// list (summary.json bytes_per_particle: 300 B for dam-break.toml, 1.3 kB for the 3D
 /// taylor-bar-quarter.toml), about three times that with the integrator's stages and output.
@@ -204,10 +230,10 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
   if (material >= b.options.materials.size())
     block.fail("material", "is " + std::to_string(material) + "; the scene has " +
                                std::to_string(b.options.materials.size()) + " [[material]] tables");
-  const EquationOfState& eos = b.options.materials[material].eos;
+  const EquationOfState& eos = *b.options.materials[material].eos;
   const std::string kind = block.get_string("kind");
   const double d0 = b.options.spacing, h0 = b.options.h0();
-  const double mass = eos.rho0 * std::pow(d0, dim);
+  const double mass = eos.rho0() * std::pow(d0, dim);
   const bool container = kind == "container";
   const double pad = container ? static_cast<double>(block.get_int("layers")) * d0 : 0.0;
   Vec<dim> outer_lo = lo.array() - pad, outer_hi = hi.array() + pad;
@@ -255,9 +281,9 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
       if (d.norm() < r_in || d.norm() > r_out) continue;
     }
     if (keep && keep->at<dim>(x) == 0.0) continue;
-    double rho = eos.rho0;
+    double rho = eos.rho0();
     if (block.get_bool("hydrostatic") && x[dim - 1] < surface)
-      rho = density_for_pressure(eos, eos.rho0 * g * (surface - x[dim - 1]));
+      rho = eos.density_at_pressure(eos.rho0() * g * (surface - x[dim - 1]));
     Vec<dim> v = velocity + block.get_double("expansion_rate") * (x - 0.5 * (lo + hi));
     if (velocity_field) v = velocity_field->at(x);
     positions.push_back(x);
@@ -267,13 +293,13 @@ void add_block(Built<dim>& b, const Parameters& block, std::vector<Vec<dim>>& po
 }
 
 template <int dim>
-nlohmann::json run(const Parameters& p, const RunContext& context) {
+nlohmann::json run(const Registries& registries, const Parameters& p, const RunContext& context) {
   Built<dim> b;
   const Parameters& s = p.section("sph");
   SphOptions& o = b.options;
   o.kernel = parse_kernel(s.get_string("kernel"));
-  o.form = parse_momentum_form(s.get_string("form"));
-  o.density = s.get_string("density") == "summation" ? DensityUpdate::Summation : DensityUpdate::Continuity;
+  o.form = registries.sph_momentum_forms.get(s.get_string("form")).factory;
+  o.density = registries.sph_density_updates.get(s.get_string("density")).factory;
   o.spacing = s.get_double("spacing");
   o.cslh = s.get_double("cslh");
   o.variable_h = s.get_bool("variable_h");
@@ -282,7 +308,7 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   o.alpha = s.get_double("alpha");
   o.beta = s.get_double("beta");
   o.delta = s.get_double("delta");
-  o.delta_form = parse_delta_form(s.get_string("delta_form"));
+  o.delta_form = registries.sph_delta_forms.get(s.get_string("delta_form")).factory;
   o.kernel_correction = s.get_bool("kernel_correction");
   o.velocity_gradient_correction = s.get_bool("velocity_gradient_correction");
   const auto& g = s.get_list("gravity");
@@ -313,29 +339,21 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   }
   o.artificial_stress = s.get_double("artificial_stress");
   o.artificial_stress_exponent = s.get_double("artificial_stress_exponent");
-  o.solid_formulation = parse_solid_formulation(s.get_string("solid_formulation"));
+  o.solid_formulation = registries.sph_solid_formulations.get(s.get_string("solid_formulation")).factory;
   o.hourglass = s.get_double("hourglass");
   o.shifting = s.get_double("shifting");
   o.materials.clear();
   for (const Parameters& m : p.table_array("material")) {
     SphMaterial material;
-    EquationOfState& eos = material.eos;
-    eos.type = parse_eos(m.get_string("eos"));
-    eos.rho0 = m.get_double("rho0");
-    eos.c0 = m.get_double("c0");
-    eos.gamma = m.get_double("gamma");
-    eos.s = m.get_double("s");
-    eos.gruneisen = m.get_double("gruneisen");
-    material.shear_modulus = m.get_double("shear_modulus");
+    material.eos = registries.equations_of_state.get(m.get_string("eos")).factory(m);
+    material.background_pressure = m.get_double("background_pressure");
+    material.strength = read_strength(registries, m);
     material.viscosity = m.get_double("viscosity");
-    material.yield_stress = m.get_double("yield_stress");
-    material.hardening = m.get_double("hardening");
-    eos.background_pressure = m.get_double("background_pressure");
-    o.materials.push_back(material);
+    o.materials.push_back(std::move(material));
   }
   if (o.materials.empty()) o.materials.emplace_back();
   for (std::size_t k = 0; k < o.materials.size(); ++k)
-    if (const double mass = o.materials[k].eos.rho0 * std::pow(o.spacing, dim); !std::isnormal(mass)) {
+    if (const double mass = o.materials[k].eos->rho0() * std::pow(o.spacing, dim); !std::isnormal(mass)) {
       char why[160];
       std::snprintf(why, sizeof why, "gives a particle mass rho0 d0^%d = %.3g kg (material %zu): no usable spacing",
                     dim, mass, k);
@@ -413,7 +431,8 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
   double c0 = 0.0, rho0 = 0.0;
   double shear = 0.0;
   for (const auto& m : o.materials)
-    c0 = std::max(c0, m.eos.c0), rho0 = std::max(rho0, m.eos.rho0), shear = std::max(shear, m.shear_modulus);
+    c0 = std::max(c0, m.eos->c0()), rho0 = std::max(rho0, m.eos->rho0()),
+    shear = std::max(shear, m.strength.shear_modulus);
   const StateLayout<dim>& l = b.particles.layout();
   r.integrator.atol.assign(l.size(), 0.0);
   auto fill = [&](std::size_t from, std::size_t count, double scale) {
@@ -435,8 +454,10 @@ nlohmann::json run(const Parameters& p, const RunContext& context) {
 void register_sph(Registries& r) {
   Schema s("SPH (meshfree/sph): fluids on particle blocks, ARKODE time stepping");
   s.add_int("dimension", 2, "spatial dimension").range(2, 3);
-  s.add_section("sph", sph_schema(), "the SPH model");
-  s.add_table_array("material", material_schema_sph(), "equations of state ([[material]], index 0, 1, ...)");
+  s.add_section("sph", sph_schema(r), "the SPH model");
+  s.add_selector_table_array("material", "eos", material_alternatives(r),
+                             "materials ([[material]], index 0, 1, ...): eos names the equation of state")
+      .default_selection("tait");
   s.add_table_array("block", block_schema(), "particle blocks ([[block]])");
   Schema probe("a pressure probe (Shepard interpolation of the fluid particles' pressure)");
   probe.required_string("name", "column name in probes.csv");
@@ -471,8 +492,8 @@ void register_sph(Registries& r) {
   output.add_bool("vtk", true, "write particles.pvd with one .vtp frame per output interval");
   s.add_section("output", output, "output").continuable();
   r.apps.add("sph", "SPH fluids and elastic solids on particle blocks (dam break, hydrostatic tank, plate, rings)",
-             std::move(s), [](const Parameters& p, const RunContext& c) {
-               return p.get_int("dimension") == 2 ? run<2>(p, c) : run<3>(p, c);
+             std::move(s), [&r](const Parameters& p, const RunContext& c) {
+               return p.get_int("dimension") == 2 ? run<2>(r, p, c) : run<3>(r, p, c);
              });
 }
 

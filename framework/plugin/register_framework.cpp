@@ -3,6 +3,7 @@
 
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/core/error.hpp"
+#include "framework/materials/builtin_equations_of_state.hpp"
 
 namespace xefg {
 namespace {
@@ -31,6 +32,68 @@ constexpr FeKind fe_kinds[] = {
     {"fem-q9", "biquadratic quadrilaterals (Q9), 3x3 Gauss", CellType::Q9, 3, 2},
     {"fem-h8", "trilinear hexahedra (H8), 2x2x2 Gauss", CellType::H8, 2, 1},
 };
+
+/// The built-in equations of state (framework/materials/builtin_equations_of_state.hpp), each
+/// with the keys it reads beside the [[material]] table's reference state rho0, c0.
+void register_equations_of_state(Registries& r) {
+  Schema tait("Tait: p = rho0 c0^2/gamma ((rho/rho0)^gamma - 1) (Monaghan 1994)");
+  tait.add_double("gamma", 7.0, "Tait exponent").positive();
+  r.equations_of_state.add(
+      "tait", "Tait, weakly compressible liquids (Monaghan 1994)", std::move(tait), [](const Parameters& m) {
+        return std::make_shared<const TaitEos>(m.get_double("rho0"), m.get_double("c0"), m.get_double("gamma"));
+      });
+  r.equations_of_state.add(
+      "linear", "linear: p = c0^2 (rho - rho0)", Schema("linear: p = c0^2 (rho - rho0)"),
+      [](const Parameters& m) { return std::make_shared<const LinearEos>(m.get_double("rho0"), m.get_double("c0")); });
+  Schema mie("Mie-Gruneisen on the shock Hugoniot Us = c0 + s up (LS-DYNA *EOS_GRUNEISEN, S2 = S3 = a = 0)");
+  mie.add_double("s", 1.5, "Mie-Gruneisen Hugoniot slope").non_negative();
+  mie.add_double("gruneisen", 2.0, "Mie-Gruneisen Gamma0").non_negative();
+  r.equations_of_state.add("mie_gruneisen", "Mie-Gruneisen, metals under impact (LS-DYNA *EOS_GRUNEISEN)",
+                           std::move(mie), [](const Parameters& m) {
+                             return std::make_shared<const MieGruneisenEos>(m.get_double("rho0"), m.get_double("c0"),
+                                                                            m.get_double("s"),
+                                                                            m.get_double("gruneisen"));
+                           });
+}
+
+/// The strength parts (the J2 record): none, elastic, j2. Each reads only the keys of its
+/// Schema and refuses a table whose keys ask for another model.
+void register_strength_models(Registries& r) {
+  const auto positive_shear = [](const Parameters& m, const char* model) {
+    const double shear = m.get_double("shear_modulus");
+    if (!(shear > 0.0)) m.fail("shear_modulus", std::string("must be > 0 for the strength model '") + model + "'");
+    return shear;
+  };
+  r.strength_models.add("none", "no strength: a fluid (shear_modulus and yield_stress 0)", Schema{},
+                        [](const Parameters& m) {
+                          if (m.get_double("shear_modulus") != 0.0)
+                            m.fail("shear_modulus", "makes a solid: use strength = \"elastic\" or \"j2\"");
+                          if (m.get_double("yield_stress") != 0.0)
+                            m.fail("yield_stress", "needs a solid: strength = \"j2\" with a shear_modulus");
+                          return J2Material{};
+                        });
+  Schema elastic(
+      "elastic solid: hypo-elastic (Jaumann rate) updated Lagrangian, Saint Venant-Kirchhoff with "
+      "K = rho0 c0^2 total Lagrangian");
+  elastic.add_double("shear_modulus", 0.0, "G of a solid; 0: a fluid", "Pa").non_negative();
+  Schema j2 = elastic;
+  j2.set_description("J2 plasticity with linear isotropic hardening (radial return, Simo & Hughes 1998)");
+  j2.add_double("yield_stress", 0.0, "J2 initial yield stress sigma_y0; 0: elastic", "Pa").non_negative();
+  j2.add_double("hardening", 0.0, "J2 linear hardening modulus H", "Pa").non_negative();
+  r.strength_models.add("elastic", "elastic solid (shear_modulus)", std::move(elastic),
+                        [positive_shear](const Parameters& m) {
+                          if (m.get_double("yield_stress") != 0.0)
+                            m.fail("yield_stress", "is not read by strength = \"elastic\": use \"j2\"");
+                          return J2Material{positive_shear(m, "elastic"), 0.0, 0.0, {}};
+                        });
+  r.strength_models.add("j2", "J2 plasticity, linear hardening (shear_modulus, yield_stress, hardening)", std::move(j2),
+                        [positive_shear](const Parameters& m) {
+                          const double shear = positive_shear(m, "j2");
+                          if (!(m.get_double("yield_stress") > 0.0))
+                            m.fail("yield_stress", "must be > 0 for the strength model 'j2'");
+                          return J2Material{shear, m.get_double("yield_stress"), m.get_double("hardening"), {}};
+                        });
+}
 
 }  // namespace
 
@@ -75,6 +138,8 @@ void register_framework(Registries& r) {
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
   for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
   register_expression_exact(r);
+  register_equations_of_state(r);
+  register_strength_models(r);
 }
 
 }  // namespace xefg

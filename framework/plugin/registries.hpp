@@ -13,6 +13,8 @@
 #include "framework/assembly/essential_bc.hpp"
 #include "framework/field/error_norms.hpp"
 #include "framework/io/parameters.hpp"
+#include "framework/materials/equation_of_state.hpp"
+#include "framework/materials/j2_plasticity.hpp"
 #include "framework/mesh/cell_type.hpp"
 #include "framework/mesh/mesh.hpp"
 #include "framework/plugin/registry.hpp"
@@ -80,12 +82,36 @@ struct ExactSolutionFactory {
       make_3d;
 };
 
+/// An equation of state from its [[material]] table: the table holds the reference state rho0
+/// and c0 for every EOS (read them from it) plus the entry's own keys (its Schema).
+using EquationOfStateFactory = std::function<std::shared_ptr<const EquationOfState>(const Parameters& material)>;
+
+/// The strength part of a material from its table, as the J2 record (framework/materials/
+/// j2_plasticity.hpp): shear modulus 0 is no strength (a fluid), yield stress 0 elastic. The
+/// entry's Schema holds the keys it reads; InputError when the table's keys contradict it.
+using StrengthModelFactory = std::function<J2Material(const Parameters& material)>;
+
+// The SPH choices that pick template instantiations of the pair loop (meshfree/sph/
+// sph_options.hpp, declared opaque here): each registry is a thin name -> enum table that the
+// SPH module fills (register_sph_choices); the loop dispatches on the enum at compile time.
+enum class MomentumForm : int;
+enum class DensityUpdate : int;
+enum class DeltaForm : int;
+enum class SolidFormulation : int;
+
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
+  // SPH and its material library (engineer A's block)
+  Registry<EquationOfStateFactory> equations_of_state{"equation of state"};
+  Registry<StrengthModelFactory> strength_models{"strength model"};
+  Registry<MomentumForm> sph_momentum_forms{"SPH momentum form"};
+  Registry<DensityUpdate> sph_density_updates{"SPH density update"};
+  Registry<DeltaForm> sph_delta_forms{"SPH delta form"};
+  Registry<SolidFormulation> sph_solid_formulations{"SPH solid formulation"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -96,6 +122,12 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.solvers);
   f(r.bc_methods);
   f(r.exact_solutions);
+  f(r.equations_of_state);
+  f(r.strength_models);
+  f(r.sph_momentum_forms);
+  f(r.sph_density_updates);
+  f(r.sph_delta_forms);
+  f(r.sph_solid_formulations);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods).

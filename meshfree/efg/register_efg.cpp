@@ -59,6 +59,7 @@ MethodInfo efg_method(const MlsOptions& o, int gauss_points, const std::string& 
 }
 
 void register_meshfree(Registries& r) {
+  register_sph_choices(r);
   Schema s("element-free Galerkin: MLS shape functions on the nodes, Gauss on background cells");
   std::string orders;
   for_each_basis(MlsBases{}, [&](auto b) {

@@ -2,17 +2,22 @@
 // has them: kernel, momentum formulation (seed eqs. 7b, 9a–9c), density update, smoothing
 // length h₀ = CSLH · d₀ fixed or varying with the density between HMIN · h₀ and HMAX · h₀,
 // Monaghan's artificial viscosity, δ-SPH density diffusion, kernel-gradient correction, and the
-// time-step safety factor. Units SI.
+// time-step safety factor. Units SI. The enum choices (momentum form, density update, δ form,
+// solid formulation) pick template instantiations or branches of the pair loop: scenes name them
+// through the registries sph_momentum_forms, sph_density_updates, sph_delta_forms and
+// sph_solid_formulations, thin name → enum tables (register_sph_choices) that `xefg list` shows.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "framework/core/types.hpp"
+#include "framework/materials/builtin_equations_of_state.hpp"
+#include "framework/materials/j2_plasticity.hpp"
 #include "meshfree/kernels/kernel.hpp"
-#include "meshfree/sph/equation_of_state.hpp"
 
 namespace xefg {
 
@@ -22,18 +27,12 @@ namespace xefg {
 ///   normalised (9b): the symmetric sum divided by the Shepard sum Σ_j (m_j/ρ_j) W_ij
 ///   fluid      (9c): dv_i/dt = Σ_j m_j (σ_i + σ_j)/(ρ_i ρ_j) ∇W(h_ij)
 /// each minus Σ_j m_j Π_ij ∇W(h_ij) (artificial viscosity), plus gravity.
-enum class MomentumForm { Standard, Symmetric, Normalised, Fluid };
-MomentumForm parse_momentum_form(const std::string& name);
-std::string to_string(MomentumForm form);
-std::vector<std::string> momentum_form_names();
+enum class MomentumForm : int { Standard, Symmetric, Normalised, Fluid };
 
 /// The δ-SPH density diffusion term: molteni (Molteni & Colagrossi 2009: Σ (ρ_j − ρ_i) …),
 /// or fourtakas (Fourtakas, Dominguez, Vacondio & Rogers 2019: the hydrostatic difference
 /// ρ0 g·(x_j − x_i)/c0² removed, so a column at rest under gravity keeps its pressure).
-enum class DeltaForm { Molteni, Fourtakas };
-DeltaForm parse_delta_form(const std::string& name);
-std::string to_string(DeltaForm form);
-std::vector<std::string> delta_form_names();
+enum class DeltaForm : int { Molteni, Fourtakas };
 
 /// How a solid's stress follows its motion:
 ///   updated_lagrangian: hypo-elastic deviatoric stress (Jaumann rate) from the SPH velocity
@@ -43,28 +42,32 @@ std::vector<std::string> delta_form_names();
 ///     gradient; a_i = Σ_j V0_j (P_i L0_i + P_j L0_j) ∇W0_ij / ρ0_i (Vignjevic et al. 2000). No
 ///     tensile instability, exact at free surfaces for linear fields; elastic only (a scene
 ///     with a yield stress is refused).
-enum class SolidFormulation { UpdatedLagrangian, TotalLagrangian };
-SolidFormulation parse_solid_formulation(const std::string& name);
-std::string to_string(SolidFormulation formulation);
-std::vector<std::string> solid_formulation_names();
+enum class SolidFormulation : int { UpdatedLagrangian, TotalLagrangian };
 
 /// continuity (7a): dρ_i/dt = ρ_i Σ_j (m_j/ρ_j) (v_i − v_j)·∇W_ij; summation: ρ_i = Σ_j m_j W_ij
 /// (including i itself).
-enum class DensityUpdate { Continuity, Summation };
+enum class DensityUpdate : int { Continuity, Summation };
 
-/// A material: its equation of state, and for a solid its shear modulus (hypo-elastic
-/// deviatoric stress, Jaumann rate: dS/dt = 2G (ε̇ − ⅓ tr ε̇ I) + W S − S W, W the spin).
+/// A material composed from the shared library (framework/materials), as LS-DYNA composes *MAT
+/// and *EOS: an equation of state (shared: the registered model's instance), a strength part and
+/// a viscosity. The strength part is the J2 record: shear modulus G = 0 is a fluid; G > 0 with
+/// σ_y0 = 0 an elastic solid, hypo-elastic with the Jaumann rate dS/dt = 2G (ε̇ − ⅓ tr ε̇ I) +
+/// W S − S W (W the spin) updated Lagrangian, Saint Venant–Kirchhoff with K = ρ₀ c₀² total
+/// Lagrangian; σ_y0 > 0 adds J2 plasticity with hardening (radial return after each step).
 struct SphMaterial {
-  EquationOfState eos;
-  double shear_modulus = 0.0;  ///< G, Pa; 0: a fluid
+  std::shared_ptr<const EquationOfState> eos = std::make_shared<const TaitEos>(1000.0, 10.0, 7.0);
+  /// Added to every pressure (Pa), around any EOS: keeps a flow without free surfaces in
+  /// compression, the usual guard against the tensile instability in internal flows (Morris et
+  /// al. 1997).
+  double background_pressure = 0.0;
+  J2Material strength;
   /// Kinematic viscosity ν, m²/s (Morris, Fox & Zhu 1997's laminar term:
   /// a_i += Σ_j m_j (μ_i + μ_j)/(ρ_i ρ_j) (r_ij·∇_iW_ij)/(r_ij² + η²) v_ij, μ = ρ ν); 0: none.
   double viscosity = 0.0;
-  /// J2 plasticity of a solid (radial return after each step, framework/materials): initial
-  /// yield stress σ_y0 (Pa; 0: elastic) and linear hardening modulus H (Pa).
-  double yield_stress = 0.0;
-  double hardening = 0.0;
-  [[nodiscard]] bool is_solid() const { return shear_modulus > 0.0; }
+  /// p = background + p_EOS(ρ, e).
+  [[nodiscard]] double pressure(double rho, double e) const { return background_pressure + eos->pressure(rho, e); }
+  [[nodiscard]] bool is_solid() const { return strength.shear_modulus > 0.0; }
+  [[nodiscard]] bool is_plastic() const { return is_solid() && strength.is_plastic(); }
 };
 
 /// A rigid, frictionless wall plane for impacts: moving particles stay at least d₀/2 on the side

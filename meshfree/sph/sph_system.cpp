@@ -72,9 +72,9 @@ SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int t
   if (ghosts_.active() && box_.any()) throw InputError("SPH: symmetry planes and periodic axes do not combine");
   if (options_.solid_formulation == SolidFormulation::TotalLagrangian && options_.has_solids()) {
     for (const SphMaterial& m : options_.materials)
-      if (m.is_solid() && m.yield_stress > 0.0)
+      if (m.is_plastic())
         throw InputError("SPH: the total Lagrangian solid formulation is elastic; a material has yield_stress " +
-                         std::to_string(m.yield_stress) + " Pa (use updated_lagrangian for plasticity)");
+                         std::to_string(m.strength.yield_stress) + " Pa (use updated_lagrangian for plasticity)");
     if (box_.any() || ghosts_.active())
       throw InputError("SPH: the total Lagrangian solid formulation takes no periodic axes or symmetry planes");
     total_lagrangian_ = true;
@@ -191,8 +191,8 @@ void SphSystem<dim>::derive(const double* y) {
       if (total_lagrangian_ && bonds_.member(i)) {
         // P = F S(F) (Saint Venant–Kirchhoff), ρ = ρ0 / J, σ = P Fᵀ / J for pairs with other bodies.
         const SphMaterial& material = options_.materials[static_cast<std::size_t>(particles_.material(i))];
-        const double bulk = material.eos.rho0 * material.eos.c0 * material.eos.c0;
-        const LameParameters lame = LameParameters::from_bulk_shear(bulk, material.shear_modulus);
+        const double bulk = material.eos->bulk_modulus();
+        const LameParameters lame = LameParameters::from_bulk_shear(bulk, material.strength.shear_modulus);
         const Mat<dim> F = bonds_.deformation_gradient(i, y + particles_.layout().x());
         const Mat<dim> P = F * svk_second_piola<dim>(F, lame);
         const double J = F.determinant(), rho0 = particles_.mass(i) / bonds_.volume(i);
@@ -203,7 +203,7 @@ void SphSystem<dim>::derive(const double* y) {
         double trace = sigma.trace();
         if constexpr (dim == 2) trace += svk_plane_strain_szz(F, lame) / J;
         pressure_[ui] = -trace / 3.0;
-        sound_[ui] = std::sqrt((bulk + 4.0 * material.shear_modulus / 3.0) / rho0);
+        sound_[ui] = std::sqrt((bulk + 4.0 * material.strength.shear_modulus / 3.0) / rho0);
         stress_[ui] = sigma;
         artificial_[ui].setZero();
         continue;
@@ -232,13 +232,13 @@ void SphSystem<dim>::derive(const double* y) {
       }
       density_[ui] = rho;
       const SphMaterial& material = options_.materials[static_cast<std::size_t>(particles_.material(i))];
-      const EquationOfState& eos = material.eos;
-      double p = eos.pressure(rho, s.e(i));
+      const EquationOfState& eos = *material.eos;  // one virtual call per particle, not per pair
+      double p = material.pressure(rho, s.e(i));
       if (particles_.kind(i) == ParticleKind::Boundary && !material.is_solid()) p = std::max(p, 0.0);
       pressure_[ui] = p;
       // A solid's wave speed: √((K + 4G/3)/ρ) with K = ρ c², so the CFL bound covers shear waves.
       const double c = eos.sound_speed(rho, s.e(i));
-      sound_[ui] = material.is_solid() ? std::sqrt(c * c + 4.0 * material.shear_modulus / (3.0 * rho)) : c;
+      sound_[ui] = material.is_solid() ? std::sqrt(c * c + 4.0 * material.strength.shear_modulus / (3.0 * rho)) : c;
       if (!stress_.empty()) {
         const Mat<dim> sigma = material.is_solid()
                                    ? Mat<dim>(deviatoric_stress<dim>(s.stress(i)) - p * Mat<dim>::Identity())
@@ -303,7 +303,7 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
       const double pr_i = p_i / (rho_i * rho_i);
       const bool fluid_i = kinds[ui] == ParticleKind::Fluid;
       const SphMaterial& material_i = options_.materials[static_cast<std::size_t>(particles_.material(i))];
-      const double c0_i = material_i.eos.c0;
+      const double c0_i = material_i.eos->c0(), rho0_i = material_i.eos->rho0();
       Mat<dim> sigma_i = Mat<dim>::Zero(), r_i = Mat<dim>::Zero(), grad_v = Mat<dim>::Zero();
       if (with_stress) sigma_i = stress_[ui] / (rho_i * rho_i), r_i = artificial_[ui];
       const double mu_i = material_i.viscosity * rho_i;
@@ -385,15 +385,15 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         if (delta > 0.0 && fluid_i && kinds[uj] == ParticleKind::Fluid)
           // Fourtakas et al. 2019: less the hydrostatic difference ρ0 g·(x_j − x_i) / c0², so a
           // column at rest under gravity has no diffusive flux (Molteni & Colagrossi's has one).
-          diffusion += (rho_j - rho_i - hydrostatic * material_i.eos.rho0 * g.dot(-rij) / (c0_i * c0_i)) * (-kv.f) *
-                       (m_j / rho_j) * r2 / (r2 + eta2) * hij;
+          diffusion += (rho_j - rho_i - hydrostatic * rho0_i * g.dot(-rij) / (c0_i * c0_i)) * (-kv.f) * (m_j / rho_j) *
+                       r2 / (r2 + eta2) * hij;
       }
       if (member_i) {
         // Total Lagrangian: a_i = Σ_j m_j (P_i L0_i + P_j L0_j) ∇W0_ij / (ρ0_i ρ0_j) − Π_ij ∇W0_ij,
         // plus Ganzenmüller's hourglass penalty; the energy pairs with it as in (7c).
         const double volume_i = bonds_.volume(i), rho0_i = mass[ui] / volume_i;
-        const double bulk = material_i.eos.rho0 * material_i.eos.c0 * material_i.eos.c0;
-        const double young = LameParameters::from_bulk_shear(bulk, material_i.shear_modulus).young();
+        const double bulk = material_i.eos->bulk_modulus();
+        const double young = LameParameters::from_bulk_shear(bulk, material_i.strength.shear_modulus).young();
         const Mat<dim>& F_i = deformation_[ui];
         for (const auto& b : bonds_.of(i)) {
           const auto uj = static_cast<std::size_t>(b.j);
@@ -437,8 +437,9 @@ void SphSystem<dim>::evaluate(const double* y, double* ydot) {
         if (correct_grad_v) grad_v = grad_v * correction_[ui].transpose();  // exact for linear v
         const Mat<dim> rate = 0.5 * (grad_v + grad_v.transpose()), spin = 0.5 * (grad_v - grad_v.transpose());
         const Mat<dim> dev = deviatoric_stress<dim>(s.stress(i));
-        const Mat<dim> ds = 2.0 * material_i.shear_modulus * (rate - rate.trace() / 3.0 * Mat<dim>::Identity()) +
-                            spin * dev - dev * spin;
+        const Mat<dim> ds =
+            2.0 * material_i.strength.shear_modulus * (rate - rate.trace() / 3.0 * Mat<dim>::Identity()) + spin * dev -
+            dev * spin;
         store_stress<dim>(ds, d.stress(i));
       } else {
         for (int k = 0; k < l.n_stress; ++k) d.stress(i)[k] = 0.0;
@@ -528,7 +529,7 @@ const SphDiagnostics& SphSystem<dim>::update_derived() {
 template <int dim>
 bool SphSystem<dim>::has_plasticity() const {
   for (const auto& m : options_.materials)
-    if (m.is_solid() && m.yield_stress > 0.0) return true;
+    if (m.is_plastic()) return true;
   return false;
 }
 
@@ -539,12 +540,11 @@ Index SphSystem<dim>::return_to_yield() {
   Index yielded = 0;
   for (Index i = 0; i < particles_.n(); ++i) {
     const SphMaterial& m = options_.materials[static_cast<std::size_t>(particles_.material(i))];
-    if (!m.is_solid() || !(m.yield_stress > 0.0) || particles_.kind(i) == ParticleKind::Boundary) continue;
+    if (!m.is_plastic() || particles_.kind(i) == ParticleKind::Boundary) continue;
     Mat<3> dev = Mat<3>::Zero();
     dev.template topLeftCorner<dim, dim>() = deviatoric_stress<dim>(s.stress(i));
     if constexpr (dim == 2) dev(2, 2) = -(dev(0, 0) + dev(1, 1));  // plane strain
-    const double increment =
-        j2_radial_return(J2Material{m.shear_modulus, m.yield_stress, m.hardening, {}}, s.plastic_strain(i), dev);
+    const double increment = j2_radial_return(m.strength, s.plastic_strain(i), dev);
     if (increment > 0.0) {
       store_stress<dim>(dev.template topLeftCorner<dim, dim>(), s.stress(i));
       s.plastic_strain(i) += increment;

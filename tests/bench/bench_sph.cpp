@@ -67,7 +67,7 @@ SphOptions fluid_options() {
   o.spacing = d0;
   o.cslh = 1.4142135623731;
   o.delta = 0.1;
-  o.materials[0].eos.c0 = 20.0;
+  o.materials[0].eos = std::make_shared<const TaitEos>(1000.0, 20.0, 7.0);
   return o;
 }
 
@@ -91,9 +91,8 @@ void BM_SphTotalLagrangianRhs(benchmark::State& state) {
   o.cslh = 1.3;
   o.solid_formulation = SolidFormulation::TotalLagrangian;
   o.hourglass = 0.1;
-  o.materials[0].eos.type = EosType::Linear;
-  o.materials[0].eos.c0 = 57.0;
-  o.materials[0].shear_modulus = 7e5;
+  o.materials[0].eos = std::make_shared<const LinearEos>(1000.0, 57.0);
+  o.materials[0].strength.shear_modulus = 7e5;
   run_rhs(state, p, o);
 }
 

@@ -70,3 +70,26 @@ ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-restar
 $<TARGET_FILE:xefg> run --restart ${CMAKE_BINARY_DIR}/plugin-out-restart; echo exit $?")
 set_tests_properties(plugin.restart_needs_the_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "the run used the plugin '[^']*libxefg_plugin_bar.so'; pass --plugin [^ ]*libxefg_plugin_bar.so again[^\n]*\nexit 2")
+
+# --- The stiffened-gas equation of state (example/stiffened_gas_eos.cpp) ---
+# A hydrostatic column with the plugin's EOS: the mean pressure at y = 0.25 m over t >= 0.1 s
+# against rho0 g (H - y) = 2452.5 Pa within 3 % (the built-in Tait column's tolerance in
+# SphScenes.EveryOptionHoldsTheHydrostaticColumn); the script prints PASS only then.
+set(STIFFENED_GAS ${pbuild}/libxefg_plugin_stiffened_gas.so)
+add_test(NAME plugin.eos_hydrostatic COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${STIFFENED_GAS} run \
+${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_stiffened_gas.toml --out ${CMAKE_BINARY_DIR}/plugin-out-eos --force && \
+grep -q '\"status\": \"ok\"' ${CMAKE_BINARY_DIR}/plugin-out-eos/summary.json && \
+awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) { if ($k == \"t_s\") t = k; if ($k == \"p_y0.25_Pa\") p = k } next } \
+$t >= 0.1 { sum += $p; ++n } END { r = sum / n / 2452.5; printf \"stiffened-gas column: mean p %.1f Pa over %d rows, ratio %.4f %s\\n\", \
+sum / n, n, r, (n >= 5 && r > 0.97 && r < 1.03) ? \"PASS\" : \"FAIL\" }' ${CMAKE_BINARY_DIR}/plugin-out-eos/probes.csv")
+set_tests_properties(plugin.eos_hydrostatic PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "stiffened-gas column: mean p [0-9.]+ Pa over [0-9]+ rows, ratio [0-9.]+ PASS")
+# Without the plugin the scene's EOS is unknown: an input error at its line, naming the known ones.
+add_test(NAME plugin.eos_needs_the_plugin COMMAND bash -c "$<TARGET_FILE:xefg> run \
+${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_stiffened_gas.toml --out ${CMAKE_BINARY_DIR}/plugin-out-eos-none --force; echo exit $?")
+set_tests_properties(plugin.eos_needs_the_plugin PROPERTIES LABELS plugin
+  PASS_REGULAR_EXPRESSION "hydrostatic_stiffened_gas.toml:19:7: unknown equation of state 'stiffened-gas'. known: linear, mie_gruneisen, tait[^\n]*\n(.*\n)*exit 2")
+# xefg list and describe show the plugin's entry and its key.
+add_test(NAME plugin.eos_described COMMAND $<TARGET_FILE:xefg> --plugin ${STIFFENED_GAS} describe stiffened-gas)
+set_tests_properties(plugin.eos_described PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "gamma \\(double, default 4.4")

@@ -55,7 +55,7 @@ void check_quarter_equals_whole(bool solid) {
   o.alpha = 0.1, o.beta = 0.1;
   // no gravity: it would break the mirror symmetry of the whole body
   if (solid) {
-    o.materials[0].shear_modulus = 1e6;
+    o.materials[0].strength.shear_modulus = 1e6;
     o.artificial_stress = 0.3;
     o.velocity_gradient_correction = true;
   }

@@ -226,7 +226,7 @@ void check_conservation(MomentumForm form, bool solid) {
   o.spacing = d0;
   o.alpha = 0.1, o.beta = 0.1;
   if (solid) {
-    o.materials[0].shear_modulus = 1e6;
+    o.materials[0].strength.shear_modulus = 1e6;
     o.artificial_stress = 0.3;
     o.velocity_gradient_correction = true;
     for (Index i = 0; i < particles.n(); ++i)
@@ -236,7 +236,7 @@ void check_conservation(MomentumForm form, bool solid) {
   std::vector<double> ydot(particles.state_array().size());
   system.rhs(0.0, particles.state_array().data(), ydot.data());
   const SphBalance b = sph_balance(particles, ydot);
-  const std::string what = to_string(form) + (solid ? " solid" : " fluid");
+  const std::string what = "form " + std::to_string(static_cast<int>(form)) + (solid ? " solid" : " fluid");
   EXPECT_LT(b.momentum, 1e-12 * b.momentum_scale) << what;
   EXPECT_LT(std::abs(b.power), 1e-12 * b.power_scale) << what;
 }
@@ -262,7 +262,7 @@ TEST(SphSystem, CorrectedVelocityGradientIsExactForLinearFields) {
   SphOptions o;
   o.spacing = d0;
   o.alpha = 0.0;
-  o.materials[0].shear_modulus = 1e6;
+  o.materials[0].strength.shear_modulus = 1e6;
   o.velocity_gradient_correction = true;
   SphSystem<2> system(particles, o, 1);
   std::vector<double> ydot(particles.state_array().size());

@@ -1,59 +1,28 @@
-// SPH physics against oracles that share no code with the particle equations: the equations
-// of state against their formulas typed here (and c² = ∂p/∂ρ by central differences of them);
-// one right-hand side evaluation of a random fluid cloud (variable h, approaching particles,
-// gravity, δ-SPH) against an all-pairs direct sum of the momentum (7b, 9a, 9c), energy (7c)
-// and continuity (7a + Fourtakas' δ-term) equations written from the papers' formulas, not
-// from the gather loop's pair term; and the Jaumann rate of a pre-stressed solid in rigid
-// rotation, dS/dt = Ω S − S Ω. The kernel itself is tested against quadrature in test_sph.cpp.
+// SPH physics against oracles that share no code with the particle equations (the equations
+// of state: test_equations_of_state.cpp): one right-hand side evaluation of a random fluid
+// cloud (variable h, approaching particles, gravity, δ-SPH) against an all-pairs direct sum of the momentum (7b, 9a,
+// 9c), energy (7c) and continuity (7a + Fourtakas' δ-term) equations written from the papers' formulas, not from the
+// gather loop's pair term; and the Jaumann rate of a pre-stressed solid in rigid rotation, dS/dt = Ω S − S Ω. The
+// kernel itself is tested against quadrature in test_sph.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "meshfree/kernels/sph_kernel.hpp"
-#include "meshfree/sph/equation_of_state.hpp"
 #include "meshfree/sph/sph_system.hpp"
 
 namespace xefg {
 namespace {
 
-// Tait (Monaghan 1994): p = ρ₀c₀²/γ ((ρ/ρ₀)^γ − 1); linear: c₀²(ρ − ρ₀); Mie–Grüneisen in
-// compression ρ₀c₀² μ(1 + μ)/(1 − (s − 1)μ)² (1 − Γ₀μ/2) + Γ₀ρ₀e and ρ₀c₀²μ + Γ₀ρ₀e in tension.
-double typed_pressure(const EquationOfState& eos, double rho, double e) {
-  const double mu = rho / eos.rho0 - 1.0, k = eos.rho0 * eos.c0 * eos.c0;
-  switch (eos.type) {
-    case EosType::Tait:
-      return k / eos.gamma * (std::pow(rho / eos.rho0, eos.gamma) - 1.0) + eos.background_pressure;
-    case EosType::Linear:
-      return eos.c0 * eos.c0 * (rho - eos.rho0) + eos.background_pressure;
-    case EosType::MieGruneisen:
-      if (mu <= 0.0) return k * mu + eos.gruneisen * eos.rho0 * e + eos.background_pressure;
-      return k * mu * (1.0 + mu) / std::pow(1.0 - (eos.s - 1.0) * mu, 2) * (1.0 - eos.gruneisen * mu / 2.0) +
-             eos.gruneisen * eos.rho0 * e + eos.background_pressure;
+// The cloud's fluid: Tait (Monaghan 1994), p = ρ₀c₀²/γ ((ρ/ρ₀)^γ − 1), c = c₀ (ρ/ρ₀)^((γ−1)/2).
+// (Each equation of state against its closed form: test_equations_of_state.cpp.)
+struct TypedTait {
+  double rho0 = 1000.0, c0 = 20.0, gamma = 7.0;
+  [[nodiscard]] double pressure(double rho) const {
+    return rho0 * c0 * c0 / gamma * (std::pow(rho / rho0, gamma) - 1.0);
   }
-  return 0.0;
-}
-
-TEST(SphOracles, EquationsOfStateFollowTheirFormulasAndTheSoundSpeedIsTheirDerivative) {
-  for (const EosType type : {EosType::Tait, EosType::Linear, EosType::MieGruneisen})
-    for (const double gamma : {7.0, 1.4}) {
-      EquationOfState eos;
-      eos.type = type;
-      eos.rho0 = 1000.0, eos.c0 = 30.0, eos.gamma = gamma, eos.background_pressure = 50.0;
-      for (const double ratio : {0.97, 1.0, 1.004, 1.03, 1.2})
-        for (const double e : {0.0, 2.0}) {
-          const double rho = ratio * eos.rho0, scale = eos.rho0 * eos.c0 * eos.c0;
-          const std::string what = to_string(type) + " γ " + std::to_string(gamma) + " ρ/ρ0 " + std::to_string(ratio);
-          EXPECT_NEAR(eos.pressure(rho, e), typed_pressure(eos, rho, e), 1e-13 * scale) << what;
-          EXPECT_NEAR(eos.state_pressure(rho, e), typed_pressure(eos, rho, e) - 50.0, 1e-13 * scale) << what;
-          if (type == EosType::MieGruneisen) continue;  // its c² adds the Grüneisen term
-          // c² = ∂p/∂ρ; the central difference's truncation (d²/6 p''') is below 1e-8 c0².
-          const double d = 1e-5 * eos.rho0;
-          const double c2 = (typed_pressure(eos, rho + d, e) - typed_pressure(eos, rho - d, e)) / (2.0 * d);
-          EXPECT_NEAR(eos.sound_speed(rho, e), std::sqrt(c2), 1e-8 * eos.c0) << what;
-        }
-    }
-}
+};
 
 /// What the equations give for particle i of the cloud, summed over all other particles.
 struct DirectSum {
@@ -79,9 +48,9 @@ struct Cloud {
 //     ψ_ij = 2 (ρ_j − ρ_i − ρ₀ g·x_ji / c₀²) x_ji / (|x_ij|² + 0.01 h_ij²),  V_j = m_j/ρ_j.
 DirectSum direct_sum(const Cloud& c, std::size_t i, MomentumForm form, const SphOptions& o) {
   const SphKernel<2, KernelType::WendlandC2> W;
-  const EquationOfState& eos = o.materials[0].eos;
+  const TypedTait eos;
   const Vec<2> g(o.gravity[0], o.gravity[1]);
-  const auto pressure = [&](std::size_t k) { return typed_pressure(eos, c.rho[k], 0.0); };
+  const auto pressure = [&](std::size_t k) { return eos.pressure(c.rho[k]); };
   const auto sound = [&](std::size_t k) {
     return std::max(eos.c0 * std::pow(c.rho[k] / eos.rho0, 0.5 * (eos.gamma - 1.0)), 0.1 * eos.c0);
   };
@@ -141,7 +110,7 @@ TEST(SphOracles, FluidRightHandSideEqualsTheDirectSumOfTheEquations) {
   o.alpha = 0.1, o.beta = 0.2, o.delta = 0.1;
   o.delta_form = DeltaForm::Fourtakas;
   o.gravity = Vec<3>(0.3, -9.81, 0.0);
-  o.materials[0].eos.c0 = 20.0;
+  o.materials[0].eos = std::make_shared<const TaitEos>(1000.0, 20.0, 7.0);  // TypedTait's
   for (const MomentumForm form : {MomentumForm::Symmetric, MomentumForm::Standard, MomentumForm::Fluid}) {
     ParticleSet<2> particles;
     for (std::size_t i = 0; i < c.x.size(); ++i)
@@ -168,9 +137,12 @@ TEST(SphOracles, FluidRightHandSideEqualsTheDirectSumOfTheEquations) {
       while (i < c.x.size() && (c.x[i] - s.x(k)).norm() > 1e-14) ++i;
       ASSERT_LT(i, c.x.size());
       // Sums of a few dozen terms of either sign: round-off well below 1e-11 of the largest.
-      EXPECT_LT((d.v(k) - expected[i].acceleration).norm(), 1e-11 * a_scale) << to_string(form) << " particle " << i;
-      EXPECT_NEAR(d.e(k), expected[i].energy_rate, 1e-11 * e_scale) << to_string(form) << " particle " << i;
-      EXPECT_NEAR(d.rho(k), expected[i].density_rate, 1e-11 * rho_scale) << to_string(form) << " particle " << i;
+      EXPECT_LT((d.v(k) - expected[i].acceleration).norm(), 1e-11 * a_scale)
+          << "form " << static_cast<int>(form) << " particle " << i;
+      EXPECT_NEAR(d.e(k), expected[i].energy_rate, 1e-11 * e_scale)
+          << "form " << static_cast<int>(form) << " particle " << i;
+      EXPECT_NEAR(d.rho(k), expected[i].density_rate, 1e-11 * rho_scale)
+          << "form " << static_cast<int>(form) << " particle " << i;
     }
   }
 }
@@ -194,7 +166,7 @@ TEST(SphOracles, JaumannRateOfAPrestressedSolidInRigidRotationRotatesTheStress) 
   for (Index i = 0; i < particles.n(); ++i) store_stress<2>(S, particles.state().stress(i));
   SphOptions o;
   o.spacing = d0;
-  o.materials[0].shear_modulus = 1e7;
+  o.materials[0].strength.shear_modulus = 1e7;
   o.velocity_gradient_correction = true;
   SphSystem<2> system(particles, o, 1);
   std::vector<double> ydot(particles.state_array().size());

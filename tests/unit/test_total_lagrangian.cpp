@@ -34,10 +34,8 @@ SphOptions total_lagrangian_options() {
   o.spacing = d0;
   o.alpha = 0.0;
   o.solid_formulation = SolidFormulation::TotalLagrangian;
-  o.materials[0].eos.type = EosType::Linear;
-  o.materials[0].eos.rho0 = rho0;
-  o.materials[0].eos.c0 = c0;
-  o.materials[0].shear_modulus = shear;
+  o.materials[0].eos = std::make_shared<const LinearEos>(rho0, c0);
+  o.materials[0].strength.shear_modulus = shear;
   return o;
 }
 

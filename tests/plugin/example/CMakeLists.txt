@@ -8,3 +8,6 @@ add_library(xefg_plugin_bar SHARED plugin_bar.cpp)
 target_link_libraries(xefg_plugin_bar PRIVATE xefg::framework)
 add_library(not_a_plugin SHARED not_a_plugin.cpp)
 add_library(wrong_abi_plugin SHARED wrong_abi_plugin.cpp)
+# An outside equation of state (stiffened gas), selected by name in a scene's [[material]].
+add_library(xefg_plugin_stiffened_gas MODULE stiffened_gas_eos.cpp)
+target_link_libraries(xefg_plugin_stiffened_gas PRIVATE xefg::framework)
