@@ -23,9 +23,17 @@
 
 namespace {
 
+/// "method" → "methods", "equation of state" → "equations of state", "family" → "families".
+std::string plural(const std::string& kind) {
+  const auto of = kind.find(" of ");
+  if (of != std::string::npos) return plural(kind.substr(0, of)) + kind.substr(of);
+  if (!kind.empty() && kind.back() == 'y') return kind.substr(0, kind.size() - 1) + "ies";
+  return kind + "s";
+}
+
 template <class R>
 void list_registry(const R& registry) {
-  std::cout << registry.kind() << "s:\n";
+  std::cout << plural(registry.kind()) << ":\n";
   for (const auto& name : registry.names())
     // At least two spaces between a long name and its description.
     std::cout << "  " << std::left << std::setw(18) << name << (name.size() >= 18 ? "  " : "")

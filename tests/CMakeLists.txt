@@ -40,7 +40,7 @@ set(xefg_bad_scenes
   "unknown_choice|unknown_choice.toml:3:9: key 'model' = 'plane_stres' is not one of .*did you mean 'plane_stress'\\?"
   "unknown_eos|unknown_eos.toml:8:7: unknown equation of state 'taitt'. known: linear, mie_gruneisen, tait. did you mean 'tait'\\?"
   "unknown_sph_form|unknown_sph_form.toml:6:8: key 'sph.form' = 'symetric' is not one of .*did you mean 'symmetric'\\?"
-  "sph_strength_contradiction|sph_strength_contradiction.toml:7:1: key 'material\\[0\\].shear_modulus'.* must be > 0 for the strength model 'elastic'"
+  "sph_strength_contradiction|sph_strength_contradiction.toml:9:12: key 'material\\[0\\].strength' is 'elastic', but shear_modulus must be > 0 for the strength model 'elastic'"
   "malformed|malformed.toml:5:[0-9]+: malformed TOML")
 foreach(entry IN LISTS xefg_bad_scenes)
   string(FIND "${entry}" "|" bar)

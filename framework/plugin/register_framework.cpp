@@ -57,19 +57,24 @@ void register_equations_of_state(Registries& r) {
 }
 
 /// The strength parts (the J2 record): none, elastic, j2. Each reads only the keys of its
-/// Schema and refuses a table whose keys ask for another model.
+/// Schema and refuses a table whose keys ask for another model: at the table's `strength` key
+/// when it names the model, else at the contradicting key.
 void register_strength_models(Registries& r) {
-  const auto positive_shear = [](const Parameters& m, const char* model) {
+  const auto refuse = [](const Parameters& m, const std::string& key, const std::string& why) {
+    if (m.has("strength")) m.fail("strength", "is '" + m.get_string("strength") + "', but " + key + " " + why);
+    m.fail(key, why);
+  };
+  const auto positive_shear = [refuse](const Parameters& m, const std::string& model) {
     const double shear = m.get_double("shear_modulus");
-    if (!(shear > 0.0)) m.fail("shear_modulus", std::string("must be > 0 for the strength model '") + model + "'");
+    if (!(shear > 0.0)) refuse(m, "shear_modulus", "must be > 0 for the strength model '" + model + "'");
     return shear;
   };
   r.strength_models.add("none", "no strength: a fluid (shear_modulus and yield_stress 0)", Schema{},
-                        [](const Parameters& m) {
+                        [refuse](const Parameters& m) {
                           if (m.get_double("shear_modulus") != 0.0)
-                            m.fail("shear_modulus", "makes a solid: use strength = \"elastic\" or \"j2\"");
+                            refuse(m, "shear_modulus", "makes a solid: use strength = \"elastic\" or \"j2\"");
                           if (m.get_double("yield_stress") != 0.0)
-                            m.fail("yield_stress", "needs a solid: strength = \"j2\" with a shear_modulus");
+                            refuse(m, "yield_stress", "needs a solid: strength = \"j2\" with a shear_modulus");
                           return J2Material{};
                         });
   Schema elastic(
@@ -81,16 +86,16 @@ void register_strength_models(Registries& r) {
   j2.add_double("yield_stress", 0.0, "J2 initial yield stress sigma_y0; 0: elastic", "Pa").non_negative();
   j2.add_double("hardening", 0.0, "J2 linear hardening modulus H", "Pa").non_negative();
   r.strength_models.add("elastic", "elastic solid (shear_modulus)", std::move(elastic),
-                        [positive_shear](const Parameters& m) {
+                        [refuse, positive_shear](const Parameters& m) {
                           if (m.get_double("yield_stress") != 0.0)
-                            m.fail("yield_stress", "is not read by strength = \"elastic\": use \"j2\"");
+                            refuse(m, "yield_stress", "is not read by strength = \"elastic\": use \"j2\"");
                           return J2Material{positive_shear(m, "elastic"), 0.0, 0.0, {}};
                         });
   r.strength_models.add("j2", "J2 plasticity, linear hardening (shear_modulus, yield_stress, hardening)", std::move(j2),
-                        [positive_shear](const Parameters& m) {
+                        [refuse, positive_shear](const Parameters& m) {
                           const double shear = positive_shear(m, "j2");
                           if (!(m.get_double("yield_stress") > 0.0))
-                            m.fail("yield_stress", "must be > 0 for the strength model 'j2'");
+                            refuse(m, "yield_stress", "must be > 0 for the strength model 'j2'");
                           return J2Material{shear, m.get_double("yield_stress"), m.get_double("hardening"), {}};
                         });
 }
