@@ -1,5 +1,6 @@
 #include "apps/register_apps.hpp"
 
+#include "adaptivity/register_adaptivity.hpp"
 #include "meshfree/register_meshfree.hpp"
 
 namespace xefg::apps {
@@ -7,6 +8,7 @@ namespace xefg::apps {
 void register_builtin(Registries& r) {
   register_framework(r);
   register_meshfree(r);
+  register_adaptivity(r);
   register_cantilever(r);
   register_thick_cylinder(r);
   register_plate_hole(r);

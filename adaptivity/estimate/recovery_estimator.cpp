@@ -58,11 +58,6 @@ struct RecoverySpace {
 
 }  // namespace
 
-double ErrorEstimate::relative() const {
-  const double norm2 = energy2 + total2;
-  return norm2 > 0.0 ? std::sqrt(total2 / norm2) : 0.0;
-}
-
 ErrorEstimate recovery_estimate(const Mesh<2>& mesh, const Field<2>& field, const QuadratureScheme<2>& scheme,
                                 ElasticModel model, const MaterialMap& material, const RecoveryOptions& options) {
   if (mesh.cell_type != CellType::T3 && mesh.cell_type != CellType::T6)
@@ -152,14 +147,12 @@ ErrorEstimate recovery_estimate(const Mesh<2>& mesh, const Field<2>& field, cons
     out.cell_eta2[static_cast<std::size_t>(c)] += JxW * e.dot(C * e);
     out.energy2 += JxW * s.dot(C * s);
   });
-  out.node_eta2.assign(mesh.nodes.size(), 0.0);
-  for (Index c = 0; c < mesh.n_cells(); ++c) {
-    const double e = out.cell_eta2[static_cast<std::size_t>(c)];
-    out.total2 += e;
-    for (int k = 0; k < 3; ++k)
-      out.node_eta2[static_cast<std::size_t>(mesh.cell_nodes(c)[static_cast<std::size_t>(k)])] += e / 3.0;
-  }
+  finish_estimate(mesh, out);
   return out;
+}
+
+ErrorEstimate RecoveryEstimator::estimate(const EstimatorInput& input) const {
+  return recovery_estimate(input.mesh, input.field, input.scheme, input.model, input.problem.material, options_);
 }
 
 }  // namespace xefg

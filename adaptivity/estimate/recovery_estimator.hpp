@@ -10,8 +10,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "adaptivity/estimate/error_estimator.hpp"
 #include "framework/field/field.hpp"
 #include "framework/materials/elastic_model.hpp"
 #include "framework/materials/material_map.hpp"
@@ -19,16 +21,6 @@
 #include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
-
-struct ErrorEstimate {
-  std::vector<double> cell_eta2;  ///< η_K² per mesh cell
-  std::vector<double> node_eta2;  ///< per mesh node: a third of each adjacent cell's η_K²
-  double total2 = 0.0;            ///< Σ η_K²
-  double energy2 = 0.0;           ///< ‖u_h‖_E² = ∫ σ_hᵀ D⁻¹ σ_h
-  /// The relative estimate η / √(‖u_h‖² + η²) (the exact energy norm's estimate in the
-  /// denominator, as ‖u‖² = ‖u_h‖² + ‖u − u_h‖² for a Galerkin projection).
-  [[nodiscard]] double relative() const;
-};
 
 struct RecoveryOptions {
   /// k of the recovered space P_k: 1 or 2; 0 takes the mesh's own order (T3: 1, T6: 2). EFG on
@@ -41,5 +33,16 @@ struct RecoveryOptions {
 /// InputError for a non-triangle mesh, a degree other than 0, 1 or 2, or a lumped P2 projection.
 ErrorEstimate recovery_estimate(const Mesh<2>& mesh, const Field<2>& field, const QuadratureScheme<2>& scheme,
                                 ElasticModel model, const MaterialMap& material, const RecoveryOptions& options = {});
+
+/// recovery_estimate behind the ErrorEstimator interface: any method on a triangle mesh.
+class RecoveryEstimator final : public ErrorEstimator {
+ public:
+  explicit RecoveryEstimator(RecoveryOptions options) : options_(std::move(options)) {}
+  [[nodiscard]] std::string name() const override { return "recovery"; }
+  [[nodiscard]] ErrorEstimate estimate(const EstimatorInput& input) const override;
+
+ private:
+  RecoveryOptions options_;
+};
 
 }  // namespace xefg

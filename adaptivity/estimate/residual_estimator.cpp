@@ -159,14 +159,17 @@ ErrorEstimate residual_estimate(const Mesh<2>& mesh, const Field<2>& field, cons
     const VoigtVector s = stress.stiffness[static_cast<std::size_t>(id)] * voigt_strain<2>(problem.model, u, g, x);
     out.energy2 += JxW * s.dot(compliance[static_cast<std::size_t>(id)] * s);
   });
-  out.node_eta2.assign(mesh.nodes.size(), 0.0);
-  for (Index c = 0; c < mesh.n_cells(); ++c) {
-    const double e = out.cell_eta2[static_cast<std::size_t>(c)];
-    out.total2 += e;
-    for (int k = 0; k < 3; ++k)
-      out.node_eta2[static_cast<std::size_t>(tri[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)])] += e / 3.0;
-  }
+  finish_estimate(mesh, out);
   return out;
+}
+
+std::string ResidualEstimator::refusal(const MethodInfo& method) const {
+  if (!method.mesh_free) return {};
+  return "the residual estimator is for Lagrange FE; method '" + method.name + "' takes estimator = \"recovery\"";
+}
+
+ErrorEstimate ResidualEstimator::estimate(const EstimatorInput& input) const {
+  return residual_estimate(input.mesh, input.field, input.scheme, input.problem);
 }
 
 }  // namespace xefg

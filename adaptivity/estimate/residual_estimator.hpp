@@ -12,6 +12,7 @@
 // Invariant: Lagrange FE fields (interpolating, the mesh's own cells); plane models only.
 #pragma once
 
+#include "adaptivity/estimate/error_estimator.hpp"
 #include "adaptivity/estimate/recovery_estimator.hpp"
 #include "framework/assembly/static_elasticity.hpp"
 
@@ -21,5 +22,14 @@ namespace xefg {
 /// ‖u_h‖²_E (the relative estimate's denominator); edges use `edge_points` Gauss points.
 ErrorEstimate residual_estimate(const Mesh<2>& mesh, const Field<2>& field, const QuadratureScheme<2>& scheme,
                                 const ElasticityProblem<2>& problem, int edge_points = 3);
+
+/// residual_estimate behind the ErrorEstimator interface: Lagrange FE only (it needs the
+/// interpolating field's jumps on the mesh's own cells), so it refuses meshfree methods.
+class ResidualEstimator final : public ErrorEstimator {
+ public:
+  [[nodiscard]] std::string name() const override { return "residual"; }
+  [[nodiscard]] std::string refusal(const MethodInfo& method) const override;
+  [[nodiscard]] ErrorEstimate estimate(const EstimatorInput& input) const override;
+};
 
 }  // namespace xefg

@@ -4,9 +4,6 @@
 #include <cstdio>
 #include <memory>
 
-#include "adaptivity/estimate/recovery_estimator.hpp"
-#include "adaptivity/estimate/residual_estimator.hpp"
-#include "adaptivity/refine/longest_edge_bisection.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
 #include "framework/core/timer.hpp"
@@ -50,13 +47,9 @@ void write_cycle_vtu(const ElasticRun<2>& run, const Mesh<2>& mesh, const ErrorE
 AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(const Mesh<2>&)>& spec_of,
                             const AdaptivityOptions& options, ElasticModel model,
                             const std::filesystem::path& out_dir) {
-  if (options.strategy != "uniform" && options.strategy != "h" && options.strategy != "r")
-    throw InputError("adaptivity: strategy '" + options.strategy + "' is not one of uniform, h, r");
-  if (!(options.theta > 0.0 && options.theta <= 1.0))
-    throw InputError("adaptivity: theta = " + std::to_string(options.theta) + " is not in (0, 1]");
+  if (!options.strategy || !options.estimator || !options.marker)
+    throw Error("adaptivity: the options lack a strategy, an estimator or a marker");
   if (options.max_cycles < 1) throw InputError("adaptivity: max_cycles must be at least 1");
-  if (options.estimator != "recovery" && options.estimator != "residual")
-    throw InputError("adaptivity: estimator '" + options.estimator + "' is not one of recovery, residual");
   AdaptiveResult result;
   std::vector<std::string> columns{"cycle",
                                    "nodes",
@@ -87,18 +80,15 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     Stopwatch clock;
     const ElasticRun<2> run(*meshes, spec_of(*meshes));
     row.solve_s = clock.lap();
-    if (options.estimator == "residual" && run.spec().method.mesh_free)
-      throw InputError("adaptivity: the residual estimator is for Lagrange FE; method '" + run.spec().method.name +
-                       "' takes estimator = \"recovery\"");
+    if (const std::string refusal = options.estimator->refusal(run.spec().method); !refusal.empty())
+      throw InputError("adaptivity: " + refusal);
     // The estimate's integrands are polynomials of degree 2k on a degree-k Lagrange mesh (the
     // recovered P_k minus σ_h, squared), so a degree-2k rule is exact for FEM; EFG's rational
     // shape functions get two degrees more. (The error scheme's degree is for the exact error.)
     const MeshGauss<2> estimate_scheme(*meshes,
                                        2 * cell_info(meshes->cell_type).order + (run.spec().method.mesh_free ? 2 : 0));
-    const ErrorEstimate estimate = options.estimator == "residual"
-                                       ? residual_estimate(*meshes, run.field(), estimate_scheme, run.spec().problem)
-                                       : recovery_estimate(*meshes, run.field(), estimate_scheme, model,
-                                                           run.spec().problem.material, options.recovery);
+    const ErrorEstimate estimate = options.estimator->estimate(
+        {*meshes, run.field(), estimate_scheme, run.spec().problem, run.spec().method, model});
     row.estimate_s = clock.lap();
     row.nodes = meshes->n_nodes(), row.cells = meshes->n_cells();
     result.last = run.summary();
@@ -135,8 +125,7 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     }
     const bool last = (options.target > 0.0 && row.estimate <= options.target) || cycle + 1 >= options.max_cycles;
     std::vector<char> marked(static_cast<std::size_t>(meshes->n_cells()), 0);
-    if (!last && options.strategy == "h") marked = mark_cells(estimate.cell_eta2, options.marking, options.theta);
-    if (!last && options.strategy == "uniform") std::fill(marked.begin(), marked.end(), 1);
+    if (!last) marked = options.strategy->mark(estimate, *options.marker);
     row.estimate_s += clock.lap() - quantities_s;
     if (!run.spec().vtu.empty() && !out_dir.empty()) {
       write_cycle_vtu(run, *meshes, estimate, marked, model, cycle, series);
@@ -171,9 +160,7 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
       finish(options.target > 0.0 && row.estimate <= options.target ? "target" : "cycles");
       break;
     }
-    auto refined = std::make_unique<Mesh<2>>(options.strategy == "r"
-                                                 ? relocate_nodes(*meshes, estimate.cell_eta2, options.relocation)
-                                                 : refine_longest_edge(*meshes, marked, options.project_boundary));
+    auto refined = std::make_unique<Mesh<2>>(options.strategy->adapt(*meshes, estimate, marked));
     row.refine_s = clock.lap();
     if (refined->n_nodes() > options.max_nodes) {
       finish("budget");
@@ -188,15 +175,15 @@ AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(
     previous = std::move(meshes);
     meshes = std::move(refined);
   }
-  result.last["adaptivity"] = {{"strategy", options.strategy},
-                               {"estimator", options.estimator},
-                               {"marking", to_string(options.marking)},
-                               {"theta", options.theta},
-                               {"cycles", result.cycles.size()},
-                               {"stop", result.stop},
-                               {"estimate", result.cycles.back().estimate},
-                               {"true_error", result.cycles.back().true_error},
-                               {"effectivity", result.cycles.back().effectivity}};
+  result.last["adaptivity"] = options.echo;
+  result.last["adaptivity"].update({{"strategy", options.strategy->name()},
+                                    {"estimator", options.estimator->name()},
+                                    {"marking", options.marker->name()},
+                                    {"cycles", result.cycles.size()},
+                                    {"stop", result.stop},
+                                    {"estimate", result.cycles.back().estimate},
+                                    {"true_error", result.cycles.back().true_error},
+                                    {"effectivity", result.cycles.back().effectivity}});
   return result;
 }
 

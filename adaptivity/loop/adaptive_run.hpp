@@ -1,35 +1,36 @@
 // The adaptive loop of a 2D static elasticity run on a triangle mesh (FEM T3/T6, or EFG on the
-// mesh's nodes with the mesh as its background): solve → estimate (ZZ recovery, or the explicit
-// residual estimator for FEM) → mark
-// (Dörfler or maximum, or every cell for uniform refinement) → refine (longest-edge bisection:
-// for EFG this inserts nodes at the split edges' midpoints) or, for strategy "r", relocate the
-// same nodes towards the error → solve again, until the relative estimate reaches the target,
-// the node budget is spent, the next solve would pass the memory limit, or the cycles run out. Each cycle is a row of
-// cycles.csv (nodes, dofs, estimate, true error when known, effectivity, time per phase) and, when the spec writes VTK,
-// a cycle_NNN.vtu of adaptivity.pvd (the field, the indicator per cell and node, the marked cells). Invariant: the spec
-// built for a mesh refers to that mesh only (it is rebuilt per cycle).
+// mesh's nodes with the mesh as its background): solve → estimate (an ErrorEstimator: ZZ
+// recovery, the explicit residual for FEM, or a plugin's) → mark (a Marker: Dörfler, maximum)
+// → adapt (an AdaptiveStrategy: h bisects the marked cells — for EFG this inserts nodes at the
+// split edges' midpoints —, uniform every cell, r relocates the same nodes towards the error)
+// → solve again, until the relative estimate reaches the target, the node budget is spent, the
+// next solve would pass the memory limit, or the cycles run out. The components come from the
+// registries by name (adaptivity_section.hpp). Each cycle is a row of cycles.csv (nodes, dofs,
+// estimate, true error when known, effectivity, time per phase) and, when the spec writes VTK,
+// a cycle_NNN.vtu of adaptivity.pvd (the field, the indicator per cell and node, the marked
+// cells). Invariant: the spec built for a mesh refers to that mesh only (it is rebuilt per cycle).
 #pragma once
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "adaptivity/estimate/recovery_estimator.hpp"
-#include "adaptivity/mark/marking.hpp"
-#include "adaptivity/refine/error_relocation.hpp"
-#include "adaptivity/refine/longest_edge_bisection.hpp"
+#include "adaptivity/estimate/error_estimator.hpp"
+#include "adaptivity/loop/adaptive_strategy.hpp"
+#include "adaptivity/mark/marker.hpp"
 #include "framework/run/elastic_run.hpp"
 
 namespace xefg {
 
 struct AdaptivityOptions {
-  std::string strategy = "h";  ///< "uniform" (every cell), "h" (marked cells) or "r" (relocation)
-  Marking marking = Marking::Dorfler;
-  double theta = 0.3;           ///< Dörfler fraction of Σ η² (or the maximum strategy's fraction)
+  std::shared_ptr<const AdaptiveStrategy> strategy;
+  std::shared_ptr<const ErrorEstimator> estimator;
+  std::shared_ptr<const Marker> marker;
   double target = 0.0;          ///< stop when the relative estimate is at most this (0: never)
   int max_cycles = 8;           ///< solves in all
   Index max_nodes = 1'000'000;  ///< stop before a refinement would exceed this many nodes
@@ -37,10 +38,8 @@ struct AdaptivityOptions {
   /// √((U − U_h)/U), exact for a Galerkin projection; otherwise (EFG, or U unknown) the exact
   /// solution's integrated error (if any).
   std::optional<double> exact_energy;
-  std::string estimator = "recovery";   ///< "recovery" (ZZ, any method) or "residual" (FEM)
-  RecoveryOptions recovery;             ///< the ZZ estimator's recovered space
-  RelocationOptions relocation;         ///< strategy "r"
-  BoundaryProjection project_boundary;  ///< new boundary nodes onto curved boundaries (empty: none)
+  /// Echoed into summary.json's "adaptivity" beside the components' names (e.g. theta).
+  nlohmann::json echo = nlohmann::json::object();
   /// Derived quantities of each cycle's solve (e.g. K_I at a crack tip), written as extra
   /// cycles.csv columns with these names (cycle_quantities returns one value per name).
   std::vector<std::string> cycle_quantity_names;
@@ -76,8 +75,8 @@ struct AdaptiveResult {
 };
 
 /// Runs the loop from `mesh`; spec_of builds the run for each mesh. Writes cycles.csv into
-/// out_dir (unless empty). InputError for an unknown strategy or estimator, θ outside (0, 1], or
-/// the residual estimator on a meshfree method.
+/// out_dir (unless empty). InputError for max_cycles < 1 or an estimator that refuses the
+/// method; Error for a missing component.
 AdaptiveResult run_adaptive(Mesh<2> mesh, const std::function<ElasticRunSpec<2>(const Mesh<2>&)>& spec_of,
                             const AdaptivityOptions& options, ElasticModel model, const std::filesystem::path& out_dir);
 

@@ -25,9 +25,19 @@ std::vector<std::string> marking_names() {
   return enum_names(marking_table);
 }
 
-std::vector<char> mark_cells(std::span<const double> eta2, Marking marking, double theta) {
+namespace {
+void check_theta(double theta) {
   if (!(theta > 0.0 && theta <= 1.0))
     throw InputError("marking: theta = " + std::to_string(theta) + " is not in (0, 1]");
+}
+}  // namespace
+
+ThresholdMarker::ThresholdMarker(Marking marking, double theta) : marking_(marking), theta_(theta) {
+  check_theta(theta);
+}
+
+std::vector<char> mark_cells(std::span<const double> eta2, Marking marking, double theta) {
+  check_theta(theta);
   std::vector<char> marked(eta2.size(), 0);
   if (eta2.empty()) return marked;
   if (marking == Marking::Maximum) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "adaptivity/loop/adaptive_run.hpp"
+#include "adaptivity/loop/adaptivity_section.hpp"
 #include "apps/register_apps.hpp"
 #include "enrichment/crack/crack_growth.hpp"
 #include "enrichment/crack/interaction_integral.hpp"
@@ -82,38 +83,7 @@ Schema solid_schema(const Registries& r) {
   s.add_selector_section("exact", "type", r.exact_solutions.alternatives(), "exact solution, for error norms")
       .default_selection("expression")
       .optional();  // after: absent stays absent, a section without `type` takes expressions
-  Schema adaptivity("adaptive refinement (adaptivity/): solve, estimate (ZZ recovery), mark, bisect, solve again");
-  adaptivity
-      .add_string("strategy", "none",
-                  "none, uniform (every cell), h (marked cells bisected) or r (the same nodes moved to the error)")
-      .choices({"none", "uniform", "h", "r"});
-  adaptivity
-      .add_string("estimator", "recovery",
-                  "recovery (Zienkiewicz-Zhu, any method) or residual (explicit: cell residual, traction jumps and "
-                  "Neumann residuals; FEM only, not calibrated)")
-      .choices({"recovery", "residual"});
-  adaptivity
-      .add_int("recovery_degree", 0,
-               "degree k of the recovered stress space P_k on the mesh (0: the mesh's order, T3 1, T6 2)")
-      .range(0, 2);
-  adaptivity
-      .add_string("recovery_projection", "consistent",
-                  "consistent (global L2 projection, exact for P_k stresses) or lumped (P1 nodal average)")
-      .choices({"consistent", "lumped"});
-  adaptivity.add_string("marking", "dorfler", "dorfler (bulk: theta of the estimate squared) or maximum")
-      .choices(marking_names());
-  adaptivity.add_double("theta", 0.3, "marking fraction in (0, 1]").range_exclusive_min(0.0, 1.0);
-  adaptivity.add_double("target", 0.0, "stop at this relative estimate (0: run the cycles)").non_negative();
-  adaptivity.add_int("max_cycles", 8, "solves in all").range(1, 100);
-  adaptivity.add_int("sweeps", 200, "r: smoothing sweeps per relocation").range(1, 1000);
-  adaptivity.add_double("relaxation", 0.5, "r: fraction of the way to the weighted centroid per sweep")
-      .range_exclusive_min(0.0, 1.0);
-  adaptivity.add_int("max_nodes", 1000000, "node budget: stop before a refinement exceeds it").range(10, 100000000);
-  adaptivity
-      .add_double("exact_energy", 0.0, "exact strain energy U (0: unknown); the true error is then sqrt((U - U_h) / U)",
-                  "J")
-      .non_negative();
-  s.add_section("adaptivity", adaptivity, "adaptive refinement");
+  add_adaptivity_section(s, r);
   s.add_table_array("crack", crack_schema(),
                     "a crack (2D): X-FEM / X-EFG enrichment of the method, K_I, K_II and J at its tips")
       .length_range(0, 1);
@@ -450,24 +420,8 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
   if (adaptivity.get_string("strategy") != "none") {
     if (!p.table_array("crack").empty()) adaptivity.fail("strategy", "adaptivity does not take a [[crack]] yet");
     if constexpr (dim == 2) {
-      AdaptivityOptions a;
-      a.strategy = adaptivity.get_string("strategy");
-      a.estimator = adaptivity.get_string("estimator");
-      if (a.estimator == "residual" && method.mesh_free)
-        adaptivity.fail("estimator",
-                        "the residual estimator is for Lagrange FE; method '" + method.name + "' takes \"recovery\"");
-      a.marking = parse_marking(adaptivity.get_string("marking"));
-      a.theta = adaptivity.get_double("theta");
-      a.target = adaptivity.get_double("target");
-      a.max_cycles = adaptivity.get_int_as<int>("max_cycles");
-      a.max_nodes = adaptivity.get_int("max_nodes");
-      if (adaptivity.get_double("exact_energy") > 0.0) a.exact_energy = adaptivity.get_double("exact_energy");
-      a.recovery.degree = adaptivity.get_int_as<int>("recovery_degree");
-      a.recovery.projection = adaptivity.get_string("recovery_projection");
-      a.relocation.order = method.order;
-      a.project_boundary = scene_boundary_projection(p.section("geometry"));
-      a.relocation.sweeps = adaptivity.get_int_as<int>("sweeps");
-      a.relocation.relaxation = adaptivity.get_double("relaxation");
+      AdaptivityOptions a =
+          read_adaptivity(r, adaptivity, method, {method.order, scene_boundary_projection(p.section("geometry"))});
       const std::vector<GeometricTip> tips = read_crack_tips(p);
       if (!tips.empty()) {
         a.cycle_quantity_names = tip_fracture_names(tips.size());

@@ -80,12 +80,29 @@ struct ExactSolutionFactory {
       make_3d;
 };
 
+// Adaptivity (adaptivity/estimate, adaptivity/mark, adaptivity/loop): declared here, defined
+// there, so that framework/ includes nothing of the wing. Each factory reads the scene's
+// [adaptivity] section (its entry's schema keys); a strategy also takes the scene's method
+// order and boundary projection (AdaptContext).
+class ErrorEstimator;
+class Marker;
+class AdaptiveStrategy;
+struct AdaptContext;
+using ErrorEstimatorFactory = std::function<std::unique_ptr<ErrorEstimator>(const Parameters& adaptivity_section)>;
+using MarkerFactory = std::function<std::unique_ptr<Marker>(const Parameters& adaptivity_section)>;
+using AdaptiveStrategyFactory =
+    std::function<std::unique_ptr<AdaptiveStrategy>(const Parameters& adaptivity_section, const AdaptContext& context)>;
+
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
+  // Adaptivity: filled by register_adaptivity (adaptivity/register_adaptivity.hpp).
+  Registry<ErrorEstimatorFactory> error_estimators{"error estimator"};
+  Registry<MarkerFactory> markers{"marker"};
+  Registry<AdaptiveStrategyFactory> adaptive_strategies{"adaptive strategy"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -96,6 +113,9 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.solvers);
   f(r.bc_methods);
   f(r.exact_solutions);
+  f(r.error_estimators);
+  f(r.markers);
+  f(r.adaptive_strategies);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods).
