@@ -70,3 +70,28 @@ ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-restar
 $<TARGET_FILE:xefg> run --restart ${CMAKE_BINARY_DIR}/plugin-out-restart; echo exit $?")
 set_tests_properties(plugin.restart_needs_the_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "the run used the plugin '[^']*libxefg_plugin_bar.so'; pass --plugin [^ ]*libxefg_plugin_bar.so again[^\n]*\nexit 2")
+
+# The gradient-jump error estimator plugin (example/gradient_jump_estimator.cpp): listed and
+# described by name; the adaptive L-shape driven by it (l-shape-gradient-jump.toml, T3,
+# Doerfler 0.3) recovers the optimal rate, >= 0.45 in dofs over the last three cycles, fitted by
+# adaptive_rate.py from cycles.csv; a meshfree method is refused on the estimator key (exit 2),
+# and a misspelt name gets did-you-mean.
+set(GRADIENT_JUMP_PLUGIN ${pbuild}/libxefg_plugin_gradient_jump.so)
+add_test(NAME plugin.estimator_listed COMMAND $<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN} list)
+set_tests_properties(plugin.estimator_listed PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "gradient-jump +jumps of the traction")
+add_test(NAME plugin.estimator_l_shape_rate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_rate.py
+  $<TARGET_FILE:xefg> ${GRADIENT_JUMP_PLUGIN} ${CMAKE_CURRENT_SOURCE_DIR}/l-shape-gradient-jump.toml
+  ${CMAKE_BINARY_DIR}/plugin-out-gradient-jump gradient-jump 0.45 3)
+set_tests_properties(plugin.estimator_l_shape_rate PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "PASS")
+add_test(NAME plugin.estimator_refuses_meshfree COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN} \
+run ${CMAKE_CURRENT_SOURCE_DIR}/l-shape-gradient-jump.toml --out ${CMAKE_BINARY_DIR}/plugin-out-gradient-jump-efg \
+--force --set method.type=efg --set bc.method=transformation; echo exit $?")
+set_tests_properties(plugin.estimator_refuses_meshfree PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "l-shape-gradient-jump.toml:[0-9]+:[0-9]+: key 'adaptivity.estimator' the gradient-jump indicator[^\n]*method 'efg'[^\n]*\nexit 2")
+add_test(NAME plugin.estimator_did_you_mean COMMAND $<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN}
+  run ${CMAKE_CURRENT_SOURCE_DIR}/l-shape-gradient-jump.toml --out ${CMAKE_BINARY_DIR}/plugin-out-gradient-jump-typo
+  --force --set adaptivity.estimator=gradient-jmp)
+set_tests_properties(plugin.estimator_did_you_mean PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "key 'estimator': unknown error estimator 'gradient-jmp'; known: gradient-jump, recovery, residual; did you mean 'gradient-jump'\\?")

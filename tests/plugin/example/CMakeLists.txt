@@ -8,3 +8,6 @@ add_library(xefg_plugin_bar SHARED plugin_bar.cpp)
 target_link_libraries(xefg_plugin_bar PRIVATE xefg::framework)
 add_library(not_a_plugin SHARED not_a_plugin.cpp)
 add_library(wrong_abi_plugin SHARED wrong_abi_plugin.cpp)
+# The gradient-jump error estimator (one source file; adaptivity from the installed package).
+add_library(xefg_plugin_gradient_jump MODULE gradient_jump_estimator.cpp)
+target_link_libraries(xefg_plugin_gradient_jump PRIVATE xefg::adaptivity)
