@@ -95,3 +95,13 @@ add_test(NAME plugin.estimator_did_you_mean COMMAND $<TARGET_FILE:xefg> --plugin
   --force --set adaptivity.estimator=gradient-jmp)
 set_tests_properties(plugin.estimator_did_you_mean PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "key 'estimator': unknown error estimator 'gradient-jmp'; known: gradient-jump, recovery, residual; did you mean 'gradient-jump'\\?")
+# The plugin's own key (edge_points) is described and taken with its estimator, and refused
+# with another one (a key belongs to the estimator that declares it).
+add_test(NAME plugin.estimator_own_key COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN} \
+describe gradient-jump && $<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN} run \
+${CMAKE_CURRENT_SOURCE_DIR}/l-shape-gradient-jump.toml --out ${CMAKE_BINARY_DIR}/plugin-out-gradient-jump-key --force \
+--set adaptivity.edge_points=1 --set adaptivity.max_cycles=2 && $<TARGET_FILE:xefg> --plugin ${GRADIENT_JUMP_PLUGIN} \
+run ${CMAKE_CURRENT_SOURCE_DIR}/l-shape-gradient-jump.toml --out ${CMAKE_BINARY_DIR}/plugin-out-gradient-jump-key \
+--force --set adaptivity.estimator=recovery --set adaptivity.edge_points=1; echo exit $?")
+set_tests_properties(plugin.estimator_own_key PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "edge_points \\(int, default 2, range \\[1, 5\\]\\)[^\n]*\n.*status ok  method fem-t3.*unknown key 'edge_points' in \\[adaptivity\\][^\n]*\n(.*\n)?exit 2")
