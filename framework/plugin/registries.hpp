@@ -98,6 +98,18 @@ enum class MomentumForm : int;
 enum class DensityUpdate : int;
 enum class DeltaForm : int;
 enum class SolidFormulation : int;
+// Adaptivity (adaptivity/estimate, adaptivity/mark, adaptivity/loop): declared here, defined
+// there, so that framework/ includes nothing of the wing. Each factory reads the scene's
+// [adaptivity] section (its entry's schema keys); a strategy also takes the scene's method
+// order and boundary projection (AdaptContext).
+class ErrorEstimator;
+class Marker;
+class AdaptiveStrategy;
+struct AdaptContext;
+using ErrorEstimatorFactory = std::function<std::unique_ptr<ErrorEstimator>(const Parameters& adaptivity_section)>;
+using MarkerFactory = std::function<std::unique_ptr<Marker>(const Parameters& adaptivity_section)>;
+using AdaptiveStrategyFactory =
+    std::function<std::unique_ptr<AdaptiveStrategy>(const Parameters& adaptivity_section, const AdaptContext& context)>;
 
 struct Registries {
   Registry<AppRunner> apps{"app"};
@@ -112,6 +124,10 @@ struct Registries {
   Registry<DensityUpdate> sph_density_updates{"SPH density update"};
   Registry<DeltaForm> sph_delta_forms{"SPH delta form"};
   Registry<SolidFormulation> sph_solid_formulations{"SPH solid formulation"};
+  // Adaptivity: filled by register_adaptivity (adaptivity/register_adaptivity.hpp).
+  Registry<ErrorEstimatorFactory> error_estimators{"error estimator"};
+  Registry<MarkerFactory> markers{"marker"};
+  Registry<AdaptiveStrategyFactory> adaptive_strategies{"adaptive strategy"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -128,6 +144,9 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.sph_density_updates);
   f(r.sph_delta_forms);
   f(r.sph_solid_formulations);
+  f(r.error_estimators);
+  f(r.markers);
+  f(r.adaptive_strategies);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods).

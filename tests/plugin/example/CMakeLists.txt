@@ -11,3 +11,6 @@ add_library(wrong_abi_plugin SHARED wrong_abi_plugin.cpp)
 # An outside equation of state (stiffened gas), selected by name in a scene's [[material]].
 add_library(xefg_plugin_stiffened_gas MODULE stiffened_gas_eos.cpp)
 target_link_libraries(xefg_plugin_stiffened_gas PRIVATE xefg::framework)
+# The gradient-jump error estimator (one source file; adaptivity from the installed package).
+add_library(xefg_plugin_gradient_jump MODULE gradient_jump_estimator.cpp)
+target_link_libraries(xefg_plugin_gradient_jump PRIVATE xefg::adaptivity)
