@@ -1,5 +1,6 @@
 #include "apps/register_apps.hpp"
 
+#include "enrichment/register_enrichment.hpp"
 #include "meshfree/register_meshfree.hpp"
 
 namespace xefg::apps {
@@ -7,6 +8,7 @@ namespace xefg::apps {
 void register_builtin(Registries& r) {
   register_framework(r);
   register_meshfree(r);
+  register_enrichment(r);
   register_cantilever(r);
   register_thick_cylinder(r);
   register_plate_hole(r);

@@ -25,7 +25,8 @@ namespace {
 
 template <class R>
 void list_registry(const R& registry) {
-  std::cout << registry.kind() << "s:\n";
+  const std::string& kind = registry.kind();  // "solver" → "solvers", "enrichment family" → "... families"
+  std::cout << (kind.ends_with('y') ? kind.substr(0, kind.size() - 1) + "ies" : kind + "s") << ":\n";
   for (const auto& name : registry.names())
     // At least two spaces between a long name and its description.
     std::cout << "  " << std::left << std::setw(18) << name << (name.size() >= 18 ? "  " : "")

@@ -1,7 +1,8 @@
 // A family of enrichment functions F_k(x), k < count(): what the partition of unity multiplies
 // (Melenk & Babuška 1996). Implementations: the crack's Heaviside and tip branch functions
-// (enrichment/crack/crack_functions.hpp), later the material-interface ridge. Stateless and
-// const: one instance is evaluated by all assembly threads.
+// (enrichment/crack/crack_functions.hpp) and the material interface's ridge
+// (enrichment/interface/material_interface.hpp); the registered kinds that place them on nodes
+// are enrichment_kind.hpp's. Stateless and const: one instance is evaluated by all threads.
 #pragma once
 
 #include <string>

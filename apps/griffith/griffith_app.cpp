@@ -48,7 +48,7 @@ void register_griffith(Registries& r) {
                o.method = read_method(r, p.section("method"));
                o.nx = p.section("mesh").get_int_as<int>("nx");
                o.error_degree = 2 * p.section("mesh").get_int_as<int>("error_gauss_points") - 1;
-               o.crack = read_crack_options(p.section("crack"));
+               o.crack = read_crack_options(p.section("crack"), r);
                o.bc = read_bc(r, p.section("bc"));
                o.solver = read_solver(r, p.section("solver"));
                return run_griffith(o, p.section("output").get_bool("vtk") ? c.out_dir : std::filesystem::path{});

@@ -35,7 +35,7 @@ void inclusion_exact(const InclusionOptions& o, const Vec<2>& x, Vec<2>& u, Mat<
 }
 
 nlohmann::json run_inclusion(const InclusionOptions& o, const std::filesystem::path& vtk_dir) {
-  if (o.enrichment != "ridge" && o.enrichment != "none")
+  if (!o.kind && o.enrichment != "ridge" && o.enrichment != "none")
     throw InputError("inclusion enrichment '" + o.enrichment + "' is not one of: ridge, none");
   Stopwatch clock;
   BoxSpec<2> box;
@@ -93,8 +93,11 @@ nlohmann::json run_inclusion(const InclusionOptions& o, const std::filesystem::p
   spec.decorate = [&](const Mesh<2>&, int error_degree, Discretisation<2>& d) {
     uncut_domain = std::move(d.domain);
     uncut_errors = std::move(d.errors);
-    if (o.enrichment == "ridge")
-      d.approximation = enrich_interface(std::move(d.approximation), *uncut_domain, cells, interface);
+    if (o.enrichment != "none") {
+      std::vector<std::shared_ptr<const EnrichmentKind>> kinds;
+      if (o.kind) kinds.push_back(o.kind);
+      d.approximation = enrich_interface(std::move(d.approximation), *uncut_domain, cells, interface, kinds);
+    }
     d.domain = std::make_unique<CrackQuadrature>(cells, *uncut_domain, CrackQuadratureOptions{4, 1});
     d.errors = std::make_unique<CrackQuadrature>(cells, *uncut_errors, CrackQuadratureOptions{error_degree, 1});
   };

@@ -12,7 +12,12 @@ namespace xefg::apps {
 
 void register_inclusion(Registries& r) {
   Schema s("circular bimaterial inclusion, exact radial field imposed (X-FEM ridge enrichment)");
-  s.add_string("enrichment", "ridge", "ridge enrichment of the cut cells' nodes, or none").choices({"ridge", "none"});
+  s.add_string("enrichment", "ridge", "an enrichment family of the cut cells' nodes (registries.enrichments), or none")
+      .choices_from([names = r.enrichments.names_function()] {
+        std::vector<std::string> choices = names();
+        choices.emplace_back("none");
+        return choices;
+      });
   Schema g("geometry");
   g.add_double("a", 0.4, "inclusion radius (< 1)", "m").range_exclusive(0.0, 1.0);
   g.add_double("b", 2.0, "radius of the disk whose exact field is imposed (> sqrt 2)", "m").greater_than(1.5);
@@ -28,6 +33,7 @@ void register_inclusion(Registries& r) {
              [&r](const Parameters& p, const RunContext& c) {
                InclusionOptions o;
                o.enrichment = p.get_string("enrichment");
+               if (o.enrichment != "none") o.kind = r.enrichments.get(o.enrichment).factory(p);
                o.a = p.section("geometry").get_double("a");
                o.b = p.section("geometry").get_double("b");
                o.inclusion = read_material(p.section("inclusion"));

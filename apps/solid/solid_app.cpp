@@ -495,8 +495,9 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
         g.increment = c.get_double("growth_increment");
         if (!(g.increment > 0.0)) c.fail("growth_increment", "crack growth needs an increment > 0");
         g.min_K_eq = c.get_double("growth_min_K_eq");
+        const CrackOptions options = read_crack_options(c, r);
         const GrowthResult r = grow_crack(
-            mesh, spec, read_crack(c), read_crack_options(c), g,
+            mesh, spec, read_crack(c), options, g,
             p.section("output").get_bool("vtk") ? context.out_dir : std::filesystem::path{}, context.show_progress);
         nlohmann::json summary = r.last;
         summary["growth"] = {{"steps", r.steps}, {"stop", r.stop_reason}, {"timings_per_step", r.timings}};
@@ -517,7 +518,7 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
         summary["timings"]["mesh_s"] = spec.mesh_seconds;
         return summary;
       }
-      crack.emplace(read_crack(c), read_crack_options(c));
+      crack.emplace(read_crack(c), read_crack_options(c, r));
       crack->apply(spec);
     } else {
       c.fail("points", "cracks are 2D; this scene's model is 3D");

@@ -41,7 +41,6 @@ class Crack {
   /// The tips (0, 1 or 2), the first end's first when it is one.
   [[nodiscard]] const std::vector<TipFrame>& tips() const { return tips_; }
   /// Which end each tip is: 0 for x_0, 1 for x_m.
-  [[nodiscard]] const std::vector<int>& tip_ends() const { return tip_ends_; }
   /// Signed distance to the polyline extended along its end segments (> 0 on the left), so the
   /// zero set continues straight beyond each end.
   [[nodiscard]] double phi(const Vec<2>& x) const { return phi(x, nullptr); }

@@ -5,12 +5,16 @@
 
 #include "enrichment/crack/crack_output.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
 
 namespace xefg {
 
 Schema crack_options_schema() {
   Schema s("a crack: X-FEM / X-EFG enrichment of the method's approximation");
+  s.add_string_list("enrichments", {"heaviside", "tip-branch"},
+                    "the enrichment families by name (registries.enrichments; `xefg list`): the near-tip ones run "
+                    "first, each reads its keys from this table");
   s.add_string("tip_enrichment", "topological",
                "tip functions on the tip cells' nodes (topological) or on all nodes within radius (geometric)")
       .choices({"topological", "geometric"});
@@ -44,7 +48,7 @@ Schema crack_schema() {
   return s;
 }
 
-CrackOptions read_crack_options(const Parameters& p) {
+CrackOptions read_crack_options(const Parameters& p, const Registries& registries) {
   CrackOptions o;
   o.enrichment.tip = p.get_string("tip_enrichment");
   o.enrichment.radius = p.get_double("radius");
@@ -56,6 +60,21 @@ CrackOptions read_crack_options(const Parameters& p) {
   o.q_radius = p.get_double("q_radius");
   if (p.has("K_I_exact")) o.K_I_exact = p.get_double("K_I_exact");
   if (p.has("K_II_exact")) o.K_II_exact = p.get_double("K_II_exact");
+  // The kinds last: the checks above name their keys before a factory sees the values.
+  const auto& names = p.get_string_list("enrichments");
+  if (names.empty())
+    p.fail("enrichments", "names no enrichment family (the default is [\"heaviside\", \"tip-branch\"])");
+  for (const std::string& name : names) {
+    if (std::count(names.begin(), names.end(), name) > 1)
+      p.fail("enrichments", "names '" + name + "' twice (its functions would repeat on the same nodes)");
+    if (!registries.enrichments.contains(name))
+      p.fail("enrichments", unknown_name_message(registries.enrichments.kind(), name, registries.enrichments.names()));
+    try {
+      o.enrichment.kinds.push_back(registries.enrichments.get(name).factory(p));
+    } catch (const InputError& e) {  // a family's own check of its keys
+      p.fail("enrichments", "family '" + name + "': " + e.what());
+    }
+  }
   const auto keys = p.names();
   o.where = std::find(keys.begin(), keys.end(), "points") != keys.end()
                 ? p.where("points") + ": key '" + p.key_path("points") + "'"

@@ -14,6 +14,7 @@
 #include "enrichment/crack/crack_quadrature.hpp"
 #include "enrichment/crack/interaction_integral.hpp"
 #include "framework/io/schema.hpp"
+#include "framework/plugin/registries.hpp"
 #include "framework/run/elastic_run.hpp"
 
 namespace xefg {
@@ -32,7 +33,8 @@ struct CrackOptions {
 Schema crack_options_schema();
 /// The [[crack]] table of a scene: `points` and `tips` plus the options.
 Schema crack_schema();
-CrackOptions read_crack_options(const Parameters& p);
+/// The options with the kinds `enrichments` names, built by their registered factories from p.
+CrackOptions read_crack_options(const Parameters& p, const Registries& registries);
 Crack read_crack(const Parameters& p);
 
 class CrackSetup {

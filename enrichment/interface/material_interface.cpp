@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "enrichment/interface/ridge_enrichment.hpp"
 #include "framework/core/error.hpp"
 
 namespace xefg {
@@ -86,24 +87,13 @@ void RidgeFunction::evaluate(const Vec<2>& x, const PointHint<2>& hint, double* 
 }
 
 std::unique_ptr<Enriched<2>> enrich_interface(std::unique_ptr<Approximation<2>> base, const QuadratureScheme<2>& scheme,
-                                              const CrackCells& cells, const LevelSetInterface& interface) {
-  const Index n_nodal = base->n_nodal_basis();
-  if (static_cast<Index>(interface.nodal_phi.size()) != n_nodal)
-    throw InputError("the interface's nodal level set does not match the approximation's nodes");
-  std::vector<char> take(static_cast<std::size_t>(n_nodal), 0);
-  std::vector<Index> ids;
-  for (Index c = 0; c < cells.mesh().n_cells(); ++c) {
-    if (cells.kind(c) == CrackCells::Kind::uncut) continue;
-    scheme.cell_support(c, *base, ids);
-    for (const Index I : ids)
-      if (I < n_nodal) take[static_cast<std::size_t>(I)] = 1;
-  }
-  EnrichmentFamily<2> ridge;
-  ridge.functions = std::make_shared<RidgeFunction>(*base, interface.nodal_phi);
-  for (Index I = 0; I < n_nodal; ++I)
-    if (take[static_cast<std::size_t>(I)]) ridge.nodes.push_back(I);
-  std::vector<EnrichmentFamily<2>> families;
-  families.push_back(std::move(ridge));
+                                              const CrackCells& cells, const LevelSetInterface& interface,
+                                              std::vector<std::shared_ptr<const EnrichmentKind>> kinds) {
+  if (kinds.empty()) kinds.push_back(std::make_shared<RidgeEnrichment>());
+  EnrichmentSite site(*base, scheme, cells);
+  site.nodal_phi = &interface.nodal_phi;
+  CrackEnrichmentReport report;
+  std::vector<EnrichmentFamily<2>> families = enrichment_families(site, std::move(kinds), report);
   return std::make_unique<Enriched<2>>(std::move(base), std::move(families));
 }
 

@@ -2,6 +2,7 @@
 // Cloirec, Cartraud & Remacle 2003, CMAME 192:3163): nodal values φ_I of a level set (φ < 0 in
 // the inclusion) interpolated by the T3 shape functions, whose zero set, a closed polyline with
 // vertices on cell edges, is the interface the cut cells follow. The ridge enrichment
+// (enrichment/interface/ridge_enrichment.hpp)
 //   ψ(x) = Σ_I N_I(x) |φ_I| − |Σ_I N_I(x) φ_I|
 // is continuous, kinked exactly on that polyline and zero in uncut cells, so the decorated
 // approximation stays conforming; it enriches the nodes of cut cells. Invariant: one closed loop;
@@ -15,6 +16,7 @@
 #include "enrichment/crack/crack.hpp"
 #include "enrichment/crack/crack_cells.hpp"
 #include "enrichment/enriched.hpp"
+#include "enrichment/enrichment_kind.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
@@ -42,9 +44,11 @@ class RidgeFunction final : public EnrichmentFunctions<2> {
   std::vector<double> phi_;
 };
 
-/// The ridge on the nodal functions of the cells the interface cuts (`cells` from the
-/// interface's polyline; `scheme` the method's, for the cells' supports).
+/// The kinds' families (empty: the ridge, RidgeEnrichment) on the nodal functions of the cells
+/// the interface cuts (`cells` from the interface's polyline; `scheme` the method's, for the
+/// cells' supports).
 std::unique_ptr<Enriched<2>> enrich_interface(std::unique_ptr<Approximation<2>> base, const QuadratureScheme<2>& scheme,
-                                              const CrackCells& cells, const LevelSetInterface& interface);
+                                              const CrackCells& cells, const LevelSetInterface& interface,
+                                              std::vector<std::shared_ptr<const EnrichmentKind>> kinds = {});
 
 }  // namespace xefg

@@ -3,8 +3,8 @@
 // integration cell), expanded to component dofs (DofMap interleaving). Cell matrices are
 // added in place through the graph, so there are no triplets, no sorting per assembly and no
 // allocation per point. Order and threads: build_pattern sorts each scheme's cells along a
-// Z-order curve (of their supports' centroids) and cuts them into tiles of 64 consecutive
-// cells, so a tile's entries of K stay in cache while its cells add into them; tiles are
+// Z-order curve (of their supports' centroids) and cuts them into tiles of tile_cells (256)
+// consecutive cells, so a tile's entries of K stay in cache while its cells add into them; tiles are
 // coloured greedily so that no two tiles of one colour share a basis function (≤ 64 colours).
 // add() runs colour after colour, the tiles of a colour split over the threads, all writing
 // straight into K — no private copies, and the same sums in the same order for any thread

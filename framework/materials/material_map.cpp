@@ -1,16 +1,8 @@
 #include "framework/materials/material_map.hpp"
 
-#include <algorithm>
-
 #include "framework/core/error.hpp"
 
 namespace xefg {
-
-double MaterialMap::max_youngs_modulus() const {
-  double e = 0.0;
-  for (const auto& m : materials) e = std::max(e, m.youngs_modulus);
-  return e;
-}
 
 template <int dim>
 std::vector<std::pair<int, SubsetScheme<dim>>> split_by_material(const QuadratureScheme<dim>& scheme,

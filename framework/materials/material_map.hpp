@@ -32,9 +32,6 @@ struct MaterialMap {
   [[nodiscard]] int id_of_cell(Index c) const {
     return cell_material.empty() ? 0 : cell_material[static_cast<std::size_t>(c)];
   }
-  [[nodiscard]] const IsotropicElastic& of_cell(Index c) const {
-    return materials[static_cast<std::size_t>(id_of_cell(c))];
-  }
   /// The material id at point x of mesh cell c (per point when point_material is set).
   [[nodiscard]] int id_at(Index c, const double* x) const {
     return point_material ? point_material(c, x) : id_of_cell(c);
@@ -44,7 +41,6 @@ struct MaterialMap {
   }
   /// The first material (the only one when uniform): for scales (penalty E, diagnostics).
   [[nodiscard]] const IsotropicElastic& first() const { return materials.front(); }
-  [[nodiscard]] double max_youngs_modulus() const;
 };
 
 /// The scheme's cells grouped by the material of their points' mesh cell: one SubsetScheme per

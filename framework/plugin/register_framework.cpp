@@ -75,6 +75,12 @@ void register_framework(Registries& r) {
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
   for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
   register_expression_exact(r);
+  for (const ExplicitMethod& m : builtin_explicit_methods()) {
+    const std::string what = m.arkode_table >= 0
+                                 ? "ARKODE ERKStep table id " + std::to_string(m.arkode_table)
+                                 : std::string("kick-drift-kick leapfrog (velocity Verlet), no error control");
+    r.explicit_integrators.add(m.name, what + ", order " + std::to_string(m.order), Schema{}, m);
+  }
 }
 
 }  // namespace xefg

@@ -18,6 +18,7 @@
 #include "framework/plugin/registry.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
 #include "framework/solvers/linear_solver.hpp"
+#include "framework/time/explicit_integrator.hpp"
 
 namespace xefg {
 
@@ -51,7 +52,8 @@ struct MethodInfo {
   ApproximationMaker<2> make_2d;
   ApproximationMaker<3> make_3d;
   /// The method's own domain integration on its mesh (Gauss on the cells, SCNI, a background
-  /// grid, later cut-cell rules): set for each dimension the method has (with make_2d/make_3d).
+  /// grid; a crack's cut-cell rules replace it through ElasticRunSpec::decorate): set for each dimension the method has
+  /// (with make_2d/make_3d).
   std::function<std::unique_ptr<QuadratureScheme<2>>(const Mesh<2>& mesh)> make_scheme_2d;
   std::function<std::unique_ptr<QuadratureScheme<3>>(const Mesh<3>& mesh)> make_scheme_3d;
   nlohmann::json options = nlohmann::json::object();  ///< echoed into summary.json
@@ -80,12 +82,21 @@ struct ExactSolutionFactory {
       make_3d;
 };
 
+// An enrichment family (enrichment/enrichment_kind.hpp; framework/ does not include enrichment/):
+// built from the section that selected it by name ([[crack]] enrichments, the inclusion app's
+// enrichment), whose keys its schema lists.
+class EnrichmentKind;
+using EnrichmentFactory = std::function<std::shared_ptr<const EnrichmentKind>(const Parameters& section)>;
+
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
+  Registry<EnrichmentFactory> enrichments{"enrichment family"};
+  /// An explicit method is its own factory (a table id, or the stepper; framework/time).
+  Registry<ExplicitMethod> explicit_integrators{"explicit integrator"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -96,9 +107,11 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.solvers);
   f(r.bc_methods);
   f(r.exact_solutions);
+  f(r.enrichments);
+  f(r.explicit_integrators);
 }
 
-/// Registers the framework's own components (methods, solvers, BC methods).
+/// Registers the framework's own components (methods, solvers, BC methods, explicit integrators).
 void register_framework(Registries& registries);
 
 }  // namespace xefg

@@ -2,7 +2,9 @@
 // weighted points; reinit() fills a PointValues with the points and the approximation's shape
 // data there. Schemes that replace gradients (SCNI's smoothed gradients) override reinit().
 // Implementations: MeshGauss (Gauss on the cells of a mesh), FacetGauss (Gauss on a named
-// boundary group), later background cells, cut cells, tip rules and nodal integration.
+// boundary group), SubsetScheme, PointFilterScheme, SingularVertexGauss (framework/quadrature),
+// EFG's background grid and nodal integration (meshfree/efg), the crack's cut-cell and tip rules
+// (enrichment/crack/crack_quadrature).
 #pragma once
 
 #include <memory>

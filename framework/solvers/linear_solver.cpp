@@ -143,10 +143,6 @@ Vector SpdFactorisation::solve(const Vector& b) const {
   return impl_->factor.solve(b);
 }
 
-std::vector<std::string> linear_solver_names() {
-  return {"auto", "cholmod", "klu", "umfpack"};
-}
-
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits) {
   if (name == "cholmod") {
     if (!traits.positive_definite || !traits.symmetric)

@@ -62,7 +62,6 @@ class SpdFactorisation {
 
 /// "cholmod", "umfpack", "klu", or "auto" (CHOLMOD for SPD, UMFPACK otherwise).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits);
-std::vector<std::string> linear_solver_names();
 
 /// ‖K⁻¹‖₁ of a symmetric K by Hager's estimator, with `solve(b)` = K⁻¹ b (at most 5 iterations
 /// and Higham's alternating-sign vector as a safeguard); a lower bound, usually within a factor 3.

@@ -10,50 +10,51 @@
 #include <cstdlib>
 #include <exception>
 
-#include "framework/core/enum_names.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/suggest.hpp"
 
 namespace xefg {
 
 namespace {
 
-constexpr std::array<EnumName<ExplicitMethod>, 5> method_names{{
-    {ExplicitMethod::HeunEuler, "heun_euler"},
-    {ExplicitMethod::BogackiShampine, "bogacki_shampine"},
-    {ExplicitMethod::Zonneveld, "zonneveld"},
-    {ExplicitMethod::DormandPrince, "dormand_prince"},
-    {ExplicitMethod::Leapfrog, "leapfrog"},
-}};
-
-/// ARKODE's Butcher table for an ERKStep method (the leapfrog is not one).
-ARKODE_ERKTableID arkode_table(ExplicitMethod method) {
-  switch (method) {
-    case ExplicitMethod::HeunEuler:
-      return ARKODE_HEUN_EULER_2_1_2;
-    case ExplicitMethod::BogackiShampine:
-      return ARKODE_BOGACKI_SHAMPINE_4_2_3;
-    case ExplicitMethod::Zonneveld:
-      return ARKODE_ZONNEVELD_5_3_4;
-    case ExplicitMethod::DormandPrince:
-      return ARKODE_DORMAND_PRINCE_7_4_5;
-    case ExplicitMethod::Leapfrog:
-      break;
-  }
-  throw Error("ArkodeExplicit: the leapfrog is not an ARKODE table");
+ExplicitMethod erk_table(const char* name, ARKODE_ERKTableID table, int order) {
+  return ExplicitMethod{name, static_cast<int>(table), order, {}};
 }
 
 }  // namespace
 
-ExplicitMethod parse_explicit_method(const std::string& name) {
-  return parse_enum(method_names, name, "explicit method");
+const ExplicitMethod ExplicitMethod::HeunEuler = erk_table("heun_euler", ARKODE_HEUN_EULER_2_1_2, 2);
+const ExplicitMethod ExplicitMethod::BogackiShampine = erk_table("bogacki_shampine", ARKODE_BOGACKI_SHAMPINE_4_2_3, 3);
+const ExplicitMethod ExplicitMethod::Zonneveld = erk_table("zonneveld", ARKODE_ZONNEVELD_5_3_4, 4);
+const ExplicitMethod ExplicitMethod::DormandPrince = erk_table("dormand_prince", ARKODE_DORMAND_PRINCE_7_4_5, 5);
+const ExplicitMethod ExplicitMethod::Leapfrog{
+    "leapfrog", -1, 2,
+    [](ExplicitSystem& system, std::span<double> state, double t0,
+       const ExplicitOptions& options) -> std::unique_ptr<ExplicitIntegrator> {
+      return std::make_unique<xefg::Leapfrog>(system, state, t0, options.fixed_step);
+    }};
+
+const std::vector<ExplicitMethod>& builtin_explicit_methods() {
+  static const std::vector<ExplicitMethod> methods{ExplicitMethod::HeunEuler, ExplicitMethod::BogackiShampine,
+                                                   ExplicitMethod::Zonneveld, ExplicitMethod::DormandPrince,
+                                                   ExplicitMethod::Leapfrog};
+  return methods;
 }
 
-std::string to_string(ExplicitMethod method) {
-  return enum_name(method_names, method);
+const ExplicitMethod& parse_explicit_method(const std::string& name) {
+  for (const ExplicitMethod& m : builtin_explicit_methods())
+    if (m.name == name) return m;
+  throw InputError(unknown_name_message("explicit method", name, explicit_method_names()));
+}
+
+std::string to_string(const ExplicitMethod& method) {
+  return method.name;
 }
 
 std::vector<std::string> explicit_method_names() {
-  return enum_names(method_names);
+  std::vector<std::string> names;
+  for (const ExplicitMethod& m : builtin_explicit_methods()) names.push_back(m.name);
+  return names;
 }
 
 struct ArkodeExplicit::Impl {
@@ -107,7 +108,8 @@ ArkodeExplicit::ArkodeExplicit(ExplicitSystem& system, std::span<double> state, 
                                const ExplicitOptions& options)
     : impl_(std::make_unique<Impl>()) {
   t_ = t0;
-  if (options.method == ExplicitMethod::Leapfrog) throw Error("ArkodeExplicit: the leapfrog is not an ARKODE table");
+  if (options.method.arkode_table < 0)
+    throw Error("ArkodeExplicit: '" + options.method.name + "' is not an ARKODE table");
   Impl& m = *impl_;
   m.system = &system;
   const auto n = static_cast<sunindextype>(state.size());
@@ -116,7 +118,7 @@ ArkodeExplicit::ArkodeExplicit(ExplicitSystem& system, std::span<double> state, 
   m.memory = ERKStepCreate(&Impl::rhs, t0, m.y, m.context);
   if (m.memory == nullptr) throw Error("ARKODE: ERKStepCreate failed");
   m.check(ERKStepSetUserData(m.memory, &m), "SetUserData");
-  m.check(ERKStepSetTableNum(m.memory, arkode_table(options.method)), "SetTableNum");
+  m.check(ERKStepSetTableNum(m.memory, static_cast<ARKODE_ERKTableID>(options.method.arkode_table)), "SetTableNum");
   if (options.atol.size() == state.size()) {
     m.atol = N_VNew_Serial(n, m.context);
     std::copy(options.atol.begin(), options.atol.end(), N_VGetArrayPointer(m.atol));
@@ -152,8 +154,7 @@ void ArkodeExplicit::reset(double t) {
 
 std::unique_ptr<ExplicitIntegrator> make_explicit_integrator(ExplicitSystem& system, std::span<double> state, double t0,
                                                              const ExplicitOptions& options) {
-  if (options.method == ExplicitMethod::Leapfrog)
-    return std::make_unique<Leapfrog>(system, state, t0, options.fixed_step);
+  if (options.method.stepper) return options.method.stepper(system, state, t0, options);
   return std::make_unique<ArkodeExplicit>(system, state, t0, options);
 }
 

@@ -7,10 +7,12 @@
 // error control, symplectic when the forces do not depend on v. It exists because ERKStep's own
 // work per step (error weights, norms, interpolation: about 20 ns per state entry measured on
 // this machine, 1.4 ms of the dam break's 2.9 ms step) exceeds SPH's pair loop; the dam-break
-// study in the issue note compares the two. Shared by SPH and, later, explicit solid dynamics.
-// SUNDIALS stays inside the .cpp.
+// study in the issue note compares the two. Shared by SPH, the explicit solid dynamics and the
+// explicit forming driver. The methods are registered (registries.explicit_integrators, filled
+// by register_framework from builtin_explicit_methods()). SUNDIALS stays inside the .cpp.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -32,14 +34,35 @@ class ExplicitSystem {
   [[nodiscard]] virtual std::size_t n_positions() const { return 0; }
 };
 
-/// ERKStep's Butcher tables offered in scenes, and the leapfrog.
-enum class ExplicitMethod { HeunEuler, BogackiShampine, Zonneveld, DormandPrince, Leapfrog };
-ExplicitMethod parse_explicit_method(const std::string& name);
-std::string to_string(ExplicitMethod method);
+class ExplicitIntegrator;
+struct ExplicitOptions;
+
+/// An explicit method as registered: an ERKStep Butcher table (its ARKODE table id and order),
+/// or a stepper of its own (the leapfrog). Methods compare by name. The built-ins are also named
+/// constants (ExplicitMethod::Leapfrog, ...), the entries of builtin_explicit_methods().
+struct ExplicitMethod {
+  using Stepper = std::function<std::unique_ptr<ExplicitIntegrator>(ExplicitSystem& system, std::span<double> state,
+                                                                    double t0, const ExplicitOptions& options)>;
+  std::string name;
+  int arkode_table = -1;  ///< ARKODE_ERKTableID of the Butcher table; −1: `stepper` steps
+  int order = 0;          ///< order of accuracy (of the embedded pair's solution for the tables)
+  Stepper stepper;        ///< set when the method is not an ARKODE table
+  bool operator==(const ExplicitMethod& other) const { return name == other.name; }
+
+  static const ExplicitMethod HeunEuler, BogackiShampine, Zonneveld, DormandPrince, Leapfrog;
+};
+
+/// The built-in methods: ERKStep's heun_euler (2), bogacki_shampine (3), zonneveld (4),
+/// dormand_prince (5), and the leapfrog (2).
+const std::vector<ExplicitMethod>& builtin_explicit_methods();
+/// A built-in method by name: InputError "unknown explicit method ...; did you mean ...?".
+const ExplicitMethod& parse_explicit_method(const std::string& name);
+std::string to_string(const ExplicitMethod& method);
+/// The built-in names (sorted as registered).
 std::vector<std::string> explicit_method_names();
 
 struct ExplicitOptions {
-  ExplicitMethod method = ExplicitMethod::HeunEuler;
+  ExplicitMethod method = ExplicitMethod::HeunEuler;  ///< copied: its stepper travels with the options
   double rtol = 1e-3;
   std::vector<double> atol;   ///< per component (the state's length), or one value for all
   double initial_step = 0.0;  ///< 0: ARKODE's estimate (capped by the stable step)
@@ -80,7 +103,7 @@ class ExplicitIntegrator {
   double t_ = 0.0;
 };
 
-/// The integrator options.method names (ARKODE or the leapfrog).
+/// The integrator of options.method (its stepper, or ArkodeExplicit for a table).
 std::unique_ptr<ExplicitIntegrator> make_explicit_integrator(ExplicitSystem& system, std::span<double> state, double t0,
                                                              const ExplicitOptions& options);
 

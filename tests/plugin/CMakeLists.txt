@@ -70,3 +70,31 @@ ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-restar
 $<TARGET_FILE:xefg> run --restart ${CMAKE_BINARY_DIR}/plugin-out-restart; echo exit $?")
 set_tests_properties(plugin.restart_needs_the_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "the run used the plugin '[^']*libxefg_plugin_bar.so'; pass --plugin [^ ]*libxefg_plugin_bar.so again[^\n]*\nexit 2")
+
+# Enrichment plugin (step_enrichment.cpp): the family "step", selected by name in a [[crack]] of
+# the solid app, passes its patch test (step_crack.toml: a rigid motion of one strip across a
+# through crack, which the enriched space contains) to round-off in the relative L2 norm; an
+# unknown family name is an input error naming the key (here the --set that changed it), with a suggestion.
+set(STEP_PLUGIN ${pbuild}/libxefg_step_enrichment.so)
+add_test(NAME plugin.enrichment_patch COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${STEP_PLUGIN} run \
+${CMAKE_CURRENT_SOURCE_DIR}/step_crack.toml --out ${CMAKE_BINARY_DIR}/plugin-out-step --force > /dev/null && \
+/usr/bin/python3 -c \"import json; s = json.load(open('${CMAKE_BINARY_DIR}/plugin-out-step/summary.json')); \
+e = s['errors']; ok = s['status'] == 'ok' and s['crack']['heaviside_nodes'] > 0 and e['l2_rel'] < 1e-10 \
+and e['energy_abs'] < 1e-10; print('step patch', 'ok' if ok else 'FAILED', e['l2_rel'], e['energy_abs'])\"")
+set_tests_properties(plugin.enrichment_patch PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "step patch ok")
+add_test(NAME plugin.enrichment_listed COMMAND $<TARGET_FILE:xefg> --plugin ${STEP_PLUGIN} list)
+set_tests_properties(plugin.enrichment_listed PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "step +one-sided Heaviside")
+add_test(NAME plugin.enrichment_unknown COMMAND $<TARGET_FILE:xefg> --plugin ${STEP_PLUGIN} run
+  ${CMAKE_CURRENT_SOURCE_DIR}/step_crack.toml --out ${CMAKE_BINARY_DIR}/plugin-out-step-typo --force
+  --set "crack[0].enrichments=[\"stpe\"]")
+set_tests_properties(plugin.enrichment_unknown PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "key 'crack\\[0\\].enrichments'[^\n]*unknown enrichment family 'stpe'[^\n]*did you mean 'step'")
+# The same patch with the built-in Heaviside (the space is the same span): no plugin needed.
+add_test(NAME plugin.enrichment_patch_builtin COMMAND bash -c "$<TARGET_FILE:xefg> run \
+${CMAKE_CURRENT_SOURCE_DIR}/step_crack.toml --out ${CMAKE_BINARY_DIR}/plugin-out-heaviside --force \
+--set 'crack[0].enrichments=[\"heaviside\"]' > /dev/null && /usr/bin/python3 -c \"import json; \
+e = json.load(open('${CMAKE_BINARY_DIR}/plugin-out-heaviside/summary.json'))['errors']; \
+print('heaviside patch', 'ok' if e['l2_rel'] < 1e-10 and e['energy_abs'] < 1e-10 else 'FAILED', e['l2_rel'])\"")
+set_tests_properties(plugin.enrichment_patch_builtin PROPERTIES LABELS plugin PASS_REGULAR_EXPRESSION "heaviside patch ok")

@@ -8,3 +8,6 @@ add_library(xefg_plugin_bar SHARED plugin_bar.cpp)
 target_link_libraries(xefg_plugin_bar PRIVATE xefg::framework)
 add_library(not_a_plugin SHARED not_a_plugin.cpp)
 add_library(wrong_abi_plugin SHARED wrong_abi_plugin.cpp)
+# One source file each: plugins of the registries issue 28 opened (their tests in ../CMakeLists.txt).
+add_library(xefg_step_enrichment MODULE step_enrichment.cpp)
+target_link_libraries(xefg_step_enrichment PRIVATE xefg::enrichment)
