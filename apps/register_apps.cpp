@@ -1,6 +1,7 @@
 #include "apps/register_apps.hpp"
 
 #include "adaptivity/register_adaptivity.hpp"
+#include "enrichment/register_enrichment.hpp"
 #include "meshfree/register_meshfree.hpp"
 
 namespace xefg::apps {
@@ -9,6 +10,7 @@ void register_builtin(Registries& r) {
   register_framework(r);
   register_meshfree(r);
   register_adaptivity(r);
+  register_enrichment(r);
   register_cantilever(r);
   register_thick_cylinder(r);
   register_plate_hole(r);

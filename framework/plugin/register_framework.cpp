@@ -145,6 +145,12 @@ void register_framework(Registries& r) {
   register_expression_exact(r);
   register_equations_of_state(r);
   register_strength_models(r);
+  for (const ExplicitMethod& m : builtin_explicit_methods()) {
+    const std::string what = m.arkode_table >= 0
+                                 ? "ARKODE ERKStep table id " + std::to_string(m.arkode_table)
+                                 : std::string("kick-drift-kick leapfrog (velocity Verlet), no error control");
+    r.explicit_integrators.add(m.name, what + ", order " + std::to_string(m.order), Schema{}, m);
+  }
 }
 
 }  // namespace xefg

@@ -14,3 +14,6 @@ target_link_libraries(xefg_plugin_stiffened_gas PRIVATE xefg::framework)
 # The gradient-jump error estimator (one source file; adaptivity from the installed package).
 add_library(xefg_plugin_gradient_jump MODULE gradient_jump_estimator.cpp)
 target_link_libraries(xefg_plugin_gradient_jump PRIVATE xefg::adaptivity)
+# One source file each: plugins of the registries issue 28 opened (their tests in ../CMakeLists.txt).
+add_library(xefg_step_enrichment MODULE step_enrichment.cpp)
+target_link_libraries(xefg_step_enrichment PRIVATE xefg::enrichment)
