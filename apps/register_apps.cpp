@@ -18,6 +18,7 @@ void register_builtin(Registries& r) {
   register_upsetting(r);
   register_ring_compression(r);
   register_wheel_forging(r);
+  register_material_point(r);
 }
 
 }  // namespace xefg::apps

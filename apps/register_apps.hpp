@@ -17,6 +17,7 @@ void register_l_shape(Registries& r);
 void register_upsetting(Registries& r);
 void register_ring_compression(Registries& r);
 void register_wheel_forging(Registries& r);
+void register_material_point(Registries& r);
 /// Framework components plus every built-in app.
 void register_builtin(Registries& r);
 

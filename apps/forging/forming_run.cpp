@@ -438,8 +438,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
                      {"nodes_before", seg.mesh->n_nodes()},
                      {"stretch_ratio", max_stretch_ratio(seg, solid)}};
     const double volume_before = deformed_volume(solid, *seg.scheme, *seg.approximation, *seg.dofs, seg.solver->u());
-    const double H = spec.material.j2.hardening, sy = spec.material.j2.yield_stress;
-    auto plastic_work = [&](const double* h) { return sy * h[6] + 0.5 * H * h[6] * h[6]; };
+    auto plastic_work = [&](const double* h) { return spec.material->plastic_work(h); };
     const double work_before = integrate_history(seg, solid, plastic_work);
     // Sources: the old points at their current positions, with their history carried there.
     std::vector<Vec<2>> sources;

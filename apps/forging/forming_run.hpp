@@ -23,6 +23,7 @@
 #include "framework/assembly/finite_strain_solid.hpp"
 #include "framework/assembly/quasi_static.hpp"
 #include "framework/contact/rigid_tool.hpp"
+#include "framework/materials/finite_strain_j2.hpp"
 #include "framework/plugin/registries.hpp"
 
 namespace xefg::apps {
@@ -59,8 +60,8 @@ struct DrivingSpec {
 
 struct FormingSpec {
   ElasticModel model = ElasticModel::Axisymmetric;
-  FiniteStrainJ2 material;
-  IsotropicElastic elastic;  ///< E, ν of the material (scales of the BC methods)
+  std::shared_ptr<const FiniteStrainMaterial> material;  ///< from the registry ([material] type)
+  IsotropicElastic elastic;  ///< E, ν of the material's linearisation (scales of the BC methods)
   VolumetricTreatment volumetric = VolumetricTreatment::CellMean;
   MethodInfo method;
   std::vector<PrescribedMotion<2>> motions;

@@ -5,19 +5,10 @@
 
 #include "framework/mesh/polygon_mesher.hpp"
 #include "framework/mesh/structured_mesh.hpp"
+#include "framework/run/finite_strain_material_section.hpp"
 #include "framework/run/scene_sections.hpp"
 
 namespace xefg::apps {
-
-Schema finite_strain_material_schema(double E, double nu, double yield_stress, double hardening) {
-  Schema m("finite-strain J2 material (multiplicative, logarithmic strains)");
-  m.add_double("E", E, "Young's modulus", "MPa").positive();
-  m.add_double("nu", nu, "Poisson's ratio").range_exclusive_max(0.0, 0.5);
-  m.add_double("yield_stress", yield_stress, "initial yield stress sigma_y0", "MPa").positive();
-  m.add_double("hardening", hardening, "linear isotropic hardening modulus H = d sigma_y / d eps_p", "MPa")
-      .non_negative();
-  return m;
-}
 
 Schema load_stepping_schema(double max_step) {
   Schema s("load stepping (fractions of the total stroke) and Newton's method");
@@ -51,10 +42,9 @@ void read_load_stepping(const Parameters& p, FormingSpec& spec) {
   spec.max_steps = p.get_int_as<int>("max_steps");
 }
 
-void read_finite_strain_material(const Parameters& m, FormingSpec& spec) {
-  spec.elastic = {m.get_double("E"), m.get_double("nu")};
-  spec.material = FiniteStrainJ2::from_young_poisson(m.get_double("E"), m.get_double("nu"),
-                                                     m.get_double("yield_stress"), m.get_double("hardening"));
+void read_forming_material(const Registries& r, const Parameters& m, FormingSpec& spec) {
+  spec.material = read_finite_strain_material(r, m);
+  spec.elastic = spec.material->small_strain_elastic();
 }
 
 void add_forming_run_sections(Schema& s, const Registries& r) {
@@ -109,7 +99,7 @@ void read_remap(const Parameters& p, FormingSpec& spec) {
 }
 
 void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::int64_t nz) {
-  s.add_section("material", finite_strain_material_schema(200e3, 0.3, 700.0, 300.0), "material");
+  add_finite_strain_material_section(s, r);
   add_method_section(s, r, "fem-q4", 2);
   Schema mesh("structured (r, z) mesh or node grid");
   mesh.add_int("nr", nr, "cells across the radius").range(1, 100000);
@@ -121,7 +111,7 @@ void add_forming_sections(Schema& s, const Registries& r, std::int64_t nr, std::
 }
 
 void read_forming_sections(const Registries& r, const Parameters& p, const RunContext& c, FormingSpec& spec) {
-  read_finite_strain_material(p.section("material"), spec);
+  read_forming_material(r, p.section("material"), spec);
   spec.method = read_method(r, p.section("method"));
   read_load_stepping(p.section("steps"), spec);
   read_remap(p.section("remap"), spec);

@@ -11,6 +11,7 @@
 //               rate-independent, so the punch speed only maps load time to physical time. The
 //               summary gives the inertia ratio ½ρv² / σ_y0 that makes the quasi-static model
 //               valid. The section is r ∈ [0, R], z ∈ [0, T], with u_r = 0 on the axis.
+#include <algorithm>
 #include <numbers>
 
 #include "apps/forging/forming_run.hpp"
@@ -81,7 +82,11 @@ void register_wheel_forging(Registries& r) {
           spec.driving.options.seconds_per_load_time = stroke / v;
         nlohmann::json summary = run_forming(mesh, spec, c.out_dir);
         summary["press_time_s"] = summary["stroke_reached"].get<double>() / v;
-        summary["inertia_ratio"] = 0.5 * spec.driving.options.density * v * v / spec.material.j2.yield_stress;
+        const Parameters& m = p.section("material");  // ρv²/2 over σ_y0 (over E without a yield stress)
+        const std::vector<std::string> keys = m.names();
+        const double strength = std::ranges::find(keys, "yield_stress") != keys.end() ? m.get_double("yield_stress")
+                                                                                      : spec.elastic.youngs_modulus;
+        summary["inertia_ratio"] = 0.5 * spec.driving.options.density * v * v / strength;
         summary["initial_spacing"] = {{"radial", h},
                                       {"axial", T / static_cast<double>(p.section("mesh").get_int("nz"))}};
         return summary;

@@ -13,6 +13,7 @@
 #include "framework/assembly/finite_strain_solid.hpp"
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "framework/assembly/cell_visitor.hpp"
@@ -87,11 +88,11 @@ struct FBarPoint {
 };
 
 template <class T>
-FBarPoint<T> f_bar_point(const FiniteStrainJ2& material, const Eigen::Matrix<T, 3, 3>& F, const T& Jbar,
+FBarPoint<T> f_bar_point(const FiniteStrainMaterial& material, const Eigen::Matrix<T, 3, 3>& F, const T& Jbar,
                          const double* in, double* out) {
   using std::cbrt;
   const T theta = cbrt(Jbar / det3(F));
-  const Eigen::Matrix<T, 3, 3> P = finite_strain_j2_stress(material, Eigen::Matrix<T, 3, 3>(F * theta), in, out);
+  const Eigen::Matrix<T, 3, 3> P = material.first_piola(Eigen::Matrix<T, 3, 3>(F * theta), in, out);
   T s = 0.0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) s += P(i, j) * F(i, j);
@@ -102,9 +103,10 @@ FBarPoint<T> f_bar_point(const FiniteStrainJ2& material, const Eigen::Matrix<T, 
 }  // namespace
 
 template <int dim>
-FiniteStrainSolid<dim>::FiniteStrainSolid(ElasticModel model, const FiniteStrainJ2& material,
+FiniteStrainSolid<dim>::FiniteStrainSolid(ElasticModel model, std::shared_ptr<const FiniteStrainMaterial> material,
                                           VolumetricTreatment volumetric)
-    : model_(model), material_(material), volumetric_(volumetric) {
+    : model_(model), material_(std::move(material)), volumetric_(volumetric) {
+  if (!material_) throw InputError("finite-strain solids: no material");
   if (model_dim(model) != dim || model == ElasticModel::PlaneStress)
     throw InputError("finite-strain solids: model " + to_string(model) +
                      " is not supported (plane_strain, axisymmetric or 3d)");
@@ -134,7 +136,7 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
   const int nq = pv.n_points(), n = pv.n_shapes(), nd = n * dim;
   const bool tangent = ke.size() > 0, residual = fe.size() > 0;
   const bool axisymmetric = model_ == ElasticModel::Axisymmetric;
-  const int ns = finite_strain_j2_state_size;
+  const int ns = material_->history_size();
   thread_local std::vector<PointTerms<dim>> terms;
   thread_local std::vector<Mat<3>> Fq;
   terms.resize(static_cast<std::size_t>(nq));
@@ -162,10 +164,10 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
     double* out = ctx.trial.data() + static_cast<std::size_t>(q * ns);
     if (!tangent) {  // the residual alone: plain doubles (explicit dynamics, forces)
       if (!f_bar) {
-        t.S = components<dim>(finite_strain_j2_stress(material_, Fv, in, out));
+        t.S = components<dim>(material_->first_piola(Fv, in, out));
         continue;
       }
-      const FBarPoint<double> p = f_bar_point(material_, Fv, Jbar, in, out);
+      const FBarPoint<double> p = f_bar_point(*material_, Fv, Jbar, in, out);
       t.S = components<dim>(p.S), t.h = components<dim>(p.h), t.s = p.s;
       Lambda += t.w * t.s;
       continue;
@@ -175,12 +177,12 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
       for (int j = 0; j < 3; ++j) F(i, j) = D(Fv(i, j));
     for (int c = 0; c < nF; ++c) F(C::row[static_cast<std::size_t>(c)], C::col[static_cast<std::size_t>(c)]).d[c] = 1.0;
     if (!f_bar) {
-      const M3 P = finite_strain_j2_stress(material_, F, in, out);
+      const M3 P = material_->first_piola(F, in, out);
       t.S = components<dim>(P);
       derivatives<dim>(P, t.dS_dF, t.dS_dJbar);
       continue;
     }
-    const FBarPoint<D> p = f_bar_point(material_, F, D::variable(Jbar, nF), in, out);
+    const FBarPoint<D> p = f_bar_point(*material_, F, D::variable(Jbar, nF), in, out);
     t.S = components<dim>(p.S);
     derivatives<dim>(p.S, t.dS_dF, t.dS_dJbar);
     t.h = components<dim>(p.h);
@@ -251,9 +253,10 @@ void FiniteStrainSolid<dim>::modified_gradients(const CellContext<dim>& ctx, std
 template <int dim>
 void FiniteStrainSolid<dim>::cauchy_stress(const CellContext<dim>& ctx, std::vector<Mat<3>>& out) const {
   modified_gradients(ctx, out);
+  const auto ns = static_cast<std::size_t>(material_->history_size());
   for (std::size_t q = 0; q < out.size(); ++q) {
     const Mat<3> F = out[q];
-    const Mat<3> tau = finite_strain_j2_kirchhoff(material_, F, ctx.history.data() + q * finite_strain_j2_state_size);
+    const Mat<3> tau = material_->first_piola(F, ctx.history.data() + q * ns, nullptr) * F.transpose();
     out[q] = tau / F.determinant();
   }
 }
@@ -262,17 +265,10 @@ template <int dim>
 void FiniteStrainSolid<dim>::current_configuration_state(const CellContext<dim>& ctx, std::vector<double>& out) const {
   std::vector<Mat<3>> F;
   modified_gradients(ctx, F);
-  const std::size_t ns = finite_strain_j2_state_size;
+  const auto ns = static_cast<std::size_t>(material_->history_size());
   out.resize(F.size() * ns);
-  for (std::size_t q = 0; q < F.size(); ++q) {
-    const double* in = ctx.history.data() + q * ns;
-    Mat<3> cp;
-    cp << in[0], in[5], in[4], in[5], in[1], in[3], in[4], in[3], in[2];
-    const Mat<3> be = F[q] * cp * F[q].transpose();
-    double* o = out.data() + q * ns;
-    o[0] = be(0, 0), o[1] = be(1, 1), o[2] = be(2, 2), o[3] = be(1, 2), o[4] = be(0, 2), o[5] = be(0, 1);
-    o[6] = in[6];
-  }
+  for (std::size_t q = 0; q < F.size(); ++q)
+    material_->current_configuration_history(F[q], ctx.history.data() + q * ns, out.data() + q * ns);
 }
 
 template <int dim>

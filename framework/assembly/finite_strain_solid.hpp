@@ -3,8 +3,9 @@
 // gradient F = I + ∇_X u on the reference configuration (the one of the last re-discretisation:
 // an updated reference, so shape functions are evaluated once per discretisation, not per
 // iteration). Plane strain (F_zz = 1), axisymmetric (F_θθ = 1 + u_r / R, measure 2πR) and 3D.
-// Material: finite-strain J2 (framework/materials/finite_strain_j2.hpp); its dual-number
-// update gives ∂P/∂F exactly, so Newton converges quadratically.
+// Material: any FiniteStrainMaterial (framework/materials/finite_strain_material.hpp: J2,
+// neo-Hookean, a plugin's), one virtual call per point; its dual-number evaluation gives ∂P/∂F
+// exactly, so Newton converges quadratically. The point state is the material's history.
 // Volumetric locking of isochoric plastic flow: `cell_mean` is the F-bar method with the
 // cell's mean dilatation (de Souza Neto, Perić, Dutko & Owen 1996, IJSS 33:3277; Simo, Taylor
 // & Pister 1985's mean dilatation): F̄ = (J̄/J)^{1/3} F, J̄ = ∫_cell J dV / ∫_cell dV, in the
@@ -12,10 +13,12 @@
 // EFG background cell it is a pressure projection onto cell-wise constants. `none` uses F.
 #pragma once
 
+#include <memory>
+
 #include "framework/assembly/integrand.hpp"
 #include "framework/field/dof_map.hpp"
 #include "framework/materials/elastic_model.hpp"
-#include "framework/materials/finite_strain_j2.hpp"
+#include "framework/materials/finite_strain_material.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
 
 namespace xefg {
@@ -26,16 +29,18 @@ VolumetricTreatment parse_volumetric_treatment(const std::string& name);  ///< "
 template <int dim>
 class FiniteStrainSolid final : public Integrand<dim> {
  public:
-  FiniteStrainSolid(ElasticModel model, const FiniteStrainJ2& material, VolumetricTreatment volumetric);
+  /// material: not null (InputError otherwise).
+  FiniteStrainSolid(ElasticModel model, std::shared_ptr<const FiniteStrainMaterial> material,
+                    VolumetricTreatment volumetric);
   [[nodiscard]] bool has_matrix() const override { return true; }
   [[nodiscard]] bool has_vector() const override { return true; }
   [[nodiscard]] bool uses_cell_context() const override { return true; }
-  [[nodiscard]] int state_size() const override { return finite_strain_j2_state_size; }
-  void initial_state(std::span<double> points) const override { finite_strain_j2_initial_state(points); }
+  [[nodiscard]] int state_size() const override { return material_->history_size(); }
+  void initial_state(std::span<double> points) const override { material_->initial_history(points); }
   void add_cell(const CellContext<dim>& context, MatrixRef ke, VectorRef fe) const override;
-  [[nodiscard]] std::string name() const override { return "finite-strain-j2"; }
+  [[nodiscard]] std::string name() const override { return "finite-strain-" + material_->name(); }
   [[nodiscard]] ElasticModel model() const { return model_; }
-  [[nodiscard]] const FiniteStrainJ2& material() const { return material_; }
+  [[nodiscard]] const FiniteStrainMaterial& material() const { return *material_; }
 
   /// F at point q of a cell (3×3; plane strain F_zz = 1, axisymmetric F_θθ = 1 + u_r / R).
   [[nodiscard]] Mat<3> deformation_gradient(const PointValues<dim>& pv, int q, std::span<const double> u) const;
@@ -43,15 +48,15 @@ class FiniteStrainSolid final : public Integrand<dim> {
   /// F-bar cell mean applied as in the residual); out has n_points entries.
   void cauchy_stress(const CellContext<dim>& context, std::vector<Mat<3>>& out) const;
   /// The history of a cell's points carried to the current configuration, as the state of a
-  /// new discretisation of the deformed body (whose reference is the current one): C_p⁻¹ is
-  /// replaced by b_e = F̄ C_p⁻¹ F̄ᵀ, ε_p is kept; out gets n_points × state_size() values.
+  /// new discretisation of the deformed body (whose reference is the current one), by the
+  /// material's current_configuration_history at F̄; out gets n_points × state_size() values.
   void current_configuration_state(const CellContext<dim>& context, std::vector<double>& out) const;
 
  private:
   /// F̄ at every point of a cell (F with the cell-mean dilatation when the remedy is on).
   void modified_gradients(const CellContext<dim>& context, std::vector<Mat<3>>& out) const;
   ElasticModel model_;
-  FiniteStrainJ2 material_;
+  std::shared_ptr<const FiniteStrainMaterial> material_;
   VolumetricTreatment volumetric_;
 };
 

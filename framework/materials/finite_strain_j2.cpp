@@ -51,12 +51,13 @@ void symmetric_eigen(const Mat<3>& b, Mat<3>& Q, Vec<3>& lambda) {
 
 }  // namespace
 
-void finite_strain_j2_initial_state(std::span<double> state) {
-  for (std::size_t i = 0; i < state.size(); i += finite_strain_j2_state_size) {
-    double* s = state.data() + i;
-    s[0] = s[1] = s[2] = 1.0;
-    s[3] = s[4] = s[5] = s[6] = 0.0;
-  }
+std::vector<std::string> FiniteStrainJ2Law::history_names() const {
+  return {"cp_inv_xx", "cp_inv_yy", "cp_inv_zz", "cp_inv_yz", "cp_inv_xz", "cp_inv_xy", "plastic_strain"};
+}
+
+void FiniteStrainJ2Law::initial_history(double* s) const {
+  s[0] = s[1] = s[2] = 1.0;
+  s[3] = s[4] = s[5] = s[6] = 0.0;
 }
 
 template <class Scalar>
@@ -96,9 +97,9 @@ Mat<3> symmetric_exp(const Mat<3>& e) {
 }
 
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& m, const Eigen::Matrix<Scalar, 3, 3>& F,
-                                                    const double* in, double* out) {
-  using M3 = Eigen::Matrix<Scalar, 3, 3>;
+Mat3Of<Scalar> FiniteStrainJ2Law::kirchhoff_stress(const Mat3Of<Scalar>& F, const double* in, double* out) const {
+  using M3 = Mat3Of<Scalar>;
+  const FiniteStrainJ2& m = parameters;
   const Mat<3> cp_inv = symmetric_from_state(in);
   const double plastic_strain = in[6];
   M3 be = F * cp_inv.cast<Scalar>() * F.transpose();
@@ -112,7 +113,6 @@ Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& m, con
   const Scalar increment = j2_radial_return(m.j2, plastic_strain, s);
   M3 tau = s;
   for (int i = 0; i < 3; ++i) tau(i, i) += m.bulk_modulus * volumetric;
-  const M3 P = tau * inverse_transpose3(F);
   if (out) {
     Mat<3> eps_e = values(s) / (2.0 * m.j2.shear_modulus);
     for (int i = 0; i < 3; ++i) eps_e(i, i) += value_of(volumetric) / 3.0;
@@ -123,22 +123,27 @@ Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& m, con
     out[3] = 0.5 * (c(1, 2) + c(2, 1)), out[4] = 0.5 * (c(0, 2) + c(2, 0)), out[5] = 0.5 * (c(0, 1) + c(1, 0));
     out[6] = plastic_strain + value_of(increment);
   }
-  return P;
+  return tau;
 }
 
-Mat<3> finite_strain_j2_kirchhoff(const FiniteStrainJ2& material, const Mat<3>& F, const double* in) {
-  return finite_strain_j2_stress<double>(material, F, in, nullptr) * F.transpose();
+void FiniteStrainJ2Law::current_configuration_history(const Mat<3>& F, const double* in, double* out) const {
+  const Mat<3> be = F * symmetric_from_state(in) * F.transpose();
+  out[0] = be(0, 0), out[1] = be(1, 1), out[2] = be(2, 2), out[3] = be(1, 2), out[4] = be(0, 2), out[5] = be(0, 1);
+  out[6] = in[6];
+}
+
+double FiniteStrainJ2Law::plastic_work(const double* h) const {
+  const double sy = parameters.j2.yield_stress, H = parameters.j2.hardening;
+  return sy * h[6] + 0.5 * H * h[6] * h[6];
 }
 
 template Mat<3> symmetric_log<double>(const Mat<3>&);
 template Eigen::Matrix<Dual<6>, 3, 3> symmetric_log<Dual<6>>(const Eigen::Matrix<Dual<6>, 3, 3>&);
 template Eigen::Matrix<Dual<10>, 3, 3> symmetric_log<Dual<10>>(const Eigen::Matrix<Dual<10>, 3, 3>&);
-template Mat<3> finite_strain_j2_stress<double>(const FiniteStrainJ2&, const Mat<3>&, const double*, double*);
-template Eigen::Matrix<Dual<6>, 3, 3> finite_strain_j2_stress<Dual<6>>(const FiniteStrainJ2&,
-                                                                       const Eigen::Matrix<Dual<6>, 3, 3>&,
-                                                                       const double*, double*);
-template Eigen::Matrix<Dual<10>, 3, 3> finite_strain_j2_stress<Dual<10>>(const FiniteStrainJ2&,
-                                                                         const Eigen::Matrix<Dual<10>, 3, 3>&,
-                                                                         const double*, double*);
+template Mat<3> FiniteStrainJ2Law::kirchhoff_stress<double>(const Mat<3>&, const double*, double*) const;
+template Mat3Of<Dual<6>> FiniteStrainJ2Law::kirchhoff_stress<Dual<6>>(const Mat3Of<Dual<6>>&, const double*,
+                                                                      double*) const;
+template Mat3Of<Dual<10>> FiniteStrainJ2Law::kirchhoff_stress<Dual<10>>(const Mat3Of<Dual<10>>&, const double*,
+                                                                        double*) const;
 
 }  // namespace xefg

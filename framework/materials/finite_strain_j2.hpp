@@ -5,12 +5,15 @@
 // and the small-strain radial return (framework/materials/j2_plasticity.hpp) applied to the
 // trial ε_e; the exponential map keeps plastic flow isochoric. The update is written once for
 // any scalar: with dual numbers (framework/core/dual.hpp) it yields the exact consistent
-// tangent ∂P/∂F. State per point (7 doubles): C_p⁻¹ (xx, yy, zz, yz, xz, xy), ε_p.
+// tangent ∂P/∂F. State per point (7 doubles): C_p⁻¹ (xx, yy, zz, yz, xz, xy), ε_p; behind
+// FiniteStrainMaterial as FiniteStrainJ2Material (framework/materials/finite_strain_material.hpp).
 // Objective: a rigid rotation R gives b_e → R b_e Rᵀ, hence τ → R τ Rᵀ and no new stress.
 #pragma once
 
-#include <span>
+#include <string>
+#include <vector>
 
+#include "framework/materials/finite_strain_material.hpp"
 #include "framework/materials/j2_plasticity.hpp"
 
 namespace xefg {
@@ -18,30 +21,41 @@ namespace xefg {
 struct FiniteStrainJ2 {
   double bulk_modulus = 0.0;  ///< K, Pa
   J2Material j2;              ///< G, the yield stress and hardening
+  IsotropicElastic elastic;   ///< the E and ν K and G came from (scales of BC methods, contact)
   static FiniteStrainJ2 from_young_poisson(double E, double nu, double yield_stress, double hardening) {
     FiniteStrainJ2 m;
     m.bulk_modulus = E / (3.0 * (1.0 - 2.0 * nu));
     m.j2.shear_modulus = E / (2.0 * (1.0 + nu));
     m.j2.yield_stress = yield_stress;
     m.j2.hardening = hardening;
+    m.elastic = {E, nu};
     return m;
   }
 };
 
 inline constexpr int finite_strain_j2_state_size = 7;
 
-/// The initial state (C_p⁻¹ = I, ε_p = 0).
-void finite_strain_j2_initial_state(std::span<double> state);
+/// The law behind FiniteStrainMaterial (registered as "j2"): history C_p⁻¹ (6 components)
+/// and the equivalent plastic strain "plastic_strain".
+struct FiniteStrainJ2Law {
+  static constexpr const char* name = "j2";
+  FiniteStrainJ2 parameters;
 
-/// The first Piola–Kirchhoff stress P(F) from the committed state `in`; writes the updated
-/// state to `out` (may be null: no update). Scalar: double or Dual<N>.
-template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> finite_strain_j2_stress(const FiniteStrainJ2& material,
-                                                    const Eigen::Matrix<Scalar, 3, 3>& F, const double* in,
-                                                    double* out);
+  [[nodiscard]] std::vector<std::string> history_names() const;
+  void initial_history(double* point) const;
+  /// τ(F) from the committed state `in`; writes the updated state to `out` (may be null).
+  /// Scalar: double, Dual<6> or Dual<10> (explicitly instantiated).
+  template <class Scalar>
+  Mat3Of<Scalar> kirchhoff_stress(const Mat3Of<Scalar>& F, const double* in, double* out) const;
+  /// C_p⁻¹ → b_e = F C_p⁻¹ Fᵀ (the elastic left Cauchy–Green tensor is the inverse plastic
+  /// metric of a reference that is the current configuration); ε_p kept.
+  void current_configuration_history(const Mat<3>& F, const double* in, double* out) const;
+  /// σ_y0 ε_p + ½ H ε_p² (linear hardening).
+  [[nodiscard]] double plastic_work(const double* history) const;
+  [[nodiscard]] IsotropicElastic small_strain_elastic() const { return parameters.elastic; }
+};
 
-/// The Kirchhoff stress τ = P Fᵀ of the same update (for output).
-Mat<3> finite_strain_j2_kirchhoff(const FiniteStrainJ2& material, const Mat<3>& F, const double* in);
+using FiniteStrainJ2Material = FiniteStrainMaterialOf<FiniteStrainJ2Law>;
 
 /// ln and exp of a symmetric positive definite 3×3 matrix by its eigen-decomposition; for a dual
 /// argument the derivatives follow the Daleckii–Krein formula (Higham 2008, Thm. 3.11), whose

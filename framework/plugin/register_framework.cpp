@@ -75,6 +75,7 @@ void register_framework(Registries& r) {
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
   for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
   register_expression_exact(r);
+  register_finite_strain_materials(r);
 }
 
 }  // namespace xefg

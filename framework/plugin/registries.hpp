@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -80,12 +81,19 @@ struct ExactSolutionFactory {
       make_3d;
 };
 
+class FiniteStrainMaterial;
+/// A finite-strain material (framework/materials/finite_strain_material.hpp) from its scene
+/// section ([material] type = "j2", "neo-hookean" or a plugin's, with the entry's keys).
+using FiniteStrainMaterialFactory =
+    std::function<std::shared_ptr<const FiniteStrainMaterial>(const Parameters& material_section)>;
+
 struct Registries {
   Registry<AppRunner> apps{"app"};
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
+  Registry<FiniteStrainMaterialFactory> finite_strain_materials{"finite-strain material"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -96,9 +104,12 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.solvers);
   f(r.bc_methods);
   f(r.exact_solutions);
+  f(r.finite_strain_materials);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods).
 void register_framework(Registries& registries);
+/// The built-in finite-strain materials (j2, neo-hookean), called by register_framework.
+void register_finite_strain_materials(Registries& registries);
 
 }  // namespace xefg

@@ -70,3 +70,22 @@ ${CMAKE_CURRENT_SOURCE_DIR}/bar.toml --out ${CMAKE_BINARY_DIR}/plugin-out-restar
 $<TARGET_FILE:xefg> run --restart ${CMAKE_BINARY_DIR}/plugin-out-restart; echo exit $?")
 set_tests_properties(plugin.restart_needs_the_plugin PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "the run used the plugin '[^']*libxefg_plugin_bar.so'; pass --plugin [^ ]*libxefg_plugin_bar.so again[^\n]*\nexit 2")
+
+# The finite-strain material plugin (example/hencky_material.cpp, Hencky elasticity) through the
+# built-in material-point app: (a) uniaxial stress and uniaxial strain of a homogeneous block to
+# half its length against the closed forms typed in tests/cli/finite_strain_closed_form.py;
+# (b) its dual tangent against central differences of its stress (below 1e-6).
+set(HENCKY_PLUGIN ${pbuild}/libxefg_hencky_material.so)
+set(material_point_scene ${PROJECT_SOURCE_DIR}/apps/material_point/neo-hookean-compression.toml)
+foreach(mode uniaxial_stress uniaxial_strain)
+  add_test(NAME plugin.hencky_${mode}_closed_form COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${HENCKY_PLUGIN} run \
+${material_point_scene} --out ${CMAKE_BINARY_DIR}/plugin-out-hencky-${mode} --force --set material.type=hencky \
+--set loading.mode=${mode} --set loading.steps=20 && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/finite_strain_closed_form.py \
+${CMAKE_BINARY_DIR}/plugin-out-hencky-${mode}/summary.json hencky ${mode} 200e3 0.3")
+  set_tests_properties(plugin.hencky_${mode}_closed_form PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+    PASS_REGULAR_EXPRESSION "hencky ${mode}: 20 states, closed-form max relative error [0-9.e+-]+ within 1e-09")
+endforeach()
+add_test(NAME plugin.hencky_tangent COMMAND $<TARGET_FILE:xefg> --plugin ${HENCKY_PLUGIN} run ${material_point_scene}
+  --out ${CMAKE_BINARY_DIR}/plugin-out-hencky-tangent --force --set material.type=hencky --set loading.mode=uniaxial_stress)
+set_tests_properties(plugin.hencky_tangent PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "status ok  tangent_fd_deviation [0-9.]+e-(0[7-9]|[1-9][0-9])")

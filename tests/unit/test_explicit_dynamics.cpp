@@ -13,6 +13,7 @@
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/explicit_dynamics.hpp"
 #include "framework/assembly/finite_strain_solid.hpp"
+#include "framework/materials/finite_strain_j2.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 
@@ -20,7 +21,8 @@ namespace xefg {
 namespace {
 
 constexpr double E = 200e3, nu = 0.3, rho = 7.85e-9;  // MPa, t/mm³
-const FiniteStrainJ2 elastic_steel = FiniteStrainJ2::from_young_poisson(E, nu, 1e9, 0.0);
+const auto elastic_steel = std::make_shared<const FiniteStrainJ2Material>(
+    FiniteStrainJ2Law{FiniteStrainJ2::from_young_poisson(E, nu, 1e9, 0.0)});
 
 double p_wave_speed() {
   const double M = E * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));

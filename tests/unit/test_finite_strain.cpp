@@ -14,13 +14,15 @@
 #include "framework/assembly/assembler.hpp"
 #include "framework/assembly/finite_strain_solid.hpp"
 #include "framework/assembly/quasi_static.hpp"
+#include "framework/materials/finite_strain_j2.hpp"
 #include "framework/mesh/structured_mesh.hpp"
 #include "meshfree/efg/mls.hpp"
 
 namespace xefg {
 namespace {
 
-const FiniteStrainJ2 steel = FiniteStrainJ2::from_young_poisson(200e3, 0.3, 700.0, 300.0);  // MPa
+const FiniteStrainJ2 steel_parameters = FiniteStrainJ2::from_young_poisson(200e3, 0.3, 700.0, 300.0);  // MPa
+const auto steel = std::make_shared<const FiniteStrainJ2Material>(FiniteStrainJ2Law{steel_parameters});
 
 Mat<3> rotation_z(double angle) {
   Mat<3> R = Mat<3>::Identity();
@@ -30,8 +32,8 @@ Mat<3> rotation_z(double angle) {
 }
 
 std::vector<double> initial_state() {
-  std::vector<double> s(finite_strain_j2_state_size);
-  finite_strain_j2_initial_state(s);
+  std::vector<double> s(static_cast<std::size_t>(steel->history_size()));
+  steel->initial_history(s);
   return s;
 }
 
@@ -53,21 +55,22 @@ TEST(FiniteStrainJ2, SymmetricLogAndExpOfKnownEigenDecompositions) {
 TEST(FiniteStrainJ2, RigidRotationOf90DegreesStressesNothingAndRotatesAPlasticState) {
   const auto s0 = initial_state();
   const Mat<3> R = rotation_z(std::numbers::pi / 2);
-  const Mat<3> P = finite_strain_j2_stress<double>(steel, R, s0.data(), nullptr);
+  const Mat<3> P = steel->first_piola(R, s0.data(), nullptr);
   EXPECT_LT(P.norm(), 1e-10 * 700.0) << P;
   // A plastic stretch, then the same stretch rotated: τ(R F) = R τ(F) Rᵀ, same plastic strain.
   Mat<3> F = Mat<3>::Identity();
   F(0, 0) = 1.08, F(1, 1) = 0.9, F(0, 1) = 0.05;
-  std::vector<double> a(finite_strain_j2_state_size), b(finite_strain_j2_state_size);
-  const Mat<3> tau = finite_strain_j2_stress<double>(steel, F, s0.data(), a.data()) * F.transpose();
+  std::vector<double> a(s0.size()), b(s0.size());
+  const auto ep = static_cast<std::size_t>(steel->history_index("plastic_strain"));
+  const Mat<3> tau = steel->first_piola(F, s0.data(), a.data()) * F.transpose();
   const Mat<3> RF = R * F;
-  const Mat<3> tau_rotated = finite_strain_j2_stress<double>(steel, RF, s0.data(), b.data()) * RF.transpose();
-  EXPECT_GT(a[6], 0.01);  // plastic
-  EXPECT_NEAR(a[6], b[6], 1e-12);
+  const Mat<3> tau_rotated = steel->first_piola(RF, s0.data(), b.data()) * RF.transpose();
+  EXPECT_GT(a[ep], 0.01);  // plastic
+  EXPECT_NEAR(a[ep], b[ep], 1e-12);
   EXPECT_LT((tau_rotated - R * tau * R.transpose()).norm(), 1e-9 * tau.norm());
   // Unloading back to the rotated plastic state's own elastic part: after the rotation alone
   // (F = R on top of the converged state) the Kirchhoff stress just rotates.
-  const Mat<3> tau_after = finite_strain_j2_stress<double>(steel, RF, a.data(), nullptr) * RF.transpose();
+  const Mat<3> tau_after = steel->first_piola(RF, a.data(), nullptr) * RF.transpose();
   EXPECT_LT((tau_after - R * tau * R.transpose()).norm(), 1e-9 * tau.norm());
 }
 
@@ -82,15 +85,14 @@ TEST(FiniteStrainJ2, DualTangentEqualsFiniteDifferencesInTheElasticAndPlasticRan
     Eigen::Matrix<Dual<10>, 3, 3> Fd;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) Fd(i, j) = Dual<10>::variable(F(i, j), 3 * i + j);
-    const auto P = finite_strain_j2_stress(steel, Fd, s0.data(), nullptr);
+    const auto P = steel->first_piola(Fd, s0.data(), nullptr);
     double max_error = 0.0, scale = 0.0;
     for (int c = 0; c < 9; ++c) {
       const double h = 1e-6;
       Mat<3> Fp = F, Fm = F;
       Fp(c / 3, c % 3) += h, Fm(c / 3, c % 3) -= h;
-      const Mat<3> fd = (finite_strain_j2_stress<double>(steel, Fp, s0.data(), nullptr) -
-                         finite_strain_j2_stress<double>(steel, Fm, s0.data(), nullptr)) /
-                        (2 * h);
+      const Mat<3> fd =
+          (steel->first_piola(Fp, s0.data(), nullptr) - steel->first_piola(Fm, s0.data(), nullptr)) / (2 * h);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           max_error = std::max(max_error, std::abs(P(i, j).d[c] - fd(i, j)));
@@ -103,8 +105,8 @@ TEST(FiniteStrainJ2, DualTangentEqualsFiniteDifferencesInTheElasticAndPlasticRan
   Eigen::Matrix<Dual<10>, 3, 3> Fd;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) Fd(i, j) = Dual<10>::variable(i == j ? 1.0 : 0.0, 3 * i + j);
-  const auto P = finite_strain_j2_stress(steel, Fd, s0.data(), nullptr);
-  const double G = steel.j2.shear_modulus, K = steel.bulk_modulus;
+  const auto P = steel->first_piola(Fd, s0.data(), nullptr);
+  const double G = steel_parameters.j2.shear_modulus, K = steel_parameters.bulk_modulus;
   EXPECT_NEAR(P(0, 0).d[0], K + 4.0 * G / 3.0, 1e-9 * K);  // ∂P_xx/∂F_xx = λ + 2G
   EXPECT_NEAR(P(0, 1).d[1], G, 1e-9 * G);                  // ∂P_xy/∂F_xy = G
   EXPECT_NEAR(P(0, 1).d[3], G, 1e-9 * G);                  // ∂P_xy/∂F_yx = G
@@ -233,7 +235,7 @@ double uniaxial_kirchhoff(double E, const std::function<double(double)>& yield, 
 }
 
 CompressionResult compress(
-    bool meshfree, VolumetricTreatment volumetric, const FiniteStrainJ2& material = steel,
+    bool meshfree, VolumetricTreatment volumetric, std::shared_ptr<const FiniteStrainMaterial> material = steel,
     const std::function<double(double)>& yield = [](double ep) { return 700.0 + 300.0 * ep; }) {
   BoxSpec<2> box;
   box.size = Vec<2>(1.0, 1.5);
@@ -358,7 +360,7 @@ TEST(FiniteStrainSolid, HomogeneousCompressionOfA3dBlockTo50PercentFollowsTheTru
 }
 
 TEST(FiniteStrainSolid, TabulatedHardeningFollowsItsPiecewiseLinearCurve) {
-  FiniteStrainJ2 m = steel;
+  FiniteStrainJ2 m = steel_parameters;
   m.j2.table = {{0.0, 700.0}, {0.1, 760.0}, {0.3, 800.0}};
   m.j2.hardening = 20.0;  // beyond the table's end
   const auto yield = [](double ep) {
@@ -366,7 +368,9 @@ TEST(FiniteStrainSolid, TabulatedHardeningFollowsItsPiecewiseLinearCurve) {
     if (ep < 0.3) return 760.0 + 200.0 * (ep - 0.1);
     return 800.0 + 20.0 * (ep - 0.3);
   };
-  const auto fe = compress(false, VolumetricTreatment::CellMean, m, yield);  // ε reaches ln 2 = 0.69
+  const auto fe =
+      compress(false, VolumetricTreatment::CellMean,
+               std::make_shared<const FiniteStrainJ2Material>(FiniteStrainJ2Law{m}), yield);  // ε reaches ln 2 = 0.69
   EXPECT_TRUE(fe.completed);
   EXPECT_LT(fe.max_force_error, 1e-7);
   EXPECT_LT(fe.max_volume_error, 1e-9);
