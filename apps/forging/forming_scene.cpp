@@ -45,6 +45,14 @@ void read_load_stepping(const Parameters& p, FormingSpec& spec) {
 void read_forming_material(const Registries& r, const Parameters& m, FormingSpec& spec) {
   spec.material = read_finite_strain_material(r, m);
   spec.elastic = spec.material->small_strain_elastic();
+  // The forming run's output, probes and history transfer read the equivalent plastic strain
+  // and carry C_p^-1 as J2 stores them (apps/forging/forming_run.cpp); until they look the
+  // fields up by name, a law without them is refused here rather than read out of bounds.
+  if (spec.material->find_history("plastic_strain") != finite_strain_j2_state_size - 1 ||
+      spec.material->history_size() != finite_strain_j2_state_size)
+    m.fail("type", "the forming run needs J2's history layout (C_p^-1, plastic_strain); '" + spec.material->name() +
+                       "' has " + std::to_string(spec.material->history_size()) +
+                       " history fields (run it in the material-point app)");
 }
 
 void add_forming_run_sections(Schema& s, const Registries& r) {

@@ -42,9 +42,11 @@ case "$case" in
     tangent_below "$dir/o/summary.json" 1e-6 ;;
   # An unknown material type names the file, the key and the nearest name.
   matreg_unknown_type)
-    expect 2 "unknown finite-strain material 'neo-hooken'.*did you mean 'neo-hookean'" \
-      "$xefg" run "$point" --out "$dir/o" --set material.type=neo-hooken
-    grep -q "neo-hookean-compression.toml" "$dir/out.txt" || fail "the message names no file: $(cat "$dir/out.txt")" ;;
+    sed 's/^type = "neo-hookean"/type = "neo-hooken"/' "$point" > "$dir/typo.toml"
+    expect 2 "typo.toml:[0-9]+:[0-9]+: unknown finite-strain material 'neo-hooken'; known: j2, neo-hookean; did you mean 'neo-hookean'" \
+      "$xefg" run "$dir/typo.toml" --out "$dir/o"
+    expect 2 "--set material.type=neo-hooken: unknown finite-strain material 'neo-hooken'.*did you mean 'neo-hookean'" \
+      "$xefg" run "$point" --out "$dir/o" --set material.type=neo-hooken ;;
   # A key of another law is refused (yield_stress is not a neo-Hookean key).
   matreg_key_of_another_law)
     expect 2 "unknown key 'yield_stress' in \[material\]" "$xefg" run "$point" --out "$dir/o" \
@@ -63,6 +65,13 @@ case "$case" in
       --set mesh.nz=6 --set geometry.reduction=0.1 --set output.vtk=false --set material.type=j2
     [ "$(json_get "$dir/a/summary.json" "s['final_force']")" = "$(json_get "$dir/b/summary.json" "s['final_force']")" ] ||
       fail "type = j2 changed the force" ;;
+  # Until the forming run reads its history by name, a law without J2's layout is refused at
+  # the key, before any step (an input error, not a read out of bounds).
+  matreg_forging_refuses_other_history_layouts)
+    grep -Ev "^(yield_stress|hardening) " "$src/apps/forging/upsetting-tied.toml" |
+      sed '/^\[material\]/a type = "neo-hookean"' > "$dir/neo.toml"
+    expect 2 "neo.toml:[0-9]+:[0-9]+: .*needs J2's history layout .*'neo-hookean' has 0 history fields" \
+      "$xefg" run "$dir/neo.toml" --out "$dir/o" ;;
   *)
     fail "unknown case" ;;
 esac
