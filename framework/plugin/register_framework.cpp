@@ -151,6 +151,7 @@ void register_framework(Registries& r) {
                                  : std::string("kick-drift-kick leapfrog (velocity Verlet), no error control");
     r.explicit_integrators.add(m.name, what + ", order " + std::to_string(m.order), Schema{}, m);
   }
+  register_finite_strain_materials(r);
 }
 
 }  // namespace xefg

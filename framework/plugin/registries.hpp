@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -117,6 +118,11 @@ using AdaptiveStrategyFactory =
 // enrichment), whose keys its schema lists.
 class EnrichmentKind;
 using EnrichmentFactory = std::function<std::shared_ptr<const EnrichmentKind>(const Parameters& section)>;
+class FiniteStrainMaterial;
+/// A finite-strain material (framework/materials/finite_strain_material.hpp) from its scene
+/// section ([material] type = "j2", "neo-hookean" or a plugin's, with the entry's keys).
+using FiniteStrainMaterialFactory =
+    std::function<std::shared_ptr<const FiniteStrainMaterial>(const Parameters& material_section)>;
 
 struct Registries {
   Registry<AppRunner> apps{"app"};
@@ -138,6 +144,7 @@ struct Registries {
   Registry<EnrichmentFactory> enrichments{"enrichment family"};
   /// An explicit method is its own factory (a table id, or the stepper; framework/time).
   Registry<ExplicitMethod> explicit_integrators{"explicit integrator"};
+  Registry<FiniteStrainMaterialFactory> finite_strain_materials{"finite-strain material"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -159,9 +166,12 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.adaptive_strategies);
   f(r.enrichments);
   f(r.explicit_integrators);
+  f(r.finite_strain_materials);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods, explicit integrators).
 void register_framework(Registries& registries);
+/// The built-in finite-strain materials (j2, neo-hookean), called by register_framework.
+void register_finite_strain_materials(Registries& registries);
 
 }  // namespace xefg

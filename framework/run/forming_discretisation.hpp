@@ -58,13 +58,16 @@ FormingDiscretisation make_forming_discretisation(Mesh<2> mesh, const FormingPhy
 using FormingRediscretisation = std::function<FormingDiscretisation(
     const FormingDiscretisation& current, const FormingPhysics& physics, nlohmann::json& record)>;
 
-/// The equivalent plastic strain ε_p in one integration point's finite-strain J2 history: the
-/// one place of the forming run that knows its position in the history.
+/// The equivalent plastic strain ε_p in one integration point's history: the one place of the
+/// forming run that knows its position. The forming scenes admit only laws with J2's layout
+/// (C_p⁻¹ then "plastic_strain", checked by name in apps/forging/forming_scene.cpp), because the
+/// history transfer maps the first six entries as a symmetric tensor.
+inline constexpr int forming_plastic_strain_index = finite_strain_j2_state_size - 1;
 [[nodiscard]] inline double plastic_strain_of(const double* history) {
-  return history[6];
+  return history[forming_plastic_strain_index];
 }
 [[nodiscard]] inline double& plastic_strain_of(double* history) {
-  return history[6];
+  return history[forming_plastic_strain_index];
 }
 
 /// Largest principal stretch ratio λ_max / λ_min of F over the integration points.

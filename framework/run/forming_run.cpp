@@ -373,11 +373,7 @@ void re_discretise(FormingRun& run, const FormingRediscretisation& rediscretise)
     return deformed_volume(solid, *run.body.scheme, *run.body.approximation, *run.body.dofs, run.body.solver->u());
   };
   const double volume_before = volume();
-  const double H = spec.material.j2.hardening, sy = spec.material.j2.yield_stress;
-  auto plastic_work = [&](const double* h) {
-    const double ep = plastic_strain_of(h);
-    return sy * ep + 0.5 * H * ep * ep;
-  };
+  auto plastic_work = [&](const double* h) { return spec.material->plastic_work(h); };
   const double work_before = integrate_history(run.body, solid, plastic_work);
   for (auto& p : run.probe_positions) p += run.body.value_at(p, run.body.solver->u());
   FormingDiscretisation next = rediscretise(run.body, run.physics, r);

@@ -17,3 +17,6 @@ target_link_libraries(xefg_plugin_gradient_jump PRIVATE xefg::adaptivity)
 # One source file each: plugins of the registries issue 28 opened (their tests in ../CMakeLists.txt).
 add_library(xefg_step_enrichment MODULE step_enrichment.cpp)
 target_link_libraries(xefg_step_enrichment PRIVATE xefg::enrichment)
+# A finite-strain material plugin (Hencky elasticity), checked through the material-point app.
+add_library(xefg_hencky_material MODULE hencky_material.cpp)
+target_link_libraries(xefg_hencky_material PRIVATE xefg::framework)
