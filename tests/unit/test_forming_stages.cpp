@@ -27,7 +27,8 @@ Mesh<2> unit_square(int nx, int ny) {
 FormingSpec at_rest_spec() {
   FormingSpec spec;
   spec.model = ElasticModel::PlaneStrain;
-  spec.material = FiniteStrainJ2::from_young_poisson(200e3, 0.3, 700.0, 300.0);
+  spec.material = std::make_shared<const FiniteStrainJ2Material>(
+      FiniteStrainJ2Law{FiniteStrainJ2::from_young_poisson(200e3, 0.3, 700.0, 300.0)});
   spec.elastic = {200e3, 0.3};
   spec.method = fem_method("fem-q4");
   return spec;
