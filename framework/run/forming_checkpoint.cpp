@@ -8,7 +8,7 @@
 #include "framework/io/checkpoint.hpp"
 #include "framework/mesh/mesh_archive.hpp"
 
-namespace xefg::apps {
+namespace xefg {
 
 namespace {
 
@@ -68,4 +68,4 @@ FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path) {
   return c;
 }
 
-}  // namespace xefg::apps
+}  // namespace xefg

@@ -12,7 +12,7 @@
 #include "framework/assembly/quasi_static.hpp"
 #include "framework/mesh/mesh.hpp"
 
-namespace xefg::apps {
+namespace xefg {
 
 struct FormingCheckpoint {
   Mesh<2> mesh;        ///< the reference of the current discretisation
@@ -30,4 +30,4 @@ void write_forming_checkpoint(const std::filesystem::path& path, const FormingCh
 /// version), or corrupt: a checksum or length mismatch, an index out of range, a non-finite state.
 FormingCheckpoint read_forming_checkpoint(const std::filesystem::path& path);
 
-}  // namespace xefg::apps
+}  // namespace xefg

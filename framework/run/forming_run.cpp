@@ -18,9 +18,6 @@ namespace xefg {
 
 namespace {
 
-// The checkpoint keeps its apps namespace until the one checkpoint format replaces it.
-using apps::FormingCheckpoint;
-
 /// Linear interpolation of y(x) on increasing x; NaN outside the range.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (x.empty() || at < x.front() - 1e-12 || at > x.back() + 1e-12) return std::numeric_limits<double>::quiet_NaN();
@@ -227,7 +224,7 @@ void save_checkpoint(const FormingRun& run, double next_step, bool remap_pending
               {"timings", {r.assembly, r.contact, r.solve, r.output, r.bc}},
               {"cutbacks", r.cutbacks},
               {"max_kinetic_ratio", r.max_kinetic_ratio}};
-  apps::write_forming_checkpoint(run.out_dir / "checkpoint.bin", c);
+  write_forming_checkpoint(run.out_dir / "checkpoint.bin", c);
 }
 
 /// The stepping: stops at the snapshot strokes; a restart continues with the saved step size.
@@ -517,7 +514,7 @@ nlohmann::json run_forming(const Mesh<2>& initial_mesh, const FormingSpec& spec,
   check_forming_spec(spec, !out_dir.empty(), rediscretise);
   FormingRun run(spec, out_dir);
   FormingCheckpoint saved;
-  if (spec.restart) saved = apps::read_forming_checkpoint(out_dir / "checkpoint.bin");
+  if (spec.restart) saved = read_forming_checkpoint(out_dir / "checkpoint.bin");
   set_up_body(run, initial_mesh, saved);
   run.setup_seconds = clock.lap();
   set_up_probes(run, saved);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,12 @@ TEST(Shown, EscapesControlCharactersAndKeepsUtf8Whole) {
             "\\u009b2J");  // C1 CSI in UTF-8
   EXPECT_EQ(shown("ключ"), "ключ");
   // 119 ASCII letters and a two-byte letter: the cut at 120 bytes does not split it.
-  const std::string text = std::string(119, 'x') + "ключ";
-  EXPECT_EQ(shown(text), std::string(119, 'x') + "... (" + std::to_string(text.size()) + " characters)");
+  // (Built through a stream: GCC 12's -Warray-bounds misfires on operator+ of a long
+  // std::string under the sanitizer build.)
+  std::ostringstream text, expected;
+  text << std::string(119, 'x') << "ключ";
+  expected << std::string(119, 'x') << "... (" << text.str().size() << " characters)";
+  EXPECT_EQ(shown(text.str()), expected.str());
 }
 
 TEST(AtomicFile, TemporaryNamesAreTheWritersOwnPattern) {
