@@ -130,7 +130,7 @@ struct Registries {
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
-  // SPH and its material library (engineer A's block)
+  // SPH and its material library: filled by register_framework and register_sph_choices.
   Registry<EquationOfStateFactory> equations_of_state{"equation of state"};
   Registry<StrengthModelFactory> strength_models{"strength model"};
   Registry<MomentumForm> sph_momentum_forms{"SPH momentum form"};
@@ -141,9 +141,11 @@ struct Registries {
   Registry<ErrorEstimatorFactory> error_estimators{"error estimator"};
   Registry<MarkerFactory> markers{"marker"};
   Registry<AdaptiveStrategyFactory> adaptive_strategies{"adaptive strategy"};
+  // Enrichment families: filled by register_enrichment (enrichment/register_enrichment.hpp).
   Registry<EnrichmentFactory> enrichments{"enrichment family"};
   /// An explicit method is its own factory (a table id, or the stepper; framework/time).
   Registry<ExplicitMethod> explicit_integrators{"explicit integrator"};
+  // Finite-strain materials: filled by register_finite_strain_materials (framework/plugin).
   Registry<FiniteStrainMaterialFactory> finite_strain_materials{"finite-strain material"};
 };
 

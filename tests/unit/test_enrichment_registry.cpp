@@ -1,5 +1,5 @@
-// The registries of issue 28 that engineer D added: enrichment families and explicit
-// integrators. Lookups and unknown names (InputError naming the key, with a suggestion); the
+// The enrichment-family and explicit-integrator registries (issue 28).
+// Lookups and unknown names (InputError naming the key, with a suggestion); the
 // default [[crack]] families chosen by name give the very space of today's built-in choice (bit
 // for bit, in either order); each registered integrator's order is the order observed on the
 // harmonic oscillator x'' = −x (closed form x = cos t) under step halving.
