@@ -28,4 +28,11 @@ std::optional<SphInputProblem> periodic_box_problem(const SphOptions& options, i
   return std::nullopt;
 }
 
+std::optional<std::string> graded_spacing_problem(const SphOptions& options) {
+  if (!options.graded_spacing || (options.artificial_stress <= 0.0 && options.shifting <= 0.0)) return std::nullopt;
+  return std::string(
+      "artificial_stress and shifting (scaled by W(d0) of the one spacing d0) are on, and the blocks sit on "
+      "lattices of different spacings: set them to 0 or give the blocks one spacing");
+}
+
 }  // namespace xefg

@@ -156,4 +156,9 @@ struct SphInputProblem {
 /// (h up to h_max h0 with variable h), where a particle would meet its own image.
 std::optional<SphInputProblem> periodic_box_problem(const SphOptions& options, int dim);
 
+/// Why graded spacing (options.graded_spacing) cannot run with the options, or nothing:
+/// artificial_stress and shifting scale by W(d0) of the one spacing d0
+/// (pair_terms/artificial_stress.hpp, pair_terms/shifting.hpp).
+std::optional<std::string> graded_spacing_problem(const SphOptions& options);
+
 }  // namespace xefg

@@ -369,9 +369,7 @@ struct SphRunState {
         resample_series(out / "resample.pvd"),
         integrator_options(r.integrator) {
     if (!r.impact) return;
-    std::vector<double> spacing(static_cast<std::size_t>(p.n()));  // the block spacing of each particle
-    for (Index i = 0; i < p.n(); ++i) spacing[static_cast<std::size_t>(i)] = system.spacing(i);
-    impact.emplace(*r.impact, p, spacing);  // the scene's initial state: the face layers
+    impact.emplace(*r.impact, p, system.spacings());  // the scene's initial state: the face layers
   }
   ParticleSet<dim>& particles;
   const SphOptions& options;

@@ -227,13 +227,10 @@ void read_blocks(const Parameters& p, SphScene<dim>& b) {
   check_no_overlap<dim>(positions, made_by, blocks, spacings);
   b.options.graded_spacing =
       std::any_of(spacings.begin(), spacings.end(), [&](double d) { return d != b.options.spacing; });
-  // artificial_stress and shifting scale by W(d0) of one spacing (pair_terms/artificial_stress.hpp).
-  for (std::size_t k = 0; k < blocks.size(); ++k)
-    if (blocks[k].has("spacing") && blocks[k].get_double("spacing") != o.spacing &&
-        (o.artificial_stress > 0.0 || o.shifting > 0.0))
-      blocks[k].fail("spacing",
-                     "differs from sph.spacing, and sph.artificial_stress or sph.shifting (scaled by "
-                     "W(d0) of the one spacing d0) is on: set them to 0 or give the blocks one spacing");
+  if (const auto why = graded_spacing_problem(o))  // named at the first block off the d0 lattice
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+      if (blocks[k].has("spacing") && blocks[k].get_double("spacing") != o.spacing)
+        blocks[k].fail("spacing", "differs from sph.spacing; " + *why);
   check_symmetry_sides<dim>(positions, made_by, blocks, p.table_array("symmetry"), o.symmetry);
   check_inside_periodic_box<dim>(positions, made_by, s, o);
   if (const auto problem = periodic_box_problem(o, dim)) s.fail("periodic_hi", problem->message);

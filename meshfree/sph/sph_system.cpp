@@ -77,10 +77,7 @@ SphSystem<dim>::SphSystem(ParticleSet<dim>& particles, SphOptions options, int t
   graded_ = options_.graded_spacing;
   double largest_spacing = options_.spacing;
   for (Index i = 0; graded_ && i < particles_.n(); ++i) largest_spacing = std::max(largest_spacing, spacing(i));
-  if (graded_ && (options_.artificial_stress > 0.0 || options_.shifting > 0.0))
-    throw InputError(
-        "SPH: artificial_stress and shifting scale by W(d0) of the one spacing d0; the particles sit "
-        "on lattices of different spacings");
+  if (const auto why = graded_spacing_problem(options_)) throw InputError("SPH: " + *why);
   SphOptions coarsest = options_;  // the widest pair radius decides the periodic box
   coarsest.spacing = largest_spacing;
   if (const auto problem = periodic_box_problem(coarsest, dim)) throw InputError("SPH: " + problem->message);
@@ -517,14 +514,16 @@ const SphDiagnostics& SphSystem<dim>::update_derived() {
   const double h_lo = options_.h_min * options_.h0(), h_hi = options_.h_max * options_.h0();
   long moving = 0, neighbours = 0;
   out.min_neighbours = std::numeric_limits<Index>::max();
+  const std::vector<double> d = graded_ ? spacings() : std::vector<double>{};
   for (Index i = 0; i < particles_.n(); ++i) {
     const bool boundary = particles_.kind(i) == ParticleKind::Boundary;
     // Graded: a pair is clumped below clump_fraction · min(d_i, d_j), h limits at h_min,max · cslh d_i.
-    const double scale_i = graded_ ? spacing(i) / options_.spacing : 1.0;
+    const double scale_i = graded_ ? d[static_cast<std::size_t>(i)] / options_.spacing : 1.0;
     for (const Index j : list_.of(i)) {
       if (j < i || j >= particles_.n()) continue;  // each pair once; not a mirror image
       const double r = box_.separation(s.x(i), s.x(j)).norm();
-      if (r < (graded_ ? std::min(scale_i, spacing(j) / options_.spacing) * clump : clump)) ++out.clumped_pairs;
+      if (r < (graded_ ? std::min(scale_i, d[static_cast<std::size_t>(j)] / options_.spacing) * clump : clump))
+        ++out.clumped_pairs;
       if (r < out.min_pair_distance) out.min_pair_distance = r, out.closest_pair_i = i, out.closest_pair_j = j;
     }
     if (boundary) continue;
@@ -616,11 +615,13 @@ Index SphSystem<dim>::count_fragments(double link) const {
     return i;
   };
   const double reach = link * options_.spacing;
+  const std::vector<double> d = graded_ ? spacings() : std::vector<double>{};
   for (Index i = 0; i < n; ++i) {
     if (particles_.kind(i) == ParticleKind::Boundary) continue;
     for (const Index j : list_.of(i))
       if (j < n && particles_.kind(j) != ParticleKind::Boundary &&
-          box_.separation(s.x(i), s.x(j)).norm() < (graded_ ? link * std::max(spacing(i), spacing(j)) : reach))
+          box_.separation(s.x(i), s.x(j)).norm() <
+              (graded_ ? link * std::max(d[static_cast<std::size_t>(i)], d[static_cast<std::size_t>(j)]) : reach))
         parent[static_cast<std::size_t>(root(i))] = root(j);
   }
   Index fragments = 0;
@@ -642,6 +643,13 @@ double SphSystem<dim>::min_distance_between(int material_a, int material_b) cons
         closest = std::min(closest, box_.separation(s.x(i), s.x(j)).norm());
   }
   return closest;
+}
+
+template <int dim>
+std::vector<double> SphSystem<dim>::spacings() const {
+  std::vector<double> d(static_cast<std::size_t>(particles_.n()));
+  for (Index i = 0; i < particles_.n(); ++i) d[static_cast<std::size_t>(i)] = spacing(i);
+  return d;
 }
 
 template <int dim>

@@ -88,6 +88,9 @@ class SphSystem final : public ExplicitSystem {
     return particle_spacing<dim>(options_, particles_.mass(i),
                                  options_.materials[static_cast<std::size_t>(particles_.material(i))].eos->rho0());
   }
+  /// spacing(i) of every particle in the set's current order (one pow or cbrt per particle: for
+  /// the loops over pairs, which read it twice per pair).
+  [[nodiscard]] std::vector<double> spacings() const;
   /// Whether the particles sit on lattices of different spacings (graded [[block]]s).
   [[nodiscard]] bool graded() const { return graded_; }
 

@@ -31,6 +31,25 @@ case "$case" in
     [ "$(json_get "$dir/o/summary.json" "len(s['remaps'])")" -ge 4 ] || fail "fewer than 4 remaps"
     "$py" "$closed_form" "$dir/o/summary.json" hencky 200e3 0.3 30 15 10 3e-4 > "$dir/cf.txt" ||
       fail "$(cat "$dir/cf.txt")" ;;
+  # Plastic: yield stress 20 GPa (yield strain 0.1, so 0.26 of plastic strain by 30 %), the
+  # elastic volume ratio J0 of the carried reference about 0.96 after the first remap. The state
+  # is homogeneous, so the remap's transfer keeps the plastic work per stress-free volume
+  # (w_p / J0 on each side) to round-off and the transfer's small error. Measured: |change|
+  # <= 5.0e-6 at the three remaps after yield; with the old side's J0 dropped, 4e-2 and more.
+  j2_plastic_ring_remaps_keep_the_plastic_work)
+    expect 0 "status ok" "$xefg" run "$scene" --out "$dir/o" "${ring[@]}" --set remap.every_steps=10 \
+      --set remap.spacing=2.5 --set material.yield_stress=20e3
+    "$py" - "$dir/o/summary.json" > "$dir/pw.txt" 2>&1 <<'PY' || fail "$(cat "$dir/pw.txt")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+changes = [r["plastic_work_change"] for r in s["remaps"]]
+after_yield = [c for c in changes if c != 0.0]
+assert len(after_yield) >= 3, f"fewer than 3 remaps after yield: {changes}"
+worst = max(abs(c) for c in after_yield)
+assert worst < 1e-4, f"plastic work changed by {worst:.3e} at a remap (bound 1e-4): {changes}"
+print("worst", worst)
+PY
+    ;;
   *)
     fail "unknown case" ;;
 esac

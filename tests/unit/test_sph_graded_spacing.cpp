@@ -277,6 +277,23 @@ TEST(GradedSpacing, ABadBlockSpacingIsAnInputErrorAtTheKey) {
                     "keep = \"(rint(x/0.005 - 0.5) + 0.5)^2 + (rint(y/0.005 - 0.5) + 0.5)^2 <= 16\"\n") +
               tail);
   EXPECT_EQ(by_cells, "accepted");
+  // artificial_stress and shifting scale by one W(d0): refused with graded blocks, at the block's
+  // key from a scene and by the system itself for options built in code.
+  const std::string two =
+      block("[0.0, 0.0, 0.0, 0.04, 0.03, 0.03]", 0.0) + block("[0.04, 0.0, 0.0, 0.06, 0.03, 0.03]", d / 2) + tail;
+  const std::string stressed = message("[sph]\nspacing = 0.005\nartificial_stress = 0.3\n" + material() + two);
+  EXPECT_NE(stressed.find("key 'block[1].spacing'"), std::string::npos) << stressed;
+  EXPECT_NE(stressed.find("artificial_stress"), std::string::npos) << stressed;
+  SphScene<3> scene = scene_of(head + two);
+  ASSERT_TRUE(scene.options.graded_spacing);
+  scene.options.shifting = 4.0;
+  EXPECT_THROW(SphSystem<3>(scene.particles, scene.options, 1), InputError);
+  scene.options.shifting = 0.0;
+  const SphSystem<3> graded(scene.particles, scene.options, 1);
+  const std::vector<double> spacings = graded.spacings();
+  ASSERT_EQ(spacings.size(), static_cast<std::size_t>(scene.particles.n()));
+  for (Index i = 0; i < scene.particles.n(); ++i)
+    EXPECT_DOUBLE_EQ(spacings[static_cast<std::size_t>(i)], scene.particles.state().x(i)[0] < 0.04 ? d : d / 2);
 }
 
 }  // namespace
