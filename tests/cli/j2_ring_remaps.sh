@@ -35,7 +35,7 @@ case "$case" in
   # elastic volume ratio J0 of the carried reference about 0.96 after the first remap. The state
   # is homogeneous, so the remap's transfer keeps the plastic work per stress-free volume
   # (w_p / J0 on each side) to round-off and the transfer's small error. Measured: |change|
-  # <= 5.0e-6 at the three remaps after yield; with the old side's J0 dropped, 4e-2 and more.
+  # <= 5.0e-6 at the three remaps after yield; with the old side's J0 dropped, 2.5e-2 to 4.1e-2.
   j2_plastic_ring_remaps_keep_the_plastic_work)
     expect 0 "status ok" "$xefg" run "$scene" --out "$dir/o" "${ring[@]}" --set remap.every_steps=10 \
       --set remap.spacing=2.5 --set material.yield_stress=20e3
