@@ -125,6 +125,7 @@ void read_forming_sections(const Registries& r, const Parameters& p, const RunCo
   spec.checkpoint_every = out.get_int_as<int>("checkpoint_every");
   spec.restart = c.restart;
   read_driving(r, p.section("dynamics"), spec);
+  spec.driving.options.constraint_solver = spec.solver.make;  // explicit dynamics' constraint system
 }
 
 void read_driving(const Registries& r, const Parameters& d, FormingSpec& spec) {

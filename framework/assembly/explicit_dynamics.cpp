@@ -128,7 +128,10 @@ ExplicitSolidSolver<dim>::ExplicitSolidSolver(const Approximation<dim>& approxim
   if (!rows_.empty()) {
     const SparseMatrix S = C_ * inverse_mass_.asDiagonal() * C_.transpose();
     try {
-      S_ = std::make_unique<SpdFactorisation>(S);
+      if (options_.constraint_solver)
+        S_ = options_.constraint_solver(MatrixTraits{})->prepare_fixed_spd(S);  // SPD, no size: no guard
+      else
+        S_ = std::make_unique<SpdFactorisation>(S);
     } catch (const NumericalError& e) {
       throw InputError(std::string("explicit dynamics: the prescribed motions' constraints are dependent (") +
                        e.what() + ")");
@@ -205,7 +208,7 @@ void ExplicitSolidSolver<dim>::forces(double tau, const double* y, double* a) {
   if (!S_) return;
   const auto t0 = std::chrono::steady_clock::now();
   motion_values(t, g_, nullptr, &g_acceleration_);
-  lambda_ = S_->solve(C_ * acc - g_acceleration_);
+  S_->solve(C_ * acc - g_acceleration_, lambda_);  // from the last λ (an iterative solve's guess)
   constraint_force_ = -(C_.transpose() * lambda_);
   acc += constraint_force_.cwiseProduct(inverse_mass_);
   for (std::size_t r = 0; r < rows_.size(); ++r)
@@ -258,7 +261,8 @@ void ExplicitSolidSolver<dim>::set_velocity(const Vector& v) {
   if (S_) {
     Vector rate;
     motion_values(time_, g_, &rate, nullptr);
-    const Vector correction = S_->solve(rate - C_ * v);
+    Vector correction;  // no guess: a different right-hand side from λ's
+    S_->solve(rate - C_ * v, correction);
     y_.tail(n_) += inverse_mass_.cwiseProduct(C_.transpose() * correction);
   }
   v_ = y_.tail(n_);

@@ -8,7 +8,8 @@
 // Prescribed motions are collocation constraints C u = g(X_p, t) at the nodes p of their
 // boundary groups (unit rows for FE, the MLS values at the node for EFG: the constraint of the
 // transformation method), imposed on the accelerations: C a = g̈, λ = S⁻¹(C M⁻¹ f − g̈) with
-// S = C M⁻¹ Cᵀ factorised once (CHOLMOD: C and M are constant on the reference). With a
+// S = C M⁻¹ Cᵀ set up once (C and M are constant on the reference): CHOLMOD's factor, or with a
+// PETSc [solver] its kept CG + Jacobi, warm-started from the last λ (FixedSpdSolve). With a
 // consistent start (C v = ġ) the positions follow g exactly for motions quadratic in time.
 // Stable step: 2/ω_max with ω_max² ≤ max_I Σ_J |K_IJ| / m_I (Gershgorin on M⁻¹K, an upper bound
 // of the undamped system's highest frequency; constraints only lower it) times a safety factor,
@@ -31,6 +32,7 @@
 // stored energy ½ ε Σ w d² while in contact).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +65,9 @@ struct ExplicitDynamicsOptions {
   int stable_step_every = 50;          ///< the stable step is recomputed every n steps
   int n_threads = 1;                   ///< assembly threads
   ErosionRule erosion;                 ///< element erosion (none by default)
+  /// The scene's linear solver, whose LinearSolver::prepare_fixed_spd sets up the constraint
+  /// system S (CHOLMOD's factor for the direct solvers, CG + Jacobi for PETSc's); empty: CHOLMOD.
+  std::function<std::unique_ptr<LinearSolver>(const MatrixTraits&)> constraint_solver;
   /// The integrator; fixed_step and max_step are physical seconds (0: the stable step).
   ExplicitOptions integrator = leapfrog();
   static ExplicitOptions leapfrog() {
@@ -133,6 +138,8 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   /// record's "iterations" are the integrator steps since the last one.
   LoadStepReport run_steps(const StepControl& control, const StepCallback& on_step) override;
   [[nodiscard]] Index n_constraints() const { return static_cast<Index>(rows_.size()); }
+  /// The constraint system's solver (null without constraints).
+  [[nodiscard]] const FixedSpdSolve* constraint_solver() const { return S_.get(); }
   /// Makes the tool of term `term` free: its state (mass > 0, displacement, velocity) is
   /// integrated from now on (the leapfrog only: InputError otherwise); the launch energy
   /// ½ m V² joins `external`. The state must outlive the solver; its tool reads motion().
@@ -188,7 +195,7 @@ class ExplicitSolidSolver final : public ExplicitSystem, public SolidSolver<dim>
   Vector mass_, inverse_mass_;
   std::vector<Row> rows_;
   SparseMatrix C_;  ///< constraint rows × field dofs
-  std::unique_ptr<SpdFactorisation> S_;
+  std::unique_ptr<FixedSpdSolve> S_;
   Vector y_, u_, v_;                 ///< the integrator's state (u, v), and u, v of the last completed step
   Vector residual_, tool_residual_;  ///< the last evaluation: the solid's terms and the "contact" terms
   Vector work_u_, lambda_, g_, g_acceleration_, constraint_force_;

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
+#include "framework/assembly/rigid_body_modes.hpp"
 #include "framework/core/error.hpp"
 
 namespace xefg {
@@ -152,17 +154,27 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
   for (const auto& term : terms_) symmetric = symmetric && term.integrand->symmetric_tangent();
   traits.symmetric = symmetric;
   traits.positive_definite = symmetric && !indefinite_;
-  MatrixTraits general;
-  general.symmetric = general.positive_definite = false;
-  auto make = [&](const MatrixTraits& m) {
-    return solver_.make ? solver_.make(m) : make_linear_solver(solver_.solver, m);
-  };
-  auto solver = make(traits);
+  if (!linear_ || linear_positive_definite_ != traits.positive_definite) {
+    // After the fallback (indefinite_, also from a restored snapshot): UMFPACK, as it chose.
+    linear_ = indefinite_    ? make_linear_solver("umfpack", traits)
+              : solver_.make ? solver_.make(traits)
+                             : make_linear_solver(solver_.solver, traits);
+    linear_positive_definite_ = traits.positive_definite;
+    ++report.linear_solvers_made;
+  }
+  // The near-null space an algebraic multigrid reads: the rigid motions of the current
+  // configuration (none is one for the axisymmetric model but the axial translation; there the
+  // preconditioner keeps its default, the constants of each component).
+  const bool with_modes = model_ != ElasticModel::Axisymmetric && linear_->wants_rigid_body_modes();
+  double assembly_before_solve = 0.0;  // of the iteration being solved, line-search re-assemblies included
   double previous = std::numeric_limits<double>::infinity();
   double step = 1.0;
   int halvings = 0;
   for (int k = 0;; ++k) {
-    if (!assemble(u, t, &K, residual, report)) {
+    const double assembled_before = report.assembly_seconds + report.contact_seconds;
+    const bool finite = assemble(u, t, &K, residual, report);
+    assembly_before_solve += report.assembly_seconds + report.contact_seconds - assembled_before;
+    if (!finite) {
       if (k >= 1 && halvings < newton_.max_line_search) {  // backtrack into the admissible region
         step *= 0.5, ++halvings;
         u = previous_u + step * correction;
@@ -207,24 +219,40 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     Vector x;
+    SolveReport solve_report;
     try {
-      SolveReport solve_report;
+      if (with_modes && linear_->wants_rigid_body_modes())
+        linear_->set_rigid_body_modes(rigid_body_modes<dim>(approximation_, dofs_, sys.K, &u), dim);
       try {
-        x = solver->solve(sys.K, sys.f, solve_report);
-      } catch (const NumericalError&) {
+        x = linear_->solve(sys.K, sys.f, solve_report);
+      } catch (const NumericalError& e) {
         if (!traits.positive_definite) throw;
+        report.linear_fallback = e.what();
         // Not positive definite (softening, contact): UMFPACK's LU from now on, whatever the
         // scene chose (an SPD-only solver refuses the general system at construction).
-        traits = general;
+        traits.symmetric = traits.positive_definite = false;
         indefinite_ = true;
-        solver = make_linear_solver("umfpack", traits);
-        x = solver->solve(sys.K, sys.f, solve_report);
+        linear_ = make_linear_solver("umfpack", traits);
+        linear_positive_definite_ = false;
+        ++report.linear_solvers_made;
+        solve_report = SolveReport{};
+        x = linear_->solve(sys.K, sys.f, solve_report);
       }
     } catch (const NumericalError& e) {
       report.failure = std::string("linear solve failed: ") + e.what();
       break;
     }
     report.solve_seconds += seconds_since(t0);
+    report.linear_solver = linear_->name();
+    NewtonIterationRecord record;
+    record.assembly_seconds = assembly_before_solve;
+    record.setup_seconds = solve_report.factor_seconds;
+    record.solve_seconds = solve_report.solve_seconds;
+    record.linear_iterations = solve_report.iterative ? solve_report.iterative->iterations : 0;
+    record.pattern_setup = solve_report.pattern_setup;
+    record.preconditioner_setup = solve_report.preconditioner_setup;
+    report.linear.push_back(record);
+    assembly_before_solve = 0.0;
     ++report.iterations;
     correction = x.head(n);
     if (sys.transform.rows() > 0) correction = sys.transform * correction;
@@ -243,10 +271,12 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
   out.time_reached = solver.time();  // a continued run (after a re-discretisation) starts there
   double h = control.initial_step;
   int cutbacks = 0;
+  int solvers_made = 0;  // by failed attempts too: counted in the next converged step's record
   const double end = control.end_time, eps = 1e-12 * std::max(1.0, std::abs(end));
   while (solver.time() < end - eps) {
     const double t = next_load_time(solver.time(), h, control);
     NewtonReport newton = solver.advance(t);
+    solvers_made += newton.linear_solvers_made;
     if (!newton.converged) {
       ++cutbacks, ++out.cutbacks;
       out.failure = "t = " + std::to_string(t) + ": " + newton.failure;
@@ -264,6 +294,7 @@ LoadStepReport run_load_steps(QuasiStaticSolver<dim>& solver, const StepControl&
     record.time = t;
     record.cutbacks = cutbacks;
     out.iterations += newton.iterations;
+    newton.linear_solvers_made = std::exchange(solvers_made, 0);
     record.newton = std::move(newton);
     out.time_reached = t;
     cutbacks = 0;

@@ -1,6 +1,10 @@
 // Quasi-static nonlinear solids: load time t ∈ [0, t_end] drives prescribed motions; each step
-// is solved by Newton's method on the SuiteSparse direct solvers with a backtracking line
-// search, from the committed state of the last converged step. The residual is the sum of
+// is solved by Newton's method with a backtracking line search, from the committed state of the
+// last converged step. One linear solver (the scene's: SuiteSparse or PETSc) serves every Newton
+// iteration and load step of a QuasiStaticSolver: the tangent's pattern is fixed by the
+// discretisation, so the solver keeps its pattern-dependent set-up (symbolic analysis; PETSc's
+// matrix, KSP and, by its reuse rule, preconditioner) and a re-discretisation, which makes a
+// new QuasiStaticSolver, starts a new one. The residual is the sum of
 // nonlinear terms (a finite-strain solid on the domain, contact with tools on boundary points),
 // each on its scheme with its own integration-point history (QuadratureState). Essential
 // conditions are imposed on each Newton correction by the problem's BC method with the value
@@ -113,6 +117,10 @@ class QuasiStaticSolver final : public SolidSolver<dim> {
   Vector u_, previous_u_;  ///< committed unknowns, and those of the step before (extrapolation)
   double time_ = 0.0, previous_time_ = 0.0;
   bool indefinite_ = false;  ///< a Cholesky factorisation failed once: LU for every later correction
+  /// The linear solver kept across iterations and steps, made for linear_positive_definite_;
+  /// remade when that changes (the fallback to LU, a restore).
+  std::unique_ptr<LinearSolver> linear_;
+  bool linear_positive_definite_ = false;
   std::vector<Vec<dim>> reactions_;
 };
 

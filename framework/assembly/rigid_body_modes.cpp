@@ -38,17 +38,24 @@ Matrix orthonormal_columns(const Matrix& m) {
 }  // namespace
 
 template <int dim>
-Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K) {
+Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K,
+                        const Vector* displacement) {
   constexpr int n_modes = dim == 2 ? 3 : 6;
   const Index n_nodal = approximation.n_nodal_basis();
+  const auto position = [&](Index i) {
+    Vec<dim> x = approximation.basis_node(i);
+    if (displacement)
+      for (int k = 0; k < dim; ++k) x[k] += (*displacement)[dofs.dof(i, k)];
+    return x;
+  };
   // About the nodes' centroid: the rotations stay of the translations' size (conditioning).
   Vec<dim> centre = Vec<dim>::Zero();
-  for (Index i = 0; i < n_nodal; ++i) centre += approximation.basis_node(i);
+  for (Index i = 0; i < n_nodal; ++i) centre += position(i);
   if (n_nodal > 0) centre /= static_cast<double>(n_nodal);
   const std::vector<char> free = free_dofs(K);
   Matrix modes = Matrix::Zero(K.rows(), n_modes);
   for (Index i = 0; i < n_nodal; ++i) {
-    const Vec<dim> x = approximation.basis_node(i) - centre;
+    const Vec<dim> x = position(i) - centre;
     // Translations e_k, then rotations about the axes: 2D (−y, x); 3D (−y, x, 0), (0, −z, y), (z, 0, −x).
     Eigen::Matrix<double, dim, n_modes> at_node = Eigen::Matrix<double, dim, n_modes>::Zero();
     at_node.template leftCols<dim>().setIdentity();
@@ -67,7 +74,7 @@ Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& d
   return orthonormal_columns(modes);
 }
 
-template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&);
-template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&);
+template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&, const Vector*);
+template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&, const Vector*);
 
 }  // namespace xefg

@@ -13,11 +13,14 @@ namespace xefg {
 
 /// The modes for the solved system K (K.rows() ≥ dofs.n_field_dofs(): multipliers follow the
 /// field dofs), restricted to K's free dofs and orthonormalised (modified Gram–Schmidt; a mode
-/// that the constraints remove entirely is dropped).
+/// that the constraints remove entirely is dropped). With a displacement u (field dofs), about
+/// the current configuration: the nodes moved by their nodal parameters, x_I = X_I + u_I (a
+/// finite-strain tangent's near-null space is the rigid motions of the deformed body).
 template <int dim>
-Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K);
+Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K,
+                        const Vector* displacement = nullptr);
 
-extern template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&);
-extern template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&);
+extern template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&, const Vector*);
+extern template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&, const Vector*);
 
 }  // namespace xefg

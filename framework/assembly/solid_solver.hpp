@@ -43,16 +43,31 @@ struct StepControl {
   std::vector<double> stop_times;
 };
 
+/// One Newton iteration's linear system: the time of each stage and what the linear solver set up
+/// for it (a solver kept across iterations redoes only what changed).
+struct NewtonIterationRecord {
+  double assembly_seconds = 0.0;  ///< tangent and residual of every term (with line-search re-assemblies)
+  double setup_seconds = 0.0;     ///< numeric factorisation, or the matrix copy and preconditioner set-up
+  double solve_seconds = 0.0;     ///< triangular solves, or the Krylov iterations
+  int linear_iterations = 0;      ///< Krylov iterations (0: a direct solve)
+  bool pattern_setup = false;     ///< a new pattern: symbolic analysis, or the PETSc matrix's structure
+  bool preconditioner_setup = false;
+};
+
 /// One Newton solve (quasi-static), or the explicit steps between two records.
 struct NewtonReport {
   bool converged = false;
-  int iterations = 0;             ///< assemblies with a solve (explicit: integrator steps)
-  std::vector<double> residuals;  ///< relative residual of iterations 1, 2, … (after each correction)
-  double assembly_seconds = 0.0;  ///< domain terms
-  double contact_seconds = 0.0;   ///< the terms labelled "contact"
-  double solve_seconds = 0.0;     ///< linear solves (explicit: the constraint solves)
-  double bc_seconds = 0.0;        ///< imposing the essential conditions (explicit: the stable step)
-  std::string failure;            ///< why it did not converge
+  int iterations = 0;                         ///< assemblies with a solve (explicit: integrator steps)
+  std::vector<double> residuals;              ///< relative residual of iterations 1, 2, … (after each correction)
+  double assembly_seconds = 0.0;              ///< domain terms
+  double contact_seconds = 0.0;               ///< the terms labelled "contact"
+  double solve_seconds = 0.0;                 ///< linear solves (explicit: the constraint solves)
+  double bc_seconds = 0.0;                    ///< imposing the essential conditions (explicit: the stable step)
+  std::string failure;                        ///< why it did not converge
+  std::vector<NewtonIterationRecord> linear;  ///< per solved iteration (quasi-static)
+  std::string linear_solver;                  ///< the linear solver's name (quasi-static)
+  int linear_solvers_made = 0;                ///< solver objects made in this solve (0: the one kept from before)
+  std::string linear_fallback;                ///< why the SPD solver gave way to LU in this solve (empty: it did not)
 };
 
 struct StepRecord {

@@ -123,6 +123,9 @@ class ChosenSolver final : public LinearSolver {
     chosen_->set_rigid_body_modes(modes, block_size);
   }
   [[nodiscard]] bool wants_rigid_body_modes() const override { return chosen_->wants_rigid_body_modes(); }
+  [[nodiscard]] std::unique_ptr<FixedSpdSolve> prepare_fixed_spd(const SparseMatrix& S) const override {
+    return chosen_->prepare_fixed_spd(S);
+  }
 
  private:
   std::unique_ptr<LinearSolver> chosen_;

@@ -21,6 +21,14 @@ void add_krylov_keys(Schema& s) {
   s.add_string("options", "",
                "PETSc options for this solver, e.g. \"-pc_gamg_threshold 0.05 -mg_levels_ksp_max_it 2\" (prefixed "
                "with the solver's own prefix; an option PETSc does not use is an input error)");
+  s.add_string("reuse", "interpolation",
+               "what a solver kept across solves of one sparsity pattern (Newton iterations, load steps) keeps of its "
+               "preconditioner: rebuild (set up anew for every matrix), interpolation (GAMG: the aggregates and "
+               "prolongators of the pattern's first matrix, the coarse operators recomputed; other preconditioners: "
+               "rebuild), kept (the whole preconditioner, set up anew when a solve takes more than twice the "
+               "iterations of the one after the last set-up, or fails); the residual test is always on the current "
+               "matrix")
+      .choices({"rebuild", "interpolation", "kept"});
 }
 
 PetscSolverOptions read_krylov_keys(std::string name, const Parameters& section, const MatrixTraits& traits) {
@@ -29,6 +37,10 @@ PetscSolverOptions read_krylov_keys(std::string name, const Parameters& section,
   o.rtol = section.get_double("rtol");
   o.max_iterations = section.get_int_as<int>("max_iterations");
   o.options = section.get_string("options");
+  const std::string reuse = section.get_string("reuse");
+  o.reuse = reuse == "rebuild" ? PreconditionerReuse::rebuild
+            : reuse == "kept"  ? PreconditionerReuse::kept
+                               : PreconditionerReuse::interpolation;
   o.symmetric = traits.symmetric;
   o.refuse = [section](const std::string& key, const std::string& why) { section.fail(key, why); };
   return o;

@@ -53,6 +53,9 @@ struct FormingRecord {
   std::vector<std::pair<double, std::string>> pvd_entries;
   nlohmann::json remaps = nlohmann::json::array(), snapshots = nlohmann::json::array();
   std::vector<std::vector<double>> residual_histories;
+  /// Per converged Newton step: its linear solves (the times of each stage, the Krylov
+  /// iterations, what the solver set up) and the solver objects made for it.
+  nlohmann::json linear_solves = nlohmann::json::array();
   std::vector<double> strokes{0.0}, forces{0.0};
   double assembly = 0.0, contact = 0.0, solve = 0.0, output = 0.0, bc = 0.0;
   double max_kinetic_ratio = 0.0;  ///< explicit dynamics: E_kin / E_int past 10 % of the stroke
@@ -199,6 +202,7 @@ void restore_record(FormingRun& run, const FormingCheckpoint& saved) {
     for (const auto& [stroke, file] : r.pvd_entries) run.pvd->add(stroke, file);
   r.remaps = rec.at("remaps"), r.snapshots = rec.at("snapshots");
   r.residual_histories = rec.at("residuals").get<std::vector<std::vector<double>>>();
+  if (rec.contains("linear_solves")) r.linear_solves = rec.at("linear_solves");  // older checkpoints: none
   r.strokes = rec.at("strokes").get<std::vector<double>>(), r.forces = rec.at("forces").get<std::vector<double>>();
   const auto& t = rec.at("timings");
   r.assembly = t.at(0), r.contact = t.at(1), r.solve = t.at(2), r.output = t.at(3), r.bc = t.at(4);
@@ -220,6 +224,7 @@ void save_checkpoint(const FormingRun& run, double next_step, bool remap_pending
               {"remaps", r.remaps},
               {"snapshots", r.snapshots},
               {"residuals", r.residual_histories},
+              {"linear_solves", r.linear_solves},
               {"strokes", r.strokes},
               {"forces", r.forces},
               {"timings", {r.assembly, r.contact, r.solve, r.output, r.bc}},
@@ -253,6 +258,45 @@ void count_step(FormingRun& run, const StepRecord& step) {
   r.solve += step.newton.solve_seconds, r.iterations += step.newton.iterations;
   r.bc += step.newton.bc_seconds;
   r.residual_histories.push_back(step.newton.residuals);
+  if (step.newton.linear.empty() && step.newton.linear_solvers_made == 0) return;  // explicit dynamics
+  nlohmann::json solves = nlohmann::json::array();
+  for (const NewtonIterationRecord& it : step.newton.linear)
+    solves.push_back({{"assembly_s", it.assembly_seconds},
+                      {"setup_s", it.setup_seconds},
+                      {"solve_s", it.solve_seconds},
+                      {"krylov_iterations", it.linear_iterations},
+                      {"pattern_setup", it.pattern_setup},
+                      {"preconditioner_setup", it.preconditioner_setup}});
+  r.linear_solves.push_back({{"step", r.global_step},
+                             {"solver", step.newton.linear_solver},
+                             {"solvers_made", step.newton.linear_solvers_made},
+                             {"iterations", solves}});
+  if (!step.newton.linear_fallback.empty()) r.linear_solves.back()["fallback"] = step.newton.linear_fallback;
+}
+
+/// The linear solves of the Newton steps: totals (solver objects made, pattern and
+/// preconditioner set-ups, Krylov iterations, set-up and solve times) and the per-iteration list.
+nlohmann::json linear_solves_summary(const FormingRecord& r) {
+  int made = 0, patterns = 0, preconditioners = 0, solves = 0;
+  long krylov = 0;
+  double setup = 0.0, solve = 0.0;
+  for (const auto& step : r.linear_solves) {
+    made += step.at("solvers_made").get<int>();
+    for (const auto& it : step.at("iterations")) {
+      ++solves, krylov += it.at("krylov_iterations").get<long>();
+      patterns += it.at("pattern_setup").get<bool>() ? 1 : 0;
+      preconditioners += it.at("preconditioner_setup").get<bool>() ? 1 : 0;
+      setup += it.at("setup_s").get<double>(), solve += it.at("solve_s").get<double>();
+    }
+  }
+  return {{"solvers_made", made},
+          {"solves", solves},
+          {"pattern_setups", patterns},
+          {"preconditioner_setups", preconditioners},
+          {"krylov_iterations", krylov},
+          {"setup_s", setup},
+          {"solve_s", solve},
+          {"steps", r.linear_solves}};
 }
 
 /// The force.csv row of a converged step and the measures the summary takes from it.
@@ -423,18 +467,23 @@ void step_to_end(FormingRun& run, bool remap_now, const FormingRediscretisation&
 nlohmann::json explicit_summary(const FormingRun& run) {
   const ExplicitEnergies& e = run.body.dynamics->energies();
   const ExplicitDynamicsOptions& o = run.spec.driving.options;
-  return {{"integrator", to_string(o.integrator.method)},
-          {"steps", run.record.iterations},
-          {"duration_s", o.seconds_per_load_time},
-          {"mass_scaling", o.mass_scaling},
-          {"damping_per_s", o.damping},
-          {"stable_step_s", run.body.dynamics->current_stable_step()},
-          {"kinetic_energy", e.kinetic},
-          {"internal_energy", e.internal},
-          {"damping_energy", e.damping},
-          {"external_work", e.external},
-          {"energy_balance_error", e.balance_error()},
-          {"max_kinetic_to_internal", run.record.max_kinetic_ratio}};
+  nlohmann::json summary = {{"integrator", to_string(o.integrator.method)},
+                            {"steps", run.record.iterations},
+                            {"duration_s", o.seconds_per_load_time},
+                            {"mass_scaling", o.mass_scaling},
+                            {"damping_per_s", o.damping},
+                            {"stable_step_s", run.body.dynamics->current_stable_step()},
+                            {"kinetic_energy", e.kinetic},
+                            {"internal_energy", e.internal},
+                            {"damping_energy", e.damping},
+                            {"external_work", e.external},
+                            {"energy_balance_error", e.balance_error()},
+                            {"max_kinetic_to_internal", run.record.max_kinetic_ratio}};
+  if (const FixedSpdSolve* constraints = run.body.dynamics->constraint_solver()) {
+    summary["constraint_solver"] = constraints->name();
+    summary["constraint_krylov_iterations"] = constraints->iterations();
+  }
+  return summary;
 }
 
 /// The forces at the report strokes and ε_p at the probes.
@@ -505,6 +554,7 @@ nlohmann::json summarise(const FormingRun& run, const Stopwatch& total_clock) {
   }
   summarise_results(run, summary);
   summary["newton_residuals"] = r.residual_histories;
+  if (!r.linear_solves.empty()) summary["linear_solves"] = linear_solves_summary(r);
   summary["timings"] = timings_summary(run, total_clock.elapsed());
   return summary;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/KLUSupport>
@@ -59,7 +60,10 @@ struct KluLU : Eigen::KLU<SparseMatrix> {
 };
 
 // One SuiteSparse direct solver: factorise (timed), diagnose a failure, estimate the
-// condition, solve (timed). Factorisation is one of the Eigen wrappers above.
+// condition, solve (timed). Factorisation is one of the Eigen wrappers above, kept across solves:
+// while the pattern stays (a Newton loop) only the numeric factorisation is redone, on the same
+// symbolic analysis (fill-reducing ordering, elimination tree, supernodes), which gives the
+// numbers a fresh compute() would, bit for bit.
 template <class Factorisation>
 class DirectSolver final : public LinearSolver {
  public:
@@ -67,19 +71,26 @@ class DirectSolver final : public LinearSolver {
   Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
     check_unused_dofs(K);
     auto t0 = std::chrono::steady_clock::now();
-    Factorisation factor;
-    factor.compute(K);
+    const std::uint64_t pattern = pattern_fingerprint(K);
+    if (!analysed_ || pattern != pattern_) {
+      factor_.analyzePattern(K);
+      pattern_ = pattern, analysed_ = true, report.pattern_setup = true;
+    }
+    factor_.factorize(K);
     report.factor_seconds = seconds_since(t0);
-    if (factor.info() != Eigen::Success) throw NumericalError(failure_);
-    report.rcond_estimate = factor.rcond();
+    if (factor_.info() != Eigen::Success) {
+      analysed_ = false;
+      throw NumericalError(failure_);
+    }
+    report.rcond_estimate = factor_.rcond();
     t0 = std::chrono::steady_clock::now();
-    Vector u = factor.solve(f);
+    Vector u = factor_.solve(f);
     report.solve_seconds = seconds_since(t0);
     if (estimate_condition_) {
       double norm1 = 0.0;
       for (Index j = 0; j < K.outerSize(); ++j) norm1 = std::max(norm1, K.col(j).cwiseAbs().sum());
       report.condition_estimate =
-          norm1 * inverse_one_norm_estimate(K.rows(), [&factor](const Vector& b) { return Vector(factor.solve(b)); });
+          norm1 * inverse_one_norm_estimate(K.rows(), [this](const Vector& b) { return Vector(factor_.solve(b)); });
     }
     return u;
   }
@@ -87,6 +98,9 @@ class DirectSolver final : public LinearSolver {
 
  private:
   std::string name_, failure_;
+  Factorisation factor_;
+  std::uint64_t pattern_ = 0;
+  bool analysed_ = false;
 };
 
 std::unique_ptr<LinearSolver> make_cholmod() {
@@ -103,6 +117,23 @@ std::unique_ptr<LinearSolver> make_klu() {
 }
 
 }  // namespace
+
+std::uint64_t pattern_fingerprint(const SparseMatrix& K) {
+  // FNV-1a over the size and, column by column, the count and row indices of the stored entries.
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  mix(static_cast<std::uint64_t>(K.rows())), mix(static_cast<std::uint64_t>(K.cols()));
+  for (Index j = 0; j < K.outerSize(); ++j) {
+    std::uint64_t count = 0;
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it, ++count) mix(static_cast<std::uint64_t>(it.row()));
+    mix(count);
+  }
+  return h;
+}
+
+std::unique_ptr<FixedSpdSolve> LinearSolver::prepare_fixed_spd(const SparseMatrix& S) const {
+  return std::make_unique<SpdFactorisation>(S);
+}
 
 double inverse_one_norm_estimate(Index n, const std::function<Vector(const Vector&)>& solve) {
   if (n == 0) return 0.0;

@@ -7,6 +7,7 @@
 // the likely cause (free rigid-body modes, an unused dof, the Krylov method's reason).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -33,8 +34,14 @@ struct SolveReport {
   /// Set by the automatic choice (type = "auto"): which solver it took and why.
   std::string selection;
   std::optional<IterativeSolveReport> iterative;
-  double factor_seconds = 0.0;
+  double factor_seconds = 0.0;  ///< the factorisation (direct) or the matrix copy and KSP set-up (iterative)
   double solve_seconds = 0.0;
+  /// What this solve set up anew; a solver kept across solves of one sparsity pattern (Newton)
+  /// reuses the rest. pattern_setup: a new pattern (the direct solvers' symbolic analysis, the
+  /// PETSc matrix's preallocation). preconditioner_setup: an iterative solve (re)built its
+  /// preconditioner (always for a direct solve's numeric factorisation, not reported).
+  bool pattern_setup = false;
+  bool preconditioner_setup = false;
   double relative_residual = 0.0;
   double rcond_estimate = -1.0;  ///< CHOLMOD/UMFPACK/KLU reciprocal condition estimate (−1: n/a)
   /// κ₁(K) = ‖K‖₁ ‖K⁻¹‖₁ with ‖K⁻¹‖₁ by Hager's estimator (Hager 1984; Higham 1988, ACM TOMS
@@ -50,6 +57,12 @@ struct MatrixTraits {
   int dim = 0;                    ///< spatial dimension of the problem (0: not known)
 };
 
+class FixedSpdSolve;
+
+/// A solver of K u = f. One object may solve many systems: it keeps what depends only on K's
+/// sparsity pattern (the direct solvers' symbolic analysis, a PETSc matrix and KSP) while the
+/// pattern stays the same, and redoes it when the pattern changes (compared by a fingerprint of
+/// the index arrays; a wrong reuse would be caught by check_solution's residual).
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
@@ -65,21 +78,42 @@ class LinearSolver {
   virtual void set_rigid_body_modes(const Matrix& /*modes*/, int /*block_size*/) {}
   /// Whether set_rigid_body_modes is read (callers skip building the modes otherwise).
   [[nodiscard]] virtual bool wants_rigid_body_modes() const { return false; }
+  /// The counterpart of this solver for a fixed SPD matrix solved for many right-hand sides (the
+  /// constraint system of explicit dynamics): CHOLMOD's factor (SpdFactorisation) for the direct
+  /// solvers, a kept Krylov solve for the iterative ones. Throws NumericalError when S is not
+  /// positive definite.
+  [[nodiscard]] virtual std::unique_ptr<FixedSpdSolve> prepare_fixed_spd(const SparseMatrix& S) const;
 
  protected:
   bool estimate_condition_ = false;
 };
 
+/// A fixed symmetric positive definite matrix S, set up once, solved for many right-hand sides:
+/// x = S⁻¹ b to the implementation's precision (a direct factor: round-off; an iterative solve:
+/// ‖b − S x‖₂ ≤ rtol ‖b‖₂). On entry x is an initial guess that an iterative implementation
+/// starts from when it has S's size (the caller's previous solution of a slowly changing b),
+/// else from zero; a direct one ignores it. A solve that fails throws NumericalError.
+class FixedSpdSolve {
+ public:
+  virtual ~FixedSpdSolve() = default;
+  virtual void solve(const Vector& b, Vector& x) = 0;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Krylov iterations of the solves so far (0 for a direct factor).
+  [[nodiscard]] virtual long iterations() const { return 0; }
+};
+
 /// A symmetric positive definite matrix factorised once by CHOLMOD and solved for many right-hand
 /// sides (a constant constraint operator in explicit dynamics). Throws NumericalError when the
 /// matrix is not positive definite.
-class SpdFactorisation {
+class SpdFactorisation final : public FixedSpdSolve {
  public:
   explicit SpdFactorisation(const SparseMatrix& K);
-  ~SpdFactorisation();
+  ~SpdFactorisation() override;
   SpdFactorisation(SpdFactorisation&&) noexcept;
   SpdFactorisation& operator=(SpdFactorisation&&) noexcept;
   [[nodiscard]] Vector solve(const Vector& b) const;
+  void solve(const Vector& b, Vector& x) override { x = solve(b); }
+  [[nodiscard]] std::string name() const override { return "cholmod"; }
 
  private:
   struct Impl;
@@ -88,6 +122,10 @@ class SpdFactorisation {
 
 /// "cholmod", "umfpack", "klu", or "auto" (CHOLMOD for SPD, UMFPACK otherwise).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits);
+
+/// A fingerprint of K's sparsity pattern (size, and a hash of the compressed index arrays):
+/// solvers kept across solves compare it to decide whether their pattern-dependent set-up holds.
+std::uint64_t pattern_fingerprint(const SparseMatrix& K);
 
 /// ‖K⁻¹‖₁ of a symmetric K by Hager's estimator, with `solve(b)` = K⁻¹ b (at most 5 iterations
 /// and Higham's alternating-sign vector as a safeguard); a lower bound, usually within a factor 3.

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -75,8 +76,10 @@ class Owned {
   Owned() = default;
   Owned(const Owned&) = delete;
   Owned& operator=(const Owned&) = delete;
-  ~Owned() {
+  ~Owned() { reset(); }
+  void reset() {
     if (object != nullptr) destroy(&object);
+    object = nullptr;
   }
   T object = nullptr;
 };
@@ -113,39 +116,77 @@ void copy_to_vec(const double* v, PetscInt n, OwnedVec& out) {
   check(VecRestoreArray(out.object, &a), "VecRestoreArray");
 }
 
-/// K as a sequential AIJ matrix, preallocated row by row. A symmetric K's CSC columns are its
-/// rows (sorted, whole: MAT_SORTED_FULL); otherwise each column is inserted as a column.
-void copy_to_aij(const SparseMatrix& K, bool symmetric, int block_size, OwnedMat& A) {
-  const SparseMatrix compressed = K.isCompressed() ? SparseMatrix() : SparseMatrix(K);
-  const SparseMatrix& M = K.isCompressed() ? K : compressed;
+/// K with its stored entries compressed (a view of K when it already is).
+class Compressed {
+ public:
+  explicit Compressed(const SparseMatrix& K) : copy_(K.isCompressed() ? SparseMatrix() : SparseMatrix(K)) {
+    matrix_ = K.isCompressed() ? &K : &copy_;
+  }
+  const SparseMatrix& operator*() const { return *matrix_; }
+  const SparseMatrix* operator->() const { return matrix_; }
+
+ private:
+  SparseMatrix copy_;
+  const SparseMatrix* matrix_;
+};
+
+/// A sequential AIJ matrix with K's pattern, preallocated row by row (no values set). A
+/// symmetric K's CSC columns are its rows; otherwise its rows are counted from the columns.
+void create_aij(const SparseMatrix& M, bool symmetric, int block_size, OwnedMat& A) {
   const PetscInt n = M.rows();
   const Index* outer = M.outerIndexPtr();
   const Index* inner = M.innerIndexPtr();
-  const double* values = M.valuePtr();
   std::vector<PetscInt> row_nonzeros(static_cast<std::size_t>(n), 0);
   if (symmetric) {
     for (PetscInt j = 0; j < n; ++j) row_nonzeros[static_cast<std::size_t>(j)] = outer[j + 1] - outer[j];
   } else {
     for (Index k = 0; k < outer[n]; ++k) ++row_nonzeros[static_cast<std::size_t>(inner[k])];
   }
+  A.reset();
   check(MatCreate(PETSC_COMM_SELF, &A.object), "MatCreate");
   check(MatSetSizes(A.object, n, n, n, n), "MatSetSizes");
   check(MatSetType(A.object, MATSEQAIJ), "MatSetType");
   if (block_size > 1 && n % block_size == 0) check(MatSetBlockSize(A.object, block_size), "MatSetBlockSize");
   check(MatSeqAIJSetPreallocation(A.object, 0, row_nonzeros.data()), "MatSeqAIJSetPreallocation");
   if (symmetric) check(MatSetOption(A.object, MAT_SORTED_FULL, PETSC_TRUE), "MatSetOption");
+}
+
+/// K's values into A (made by create_aij for K's pattern): every stored entry is overwritten, so
+/// a matrix kept across solves of one pattern needs no MatZeroEntries. A symmetric K's CSC
+/// columns are inserted as rows (sorted, whole: MAT_SORTED_FULL); otherwise as columns.
+void set_aij_values(const SparseMatrix& M, bool symmetric, ::Mat A) {
+  const PetscInt n = M.rows();
+  const Index* outer = M.outerIndexPtr();
+  const Index* inner = M.innerIndexPtr();
+  const double* values = M.valuePtr();
   for (PetscInt j = 0; j < n; ++j) {
     const PetscInt length = outer[j + 1] - outer[j];
     if (length == 0) continue;
     const PetscInt* rows = inner + outer[j];
     const double* column = values + outer[j];
     if (symmetric)
-      check(MatSetValues(A.object, 1, &j, length, rows, column, INSERT_VALUES), "MatSetValues");
+      check(MatSetValues(A, 1, &j, length, rows, column, INSERT_VALUES), "MatSetValues");
     else
-      check(MatSetValues(A.object, length, rows, 1, &j, column, INSERT_VALUES), "MatSetValues");
+      check(MatSetValues(A, length, rows, 1, &j, column, INSERT_VALUES), "MatSetValues");
   }
-  check(MatAssemblyBegin(A.object, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(A.object, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
+/// v's entries into the Vec out (of v's size).
+void set_vec(const double* v, PetscInt n, ::Vec out) {
+  PetscScalar* a = nullptr;
+  check(VecGetArray(out, &a), "VecGetArray");
+  std::copy(v, v + n, a);
+  check(VecRestoreArray(out, &a), "VecRestoreArray");
+}
+
+Vector to_vector(::Vec v, PetscInt n) {
+  const PetscScalar* a = nullptr;
+  check(VecGetArrayRead(v, &a), "VecGetArrayRead");
+  Vector out = Eigen::Map<const Vector>(a, n);
+  check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
+  return out;
 }
 
 /// What a Krylov method's reason means for the user.
@@ -187,45 +228,61 @@ class PetscSolver final : public LinearSolver {
   void set_rigid_body_modes(const Matrix& modes, int block_size) override {
     modes_ = modes;
     block_size_ = block_size;
+    modes_changed_ = true;
   }
   [[nodiscard]] bool wants_rigid_body_modes() const override { return true; }
+  [[nodiscard]] std::unique_ptr<FixedSpdSolve> prepare_fixed_spd(const SparseMatrix& S) const override;
 
   Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
     const PetscInt n = K.rows();
     const bool with_modes = modes_.rows() == n && modes_.cols() > 0;
     auto t0 = std::chrono::steady_clock::now();
-    OwnedMat A;
-    copy_to_aij(K, options_.symmetric, block_size_, A);
-    OwnedNullSpace near_null;
-    if (with_modes) set_near_null_space(A.object, near_null);
-    OwnedKsp ksp;
-    PC pc = nullptr;
-    check(KSPCreate(PETSC_COMM_SELF, &ksp.object), "KSPCreate");
-    check(KSPSetOptionsPrefix(ksp.object, prefix_.c_str()), "KSPSetOptionsPrefix");
-    check(KSPSetOperators(ksp.object, A.object, A.object), "KSPSetOperators");
-    check(KSPSetType(ksp.object, options_.ksp.c_str()), "KSPSetType");
-    check(KSPGetPC(ksp.object, &pc), "KSPGetPC");
-    check(PCSetType(pc, options_.pc.c_str()), "PCSetType");
-    check(KSPSetTolerances(ksp.object, options_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, options_.max_iterations),
-          "KSPSetTolerances");
-    if (options_.right_preconditioning) check(KSPSetPCSide(ksp.object, PC_RIGHT), "KSPSetPCSide");
-    if (options_.unpreconditioned_norm) check(KSPSetNormType(ksp.object, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
-    // The first entry is the initial residual's norm (x0 = 0: that of f in the KSP's norm).
-    check(KSPSetResidualHistory(ksp.object, nullptr, PETSC_DECIDE, PETSC_TRUE), "KSPSetResidualHistory");
-    check(KSPSetFromOptions(ksp.object), "KSPSetFromOptions");
-    check(KSPSetUp(ksp.object), "KSPSetUp (the preconditioner's set-up)");
+    const Compressed M(K);
+    const std::uint64_t pattern = pattern_fingerprint(*M);
+    const bool new_pattern = A_.object == nullptr || pattern != pattern_;
+    if (new_pattern) {  // the matrix and the KSP (its preconditioner's structure) anew
+      ksp_.reset();
+      create_aij(*M, options_.symmetric, block_size_, A_);
+      pattern_ = pattern, report.pattern_setup = true;
+      modes_changed_ = true;
+    }
+    set_aij_values(*M, options_.symmetric, A_.object);
+    if (with_modes && modes_changed_) set_near_null_space(A_.object);
+    modes_changed_ = false;
+    const bool fresh = ksp_.object == nullptr;  // a new KSP: its preconditioner built from scratch
+    if (fresh) make_ksp();
+    bool rebuild = new_pattern || options_.reuse != PreconditionerReuse::kept || stale_;
+    set_up(rebuild);
     report.factor_seconds = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    OwnedVec b, x;
-    copy_to_vec(f.data(), n, b);
-    check(VecDuplicate(b.object, &x.object), "VecDuplicate");
-    check(KSPSolve(ksp.object, b.object, x.object), "KSPSolve");
-    report.solve_seconds = seconds_since(t0);
-    refuse_unused_options();
-    report.iterative = read_report(ksp.object, pc, with_modes ? static_cast<int>(modes_.cols()) : 0);
+    if (b_.object == nullptr || vector_size_ != n) {
+      b_.reset(), x_.reset();
+      check(VecCreateSeq(PETSC_COMM_SELF, n, &b_.object), "VecCreateSeq");
+      check(VecDuplicate(b_.object, &x_.object), "VecDuplicate");
+      vector_size_ = n;
+    }
+    set_vec(f.data(), n, b_.object);
+    check(KSPSolve(ksp_.object, b_.object, x_.object), "KSPSolve");
     KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-    check(KSPGetConvergedReason(ksp.object, &reason), "KSPGetConvergedReason");
+    check(KSPGetConvergedReason(ksp_.object, &reason), "KSPGetConvergedReason");
+    if (reason < 0 && !fresh) {
+      // A preconditioner kept, or built on kept aggregates (with its smoothers' eigenvalue
+      // estimates), that no longer serves this matrix (measured: GAMG's DIVERGED_INDEFINITE_PC
+      // deep into a plastic upsetting): once more with a new KSP, set up from scratch.
+      rebuild = true;
+      ksp_.reset();
+      make_ksp();
+      set_up(true);
+      check(KSPSolve(ksp_.object, b_.object, x_.object), "KSPSolve");
+      check(KSPGetConvergedReason(ksp_.object, &reason), "KSPGetConvergedReason");
+    }
+    report.solve_seconds = seconds_since(t0);
+    report.preconditioner_setup = rebuild;
+    refuse_unused_options();
+    PC pc = nullptr;
+    check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
+    report.iterative = read_report(ksp_.object, pc, with_modes ? static_cast<int>(modes_.cols()) : 0);
     if (reason < 0) {
       const IterativeSolveReport& it = *report.iterative;
       std::ostringstream message;
@@ -235,25 +292,13 @@ class PetscSolver final : public LinearSolver {
               << it.rtol << ")." << reason_hint(reason);
       throw NumericalError(message.str());
     }
-    Vector u = to_vector(x.object, n);
-    if (estimate_condition_) {
-      double norm1 = 0.0;
-      for (Index j = 0; j < K.outerSize(); ++j) norm1 = std::max(norm1, K.col(j).cwiseAbs().sum());
-      report.condition_estimate = norm1 * inverse_one_norm_estimate(n, [&](const Vector& rhs) {
-                                    OwnedVec r, y;
-                                    copy_to_vec(rhs.data(), n, r);
-                                    check(VecDuplicate(r.object, &y.object), "VecDuplicate");
-                                    check(KSPSolve(ksp.object, r.object, y.object), "KSPSolve");
-                                    KSPConvergedReason inner = KSP_CONVERGED_ITERATING;
-                                    check(KSPGetConvergedReason(ksp.object, &inner), "KSPGetConvergedReason");
-                                    if (inner < 0)
-                                      throw NumericalError(options_.name +
-                                                           ": a solve of the condition estimate (Hager) did not "
-                                                           "converge: " +
-                                                           KSPConvergedReasons[inner]);
-                                    return to_vector(y.object, n);
-                                  });
-    }
+    // The rule of PreconditionerReuse::kept: the iterations right after a set-up are the measure.
+    if (rebuild)
+      iterations_after_setup_ = report.iterative->iterations, stale_ = false;
+    else
+      stale_ = report.iterative->iterations > 2 * std::max(1, iterations_after_setup_);
+    Vector u = to_vector(x_.object, n);
+    if (estimate_condition_) report.condition_estimate = condition_estimate(*M);
     return u;
   }
 
@@ -304,7 +349,35 @@ class PetscSolver final : public LinearSolver {
                             options_.pc + "' (misspelt, or not an option of this method)");
   }
 
-  void set_near_null_space(::Mat A, OwnedNullSpace& near_null) const {
+  // The KSP of the current matrix with this solver's options; KSPSetFromOptions reads the
+  // options string once per KSP (a new pattern makes a new one).
+  void make_ksp() {
+    PC pc = nullptr;
+    check(KSPCreate(PETSC_COMM_SELF, &ksp_.object), "KSPCreate");
+    check(KSPSetOptionsPrefix(ksp_.object, prefix_.c_str()), "KSPSetOptionsPrefix");
+    check(KSPSetOperators(ksp_.object, A_.object, A_.object), "KSPSetOperators");
+    check(KSPSetType(ksp_.object, options_.ksp.c_str()), "KSPSetType");
+    check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
+    check(PCSetType(pc, options_.pc.c_str()), "PCSetType");
+    if (options_.reuse == PreconditionerReuse::interpolation)  // a no-op unless pc is gamg
+      check(PCGAMGSetReuseInterpolation(pc, PETSC_TRUE), "PCGAMGSetReuseInterpolation");
+    check(KSPSetTolerances(ksp_.object, options_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, options_.max_iterations),
+          "KSPSetTolerances");
+    if (options_.right_preconditioning) check(KSPSetPCSide(ksp_.object, PC_RIGHT), "KSPSetPCSide");
+    if (options_.unpreconditioned_norm) check(KSPSetNormType(ksp_.object, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    // The first entry is the initial residual's norm (x0 = 0: that of f in the KSP's norm).
+    check(KSPSetResidualHistory(ksp_.object, nullptr, PETSC_DECIDE, PETSC_TRUE), "KSPSetResidualHistory");
+    check(KSPSetFromOptions(ksp_.object), "KSPSetFromOptions");
+  }
+
+  // The preconditioner for the matrix's new values: set up anew (rebuild), or the earlier one kept.
+  void set_up(bool rebuild) {
+    check(KSPSetReusePreconditioner(ksp_.object, rebuild ? PETSC_FALSE : PETSC_TRUE), "KSPSetReusePreconditioner");
+    check(KSPSetOperators(ksp_.object, A_.object, A_.object), "KSPSetOperators");
+    check(KSPSetUp(ksp_.object), "KSPSetUp (the preconditioner's set-up)");
+  }
+
+  void set_near_null_space(::Mat A) {
     const auto m = static_cast<std::size_t>(modes_.cols());
     std::vector<OwnedVec> vectors(m);
     std::vector<::Vec> handles(m);
@@ -312,9 +385,28 @@ class PetscSolver final : public LinearSolver {
       copy_to_vec(modes_.col(static_cast<Index>(k)).data(), modes_.rows(), vectors[k]);
       handles[k] = vectors[k].object;
     }
-    check(MatNullSpaceCreate(PETSC_COMM_SELF, PETSC_FALSE, static_cast<PetscInt>(m), handles.data(), &near_null.object),
-          "MatNullSpaceCreate");
-    check(MatSetNearNullSpace(A, near_null.object), "MatSetNearNullSpace");
+    near_null_.reset();
+    check(
+        MatNullSpaceCreate(PETSC_COMM_SELF, PETSC_FALSE, static_cast<PetscInt>(m), handles.data(), &near_null_.object),
+        "MatNullSpaceCreate");
+    check(MatSetNearNullSpace(A, near_null_.object), "MatSetNearNullSpace");
+  }
+
+  // κ₁(K) = ‖K‖₁ ‖K⁻¹‖₁, the inverse's norm by Hager's estimator through the kept KSP.
+  double condition_estimate(const SparseMatrix& K) {
+    const PetscInt n = K.rows();
+    double norm1 = 0.0;
+    for (Index j = 0; j < K.outerSize(); ++j) norm1 = std::max(norm1, K.col(j).cwiseAbs().sum());
+    return norm1 * inverse_one_norm_estimate(n, [&](const Vector& rhs) {
+             set_vec(rhs.data(), n, b_.object);
+             check(KSPSolve(ksp_.object, b_.object, x_.object), "KSPSolve");
+             KSPConvergedReason inner = KSP_CONVERGED_ITERATING;
+             check(KSPGetConvergedReason(ksp_.object, &inner), "KSPGetConvergedReason");
+             if (inner < 0)
+               throw NumericalError(options_.name + ": a solve of the condition estimate (Hager) did not converge: " +
+                                    KSPConvergedReasons[inner]);
+             return to_vector(x_.object, n);
+           });
   }
 
   IterativeSolveReport read_report(KSP ksp, PC pc, int n_modes) const {
@@ -350,21 +442,94 @@ class PetscSolver final : public LinearSolver {
     return r;
   }
 
-  static Vector to_vector(::Vec v, PetscInt n) {
-    const PetscScalar* a = nullptr;
-    check(VecGetArrayRead(v, &a), "VecGetArrayRead");
-    Vector out = Eigen::Map<const Vector>(a, n);
-    check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
-    return out;
-  }
-
   PetscSolverOptions options_;
   std::string prefix_;
   std::vector<std::string> inserted_;
   Matrix modes_;
   int block_size_ = 1;
+  bool modes_changed_ = false;
+  // Kept across solves of one pattern (pattern_): the matrix, its near-null space, the KSP and
+  // the right-hand side and solution vectors. The KSP is destroyed before the matrix.
+  std::uint64_t pattern_ = 0;
+  OwnedMat A_;
+  OwnedNullSpace near_null_;
+  OwnedVec b_, x_;
+  PetscInt vector_size_ = -1;
+  OwnedKsp ksp_;
+  int iterations_after_setup_ = 0;
+  bool stale_ = false;  ///< PreconditionerReuse::kept: the next solve sets up anew
   static inline std::atomic<int> next_prefix_{0};
 };
+
+/// The iterative counterpart of SpdFactorisation: CG + Jacobi on a fixed SPD matrix S, set up
+/// once. Jacobi because explicit dynamics' S = C M⁻¹ Cᵀ is diagonal for FE (unit collocation
+/// rows, lumped mass: one iteration) and diagonally dominant for EFG's MLS rows; each solve
+/// starts from the caller's guess (the last λ: the constraint forces change little per step) and
+/// stops at ‖b − S x‖₂ ≤ rtol ‖b‖₂ (an absolute tolerance rtol ‖b‖₂, so a good guess saves
+/// iterations instead of tightening the test).
+class PetscFixedSpdSolve final : public FixedSpdSolve {
+ public:
+  PetscFixedSpdSolve(const SparseMatrix& S, std::string name, double rtol, int max_iterations)
+      : name_(std::move(name)), rtol_(rtol), max_iterations_(max_iterations), n_(S.rows()) {
+    PetscSession::ensure();
+    const Compressed M(S);
+    create_aij(*M, true, 1, A_);
+    set_aij_values(*M, true, A_.object);
+    PC pc = nullptr;
+    check(KSPCreate(PETSC_COMM_SELF, &ksp_.object), "KSPCreate");
+    check(KSPSetOperators(ksp_.object, A_.object, A_.object), "KSPSetOperators");
+    check(KSPSetType(ksp_.object, KSPCG), "KSPSetType");
+    check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCJACOBI), "PCSetType");
+    check(KSPSetNormType(ksp_.object, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    check(KSPSetInitialGuessNonzero(ksp_.object, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+    check(KSPSetUp(ksp_.object), "KSPSetUp");
+    check(VecCreateSeq(PETSC_COMM_SELF, n_, &b_.object), "VecCreateSeq");
+    check(VecDuplicate(b_.object, &x_.object), "VecDuplicate");
+  }
+
+  void solve(const Vector& b, Vector& x) override {
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {
+      x = Vector::Zero(n_);
+      return;
+    }
+    set_vec(b.data(), n_, b_.object);
+    if (x.size() == n_ && x.allFinite())
+      set_vec(x.data(), n_, x_.object);
+    else
+      check(VecSet(x_.object, 0.0), "VecSet");
+    check(KSPSetTolerances(ksp_.object, 0.0, rtol_ * b_norm, PETSC_DEFAULT, max_iterations_), "KSPSetTolerances");
+    check(KSPSolve(ksp_.object, b_.object, x_.object), "KSPSolve");
+    KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+    check(KSPGetConvergedReason(ksp_.object, &reason), "KSPGetConvergedReason");
+    PetscInt iterations = 0;
+    check(KSPGetIterationNumber(ksp_.object, &iterations), "KSPGetIterationNumber");
+    iterations_ += iterations;
+    if (reason < 0)
+      throw NumericalError(name_ + ": the constraint system's Krylov solve (cg + jacobi) did not converge: " +
+                           KSPConvergedReasons[reason] + " after " + std::to_string(iterations) + " iterations." +
+                           reason_hint(reason));
+    x = to_vector(x_.object, n_);
+  }
+  [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] long iterations() const override { return iterations_; }
+
+ private:
+  std::string name_;
+  double rtol_;
+  int max_iterations_;
+  PetscInt n_;
+  OwnedMat A_;
+  OwnedVec b_, x_;
+  OwnedKsp ksp_;
+  long iterations_ = 0;
+};
+
+std::unique_ptr<FixedSpdSolve> PetscSolver::prepare_fixed_spd(const SparseMatrix& S) const {
+  return std::make_unique<PetscFixedSpdSolve>(S, options_.name + " (cg + jacobi)", options_.rtol,
+                                              options_.max_iterations);
+}
 
 }  // namespace
 

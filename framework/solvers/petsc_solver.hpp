@@ -1,9 +1,13 @@
 // Iterative solves of K u = f by PETSc (3.18): the Eigen matrix copied into a sequential AIJ
 // matrix, a Krylov method (KSP) with a preconditioner (PC), typically CG with smoothed-
 // aggregation multigrid (GAMG) for SPD elasticity or GMRES with hypre's BoomerAMG, with the
-// rigid-body near-null space of LinearSolver::set_rigid_body_modes. PETSc (and MPI, when nobody
-// has started it) is initialised by the first solver made and finalised once at exit; a run
-// without a PETSc solver never starts MPI. PETSc's headers stay in petsc_solver.cpp.
+// rigid-body near-null space of LinearSolver::set_rigid_body_modes. A solver keeps its matrix
+// and KSP across solves of one sparsity pattern (only the values are copied) and, by
+// PreconditionerReuse, part or all of its preconditioner; its fixed-SPD counterpart (explicit
+// dynamics' constraint system) is CG + Jacobi set up once, warm-started from the last solution.
+// PETSc (and MPI, when nobody has started it) is initialised by the first solver made and
+// finalised once at exit; a run without a PETSc solver never starts MPI. PETSc's headers stay
+// in petsc_solver.cpp.
 #pragma once
 
 #include <functional>
@@ -13,6 +17,20 @@
 #include "framework/solvers/linear_solver.hpp"
 
 namespace xefg {
+
+/// What a solver kept across solves of one sparsity pattern (a Newton loop) keeps of its
+/// preconditioner. A stale preconditioner costs iterations only: the residual test of every
+/// solve (rtol, check_solution) is against the current matrix.
+enum class PreconditionerReuse {
+  rebuild,  ///< set up anew for every matrix
+  /// GAMG: the aggregates and prolongators of the pattern's first matrix are kept and only the
+  /// Galerkin coarse operators recomputed (PCGAMGSetReuseInterpolation); other PCs: rebuild
+  interpolation,
+  /// the whole preconditioner of an earlier matrix (KSPSetReusePreconditioner), rebuilt when a
+  /// solve took more than twice the iterations of the solve after the last set-up (for the next
+  /// solve), and at once when a solve with it does not converge
+  kept,
+};
 
 struct PetscSolverOptions {
   std::string name = "petsc";  ///< the registry name the reports carry
@@ -29,6 +47,7 @@ struct PetscSolverOptions {
   /// GMRES-type methods measure the true residual only with right preconditioning.
   bool right_preconditioning = false;
   bool symmetric = true;  ///< K = Kᵀ: the CSC columns are copied as rows
+  PreconditionerReuse reuse = PreconditionerReuse::interpolation;
   /// Reports a bad option (key "ksp", "pc" or "options") as an InputError naming the key;
   /// empty: InputError("key '<key>': ...").
   std::function<void(const std::string& key, const std::string& why)> refuse;
