@@ -1,6 +1,12 @@
 // A 2 x 1 x 0.5 block with a cylindrical hole (radius 0.2) through its thickness: the base face
 // meshed with quadrangles and extruded in layers, so Gmsh gives hexahedra (H8) directly.
 lc = 0.125;
+// The layers through the thickness follow the in-plane size: geometry.size (Mesh.MeshSizeMax,
+// set before this file is read) below lc refines all three directions; at lc, 4 layers.
+h = lc;
+If (Mesh.MeshSizeMax < lc)
+  h = Mesh.MeshSizeMax;
+EndIf
 Point(1) = {0, 0, 0, lc};
 Point(2) = {2, 0, 0, lc};
 Point(3) = {2, 1, 0, lc};
@@ -22,7 +28,7 @@ Curve Loop(1) = {1, 2, 3, 4};
 Curve Loop(2) = {5, 6, 7, 8};
 Plane Surface(1) = {1, 2};
 Recombine Surface {1};
-out[] = Extrude {0, 0, 0.5} { Surface{1}; Layers{4}; Recombine; };
+out[] = Extrude {0, 0, 0.5} { Surface{1}; Layers{Round(0.5 / h)}; Recombine; };
 // out[0]: top face, out[1]: the volume, out[2 ...]: the sides, in the order of the base curves.
 Physical Surface("zmin") = {1};
 Physical Surface("zmax") = {out[0]};
