@@ -163,9 +163,9 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     ++report.linear_solvers_made;
   }
   // The near-null space an algebraic multigrid reads: the rigid motions of the current
-  // configuration (none is one for the axisymmetric model but the axial translation; there the
-  // preconditioner keeps its default, the constants of each component).
-  const bool with_modes = model_ != ElasticModel::Axisymmetric && linear_->wants_rigid_body_modes();
+  // configuration. The axisymmetric model has no rigid motion but the axial translation: there
+  // only the block size (dim) is given, and GAMG takes its default, the constants of each component.
+  const bool axisymmetric = model_ == ElasticModel::Axisymmetric;
   double assembly_before_solve = 0.0;  // of the iteration being solved, line-search re-assemblies included
   double previous = std::numeric_limits<double>::infinity();
   double step = 1.0;
@@ -221,8 +221,9 @@ NewtonReport QuasiStaticSolver<dim>::advance(double t) {
     Vector x;
     SolveReport solve_report;
     try {
-      if (with_modes && linear_->wants_rigid_body_modes())
-        linear_->set_rigid_body_modes(rigid_body_modes<dim>(approximation_, dofs_, sys.K, &u), dim);
+      if (linear_->wants_rigid_body_modes())
+        linear_->set_rigid_body_modes(axisymmetric ? Matrix() : rigid_body_modes<dim>(approximation_, dofs_, sys.K, &u),
+                                      dim);
       try {
         x = linear_->solve(sys.K, sys.f, solve_report);
       } catch (const NumericalError& e) {

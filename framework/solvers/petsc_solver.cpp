@@ -173,6 +173,31 @@ void set_aij_values(const SparseMatrix& M, bool symmetric, ::Mat A) {
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 }
 
+/// Whether A's compressed rows are K's compressed columns, index for index (a symmetric K copied
+/// by set_aij_values: AIJ keeps the sorted rows as they came), so that new values of K's pattern
+/// can be copied straight into A's value array.
+bool rows_are_columns(const SparseMatrix& M, ::Mat A) {
+  PetscInt n = 0;
+  const PetscInt *ia = nullptr, *ja = nullptr;
+  PetscBool done = PETSC_FALSE;
+  check(MatGetRowIJ(A, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done), "MatGetRowIJ");
+  const Index nnz = M.outerIndexPtr()[M.rows()];
+  const bool same = done == PETSC_TRUE && n == M.rows() && std::equal(ia, ia + n + 1, M.outerIndexPtr()) &&
+                    std::equal(ja, ja + nnz, M.innerIndexPtr());
+  check(MatRestoreRowIJ(A, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done), "MatRestoreRowIJ");
+  return same;
+}
+
+/// New values of A's pattern (rows_are_columns): copied into its value array; restoring the
+/// array marks the matrix changed, its nonzero pattern not (a preconditioner then may keep what
+/// depends only on the pattern).
+void copy_aij_values(const SparseMatrix& M, ::Mat A) {
+  PetscScalar* a = nullptr;
+  check(MatSeqAIJGetArray(A, &a), "MatSeqAIJGetArray");
+  std::copy(M.valuePtr(), M.valuePtr() + M.outerIndexPtr()[M.rows()], a);
+  check(MatSeqAIJRestoreArray(A, &a), "MatSeqAIJRestoreArray");
+}
+
 /// v's entries into the Vec out (of v's size).
 void set_vec(const double* v, PetscInt n, ::Vec out) {
   PetscScalar* a = nullptr;
@@ -243,10 +268,17 @@ class PetscSolver final : public LinearSolver {
     if (new_pattern) {  // the matrix and the KSP (its preconditioner's structure) anew
       ksp_.reset();
       create_aij(*M, options_.symmetric, block_size_, A_);
+      set_aij_values(*M, options_.symmetric, A_.object);
+      copy_values_ = options_.symmetric && rows_are_columns(*M, A_.object);
+      // Later fills of the same rows go through MatSetValues' search (MAT_SORTED_FULL is for the first).
+      if (!copy_values_) check(MatSetOption(A_.object, MAT_SORTED_FULL, PETSC_FALSE), "MatSetOption");
       pattern_ = pattern, report.pattern_setup = true;
       modes_changed_ = true;
+    } else if (copy_values_) {
+      copy_aij_values(*M, A_.object);
+    } else {
+      set_aij_values(*M, options_.symmetric, A_.object);
     }
-    set_aij_values(*M, options_.symmetric, A_.object);
     if (with_modes && modes_changed_) set_near_null_space(A_.object);
     modes_changed_ = false;
     const bool fresh = ksp_.object == nullptr;  // a new KSP: its preconditioner built from scratch
@@ -359,8 +391,10 @@ class PetscSolver final : public LinearSolver {
     check(KSPSetType(ksp_.object, options_.ksp.c_str()), "KSPSetType");
     check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
     check(PCSetType(pc, options_.pc.c_str()), "PCSetType");
-    if (options_.reuse == PreconditionerReuse::interpolation)  // a no-op unless pc is gamg
-      check(PCGAMGSetReuseInterpolation(pc, PETSC_TRUE), "PCGAMGSetReuseInterpolation");
+    // A no-op unless pc is gamg (whose own default in 3.18, measured with -info, is to reuse).
+    check(PCGAMGSetReuseInterpolation(pc,
+                                      options_.reuse == PreconditionerReuse::interpolation ? PETSC_TRUE : PETSC_FALSE),
+          "PCGAMGSetReuseInterpolation");
     check(KSPSetTolerances(ksp_.object, options_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, options_.max_iterations),
           "KSPSetTolerances");
     if (options_.right_preconditioning) check(KSPSetPCSide(ksp_.object, PC_RIGHT), "KSPSetPCSide");
@@ -451,6 +485,7 @@ class PetscSolver final : public LinearSolver {
   // Kept across solves of one pattern (pattern_): the matrix, its near-null space, the KSP and
   // the right-hand side and solution vectors. The KSP is destroyed before the matrix.
   std::uint64_t pattern_ = 0;
+  bool copy_values_ = false;  ///< new values go straight into A_'s value array (rows_are_columns)
   OwnedMat A_;
   OwnedNullSpace near_null_;
   OwnedVec b_, x_;
