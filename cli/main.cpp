@@ -14,6 +14,7 @@
 #include "framework/core/allocator_tuning.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/io/scene.hpp"
@@ -46,6 +47,7 @@ bool describe_in(const R& registry, const std::string& name) {
   const auto& e = registry.get(name);
   const std::string text = e.schema.describe(2);
   std::cout << registry.kind() << " '" << name << "': " << e.description << "\n" << text;
+  if (e.distributed) std::cout << "  distributed: runs under mpirun -n P\n";
   if (!text.empty() && text.back() != '\n') std::cout << "\n";
   return true;
 }
@@ -103,8 +105,28 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  // A distributed launch (mpirun -n P): rank 0 speaks for all; only `run` of a distributed app
+  // (its registry entry's property, checked by run_scene) runs with P > 1.
+  const xefg::parallel::Launch launch = xefg::parallel::launch_from_environment();
+  if (launch.rank > 0) {
+    std::cout.rdbuf(nullptr);
+    std::cerr.rdbuf(nullptr);
+  }
+  if (launch.size > 1) {
+    if (!xefg::parallel::available()) {
+      std::cerr << "error: this xefg was built without PETSc (XEFG_PETSC=OFF) and cannot run distributed (mpirun -n "
+                << launch.size << "): run it without mpirun, or with -n 1\n";
+      return 2;
+    }
+    if (!*run) {
+      std::cerr << "error: only `xefg run` is distributed (mpirun -n " << launch.size << "): run `xefg "
+                << cli.get_subcommands().front()->get_name() << "` without mpirun\n";
+      return 2;
+    }
+  }
+  const bool tty = isatty(STDERR_FILENO) != 0 && launch.size == 1;
   try {
+    if (launch.size > 1) xefg::parallel::start();
     xefg::simd::check_environment();
     xefg::check_memory_environment();
     xefg::Registries registries;

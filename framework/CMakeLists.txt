@@ -10,7 +10,7 @@ foreach(source IN LISTS XEFG_CGAL_SOURCES)
 endforeach()
 # PETSc (XEFG_PETSC): its headers reach only the solver's translation unit, and the registration
 # of its entries is built with it; memory_guard and register_framework learn whether it is there.
-set(XEFG_PETSC_SOURCES solvers/petsc_solver.cpp plugin/register_petsc_solvers.cpp)
+set(XEFG_PETSC_SOURCES solvers/petsc_solver.cpp solvers/petsc_distributed.cpp plugin/register_petsc_solvers.cpp)
 if(NOT XEFG_PETSC)
   foreach(source IN LISTS XEFG_PETSC_SOURCES)
     list(REMOVE_ITEM XEFG_FRAMEWORK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
@@ -20,14 +20,15 @@ set(xefg_petsc_isystem)
 foreach(dir IN LISTS XEFG_PETSC_PKG_INCLUDE_DIRS)
   list(APPEND xefg_petsc_isystem -isystem ${dir})
 endforeach()
-set_source_files_properties(solvers/petsc_solver.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
-  COMPILE_OPTIONS "${xefg_petsc_isystem}")
+set_source_files_properties(solvers/petsc_solver.cpp solvers/petsc_distributed.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "${xefg_petsc_isystem}")
 if(XEFG_PETSC)
   set(xefg_have_petsc 1)
 else()
   set(xefg_have_petsc 0)
 endif()
-set_source_files_properties(core/memory_guard.cpp plugin/register_framework.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+set_source_files_properties(core/memory_guard.cpp core/parallel.cpp plugin/register_framework.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON
   COMPILE_DEFINITIONS XEFG_HAVE_PETSC=${xefg_have_petsc})
 add_library(xefg_cgal_mesher OBJECT ${XEFG_CGAL_SOURCES})
 target_include_directories(xefg_cgal_mesher PRIVATE ${PROJECT_SOURCE_DIR})

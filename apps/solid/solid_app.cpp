@@ -24,6 +24,7 @@
 #include "enrichment/crack/crack_growth.hpp"
 #include "enrichment/crack/solid_scene_cracks.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/geometry/scene_geometry.hpp"
 #include "framework/run/elastic_run.hpp"
@@ -249,6 +250,18 @@ nlohmann::json solve_solid(const Registries& r, const Parameters& p, const Param
   return summary;
 }
 
+// A distributed run (mpirun -n P, P > 1) partitions the one static solve; the loops around it
+// (adaptivity, crack growth), X-FEM enrichment (its dofs belong to no node) and the condition
+// estimate (a few more solves with the factor) run on one process only.
+void refuse_undistributed_options(const Parameters& p) {
+  const std::string why = " runs on one process only: run it without mpirun, or with -n 1";
+  if (p.section("adaptivity").get_string("strategy") != "none")
+    p.section("adaptivity").fail("strategy", "adaptivity" + why);
+  if (!p.table_array("crack").empty()) p.table_array("crack").front().fail("points", "a [[crack]] (X-FEM)" + why);
+  if (p.section("solver").get_bool("condition_estimate"))
+    p.section("solver").fail("condition_estimate", "the condition estimate" + why);
+}
+
 // The scene's mesh and run spec (framework/run/solid_scene), then the adaptive loop, a growing
 // crack or one solve.
 template <int dim>
@@ -277,11 +290,14 @@ nlohmann::json run_solid(const Registries& r, const Parameters& p, const RunCont
 }  // namespace
 
 void register_solid(Registries& r) {
-  r.apps.add("solid", "any linear elastic solid from the scene: geometry, BCs and loads by name", solid_schema(r),
-             [&r](const Parameters& p, const RunContext& c) {
-               const ElasticModel model = parse_elastic_model(p.get_string("model"));
-               return model == ElasticModel::Solid3D ? run_solid<3>(r, p, c, model) : run_solid<2>(r, p, c, model);
-             });
+  r.apps
+      .add("solid", "any linear elastic solid from the scene: geometry, BCs and loads by name", solid_schema(r),
+           [&r](const Parameters& p, const RunContext& c) {
+             const ElasticModel model = parse_elastic_model(p.get_string("model"));
+             if (parallel::size() > 1) refuse_undistributed_options(p);
+             return model == ElasticModel::Solid3D ? run_solid<3>(r, p, c, model) : run_solid<2>(r, p, c, model);
+           })
+      .distributed = true;  // the one solve (framework/assembly/static_elasticity.cpp), not its options below
 }
 
 }  // namespace xefg::apps

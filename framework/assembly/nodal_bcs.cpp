@@ -69,7 +69,10 @@ void keep_constrained_columns(const std::vector<char>& fixed, const std::vector<
 }
 
 // Symmetric elimination: f −= K(:, c) g_c, rows and columns of fixed dofs zeroed, K_dd = s,
-// f_d = s g_d with s the mean |diagonal| (keeps K SPD and well scaled).
+// f_d = s g_d with s the mean |diagonal| (keeps K SPD and well scaled). f_d is set where K holds
+// the diagonal entry (every fixed dof of a solvable system): a distributed run's part (a rank's
+// cells only) then eliminates consistently, the parts' sum being Σ s_r on the diagonal and
+// Σ s_r g_d on the right, so u_d = g_d again.
 void eliminate(const std::vector<char>& fixed, const std::vector<double>& value, LinearSystem& sys) {
   double scale = 0.0;
   for (Index j = 0; j < sys.K.rows(); ++j) scale += std::abs(sys.K.coeff(j, j));
@@ -78,10 +81,12 @@ void eliminate(const std::vector<char>& fixed, const std::vector<double>& value,
   sys.f -= sys.K * g;
   for (Index j = 0; j < sys.K.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(sys.K, j); it; ++it)
-      if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(j)])
+      if (fixed[static_cast<std::size_t>(it.row())] || fixed[static_cast<std::size_t>(j)]) {
         it.valueRef() = (it.row() == j) ? scale : 0.0;
+        if (it.row() == j) sys.f[j] = scale * value[static_cast<std::size_t>(j)];
+      }
   for (std::size_t d = 0; d < fixed.size(); ++d)
-    if (fixed[d]) sys.f[static_cast<Index>(d)] = scale * value[d];
+    if (fixed[d] && sys.K.col(static_cast<Index>(d)).nonZeros() == 0) sys.f[static_cast<Index>(d)] = 0.0;
 }
 
 // reaction = K_cᵀ x − f_c at the constrained dofs, summed per owning condition and component.

@@ -3,10 +3,7 @@
 #include <vector>
 
 namespace xefg {
-namespace {
 
-/// A dof is constrained when its column of K holds no off-diagonal value (the pattern may keep
-/// explicit zeros after elimination).
 std::vector<char> free_dofs(const SparseMatrix& K) {
   std::vector<char> free(static_cast<std::size_t>(K.cols()), 0);
   for (Index j = 0; j < K.outerSize(); ++j)
@@ -17,6 +14,8 @@ std::vector<char> free_dofs(const SparseMatrix& K) {
       }
   return free;
 }
+
+namespace {
 
 /// Orthonormal columns spanning those of m (modified Gram–Schmidt, twice for round-off); a
 /// column whose norm falls below 1e-10 of its original is dependent and dropped.
@@ -39,14 +38,18 @@ Matrix orthonormal_columns(const Matrix& m) {
 
 template <int dim>
 Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K) {
+  return rigid_body_modes<dim>(approximation, dofs, free_dofs(K));
+}
+
+template <int dim>
+Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const std::vector<char>& free) {
   constexpr int n_modes = dim == 2 ? 3 : 6;
   const Index n_nodal = approximation.n_nodal_basis();
   // About the nodes' centroid: the rotations stay of the translations' size (conditioning).
   Vec<dim> centre = Vec<dim>::Zero();
   for (Index i = 0; i < n_nodal; ++i) centre += approximation.basis_node(i);
   if (n_nodal > 0) centre /= static_cast<double>(n_nodal);
-  const std::vector<char> free = free_dofs(K);
-  Matrix modes = Matrix::Zero(K.rows(), n_modes);
+  Matrix modes = Matrix::Zero(static_cast<Index>(free.size()), n_modes);
   for (Index i = 0; i < n_nodal; ++i) {
     const Vec<dim> x = approximation.basis_node(i) - centre;
     // Translations e_k, then rotations about the axes: 2D (−y, x); 3D (−y, x, 0), (0, −z, y), (z, 0, −x).
@@ -69,5 +72,7 @@ Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& d
 
 template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&);
 template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&);
+template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const std::vector<char>&);
+template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const std::vector<char>&);
 
 }  // namespace xefg

@@ -6,6 +6,8 @@
 // of K with no off-diagonal value: symmetric elimination) are zero.
 #pragma once
 
+#include <vector>
+
 #include "framework/approx/approximation.hpp"
 #include "framework/field/dof_map.hpp"
 
@@ -17,7 +19,18 @@ namespace xefg {
 template <int dim>
 Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const SparseMatrix& K);
 
+/// The same for the dofs marked free (one flag per row of the system): a distributed run's
+/// free dofs are those free in any rank's part.
+template <int dim>
+Matrix rigid_body_modes(const Approximation<dim>& approximation, const DofMap& dofs, const std::vector<char>& free);
+
+/// A dof is free when its column of K holds an off-diagonal nonzero (the pattern may keep
+/// explicit zeros after elimination); otherwise it is constrained.
+std::vector<char> free_dofs(const SparseMatrix& K);
+
 extern template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const SparseMatrix&);
 extern template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const SparseMatrix&);
+extern template Matrix rigid_body_modes<2>(const Approximation<2>&, const DofMap&, const std::vector<char>&);
+extern template Matrix rigid_body_modes<3>(const Approximation<3>&, const DofMap&, const std::vector<char>&);
 
 }  // namespace xefg

@@ -1,15 +1,115 @@
 #include "framework/assembly/static_elasticity.hpp"
 
 #include <chrono>
+#include <exception>
 #include <optional>
 
 #include "framework/assembly/enriched_block_scaling.hpp"
 #include "framework/assembly/linear_elasticity.hpp"
+#include "framework/assembly/rank_partition.hpp"
 #include "framework/assembly/rigid_body_modes.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/quadrature/integration_constraint.hpp"
+#include "framework/solvers/partitioned_solver.hpp"
 
 namespace xefg {
+
+namespace {
+
+std::unique_ptr<LinearSolver> make_solver(const LinearSystem& sys, int dim, const SolverOptions& options) {
+  MatrixTraits traits;
+  traits.positive_definite = sys.positive_definite;
+  traits.n_rows = sys.K.rows();
+  traits.dim = dim;
+  return options.make ? options.make(traits) : make_linear_solver(options.solver, traits);
+}
+
+/// The field coefficients of the solved vector x (transformed back).
+Vector field_part(const Vector& x, const LinearSystem& sys, const DofMap& dofs) {
+  Vector u = x.head(dofs.n_field_dofs());
+  if (sys.transform.rows() > 0) u = sys.transform * u;
+  return u;
+}
+
+// One process: the solver on the whole system (with the enriched preconditioner when the
+// approximation is enriched). Returns the solved vector; fills u, λ and the report.
+template <int dim>
+Vector solve_serial(const Approximation<dim>& approximation, const DofMap& dofs, const ElasticityProblem<dim>& problem,
+                    const LinearSystem& sys, const SolverOptions& options, ElasticitySolution& out) {
+  auto solver = make_solver(sys, dim, options);
+  out.report.solver = solver->name();
+  solver->set_estimate_condition(options.condition_estimate);
+  // The rigid-body near-null space for an AMG preconditioner (built only for a solver that reads
+  // it). The axisymmetric operator has only the axial translation as a rigid motion: none there.
+  if (problem.model != ElasticModel::Axisymmetric && solver->wants_rigid_body_modes())
+    solver->set_rigid_body_modes(rigid_body_modes<dim>(approximation, dofs, sys.K),
+                                 sys.K.rows() == dofs.n_field_dofs() ? dim : 1);
+  // The enriched preconditioner: K ← Pᵀ K P on the final system (after the BCs, which it leaves
+  // alone: P is the identity on nodal dofs and multipliers), solved for w, then x = P w.
+  SparseMatrix P;
+  if (options.enriched_preconditioner && approximation.n_basis() > approximation.n_nodal_basis()) {
+    if (options.condition_estimate) {
+      SolveReport plain;
+      solver->solve(sys.K, sys.f, plain);
+      out.condition_unpreconditioned = plain.condition_estimate;
+    }
+    P = enriched_block_scaling<dim>(approximation, dofs, sys.K);
+    out.preconditioned = true;
+  }
+  std::optional<SparseMatrix> K_pre;
+  std::optional<Vector> f_pre;
+  if (out.preconditioned) K_pre = SparseMatrix(P.transpose()) * sys.K * P, f_pre = P.transpose() * sys.f;
+  const SparseMatrix& K_solved = K_pre ? *K_pre : sys.K;
+  const Vector& f_solved = f_pre ? *f_pre : sys.f;
+  Vector x = solver->solve(K_solved, f_solved, out.report);
+  check_solution(K_solved, f_solved, x, out.report);
+  if (out.preconditioned) x = P * x;
+  out.n_dofs = sys.K.rows();
+  out.nnz = K_solved.nonZeros();
+  out.u = field_part(x, sys, dofs);
+  if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
+  return x;
+}
+
+// A distributed run: this rank's part of the system into the partitioned solver, which sums the
+// parts and returns the whole solution; the shares of each rank go into out.partition.
+template <int dim>
+Vector solve_partitioned(const Approximation<dim>& approximation, const DofMap& dofs,
+                         const ElasticityProblem<dim>& problem, const RankPartition<dim>& partition,
+                         const LinearSystem& sys, const SolverOptions& options, ElasticitySolution& out) {
+  auto solver = make_solver(sys, dim, options);
+  auto* partitioned = dynamic_cast<PartitionedSolver*>(solver.get());
+  if (partitioned == nullptr)
+    throw InputError("solver '" + solver->name() + "' cannot solve a distributed system (mpirun -n " +
+                     std::to_string(parallel::size()) + "): use petsc-cg-gamg");
+  out.report.solver = solver->name();
+  // The free dofs are those free in any rank's part (a rank's part has no entries elsewhere).
+  Matrix modes;
+  if (problem.model != ElasticModel::Axisymmetric) {
+    std::vector<char> free = free_dofs(sys.K);
+    std::vector<double> any(free.begin(), free.end());
+    parallel::sum(any);
+    for (std::size_t d = 0; d < free.size(); ++d) free[d] = any[d] > 0.0 ? 1 : 0;
+    modes = rigid_body_modes<dim>(approximation, dofs, free);
+  }
+  const Vector x = partitioned->solve_partitioned({sys.K, sys.f, partition.ownership, modes, dim}, out.report);
+  if (!x.allFinite()) throw NumericalError(out.report.solver + ": the distributed solution contains NaN or Inf");
+  out.n_dofs = sys.K.rows();
+  out.nnz = partitioned->global_nonzeros();
+  out.u = field_part(x, sys, dofs);
+  PartitionReport& shares = out.partition.emplace();
+  shares.ranks = parallel::size();
+  shares.cells = parallel::gather(static_cast<double>(partition.domain->n_cells()));
+  shares.owned_dofs = parallel::gather(static_cast<double>(partition.ownership.n_owned(parallel::rank())));
+  shares.assembly_s = parallel::gather(out.assembly_seconds);
+  shares.distribute_s = parallel::gather(partitioned->distribute_seconds());
+  shares.setup_s = parallel::gather(out.report.factor_seconds);
+  shares.solve_s = parallel::gather(out.report.solve_seconds);
+  return x;
+}
+
+}  // namespace
 
 template <int dim>
 ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
@@ -41,15 +141,21 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
                            "conforming nodal integration (scni) or Gauss integration with more points.");
     }
   }
+  // A distributed run integrates this rank's cells, and its facets of every boundary rule made
+  // from `integrated` (tractions, weak BC terms): the ranks' parts sum to the serial system.
+  const int n_ranks = parallel::size();
+  std::optional<RankPartition<dim>> partition;
+  if (n_ranks > 1) partition = partition_for_rank<dim>(approximation, domain, dofs, n_ranks, parallel::rank());
+  const QuadratureScheme<dim>& integrated = partition ? *partition->domain : domain;
   Assembler<dim> assembler(approximation, dofs, options.n_threads);
   std::vector<std::unique_ptr<QuadratureScheme<dim>>> traction_schemes;
   for (const auto& [name, t] : problem.tractions)
-    traction_schemes.push_back(domain.boundary_rule(boundary_mesh, name, options.boundary_degree));
+    traction_schemes.push_back(integrated.boundary_rule(boundary_mesh, name, options.boundary_degree));
   const auto bc_method = make_bc_method<dim>(bc);
   const BcContext<dim> bc_context{problem.model, problem.material, boundary_mesh,
-                                  domain,        assembler,        bc.quadrature_degree};
+                                  integrated,    assembler,        bc.quadrature_degree};
   const auto bc_schemes = bc_method->pattern_schemes(problem.dirichlet, bc_context);
-  std::vector<const QuadratureScheme<dim>*> all{&domain};
+  std::vector<const QuadratureScheme<dim>*> all{&integrated};
   for (const auto& s : bc_schemes) all.push_back(s.get());
   const auto pattern_start = clock::now();
   assembler.build_pattern(all);
@@ -58,16 +164,16 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
   LinearSystem sys;
   sys.K = assembler.make_matrix();
   sys.f = Vector::Zero(dofs.n_field_dofs());
-  for_each_material_part<dim>(domain, problem.material,
+  for_each_material_part<dim>(integrated, problem.material,
                               [&](const QuadratureScheme<dim>& part, const IsotropicElastic& m) {
                                 assembler.add(part, LinearElasticity<dim>(problem.model, m), &sys.K, nullptr);
                               });
   if (problem.body_force)
-    assembler.add(domain, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
+    assembler.add(integrated, VectorSource<dim>::body_force(problem.model, problem.body_force), nullptr, &sys.f);
   for (std::size_t i = 0; i < traction_schemes.size(); ++i)
     assembler.add(*traction_schemes[i], VectorSource<dim>::traction(problem.model, problem.tractions[i].second),
                   nullptr, &sys.f);
-  if (!problem.point_loads.empty()) {
+  if (!problem.point_loads.empty() && parallel::rank() == 0) {  // once, on rank 0's part
     ShapeSet<dim> shapes;
     for (const PointLoad<dim>& load : problem.point_loads) {
       approximation.evaluate(load.x, {}, shapes);
@@ -77,53 +183,35 @@ ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, con
               shapes.values[static_cast<std::size_t>(a)] * load.force[k];
     }
   }
-  const Vector loads = sys.f;
+  Vector loads = sys.f;
   sys.n_field_dofs = dofs.n_field_dofs();
-  bc_method->impose(problem.dirichlet, bc_context, sys);
+  // Every rank imposes on its part: the methods are linear in (K, f), and elimination fixes
+  // u_d = g_d on the parts' sum too (nodal_bcs.cpp).
+  std::exception_ptr failure;
+  try {
+    bc_method->impose(problem.dirichlet, bc_context, sys);
+  } catch (...) {
+    if (!partition) throw;
+    failure = std::current_exception();
+  }
+  if (partition) {
+    parallel::agree(failure);  // no rank goes on to the collective solve alone
+    parallel::sum({loads.data(),
+                   static_cast<std::size_t>(loads.size())});  // the whole load vector, for the work and the resultant
+  }
   const auto t1 = clock::now();
   out.assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
-
-  MatrixTraits traits;
-  traits.positive_definite = sys.positive_definite;
-  traits.n_rows = sys.K.rows();
-  traits.dim = dim;
-  auto solver = options.make ? options.make(traits) : make_linear_solver(options.solver, traits);
-  out.report.solver = solver->name();
-  solver->set_estimate_condition(options.condition_estimate);
-  // The rigid-body near-null space for an AMG preconditioner (built only for a solver that reads
-  // it). The axisymmetric operator has only the axial translation as a rigid motion: none there.
-  if (problem.model != ElasticModel::Axisymmetric && solver->wants_rigid_body_modes())
-    solver->set_rigid_body_modes(rigid_body_modes<dim>(approximation, dofs, sys.K),
-                                 sys.K.rows() == dofs.n_field_dofs() ? dim : 1);
-  // The enriched preconditioner: K ← Pᵀ K P on the final system (after the BCs, which it leaves
-  // alone: P is the identity on nodal dofs and multipliers), solved for w, then x = P w.
-  SparseMatrix P;
-  if (options.enriched_preconditioner && approximation.n_basis() > approximation.n_nodal_basis()) {
-    if (options.condition_estimate) {
-      SolveReport plain;
-      solver->solve(sys.K, sys.f, plain);
-      out.condition_unpreconditioned = plain.condition_estimate;
-    }
-    P = enriched_block_scaling<dim>(approximation, dofs, sys.K);
-    out.preconditioned = true;
-  }
-  std::optional<SparseMatrix> K_pre;
-  std::optional<Vector> f_pre;
-  if (out.preconditioned) K_pre = SparseMatrix(P.transpose()) * sys.K * P, f_pre = P.transpose() * sys.f;
-  const SparseMatrix& K_solved = K_pre ? *K_pre : sys.K;
-  const Vector& f_solved = f_pre ? *f_pre : sys.f;
-  Vector x = solver->solve(K_solved, f_solved, out.report);
-  check_solution(K_solved, f_solved, x, out.report);
-  if (out.preconditioned) x = P * x;
+  const Vector x = partition ? solve_partitioned(approximation, dofs, problem, *partition, sys, options, out)
+                             : solve_serial(approximation, dofs, problem, sys, options, out);
   out.solve_seconds = std::chrono::duration<double>(clock::now() - t1).count();
-  out.n_dofs = sys.K.rows();
-  out.nnz = K_solved.nonZeros();
-  out.u = x.head(dofs.n_field_dofs());
-  if (sys.transform.rows() > 0) out.u = sys.transform * out.u;
-  if (x.size() > dofs.n_field_dofs()) out.lambda = x.tail(x.size() - dofs.n_field_dofs());
   out.external_work = loads.dot(out.u);
   const auto reactions = bc_method->reactions(problem.dirichlet, bc_context, sys, x, out.u);
-  for (const Vec<dim>& r : reactions) out.reactions.emplace_back(r.data(), r.data() + dim);
+  std::vector<double> flat;
+  for (const Vec<dim>& r : reactions) flat.insert(flat.end(), r.data(), r.data() + dim);
+  if (partition) parallel::sum(flat);  // each rank's part of every reaction
+  for (std::size_t c = 0; c < reactions.size(); ++c)
+    out.reactions.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(c * dim),
+                               flat.begin() + static_cast<std::ptrdiff_t>((c + 1) * dim));
   out.load_resultant.assign(dim, 0.0);
   for (Index i = 0; i < loads.size(); ++i) out.load_resultant[static_cast<std::size_t>(i % dim)] += loads[i];
   out.load_magnitude = loads.lpNorm<1>();

@@ -5,6 +5,7 @@
 // the method is whatever approximation and scheme they pass in.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +53,15 @@ struct SolverOptions {
   bool condition_estimate = false;
 };
 
+/// How a distributed run (mpirun -n P, P > 1) shared the solve: per rank, in rank order.
+struct PartitionReport {
+  int ranks = 1;
+  std::vector<double> cells, owned_dofs;
+  /// The rank's own assembly; building the distributed matrix from the parts; the
+  /// preconditioner's set-up; the Krylov solve.
+  std::vector<double> assembly_s, distribute_s, setup_s, solve_s;
+};
+
 struct ElasticitySolution {
   Vector u;          ///< field dofs
   Vector lambda;     ///< multipliers (empty unless lagrange BCs)
@@ -72,8 +82,12 @@ struct ElasticitySolution {
   SolveReport report;
   double condition_unpreconditioned = -1.0;  ///< κ₁ without the enriched preconditioner (−1: n/a)
   bool preconditioned = false;               ///< the enriched preconditioner was applied
+  std::optional<PartitionReport> partition;  ///< a distributed run's shares
 };
 
+/// In a distributed run (parallel::size() > 1) every rank calls it with the same (replicated)
+/// arguments; each integrates its cells and facets (rank_partition.hpp), the partitioned solver
+/// sums the parts, and every rank returns the whole solution, reactions and loads.
 template <int dim>
 ElasticitySolution solve_elasticity(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,
                                     const QuadratureScheme<dim>& domain, const DofMap& dofs,

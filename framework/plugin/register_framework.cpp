@@ -7,9 +7,11 @@
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/io/scene.hpp"
 #include "framework/materials/builtin_equations_of_state.hpp"
 #include "framework/plugin/register_concrete.hpp"
+#include "framework/solvers/partitioned_solver.hpp"
 
 namespace xefg {
 namespace {
@@ -143,6 +145,15 @@ std::unique_ptr<LinearSolver> choose_solver(const Registry<SolverFactory>::Entry
   if (!traits.symmetric || !traits.positive_definite)
     return std::make_unique<ChosenSolver>(make_linear_solver("umfpack", traits),
                                           "umfpack: the system is not symmetric positive definite");
+  if (iterative != nullptr && parallel::size() > 1) {
+    // A distributed run: the partitioned CG + GAMG (petsc_distributed.hpp), whatever the size.
+    const Parameters defaults = validate(iterative->schema, parse_scene_string("", "auto solver choice"));
+    auto solver = iterative->factory(traits, defaults);
+    if (auto* partitioned = dynamic_cast<PartitionedSolver*>(solver.get()))
+      partitioned->set_selection("petsc-cg-gamg: a distributed run (" + std::to_string(parallel::size()) +
+                                 " ranks) solves iteratively");
+    return solver;
+  }
   if (traits.n_rows <= 0 || traits.dim <= 0)
     return std::make_unique<ChosenSolver>(make_linear_solver("cholmod", traits),
                                           "cholmod: SPD, and the caller gave no size to estimate its factor from");
@@ -205,7 +216,9 @@ void register_framework(Registries& r) {
   r.solvers.add("cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (SPD only)", Schema{}, solver("cholmod"));
   r.solvers.add("umfpack", "SuiteSparse UMFPACK multifrontal LU (general, indefinite)", Schema{}, solver("umfpack"));
   r.solvers.add("klu", "SuiteSparse KLU sparse LU (general, indefinite)", Schema{}, solver("klu"));
-  for (const BuiltinBcMethod& m : builtin_bc_methods()) r.bc_methods.add(m.name, m.description, Schema{}, m.factory);
+  // Multipliers are the one method a distributed run refuses (their rows belong to no node).
+  for (const BuiltinBcMethod& m : builtin_bc_methods())
+    r.bc_methods.add(m.name, m.description, Schema{}, m.factory).distributed = m.name != "lagrange";
   register_expression_exact(r);
   register_equations_of_state(r);
   register_strength_models(r);
@@ -224,12 +237,15 @@ void register_framework(Registries& r) {
   // (the Registries may move after registration).
   std::optional<Registry<SolverFactory>::Entry> iterative;
   if (r.solvers.contains("petsc-cg-gamg")) iterative = r.solvers.get("petsc-cg-gamg");
-  r.solvers.add("auto",
-                "CHOLMOD for SPD systems while its factor's estimated fill fits the memory limit, else PETSc CG + "
-                "GAMG (when built); UMFPACK otherwise",
-                Schema{}, [iterative](const MatrixTraits& traits, const Parameters&) {
-                  return choose_solver(iterative ? &*iterative : nullptr, traits);
-                });
+  r.solvers
+      .add("auto",
+           "CHOLMOD for SPD systems while its factor's estimated fill fits the memory limit, else PETSc CG + "
+           "GAMG (when built); UMFPACK otherwise",
+           Schema{},
+           [iterative](const MatrixTraits& traits, const Parameters&) {
+             return choose_solver(iterative ? &*iterative : nullptr, traits);
+           })
+      .distributed = iterative.has_value();
 }
 
 }  // namespace xefg

@@ -1,6 +1,8 @@
 // The PETSc solver entries (built with XEFG_PETSC): two named Krylov + multigrid pairs and the
 // general one, each with the [solver] keys it reads (its Schema).
+#include "framework/core/parallel.hpp"
 #include "framework/plugin/registries.hpp"
+#include "framework/solvers/petsc_distributed.hpp"
 #include "framework/solvers/petsc_solver.hpp"
 
 #include <utility>
@@ -34,45 +36,59 @@ PetscSolverOptions read_krylov_keys(std::string name, const Parameters& section,
   return o;
 }
 
+/// The serial solver, or in a distributed run (P > 1) the partitioned one; the serial one is
+/// made there too, to check the KSP and PC names (an InputError naming the key).
+std::unique_ptr<LinearSolver> make_for_launch(const PetscSolverOptions& o) {
+  if (parallel::size() == 1) return make_petsc_solver(o);
+  make_petsc_solver(o);
+  return make_distributed_petsc_solver(o);
+}
+
 }  // namespace
 
 void register_petsc_solvers(Registries& r) {
   Schema cg("PETSc CG + GAMG (smoothed aggregation, rigid-body near-null space): symmetric positive definite systems");
   add_krylov_keys(cg);
-  r.solvers.add(
-      "petsc-cg-gamg", "PETSc conjugate gradients + GAMG algebraic multigrid (SPD only)", std::move(cg),
-      [](const MatrixTraits& traits, const Parameters& section) {
-        if (!traits.positive_definite || !traits.symmetric)
-          section.fail("type", "petsc-cg-gamg needs a symmetric positive definite system, but this one is " +
-                                   std::string(traits.symmetric ? "indefinite (Lagrange multipliers)" : "unsymmetric") +
-                                   "; use umfpack or klu (sparse LU)");
-        PetscSolverOptions o = read_krylov_keys("petsc-cg-gamg", section, traits);
-        o.ksp = "cg";
-        o.pc = "gamg";
-        return make_petsc_solver(o);
-      });
+  r.solvers
+      .add("petsc-cg-gamg", "PETSc conjugate gradients + GAMG algebraic multigrid (SPD only)", std::move(cg),
+           [](const MatrixTraits& traits, const Parameters& section) {
+             if (!traits.positive_definite || !traits.symmetric)
+               section.fail("type",
+                            "petsc-cg-gamg needs a symmetric positive definite system, but this one is " +
+                                std::string(traits.symmetric ? "indefinite (Lagrange multipliers)" : "unsymmetric") +
+                                "; use umfpack or klu (sparse LU)");
+             PetscSolverOptions o = read_krylov_keys("petsc-cg-gamg", section, traits);
+             o.ksp = "cg";
+             o.pc = "gamg";
+             return make_for_launch(o);
+           })
+      .distributed = true;
   Schema gmres("PETSc GMRES (right-preconditioned) + hypre BoomerAMG: general systems");
   add_krylov_keys(gmres);
-  r.solvers.add("petsc-gmres-hypre", "PETSc GMRES + hypre BoomerAMG algebraic multigrid (general)", std::move(gmres),
-                [](const MatrixTraits& traits, const Parameters& section) {
-                  PetscSolverOptions o = read_krylov_keys("petsc-gmres-hypre", section, traits);
-                  o.ksp = "gmres";
-                  o.pc = "hypre";
-                  o.right_preconditioning = true;
-                  return make_petsc_solver(o);
-                });
+  r.solvers
+      .add("petsc-gmres-hypre", "PETSc GMRES + hypre BoomerAMG algebraic multigrid (general)", std::move(gmres),
+           [](const MatrixTraits& traits, const Parameters& section) {
+             PetscSolverOptions o = read_krylov_keys("petsc-gmres-hypre", section, traits);
+             o.ksp = "gmres";
+             o.pc = "hypre";
+             o.right_preconditioning = true;
+             return make_for_launch(o);
+           })
+      .distributed = true;
   Schema general("PETSc with any Krylov method (ksp) and preconditioner (pc); the tolerance in the KSP's default norm");
   general.add_string("ksp", "gmres", "PETSc KSP type (cg, gmres, minres, bcgs, ...)");
   general.add_string("pc", "gamg", "PETSc PC type (gamg, hypre, ilu, icc, jacobi, sor, ...)");
   add_krylov_keys(general);
-  r.solvers.add("petsc", "PETSc with the Krylov method and preconditioner named by ksp and pc", std::move(general),
-                [](const MatrixTraits& traits, const Parameters& section) {
-                  PetscSolverOptions o = read_krylov_keys("petsc", section, traits);
-                  o.ksp = section.get_string("ksp");
-                  o.pc = section.get_string("pc");
-                  o.unpreconditioned_norm = false;
-                  return make_petsc_solver(o);
-                });
+  r.solvers
+      .add("petsc", "PETSc with the Krylov method and preconditioner named by ksp and pc", std::move(general),
+           [](const MatrixTraits& traits, const Parameters& section) {
+             PetscSolverOptions o = read_krylov_keys("petsc", section, traits);
+             o.ksp = section.get_string("ksp");
+             o.pc = section.get_string("pc");
+             o.unpreconditioned_norm = false;
+             return make_for_launch(o);
+           })
+      .distributed = true;
 }
 
 }  // namespace xefg

@@ -27,6 +27,9 @@ class Registry {
     std::string description;
     Schema schema;
     Factory factory;
+    /// Runs in a distributed launch (mpirun -n P, P > 1): an app whose run is partitioned, a
+    /// solver or BC method that the partitioned solve can use. Others are refused there.
+    bool distributed = false;
   };
 
   /// kind names the interface in messages: "approximation".
@@ -38,14 +41,15 @@ class Registry {
   Registry& operator=(Registry&&) noexcept = default;
   ~Registry() = default;
 
-  /// A repeated name is an Error (two modules or plugins claiming one name).
-  void add(std::string name, std::string description, Schema schema, Factory factory) {
+  /// A repeated name is an Error (two modules or plugins claiming one name). The new entry, for
+  /// its properties (distributed).
+  Entry& add(std::string name, std::string description, Schema schema, Factory factory) {
     if (name.empty()) throw Error("registry of " + kind_ + "s: an entry without a name");
     if (entries_->find(name) != entries_->end())
       throw Error("duplicate " + kind_ + " '" + name + "': already registered (by another module or plugin)");
     if (schema.description().empty()) schema.set_description(description);
     Entry entry{name, std::move(description), std::move(schema), std::move(factory)};
-    entries_->emplace(std::move(name), std::move(entry));
+    return entries_->emplace(std::move(name), std::move(entry)).first->second;
   }
 
   /// InputError "unknown approximation 'efgg'; known: efg, fem-q4; did you mean 'efg'?"

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "framework/core/error.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/core/timer.hpp"
 #include "framework/field/field_output.hpp"
 #include "framework/quadrature/singular_vertex_gauss.hpp"
@@ -104,6 +105,11 @@ ElasticRun<dim>::ElasticRun(const Mesh<dim>& mesh, ElasticRunSpec<dim> spec) : m
       solve_elasticity<dim>(*d_.approximation, mesh_, *d_.domain, *dofs_, spec_.problem, spec_.bc, spec_.solver);
   phase.lap();
   field_ = std::make_unique<Field<dim>>(*d_.approximation, *dofs_, solution_.u);
+  // A distributed run's output is rank 0's (the others hold the same field and write nothing).
+  if (parallel::rank() != 0) {
+    total_s_ = total.elapsed() + spec_.mesh_seconds;
+    return;
+  }
   const QuadratureScheme<dim>& error_scheme = *d_.errors;
   const ElasticityProblem<dim>& p = spec_.problem;
   if (spec_.exact) {
@@ -216,6 +222,15 @@ nlohmann::json ElasticRun<dim>::summary() const {
         {"total_s", total_s_}}},
       {"peak_rss_mb", peak_rss_mb()},
   };
+  if (const auto& shares = s.partition)
+    j["partition"] = {{"ranks", shares->ranks},
+                      {"method", "recursive coordinate bisection of the cells' centroids (replicated nodes)"},
+                      {"cells", shares->cells},
+                      {"owned_dofs", shares->owned_dofs},
+                      {"assembly_s", shares->assembly_s},
+                      {"distribute_s", shares->distribute_s},
+                      {"setup_s", shares->setup_s},
+                      {"solve_s", shares->solve_s}};
   if (spec_.exact)
     j["errors"] = {{"l2_rel", errors_.l2_rel},
                    {"energy_rel", errors_.energy_rel},

@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 
+#include "framework/core/parallel.hpp"
 #include "framework/io/scene.hpp"
 #include "framework/run/material_section.hpp"
 
@@ -111,6 +112,9 @@ MethodInfo read_method(const Registries& r, const Parameters& method_section) {
 SolverOptions read_solver(const Registries& r, const Parameters& p) {
   SolverOptions s;
   s.solver = p.get_string("type");
+  if (parallel::size() > 1 && !r.solvers.get(s.solver).distributed)
+    p.fail("type", "solver '" + s.solver + "' solves on one process; a distributed run (mpirun -n " +
+                       std::to_string(parallel::size()) + ") needs petsc-cg-gamg, petsc-gmres-hypre, petsc or auto");
   // The entry's factory with the section's own keys (ksp, rtol, ...), called per solve.
   s.make = [factory = r.solvers.get(s.solver).factory, p](const MatrixTraits& traits) { return factory(traits, p); };
   s.n_threads = p.get_int_as<int>("threads");
@@ -122,6 +126,9 @@ SolverOptions read_solver(const Registries& r, const Parameters& p) {
 BcOptions read_bc(const Registries& r, const Parameters& p) {
   BcOptions bc;
   bc.method = p.get_string("method");
+  if (parallel::size() > 1 && !r.bc_methods.get(bc.method).distributed)
+    p.fail("method", "essential-BC method '" + bc.method + "' runs on one process only (mpirun -n " +
+                         std::to_string(parallel::size()) + "); use direct, transformation, penalty or nitsche");
   bc.factory = r.bc_methods.get(bc.method).factory;
   bc.penalty_factor = p.get_double("penalty_factor");
   bc.nitsche_factor = p.get_double("nitsche_factor");

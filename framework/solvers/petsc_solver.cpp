@@ -368,6 +368,10 @@ class PetscSolver final : public LinearSolver {
 
 }  // namespace
 
+void ensure_petsc_session() {
+  PetscSession::ensure();
+}
+
 std::unique_ptr<LinearSolver> make_petsc_solver(const PetscSolverOptions& options) {
   return std::make_unique<PetscSolver>(options);
 }

@@ -38,4 +38,8 @@ struct PetscSolverOptions {
 /// or when PETSc does not use an option of options.options (a misspelt name).
 std::unique_ptr<LinearSolver> make_petsc_solver(const PetscSolverOptions& options);
 
+/// Initialises PETSc (and MPI, when nobody has started it) once per process; finalised at exit.
+/// Every PETSc solver calls it; so does a distributed run at its start (parallel::start).
+void ensure_petsc_session();
+
 }  // namespace xefg

@@ -18,6 +18,7 @@
 
 #include "framework/core/binary_io.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/parallel.hpp"
 #include "framework/core/simd.hpp"
 #include "framework/core/suggest.hpp"
 #include "framework/core/timer.hpp"
@@ -399,6 +400,21 @@ void check_restart(const RunRecord& record, const Schema& schema, const SceneSou
                    "keys (end times, step limits, output and checkpoint intervals): start a new run to change them");
 }
 
+// The app's run, its outcome agreed by every rank of a distributed run (parallel::agree): all
+// return, or all throw the same kind of error (serial: what the app threw).
+nlohmann::json run_app_agreed(const Registry<AppRunner>::Entry& app, const Parameters& params,
+                              const RunContext& context) {
+  nlohmann::json summary;
+  std::exception_ptr failure;
+  try {
+    summary = app.factory(params, context);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  parallel::agree(failure);
+  return summary;
+}
+
 }  // namespace
 
 std::string scene_text_hash(std::string_view text) {
@@ -418,9 +434,22 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
   }
   check_scene_plugins(scene);
   const auto& app = scene_app(registries, scene);
+  if (parallel::size() > 1) {
+    if (!app.distributed)
+      throw InputError("app '" + app.name + "' is not distributed: run it without mpirun, or with -n 1");
+    if (restart) throw InputError("--restart " + shown(out_dir.string()) + ": a distributed run does not restart");
+  }
   const Schema schema = scene_schema(app);
   const Parameters params = validate(schema, scene);
   if (restart) check_restart(saved, schema, scene, params, out_dir);
+  if (parallel::rank() > 0) {
+    // The other ranks of a distributed run: the same run, writing nothing (rank 0 writes the
+    // folder, run.json and the summary).
+    const nlohmann::json summary = run_app_agreed(app, params, RunContext{out_dir, scene.file, false, false});
+    // Rank 0's verdict on the results (non-finite numbers), so every rank exits alike.
+    const bool failed = parallel::max(0) != 0;
+    return nlohmann::json{{"status", failed ? "failed" : "ok"}};
+  }
   RunFolder folder(out_dir, force, restart, {scene.file});
   write_json(out_dir / "run.json", nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()},
                                                   {"scene_fnv1a64", scene_text_hash(scene.text)},
@@ -447,7 +476,7 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
   try {
     // The checkpoints the app writes and reads belong to this app and these scene bytes.
     const checkpoint::RunScope checkpoint_run({app.name, scene_text_hash(scene.text)});
-    summary = app.factory(params, context);
+    summary = run_app_agreed(app, params, context);
     // An app may report its own failure with partial results (a load-stepping run that stopped).
     if (!summary.contains("status")) summary["status"] = "ok";
     if (const auto bad = non_finite_keys(summary); !bad.empty() && summary["status"] == "ok") {
@@ -458,6 +487,7 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
                          "): the solve broke down or the scales are extreme (check E, loads and sizes; "
                          "values near 1e-300 or 1e300 overflow in energies and norms)";
     }
+    if (parallel::size() > 1) parallel::max(summary["status"] == "ok" ? 0 : 1);  // the other ranks' exit
   } catch (const InputError& e) {
     // Refused before it produced anything: the earlier run stays as it was (a restart keeps
     // its folder as it is). Found after results were written: they stay, beside a failed

@@ -25,3 +25,10 @@ unchanged_restart() {
   cmp -s "$dir/checkpoint.before" "$out/checkpoint.bin" || fail "the refused restart changed checkpoint.bin"
   ls -A "$out" | sort | diff -q - "$dir/files.before" > /dev/null || fail "the refused restart changed the files: $(ls -A "$out")"
 }
+# skip_without_petsc: prints SKIPPED and ends the case when xefg was built without PETSc.
+skip_without_petsc() {
+  if ! "$xefg" list 2> /dev/null | grep -q "petsc-cg-gamg"; then
+    echo "SKIPPED: xefg was built without PETSc (XEFG_PETSC=OFF)"
+    exit 0
+  fi
+}

@@ -9,12 +9,9 @@ set -u
 xefg=$1 src=$2 work=$3 case=$4
 source "$(dirname "$0")/cli_lib.sh"
 py=/usr/bin/python3
+skip_without_petsc
 cantilever="$src/apps/solid/cantilever.toml"
 cube="$src/tests/scenes/petsc/cube-h8.toml"
-if ! "$xefg" list 2> /dev/null | grep -q "petsc-cg-gamg"; then
-  echo "SKIPPED: xefg was built without PETSc (XEFG_PETSC=OFF)"
-  exit 0
-fi
 
 # same_solution DIRECT ITERATIVE: the strain energies agree within 3 kappa_1 |f - K u|/|f| + 1e-12
 # (|f^T e| <= |u*| |K e| and f^T u* >= lambda_min |u*|^2 give |dU|/U <= kappa_2 |r|/|f|, kappa_2 <=

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# CLI cases of issue 30, point 2 (distributed runs of the static linear solid path): the
+# `mpirun -n 2` run's strain energy equals the `-n 1` run's and the serial CHOLMOD run's within
+# the bound the solver tolerance gives, the reactions of every run balance the load, each rank
+# integrates cells of its own (partition in summary.json), and exactly one output set is written;
+# FEM 2D (Q4) and 3D (H8), EFG 2D and 3D (transformation BCs) and 2D with Nitsche (the partitioned
+# boundary facets). Bad input: an app that is not distributed, a direct solver and Lagrange
+# multipliers under -n 2 are input errors (exit 2) that leave no output folder.
+# Usage: mpi_solid.sh XEFG SRC WORK CASE. Prints "1 passed, 0 failed", or SKIPPED (cli_lib's
+# convention, CTest's SKIP_REGULAR_EXPRESSION) without PETSc or without mpirun.
+set -u
+xefg=$1 src=$2 work=$3 case=$4
+source "$(dirname "$0")/cli_lib.sh"
+py=/usr/bin/python3
+skip_without_petsc
+cantilever="$src/apps/solid/cantilever.toml"
+cube="$src/tests/scenes/petsc/cube-h8.toml"
+if ! command -v mpirun > /dev/null; then
+  echo "SKIPPED: no mpirun (openmpi-bin)"
+  exit 0
+fi
+# Two ranks on two cores (or fewer: --oversubscribe), as root or not (the variables are Open
+# MPI's documented consent to run as root; they change nothing for other users).
+mpi() {
+  local n=$1
+  shift
+  env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 \
+    mpirun --oversubscribe -n "$n" "$@"
+}
+
+# same_answers SERIAL ONE TWO: the strain energies of the -n 1 and -n 2 runs (CG + GAMG to rtol)
+# equal the CHOLMOD run's within 3 kappa_1 |f - K u|/|f| + 1e-12 each (|dU|/U <= kappa_2 |r|/|f|,
+# kappa_2 <= kappa_1 for symmetric K, Hager's estimate within a factor 3; the serial run's
+# residual, ~1e-16, is in the bound too) and each other's within the sum of their bounds; every
+# run's reactions balance the load to 1e-6; the -n 2 run split its cells (each rank > 0) and owned
+# dofs that sum to the dofs; the -n 1 run has no partition.
+same_answers() {
+  "$py" - "$1/summary.json" "$2/summary.json" "$3/summary.json" > "$dir/compare.txt" 2>&1 << 'PY' ||
+import json, sys
+s, one, two = (json.load(open(f)) for f in sys.argv[1:4])
+kappa = s["solve_report"]["condition_estimate"]
+bound = lambda run: 3.0 * kappa * (run["solve_report"]["relative_residual"] + s["solve_report"]["relative_residual"]) + 1e-12
+rel = lambda a, b: abs(a["strain_energy"] - b["strain_energy"]) / abs(b["strain_energy"])
+p = two["partition"]
+print(f"kappa {kappa:.3g} U {s['strain_energy']:.12g} |dU|/U n1 {rel(one, s):.3g} (bound {bound(one):.3g}) "
+      f"n2 {rel(two, s):.3g} (bound {bound(two):.3g}) n2-n1 {rel(two, one):.3g}; cells {p['cells']} "
+      f"owned dofs {p['owned_dofs']} iterations {one['solve_report']['iterations']} {two['solve_report']['iterations']} "
+      f"imbalance {s['reaction_imbalance']:.2g} {one['reaction_imbalance']:.2g} {two['reaction_imbalance']:.2g}")
+assert s["solver"] == "cholmod" and one["solver"] == two["solver"] == "petsc-cg-gamg", (s["solver"], two["solver"])
+assert all(r["status"] == "ok" for r in (s, one, two))
+assert rel(one, s) <= bound(one) and rel(two, s) <= bound(two), "energy differs beyond the bound"
+assert rel(two, one) <= bound(one) + bound(two), "-n 2 and -n 1 differ beyond the bound"
+assert all(r["reaction_imbalance"] < 1e-6 for r in (s, one, two)), "reactions do not balance the load"
+assert p["ranks"] == 2 and len(p["cells"]) == 2 and min(p["cells"]) > 0, p
+assert sum(p["cells"]) == s["integration_cells"], (p["cells"], s["integration_cells"])
+assert sum(p["owned_dofs"]) == two["dofs"] == s["dofs"] and min(p["owned_dofs"]) > 0, p
+assert "partition" not in one and "partition" not in s
+PY
+    fail "$(cat "$dir/compare.txt")"
+  cat "$dir/compare.txt"
+}
+# one_output_set SERIAL TWO: the -n 2 run's folder holds the files of a serial run, no more.
+one_output_set() {
+  diff <(ls -A "$1") <(ls -A "$2") > /dev/null || fail "files differ from a serial run's: $(ls -A "$2")"
+  [ "$(ls -A "$dir" | grep -c "^run")" = 3 ] || fail "folders besides the three runs': $(ls -A "$dir")"
+}
+# runs NAME SCENE SETS...: the serial CHOLMOD run (with kappa_1), then -n 1 and -n 2 with CG + GAMG.
+runs() {
+  local name=$1 scene=$2
+  shift 2
+  expect 0 "status ok" "$xefg" run "$scene" --out "$dir/run-serial" --set solver.type=cholmod \
+    --set solver.condition_estimate=true "$@"
+  expect 0 "status ok" mpi 1 "$xefg" run "$scene" --out "$dir/run-n1" --set solver.type=petsc-cg-gamg "$@"
+  expect 0 "status ok" mpi 2 "$xefg" run "$scene" --out "$dir/run-n2" --set solver.type=petsc-cg-gamg "$@"
+  [ "$(grep -c "status ok" "$dir/out.txt")" = 1 ] || fail "more than one rank reported: $(cat "$dir/out.txt")"
+  same_answers "$dir/run-serial" "$dir/run-n1" "$dir/run-n2"
+  one_output_set "$dir/run-serial" "$dir/run-n2"
+}
+
+case "$case" in
+  # FEM 2D: the Timoshenko cantilever, Q4 32 x 8, Dirichlet by elimination, end traction.
+  mpi_fem_2d_q4_equals_serial)
+    runs q4 "$cantilever" --set geometry.divisions=[32,8] ;;
+  # FEM 3D: the H8 cube clamped on x = 0 with a traction on x = 1 (VTK written once).
+  mpi_fem_3d_h8_equals_serial)
+    runs h8 "$cube" --set output.vtk=true ;;
+  # EFG 2D and 3D: background cells partitioned, supports across the cut (transformation BCs).
+  mpi_efg_2d_equals_serial)
+    runs efg "$cantilever" --set method.type=efg --set bc.method=transformation ;;
+  mpi_efg_3d_equals_serial)
+    runs efg3 "$cube" --set method.type=efg --set bc.method=transformation --set geometry.divisions=[5,5,5] ;;
+  # Nitsche: the essential BC's facet terms are assembled on each rank's facets.
+  mpi_efg_2d_nitsche_equals_serial)
+    runs nitsche "$cantilever" --set method.type=efg --set bc.method=nitsche ;;
+  # `auto` under -n 2 takes the distributed CG + GAMG, and says why.
+  mpi_auto_picks_petsc_cg_gamg)
+    expect 0 "status ok" mpi 2 "$xefg" run "$cube" --out "$dir/o"
+    [ "$(json_get "$dir/o/summary.json" "s['solver']")" = petsc-cg-gamg ] || fail "auto under -n 2: not petsc-cg-gamg"
+    json_get "$dir/o/summary.json" "s['solve_report']['selection']" | grep -q "distributed run (2 ranks)" ||
+      fail "no reason: $(json_get "$dir/o/summary.json" "s['solve_report']")" ;;
+  # Bad input under -n 2: exit 2, one message, no output folder.
+  mpi_app_not_distributed_is_refused)
+    expect 2 "app 'sph' is not distributed: run it without mpirun, or with -n 1" \
+      mpi 2 "$xefg" run "$src/apps/sph/hydrostatic.toml" --out "$dir/o"
+    [ "$(grep -c "is not distributed" "$dir/out.txt")" = 1 ] || fail "not one message: $(cat "$dir/out.txt")"
+    [ ! -e "$dir/o" ] || fail "an output folder was written: $(ls -A "$dir/o")" ;;
+  mpi_direct_solver_is_refused)
+    expect 2 "key 'solver.type'.*solver 'cholmod' solves on one process" \
+      mpi 2 "$xefg" run "$cube" --out "$dir/o" --set solver.type=cholmod
+    [ ! -e "$dir/o" ] || fail "an output folder was written: $(ls -A "$dir/o")" ;;
+  mpi_lagrange_bc_is_refused)
+    expect 2 "key 'bc.method'.*'lagrange' runs on one process only" \
+      mpi 2 "$xefg" run "$cube" --out "$dir/o" --set bc.method=lagrange
+    [ ! -e "$dir/o" ] || fail "an output folder was written: $(ls -A "$dir/o")" ;;
+  *)
+    fail "unknown case" ;;
+esac
+echo "1 passed, 0 failed"
