@@ -11,9 +11,11 @@
 namespace xefg {
 
 template <int dim>
-class SubsetScheme final : public QuadratureScheme<dim> {
+class SubsetScheme : public QuadratureScheme<dim> {
  public:
   SubsetScheme(const QuadratureScheme<dim>& base, std::vector<Index> cells) : base_(base), cells_(std::move(cells)) {}
+  /// The base's indices of the subset's cells, in the subset's order.
+  [[nodiscard]] const std::vector<Index>& cells() const { return cells_; }
   [[nodiscard]] Index n_cells() const override { return static_cast<Index>(cells_.size()); }
   void cell_points(Index c, std::vector<QuadraturePoint<dim>>& out) const override {
     base_.cell_points(cells_[static_cast<std::size_t>(c)], out);
@@ -30,6 +32,9 @@ class SubsetScheme final : public QuadratureScheme<dim> {
                                                                      int degree) const override {
     return base_.boundary_rule(mesh, group, degree);
   }
+
+ protected:
+  [[nodiscard]] const QuadratureScheme<dim>& base() const { return base_; }
 
  private:
   const QuadratureScheme<dim>& base_;

@@ -129,17 +129,21 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-/// Adds the part K (xefg numbering) into A (global rows of `global`), column by column: a
-/// column of K is a column of A, whatever its symmetry.
-void add_part(::Mat A, const SparseMatrix& K, const std::vector<Index>& global) {
-  std::vector<PetscInt> rows;
+/// Adds the part K (xefg numbering) into A (global rows of `global`). A symmetric K's CSC
+/// columns are its rows (AIJ inserts whole rows fastest); otherwise each column is a column.
+void add_part(::Mat A, const SparseMatrix& K, const std::vector<Index>& global, bool symmetric) {
+  std::vector<PetscInt> indices;
   for (Index j = 0; j < K.outerSize(); ++j) {
-    rows.clear();
-    for (SparseMatrix::InnerIterator it(K, j); it; ++it) rows.push_back(global[static_cast<std::size_t>(it.row())]);
-    if (rows.empty()) continue;
-    const PetscInt column = global[static_cast<std::size_t>(j)];
+    indices.clear();
+    for (SparseMatrix::InnerIterator it(K, j); it; ++it) indices.push_back(global[static_cast<std::size_t>(it.row())]);
+    if (indices.empty()) continue;
+    const PetscInt line = global[static_cast<std::size_t>(j)];
+    const auto n = static_cast<PetscInt>(indices.size());
     const double* v = K.valuePtr() + K.outerIndexPtr()[j];
-    check(MatSetValues(A, static_cast<PetscInt>(rows.size()), rows.data(), 1, &column, v, ADD_VALUES), "MatSetValues");
+    if (symmetric)
+      check(MatSetValues(A, 1, &line, n, indices.data(), v, ADD_VALUES), "MatSetValues");
+    else
+      check(MatSetValues(A, n, indices.data(), 1, &line, v, ADD_VALUES), "MatSetValues");
   }
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
@@ -180,14 +184,14 @@ class DistributedPetscSolver final : public PartitionedSolver {
       check(MatSetSizes(pattern.p, n_local, n_local, n, n), "MatSetSizes");
       check(MatSetBlockSize(pattern.p, block), "MatSetBlockSize");
       check(MatSetUp(pattern.p), "MatSetUp");
-      add_part(pattern.p, s.K, own.global);
+      add_part(pattern.p, s.K, own.global, options_.symmetric);
       check(MatCreate(PETSC_COMM_WORLD, &A.p), "MatCreate");
       check(MatSetType(A.p, MATAIJ), "MatSetType");
       check(MatSetSizes(A.p, n_local, n_local, n, n), "MatSetSizes");
       check(MatSetBlockSize(A.p, block), "MatSetBlockSize");
       check(MatPreallocatorPreallocate(pattern.p, PETSC_TRUE, A.p), "MatPreallocatorPreallocate");
     }
-    add_part(A.p, s.K, own.global);
+    add_part(A.p, s.K, own.global, options_.symmetric);
     MatInfo info;
     check(MatGetInfo(A.p, MAT_GLOBAL_SUM, &info), "MatGetInfo");
     global_nonzeros_ = static_cast<Index>(info.nz_used);
