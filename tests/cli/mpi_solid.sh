@@ -84,6 +84,12 @@ case "$case" in
   # FEM 3D: the H8 cube clamped on x = 0 with a traction on x = 1 (VTK written once).
   mpi_fem_3d_h8_equals_serial)
     runs h8 "$cube" --set output.vtk=true ;;
+  # FEM 3D from Gmsh: the block with a hole (H8 from an extruded quadrangle mesh).
+  mpi_fem_3d_gmsh_block_equals_serial)
+    runs block "$src/apps/solid/block-hole-3d.toml" ;;
+  # FEM 2D on a CGAL triangle mesh: the L-bracket with a fillet and a bolt hole, T6.
+  mpi_fem_2d_t6_bracket_equals_serial)
+    runs t6 "$src/apps/solid/bracket-t6.toml" ;;
   # EFG 2D and 3D: background cells partitioned, supports across the cut (transformation BCs).
   mpi_efg_2d_equals_serial)
     runs efg "$cantilever" --set method.type=efg --set bc.method=transformation ;;

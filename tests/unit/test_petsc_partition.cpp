@@ -35,6 +35,20 @@ Mesh<dim> perturbed_box(int n) {
   return structured_mesh(box);
 }
 
+/// Q4 (2D) or H8 (3D) Lagrange FE on a perturbed box, 2 x 2 (x 2) Gauss points per cell.
+template <int dim>
+struct Discretised {
+  explicit Discretised(int n)
+      : mesh(perturbed_box<dim>(n)),
+        fe(mesh),
+        dofs(fe.n_basis(), dim),
+        scheme(MeshGauss<dim>::with_points_per_direction(mesh, 2)) {}
+  Mesh<dim> mesh;
+  LagrangeFE<dim> fe;
+  DofMap dofs;
+  MeshGauss<dim> scheme;
+};
+
 /// Each index of [0, n) in exactly one of the lists.
 void expect_each_once(const std::vector<std::vector<Index>>& lists, Index n) {
   std::vector<int> seen(static_cast<std::size_t>(n), 0);
@@ -45,10 +59,8 @@ void expect_each_once(const std::vector<std::vector<Index>>& lists, Index n) {
 
 template <int dim>
 void expect_cells_and_facets_once(int n_ranks) {
-  const Mesh<dim> mesh = perturbed_box<dim>(dim == 2 ? 12 : 6);
-  const LagrangeFE<dim> fe(mesh);
-  const DofMap dofs(fe.n_basis(), dim);
-  const auto scheme = MeshGauss<dim>::with_points_per_direction(mesh, 2);
+  const Discretised<dim> d(dim == 2 ? 12 : 6);
+  const auto& [mesh, fe, dofs, scheme] = d;
   std::vector<std::vector<Index>> cells, facets;
   std::vector<Index> owned;
   for (int r = 0; r < n_ranks; ++r) {
@@ -114,10 +126,8 @@ TEST(DofOwnership, ARankOutsideTheRangeIsAnError) {
 /// ranks, against the serial ones.
 template <int dim>
 void expect_parts_sum_to_serial(int n_ranks) {
-  const Mesh<dim> mesh = perturbed_box<dim>(dim == 2 ? 8 : 4);
-  const LagrangeFE<dim> fe(mesh);
-  const DofMap dofs(fe.n_basis(), dim);
-  const auto scheme = MeshGauss<dim>::with_points_per_direction(mesh, 2);
+  const Discretised<dim> d(dim == 2 ? 8 : 4);
+  const auto& [mesh, fe, dofs, scheme] = d;
   const IsotropicElastic material{1000.0, 0.3};
   const ElasticModel model = dim == 2 ? ElasticModel::PlaneStress : ElasticModel::Solid3D;
   const SurfaceFunction<dim> traction = [](const Vec<dim>& x, const Vec<dim>&) {
