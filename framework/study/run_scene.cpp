@@ -14,6 +14,7 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "framework/core/binary_io.hpp"
@@ -444,18 +445,29 @@ nlohmann::json run_scene(const Registries& registries, const SceneSource& scene,
   if (restart) check_restart(saved, schema, scene, params, out_dir);
   if (parallel::rank() > 0) {
     // The other ranks of a distributed run: the same run, writing nothing (rank 0 writes the
-    // folder, run.json and the summary).
+    // folder, run.json and the summary), once rank 0 has its folder.
+    parallel::agree(nullptr);
     const nlohmann::json summary = run_app_agreed(app, params, RunContext{out_dir, scene.file, false, false});
     // Rank 0's verdict on the results (non-finite numbers), so every rank exits alike.
     const bool failed = parallel::max(0) != 0;
     return nlohmann::json{{"status", failed ? "failed" : "ok"}};
   }
-  RunFolder folder(out_dir, force, restart, {scene.file});
-  write_json(out_dir / "run.json", nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()},
-                                                  {"scene_fnv1a64", scene_text_hash(scene.text)},
-                                                  {"overrides", overrides},
-                                                  {"plugins", loaded_plugin_paths()},
-                                                  {"inputs", params.to_json()}});
+  // The folder taken and run.json written, or refused: in a distributed run the other ranks
+  // wait for that verdict (below) before they start the run's collective steps.
+  std::optional<RunFolder> taken;
+  std::exception_ptr refused;
+  try {
+    taken.emplace(out_dir, force, restart, std::vector<std::filesystem::path>{scene.file});
+    write_json(out_dir / "run.json", nlohmann::json{{"scene", std::filesystem::absolute(scene.file).string()},
+                                                    {"scene_fnv1a64", scene_text_hash(scene.text)},
+                                                    {"overrides", overrides},
+                                                    {"plugins", loaded_plugin_paths()},
+                                                    {"inputs", params.to_json()}});
+  } catch (...) {
+    refused = std::current_exception();
+  }
+  parallel::agree(refused);
+  RunFolder& folder = *taken;
   // summary.json is the run's even when an interrupt handler writes it.
   note_written_file(out_dir / "summary.json");
   const std::size_t written_before_app = folder.files_written();

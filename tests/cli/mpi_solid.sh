@@ -118,6 +118,11 @@ case "$case" in
     expect 2 "key 'bc.method'.*'lagrange' runs on one process only" \
       mpi 2 "$xefg" run "$cube" --out "$dir/o" --set bc.method=lagrange
     [ ! -e "$dir/o" ] || fail "an output folder was written: $(ls -A "$dir/o")" ;;
+  # A folder rank 0 cannot take: every rank stops with exit 2 (none waits for the others).
+  mpi_refused_output_folder_ends_every_rank)
+    touch "$dir/a-file"
+    expect 2 "is a file, not a directory" timeout 60 env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      mpirun --oversubscribe -n 2 "$xefg" run "$cube" --out "$dir/a-file" ;;
   *)
     fail "unknown case" ;;
 esac
