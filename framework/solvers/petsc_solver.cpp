@@ -568,6 +568,10 @@ std::unique_ptr<FixedSpdSolve> PetscSolver::prepare_fixed_spd(const SparseMatrix
 
 }  // namespace
 
+void ensure_petsc_session() {
+  PetscSession::ensure();
+}
+
 std::unique_ptr<LinearSolver> make_petsc_solver(const PetscSolverOptions& options) {
   return std::make_unique<PetscSolver>(options);
 }
