@@ -9,8 +9,9 @@ install(TARGETS xefg_framework xefg_meshfree xefg_enrichment xefg_adaptivity EXP
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS xefg_apps LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS xefg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# petsc_internal.hpp includes PETSc's headers: internal to the solvers' translation units.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/framework
-  FILES_MATCHING PATTERN "*.hpp")
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "petsc_internal.hpp" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshfree/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/meshfree
   FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/enrichment/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/enrichment

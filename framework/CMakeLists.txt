@@ -8,9 +8,10 @@ set(XEFG_CGAL_SOURCES mesh/polygon_mesher.cpp mesh/delaunay_neighbours.cpp)
 foreach(source IN LISTS XEFG_CGAL_SOURCES)
   list(REMOVE_ITEM XEFG_FRAMEWORK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
 endforeach()
-# PETSc (XEFG_PETSC): its headers reach only the solver's translation unit, and the registration
+# PETSc (XEFG_PETSC): its headers reach only the solvers' translation units, and the registration
 # of its entries is built with it; memory_guard and register_framework learn whether it is there.
-set(XEFG_PETSC_SOURCES solvers/petsc_solver.cpp solvers/petsc_distributed.cpp plugin/register_petsc_solvers.cpp)
+set(XEFG_PETSC_SOURCES solvers/petsc_solver.cpp solvers/petsc_distributed.cpp solvers/petsc_internal.cpp
+                        plugin/register_petsc_solvers.cpp)
 if(NOT XEFG_PETSC)
   foreach(source IN LISTS XEFG_PETSC_SOURCES)
     list(REMOVE_ITEM XEFG_FRAMEWORK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
@@ -20,8 +21,8 @@ set(xefg_petsc_isystem)
 foreach(dir IN LISTS XEFG_PETSC_PKG_INCLUDE_DIRS)
   list(APPEND xefg_petsc_isystem -isystem ${dir})
 endforeach()
-set_source_files_properties(solvers/petsc_solver.cpp solvers/petsc_distributed.cpp PROPERTIES
-  SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "${xefg_petsc_isystem}")
+set_source_files_properties(solvers/petsc_solver.cpp solvers/petsc_distributed.cpp solvers/petsc_internal.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "${xefg_petsc_isystem}")
 if(XEFG_PETSC)
   set(xefg_have_petsc 1)
 else()

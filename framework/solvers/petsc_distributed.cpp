@@ -5,15 +5,13 @@
 #include <petscksp.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cctype>
 #include <chrono>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 #include "framework/core/error.hpp"
 #include "framework/core/parallel.hpp"
+#include "framework/solvers/petsc_internal.hpp"
 
 namespace xefg {
 namespace parallel {
@@ -105,29 +103,7 @@ void agree(const std::exception_ptr& failure) {
 
 namespace {
 
-void check(PetscErrorCode code, const char* call) {
-  if (code == 0) return;
-  const char* text = nullptr;
-  PetscErrorMessage(code, &text, nullptr);
-  throw NumericalError(std::string("PETSc (distributed): ") + call + " failed (" + (text != nullptr ? text : "error") +
-                       ")");
-}
-
-/// Destroys a PETSc object at scope exit.
-template <class T, PetscErrorCode (*destroy)(T*)>
-struct Handle {
-  Handle() = default;
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() {
-    if (p != nullptr) destroy(&p);
-  }
-  T p = nullptr;
-};
-
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
+using namespace petsc;  // NOLINT(google-build-using-namespace): the PETSc toolkit shared with the serial solver
 
 /// Adds the part K (xefg numbering) into A (global rows of `global`). A symmetric K's CSC
 /// columns are its rows (AIJ inserts whole rows fastest); otherwise each column is a column.
@@ -152,15 +128,10 @@ void add_part(::Mat A, const SparseMatrix& K, const std::vector<Index>& global, 
 class DistributedPetscSolver final : public PartitionedSolver {
  public:
   explicit DistributedPetscSolver(PetscSolverOptions options)
-      : options_(std::move(options)), prefix_("xefgd" + std::to_string(next_prefix_++) + "_") {
-    ensure_petsc_session();
-    insert_options();
-  }
+      : options_(std::move(options)), prefixed_(session_stem(), options_) {}
   DistributedPetscSolver(const DistributedPetscSolver&) = delete;
   DistributedPetscSolver& operator=(const DistributedPetscSolver&) = delete;
-  ~DistributedPetscSolver() override {
-    for (const std::string& name : inserted_) PetscOptionsClearValue(nullptr, ("-" + prefix_ + name).c_str());
-  }
+  ~DistributedPetscSolver() override = default;
 
   [[nodiscard]] std::string name() const override { return options_.name; }
   [[nodiscard]] bool wants_rigid_body_modes() const override { return true; }
@@ -176,116 +147,96 @@ class DistributedPetscSolver final : public PartitionedSolver {
     const PetscInt n_local = own.n_owned(me);
     const int block = s.block_size > 1 && n_local % s.block_size == 0 && n % s.block_size == 0 ? s.block_size : 1;
     auto t0 = std::chrono::steady_clock::now();
-    Handle<::Mat, MatDestroy> A;
+    OwnedMat A;
     {
-      Handle<::Mat, MatDestroy> pattern;
-      check(MatCreate(PETSC_COMM_WORLD, &pattern.p), "MatCreate");
-      check(MatSetType(pattern.p, MATPREALLOCATOR), "MatSetType(preallocator)");
-      check(MatSetSizes(pattern.p, n_local, n_local, n, n), "MatSetSizes");
-      check(MatSetBlockSize(pattern.p, block), "MatSetBlockSize");
-      check(MatSetUp(pattern.p), "MatSetUp");
-      add_part(pattern.p, s.K, own.global, options_.symmetric);
-      check(MatCreate(PETSC_COMM_WORLD, &A.p), "MatCreate");
-      check(MatSetType(A.p, MATAIJ), "MatSetType");
-      check(MatSetSizes(A.p, n_local, n_local, n, n), "MatSetSizes");
-      check(MatSetBlockSize(A.p, block), "MatSetBlockSize");
-      check(MatPreallocatorPreallocate(pattern.p, PETSC_TRUE, A.p), "MatPreallocatorPreallocate");
+      OwnedMat pattern;
+      check(MatCreate(PETSC_COMM_WORLD, &pattern.object), "MatCreate");
+      check(MatSetType(pattern.object, MATPREALLOCATOR), "MatSetType(preallocator)");
+      check(MatSetSizes(pattern.object, n_local, n_local, n, n), "MatSetSizes");
+      check(MatSetBlockSize(pattern.object, block), "MatSetBlockSize");
+      check(MatSetUp(pattern.object), "MatSetUp");
+      add_part(pattern.object, s.K, own.global, options_.symmetric);
+      check(MatCreate(PETSC_COMM_WORLD, &A.object), "MatCreate");
+      check(MatSetType(A.object, MATAIJ), "MatSetType");
+      check(MatSetSizes(A.object, n_local, n_local, n, n), "MatSetSizes");
+      check(MatSetBlockSize(A.object, block), "MatSetBlockSize");
+      check(MatPreallocatorPreallocate(pattern.object, PETSC_TRUE, A.object), "MatPreallocatorPreallocate");
     }
-    add_part(A.p, s.K, own.global, options_.symmetric);
+    add_part(A.object, s.K, own.global, options_.symmetric);
     MatInfo info;
-    check(MatGetInfo(A.p, MAT_GLOBAL_SUM, &info), "MatGetInfo");
+    check(MatGetInfo(A.object, MAT_GLOBAL_SUM, &info), "MatGetInfo");
     global_nonzeros_ = static_cast<Index>(info.nz_used);
-    Handle<::Vec, VecDestroy> b, x;
-    check(MatCreateVecs(A.p, &x.p, &b.p), "MatCreateVecs");
+    OwnedVec b, x;
+    check(MatCreateVecs(A.object, &x.object, &b.object), "MatCreateVecs");
     std::vector<PetscInt> rows;
     std::vector<double> values;
     for (Index i = 0; i < s.f.size(); ++i)
       if (s.f[i] != 0.0) rows.push_back(own.global[static_cast<std::size_t>(i)]), values.push_back(s.f[i]);
-    check(VecSetValues(b.p, static_cast<PetscInt>(rows.size()), rows.data(), values.data(), ADD_VALUES),
+    check(VecSetValues(b.object, static_cast<PetscInt>(rows.size()), rows.data(), values.data(), ADD_VALUES),
           "VecSetValues");
-    check(VecAssemblyBegin(b.p), "VecAssemblyBegin");
-    check(VecAssemblyEnd(b.p), "VecAssemblyEnd");
-    Handle<MatNullSpace, MatNullSpaceDestroy> near_null;
-    std::vector<Handle<::Vec, VecDestroy>> mode_vectors(static_cast<std::size_t>(s.modes.cols()));
-    if (s.modes.cols() > 0) set_near_null_space(A.p, s, mode_vectors, near_null);
-    Handle<KSP, KSPDestroy> ksp;
-    PC pc = nullptr;
-    check(KSPCreate(PETSC_COMM_WORLD, &ksp.p), "KSPCreate");
-    check(KSPSetOptionsPrefix(ksp.p, prefix_.c_str()), "KSPSetOptionsPrefix");
-    check(KSPSetOperators(ksp.p, A.p, A.p), "KSPSetOperators");
-    check(KSPSetType(ksp.p, options_.ksp.c_str()), "KSPSetType");
-    check(KSPGetPC(ksp.p, &pc), "KSPGetPC");
-    check(PCSetType(pc, options_.pc.c_str()), "PCSetType");
-    check(KSPSetTolerances(ksp.p, options_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, options_.max_iterations),
-          "KSPSetTolerances");
-    if (options_.right_preconditioning) check(KSPSetPCSide(ksp.p, PC_RIGHT), "KSPSetPCSide");
-    if (options_.unpreconditioned_norm) check(KSPSetNormType(ksp.p, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
-    check(KSPSetFromOptions(ksp.p), "KSPSetFromOptions");
-    distribute_seconds_ = seconds(t0);
+    check(VecAssemblyBegin(b.object), "VecAssemblyBegin");
+    check(VecAssemblyEnd(b.object), "VecAssemblyEnd");
+    OwnedNullSpace near_null;
+    std::vector<OwnedVec> mode_vectors(static_cast<std::size_t>(s.modes.cols()));
+    if (s.modes.cols() > 0) set_near_null_space(A.object, s, mode_vectors, near_null);
+    OwnedKsp ksp;
+    check(KSPCreate(PETSC_COMM_WORLD, &ksp.object), "KSPCreate");
+    configure_ksp(ksp.object, A.object, options_, prefixed_.prefix());
+    check(KSPSetFromOptions(ksp.object), "KSPSetFromOptions");
+    distribute_seconds_ = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    check(KSPSetUp(ksp.p), "KSPSetUp (the preconditioner's set-up)");
-    report.factor_seconds = seconds(t0);
+    check(KSPSetUp(ksp.object), "KSPSetUp (the preconditioner's set-up)");
+    report.factor_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    check(KSPSolve(ksp.p, b.p, x.p), "KSPSolve");
-    report.solve_seconds = seconds(t0);
+    check(KSPSolve(ksp.object, b.object, x.object), "KSPSolve");
+    report.solve_seconds = seconds_since(t0);
     report.selection = selection_;
-    report.iterative = read_report(ksp.p, static_cast<int>(s.modes.cols()));
-    report.relative_residual = true_relative_residual(A.p, b.p, x.p);
+    report.iterative = read_report(ksp.object, static_cast<int>(s.modes.cols()));
+    report.relative_residual = true_relative_residual(A.object, b.object, x.object);
     KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-    check(KSPGetConvergedReason(ksp.p, &reason), "KSPGetConvergedReason");
-    if (reason < 0) {
-      std::ostringstream message;
-      message << options_.name << ": the distributed Krylov solve (" << options_.ksp << " + " << options_.pc
-              << ") did not converge: " << KSPConvergedReasons[reason] << " after " << report.iterative->iterations
-              << " iterations, relative residual " << report.iterative->final_relative_residual;
-      throw NumericalError(message.str());
-    }
+    check(KSPGetConvergedReason(ksp.object, &reason), "KSPGetConvergedReason");
+    prefixed_.refuse_unused(options_);
+    if (reason < 0)
+      throw NumericalError(
+          divergence_message(options_.name + ": the distributed Krylov solve", *report.iterative, reason));
     // As check_solution (linear_solver.cpp) bounds a serial solve's true residual.
     if (const double limit = std::max(1e-6, 100.0 * options_.rtol); report.relative_residual > limit)
       throw NumericalError(options_.name + ": relative residual " + std::to_string(report.relative_residual) +
                            " after the distributed solve (limit " + std::to_string(limit) +
                            "); the system is singular or very ill-conditioned");
-    return gathered(x.p, own);
+    return gathered(x.object, own);
   }
 
  private:
-  // The options string, each name prefixed with this solver's prefix (as the serial entry does).
-  void insert_options() {
-    std::istringstream tokens(options_.options);
-    std::string token, rewritten;
-    while (tokens >> token) {
-      if (token.size() > 1 && token[0] == '-' && std::isalpha(static_cast<unsigned char>(token[1])) != 0) {
-        inserted_.push_back(token.substr(1));
-        token = "-" + prefix_ + token.substr(1);
-      }
-      rewritten += (rewritten.empty() ? "" : " ") + token;
-    }
-    if (!rewritten.empty()) check(PetscOptionsInsertString(nullptr, rewritten.c_str()), "PetscOptionsInsertString");
+  // PETSc started before the options go in; the stem of the options' prefix.
+  static std::string session_stem() {
+    ensure_petsc_session();
+    return "xefgd";
   }
 
   // The modes' owned rows, in the global numbering.
-  void set_near_null_space(::Mat A, const PartitionedSystem& s, std::vector<Handle<::Vec, VecDestroy>>& vectors,
-                           Handle<MatNullSpace, MatNullSpaceDestroy>& near_null) const {
+  void set_near_null_space(::Mat A, const PartitionedSystem& s, std::vector<OwnedVec>& vectors,
+                           OwnedNullSpace& near_null) const {
     const DofOwnership& own = s.ownership;
     const PetscInt lo = own.first[static_cast<std::size_t>(parallel::rank())];
     std::vector<::Vec> handles;
     for (Index k = 0; k < s.modes.cols(); ++k) {
       auto& v = vectors[static_cast<std::size_t>(k)];
-      check(MatCreateVecs(A, &v.p, nullptr), "MatCreateVecs");
+      check(MatCreateVecs(A, &v.object, nullptr), "MatCreateVecs");
       PetscScalar* a = nullptr;
-      check(VecGetArray(v.p, &a), "VecGetArray");
+      check(VecGetArray(v.object, &a), "VecGetArray");
       const PetscInt n_local = own.n_owned(parallel::rank());
       for (Index i = 0; i < s.modes.rows(); ++i) {
         const PetscInt g = own.global[static_cast<std::size_t>(i)] - lo;
         if (g >= 0 && g < n_local) a[g] = s.modes(i, k);
       }
-      check(VecRestoreArray(v.p, &a), "VecRestoreArray");
-      handles.push_back(v.p);
+      check(VecRestoreArray(v.object, &a), "VecRestoreArray");
+      handles.push_back(v.object);
     }
     check(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_FALSE, static_cast<PetscInt>(handles.size()), handles.data(),
-                             &near_null.p),
+                             &near_null.object),
           "MatNullSpaceCreate");
-    check(MatSetNearNullSpace(A, near_null.p), "MatSetNearNullSpace");
+    check(MatSetNearNullSpace(A, near_null.object), "MatSetNearNullSpace");
   }
 
   IterativeSolveReport read_report(KSP ksp, int n_modes) const {
@@ -311,35 +262,33 @@ class DistributedPetscSolver final : public PartitionedSolver {
   }
 
   static double true_relative_residual(::Mat A, ::Vec b, ::Vec x) {
-    Handle<::Vec, VecDestroy> r;
-    check(VecDuplicate(b, &r.p), "VecDuplicate");
-    check(MatMult(A, x, r.p), "MatMult");
-    check(VecAYPX(r.p, -1.0, b), "VecAYPX");
+    OwnedVec r;
+    check(VecDuplicate(b, &r.object), "VecDuplicate");
+    check(MatMult(A, x, r.object), "MatMult");
+    check(VecAYPX(r.object, -1.0, b), "VecAYPX");
     PetscReal rn = 0.0, bn = 0.0;
-    check(VecNorm(r.p, NORM_2, &rn), "VecNorm");
+    check(VecNorm(r.object, NORM_2, &rn), "VecNorm");
     check(VecNorm(b, NORM_2, &bn), "VecNorm");
     return rn / (bn > 0.0 ? bn : 1.0);
   }
 
   // x whole on every rank (VecScatterCreateToAll), back in xefg's numbering.
   static Vector gathered(::Vec x, const DofOwnership& own) {
-    Handle<VecScatter, VecScatterDestroy> scatter;
-    Handle<::Vec, VecDestroy> all;
-    check(VecScatterCreateToAll(x, &scatter.p, &all.p), "VecScatterCreateToAll");
-    check(VecScatterBegin(scatter.p, x, all.p, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
-    check(VecScatterEnd(scatter.p, x, all.p, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    Owned<VecScatter, VecScatterDestroy> scatter;
+    OwnedVec all;
+    check(VecScatterCreateToAll(x, &scatter.object, &all.object), "VecScatterCreateToAll");
+    check(VecScatterBegin(scatter.object, x, all.object, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    check(VecScatterEnd(scatter.object, x, all.object, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
     const PetscScalar* a = nullptr;
-    check(VecGetArrayRead(all.p, &a), "VecGetArrayRead");
+    check(VecGetArrayRead(all.object, &a), "VecGetArrayRead");
     Vector u(static_cast<Index>(own.global.size()));
     for (Index i = 0; i < u.size(); ++i) u[i] = a[own.global[static_cast<std::size_t>(i)]];
-    check(VecRestoreArrayRead(all.p, &a), "VecRestoreArrayRead");
+    check(VecRestoreArrayRead(all.object, &a), "VecRestoreArrayRead");
     return u;
   }
 
   PetscSolverOptions options_;
-  std::string prefix_;
-  std::vector<std::string> inserted_;
-  static inline std::atomic<int> next_prefix_{0};
+  PrefixedOptions prefixed_;
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The one translation unit that includes PETSc and MPI (petsc_solver.hpp).
+// The serial PETSc solver (petsc_solver.hpp); the distributed one is petsc_distributed.cpp, what
+// they share petsc_internal.hpp.
 #include "framework/solvers/petsc_solver.hpp"
 
 #include <petscksp.h>
@@ -8,35 +9,23 @@
 #include <petsc/private/pcimpl.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cctype>
 #include <chrono>
 #include <cstdint>
-#include <sstream>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "framework/core/error.hpp"
 #include "framework/core/suggest.hpp"
+#include "framework/solvers/petsc_internal.hpp"
 
 namespace xefg {
 namespace {
 
+using namespace petsc;  // NOLINT(google-build-using-namespace): this file's own toolkit
+
 static_assert(std::is_same_v<PetscInt, Index> && std::is_same_v<PetscScalar, double>,
               "xefg's sparse matrices are copied as they are: PETSc must have 32-bit indices and real doubles");
-
-void check(PetscErrorCode code, const char* call) {
-  if (code == 0) return;
-  const char* text = nullptr;
-  PetscErrorMessage(code, &text, nullptr);
-  throw NumericalError(std::string("PETSc: ") + call + " failed (" + (text != nullptr ? text : "error") + ", code " +
-                       std::to_string(static_cast<int>(code)) + ")");
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // PETSc's process-wide state (it has no other): initialised by the first solver made, with MPI
 // when nobody started it, and finalised at exit (a function-local static, destroyed after main
@@ -68,25 +57,6 @@ class PetscSession {
   }
   bool owner_ = false;
 };
-
-/// Owns one PETSc object and destroys it (Mat, Vec, KSP, MatNullSpace).
-template <class T, PetscErrorCode (*destroy)(T*)>
-class Owned {
- public:
-  Owned() = default;
-  Owned(const Owned&) = delete;
-  Owned& operator=(const Owned&) = delete;
-  ~Owned() { reset(); }
-  void reset() {
-    if (object != nullptr) destroy(&object);
-    object = nullptr;
-  }
-  T object = nullptr;
-};
-using OwnedMat = Owned<::Mat, MatDestroy>;
-using OwnedVec = Owned<::Vec, VecDestroy>;
-using OwnedKsp = Owned<KSP, KSPDestroy>;
-using OwnedNullSpace = Owned<MatNullSpace, MatNullSpaceDestroy>;
 
 std::vector<std::string> registered_names(PetscFunctionList list) {
   const char** names = nullptr;
@@ -214,39 +184,13 @@ Vector to_vector(::Vec v, PetscInt n) {
   return out;
 }
 
-/// What a Krylov method's reason means for the user.
-std::string reason_hint(KSPConvergedReason reason) {
-  switch (reason) {
-    case KSP_DIVERGED_ITS:
-      return " Raise max_iterations, or use a stronger preconditioner or a direct solver.";
-    case KSP_DIVERGED_INDEFINITE_PC:
-    case KSP_DIVERGED_INDEFINITE_MAT:
-      return " The system (or its preconditioner) is not positive definite: use a direct solver (umfpack).";
-    case KSP_DIVERGED_BREAKDOWN:
-    case KSP_DIVERGED_DTOL:
-    case KSP_DIVERGED_NANORINF:
-      return " The system is likely singular (rigid-body modes left free) or badly scaled.";
-    default:
-      return "";
-  }
-}
-
 class PetscSolver final : public LinearSolver {
  public:
   explicit PetscSolver(PetscSolverOptions options)
-      : options_(std::move(options)), prefix_("xefg" + std::to_string(next_prefix_++) + "_") {
-    PetscSession::ensure();
-    if (const std::string why = type_refusal("Krylov method (PETSc KSP type)", KSPList, options_.ksp); !why.empty())
-      refuse("ksp", why);
-    if (const std::string why = type_refusal("preconditioner (PETSc PC type)", PCList, options_.pc); !why.empty())
-      refuse("pc", why);
-    insert_options();
-  }
+      : options_(std::move(options)), prefixed_(checked_session(options_), options_) {}
   PetscSolver(const PetscSolver&) = delete;
   PetscSolver& operator=(const PetscSolver&) = delete;
-  ~PetscSolver() override {
-    for (const std::string& name : inserted_) PetscOptionsClearValue(nullptr, ("-" + prefix_ + name).c_str());
-  }
+  ~PetscSolver() override = default;
 
   [[nodiscard]] std::string name() const override { return options_.name; }
 
@@ -311,18 +255,12 @@ class PetscSolver final : public LinearSolver {
     }
     report.solve_seconds = seconds_since(t0);
     report.preconditioner_setup = rebuild;
-    refuse_unused_options();
+    prefixed_.refuse_unused(options_);
     PC pc = nullptr;
     check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
     report.iterative = read_report(ksp_.object, pc, with_modes ? static_cast<int>(modes_.cols()) : 0);
     if (reason < 0) {
-      const IterativeSolveReport& it = *report.iterative;
-      std::ostringstream message;
-      message << options_.name << ": the Krylov solve (" << it.ksp << " + " << it.pc
-              << ") did not converge: " << KSPConvergedReasons[reason] << " after " << it.iterations
-              << " iterations, relative residual " << it.final_relative_residual << " (" << it.norm << " norm; rtol "
-              << it.rtol << ")." << reason_hint(reason);
-      throw NumericalError(message.str());
+      throw NumericalError(divergence_message(options_.name + ": the Krylov solve", *report.iterative, reason));
     }
     // The rule of PreconditionerReuse::kept: the iterations right after a set-up are the measure.
     if (rebuild)
@@ -335,50 +273,15 @@ class PetscSolver final : public LinearSolver {
   }
 
  private:
-  [[noreturn]] void refuse(const std::string& key, const std::string& why) const {
-    if (options_.refuse) options_.refuse(key, why);
-    throw InputError("key '" + key + "': " + why);
-  }
-
-  // The options string with every option name prefixed: "-pc_gamg_threshold 0.05" becomes
-  // "-xefg3_pc_gamg_threshold 0.05". A token that starts with '-' and then a digit or '.' is a
-  // (negative) value.
-  void insert_options() {
-    std::istringstream tokens(options_.options);
-    std::string token, rewritten;
-    while (tokens >> token) {
-      const bool is_name = token.size() > 1 && token[0] == '-' &&
-                           std::isdigit(static_cast<unsigned char>(token[1])) == 0 && token[1] != '.';
-      if (is_name) {
-        if (std::isalpha(static_cast<unsigned char>(token[1])) == 0)
-          refuse("options", "'" + token + "' is not a PETSc option name (-name [value] ...)");
-        inserted_.push_back(token.substr(1));
-        token = "-" + prefix_ + token.substr(1);
-      } else if (rewritten.empty()) {
-        refuse("options", "'" + token + "' is a value before any option name (-name [value] ...)");
-      }
-      rewritten += (rewritten.empty() ? "" : " ") + token;
-    }
-    if (!rewritten.empty()) check(PetscOptionsInsertString(nullptr, rewritten.c_str()), "PetscOptionsInsertString");
-  }
-
-  // Options of this solver that PETSc never read are misspelt or belong to another method: an
-  // input error, named (PETSc itself would only warn at exit with -options_left).
-  void refuse_unused_options() const {
-    PetscInt n = 0;
-    char** names = nullptr;
-    char** values = nullptr;
-    check(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
-    std::string unused;
-    for (PetscInt i = 0; i < n; ++i) {
-      std::string name = names[i];
-      if (!name.empty() && name[0] == '-') name.erase(0, 1);
-      if (name.rfind(prefix_, 0) == 0) unused += (unused.empty() ? "-" : ", -") + name.substr(prefix_.size());
-    }
-    PetscOptionsLeftRestore(nullptr, &n, &names, &values);
-    if (!unused.empty())
-      refuse("options", "PETSc did not use the option(s) " + unused + " with ksp = '" + options_.ksp + "', pc = '" +
-                            options_.pc + "' (misspelt, or not an option of this method)");
+  // The session, and the ksp and pc names checked, before the options go in (the stem of
+  // their prefix).
+  static std::string checked_session(const PetscSolverOptions& o) {
+    PetscSession::ensure();
+    if (const std::string why = type_refusal("Krylov method (PETSc KSP type)", KSPList, o.ksp); !why.empty())
+      refuse(o, "ksp", why);
+    if (const std::string why = type_refusal("preconditioner (PETSc PC type)", PCList, o.pc); !why.empty())
+      refuse(o, "pc", why);
+    return "xefg";
   }
 
   // The KSP of the current matrix with this solver's options; KSPSetFromOptions reads the
@@ -386,19 +289,12 @@ class PetscSolver final : public LinearSolver {
   void make_ksp() {
     PC pc = nullptr;
     check(KSPCreate(PETSC_COMM_SELF, &ksp_.object), "KSPCreate");
-    check(KSPSetOptionsPrefix(ksp_.object, prefix_.c_str()), "KSPSetOptionsPrefix");
-    check(KSPSetOperators(ksp_.object, A_.object, A_.object), "KSPSetOperators");
-    check(KSPSetType(ksp_.object, options_.ksp.c_str()), "KSPSetType");
+    configure_ksp(ksp_.object, A_.object, options_, prefixed_.prefix());
     check(KSPGetPC(ksp_.object, &pc), "KSPGetPC");
-    check(PCSetType(pc, options_.pc.c_str()), "PCSetType");
     // A no-op unless pc is gamg (whose own default in 3.18, measured with -info, is to reuse).
     check(PCGAMGSetReuseInterpolation(pc,
                                       options_.reuse == PreconditionerReuse::interpolation ? PETSC_TRUE : PETSC_FALSE),
           "PCGAMGSetReuseInterpolation");
-    check(KSPSetTolerances(ksp_.object, options_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, options_.max_iterations),
-          "KSPSetTolerances");
-    if (options_.right_preconditioning) check(KSPSetPCSide(ksp_.object, PC_RIGHT), "KSPSetPCSide");
-    if (options_.unpreconditioned_norm) check(KSPSetNormType(ksp_.object, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
     // The first entry is the initial residual's norm (x0 = 0: that of f in the KSP's norm).
     check(KSPSetResidualHistory(ksp_.object, nullptr, PETSC_DECIDE, PETSC_TRUE), "KSPSetResidualHistory");
     check(KSPSetFromOptions(ksp_.object), "KSPSetFromOptions");
@@ -477,8 +373,7 @@ class PetscSolver final : public LinearSolver {
   }
 
   PetscSolverOptions options_;
-  std::string prefix_;
-  std::vector<std::string> inserted_;
+  PrefixedOptions prefixed_;
   Matrix modes_;
   int block_size_ = 1;
   bool modes_changed_ = false;
@@ -493,7 +388,6 @@ class PetscSolver final : public LinearSolver {
   OwnedKsp ksp_;
   int iterations_after_setup_ = 0;
   bool stale_ = false;  ///< PreconditionerReuse::kept: the next solve sets up anew
-  static inline std::atomic<int> next_prefix_{0};
 };
 
 /// The iterative counterpart of SpdFactorisation: CG + Jacobi on a fixed SPD matrix S, set up

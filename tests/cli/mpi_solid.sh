@@ -5,7 +5,8 @@
 # integrates cells of its own (partition in summary.json), and exactly one output set is written;
 # FEM 2D (Q4) and 3D (H8), EFG 2D and 3D (transformation BCs) and 2D with Nitsche (the partitioned
 # boundary facets). Bad input: an app that is not distributed, a direct solver and Lagrange
-# multipliers under -n 2 are input errors (exit 2) that leave no output folder.
+# multipliers under -n 2 are input errors (exit 2) that leave no output folder; a misspelt PETSc
+# option is refused naming it, as in the serial run.
 # Usage: mpi_solid.sh XEFG SRC WORK CASE. Prints "1 passed, 0 failed", or SKIPPED (cli_lib's
 # convention, CTest's SKIP_REGULAR_EXPRESSION) without PETSc or without mpirun.
 set -u
@@ -118,6 +119,11 @@ case "$case" in
     expect 2 "key 'bc.method'.*'lagrange' runs on one process only" \
       mpi 2 "$xefg" run "$cube" --out "$dir/o" --set bc.method=lagrange
     [ ! -e "$dir/o" ] || fail "an output folder was written: $(ls -A "$dir/o")" ;;
+  # A PETSc option the distributed solver's KSP never read (misspelt): exit 2 naming it, as serial.
+  mpi_unused_petsc_option_is_refused)
+    expect 2 "key 'solver.options'.*PETSc did not use the option\(s\) -pc_gamg_treshold" \
+      mpi 2 "$xefg" run "$cube" --out "$dir/o" --set solver.type=petsc-cg-gamg \
+      --set 'solver.options=-pc_gamg_treshold 0.05' ;;
   # A folder rank 0 cannot take: every rank stops with exit 2 (none waits for the others).
   mpi_refused_output_folder_ends_every_rank)
     touch "$dir/a-file"
