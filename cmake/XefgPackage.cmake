@@ -12,6 +12,8 @@ install(TARGETS xefg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # petsc_internal.hpp includes PETSc's headers: internal to the solvers' translation units.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/framework
   FILES_MATCHING PATTERN "*.hpp" PATTERN "petsc_internal.hpp" EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/generated/framework/core/abi_version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/framework/core)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshfree/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/meshfree
   FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/enrichment/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/enrichment

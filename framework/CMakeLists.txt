@@ -46,10 +46,13 @@ add_library(xefg_framework SHARED ${XEFG_FRAMEWORK_SOURCES} $<TARGET_OBJECTS:xef
 target_compile_options(xefg_framework PRIVATE -ftls-model=initial-exec)
 add_library(xefg::framework ALIAS xefg_framework)
 set_target_properties(xefg_framework PROPERTIES OUTPUT_NAME xefg EXPORT_NAME framework)
+# The ABI version is a generated header, not a compile definition: a bump then recompiles the
+# plugin loader and the checkpoint id only, not every object.
+configure_file(core/abi_version.hpp.in ${PROJECT_BINARY_DIR}/generated/framework/core/abi_version.hpp @ONLY)
 target_include_directories(xefg_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include/xefg>)
-target_compile_definitions(xefg_framework PUBLIC XEFG_ABI_VERSION=${XEFG_PLUGIN_ABI_VERSION})
 # The scripts folder is an absolute path: only the one file that needs it sees it (outside the
 # precompiled header), so the other objects stay identical across checkouts (ccache hits).
 set_source_files_properties(study/study.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON

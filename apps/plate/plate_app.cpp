@@ -30,12 +30,7 @@ namespace {
 
 Schema plate_schema(const Registries& r) {
   Schema s("a thin (Kirchhoff) plate: the deflection w under transverse loads, on a C1 approximation (EFG, quadratic)");
-  add_geometry_section(s);
-  s.add_section("material", material_schema(2.1e11, 0.3), "the plate's isotropic material");
-  Schema section("the plate's cross-section");
-  section.required_double("thickness", "plate thickness t (D = E t^3 / (12 (1 - nu^2)))", "m").positive();
-  s.add_section("plate", section, "cross-section").required();
-  add_method_section(s, r, "efg", 2);
+  add_thin_structure_sections(s, r, "plate", "plate thickness t (D = E t^3 / (12 (1 - nu^2)))");
   Schema support("an edge with essential conditions (edges not listed are free)");
   support.required_string("boundary", "boundary name");
   support.required_string("type", "clamped: w and dw/dn given; simply_supported: w given")
@@ -43,13 +38,10 @@ Schema plate_schema(const Registries& r) {
   support.add_string("w", "0", "prescribed deflection (number or expression of x, y) [m]").expression();
   support.add_string("slope", "0", "prescribed normal slope dw/dn, outward normal (clamped only) [1]").expression();
   s.add_table_array("support", support, "supported edges (w by Lagrange multipliers on the edge facets)");
-  Schema bc("how the clamped edges' slope is imposed (w always by multipliers)");
-  bc.add_string("slope", "nitsche",
-                "nitsche: symmetric Nitsche terms (no extra rows); lagrange: multipliers beside the w ones (can "
-                "make the system singular on coarse or small-support node sets)")
-      .choices({"nitsche", "lagrange"});
-  bc.add_double("nitsche_factor", 100.0, "beta of the slope's Nitsche penalty beta D / h", "1").greater_than(0.0);
-  s.add_section("bc", bc, "supports' method");
+  s.add_selector_section("bc", "slope", r.slope_conditions.alternatives(),
+                         "how the clamped edges' slope is imposed (w always by multipliers): a slope condition "
+                         "(xefg list) by name, its keys follow")
+      .default_selection("nitsche");
   Schema load("distributed transverse load");
   load.add_string("q", "0", "load per unit area along w (number or expression of x, y) [Pa]").expression();
   s.add_section("load", load, "distributed load");
@@ -64,10 +56,7 @@ Schema plate_schema(const Registries& r) {
   point.required_list("at", "the point", "m").length(2);
   point.required_double("force", "force along w", "N");
   s.add_table_array("point_load", point, "point loads");
-  Schema probe("a point where w and the moments are reported");
-  probe.required_string("name", "probe name");
-  probe.required_list("at", "the point", "m").length(2);
-  s.add_table_array("probe", probe, "probes");
+  add_probe_array(s, "w and the moments are");
   Schema exact("the exact deflection, for the L2 error (and its second derivatives, for the energy error)");
   exact.required_string("w", "exact w (expression of x, y) [m]").expression();
   exact.optional_string_list("hessian", "exact [w_xx, w_yy, w_xy] (expressions of x, y) [1/m]")
@@ -94,7 +83,7 @@ double boundary_length(const Mesh<2>& mesh, const std::string& name) {
   return length;
 }
 
-PlateSpec read_plate_spec(const Parameters& p, const Mesh<2>& mesh) {
+PlateSpec read_plate_spec(const Registries& r, const Parameters& p, const Mesh<2>& mesh) {
   PlateSpec spec;
   const IsotropicElastic material = read_material(p.section("material"));
   spec.section = {material.youngs_modulus, material.poisson_ratio, p.section("plate").get_double("thickness")};
@@ -132,8 +121,10 @@ PlateSpec read_plate_spec(const Parameters& p, const Mesh<2>& mesh) {
   for (const Parameters& t : p.table_array("point_load"))
     spec.point_loads.push_back({scene_vector<2>(t, "at"), t.get_double("force")});
   spec.boundary_degree = p.section("output").get_int_as<int>("boundary_degree");
-  spec.slope_by_nitsche = p.section("bc").get_string("slope") == "nitsche";
-  spec.nitsche_factor = p.section("bc").get_double("nitsche_factor");
+  spec.solver = p.section("solver").get_string("type");
+  const Parameters& bc = p.section("bc");
+  spec.slope = r.slope_conditions.get(bc.selected()).factory;
+  if (spec.slope == SlopeCondition::Nitsche) spec.nitsche_factor = bc.get_double("nitsche_factor");
   return spec;
 }
 
@@ -170,7 +161,7 @@ nlohmann::json run_plate(const Registries& r, const Parameters& p, const RunCont
   const auto scheme = meshed.method.make_scheme_2d(mesh);
   if (p.table_array("support").empty())
     p.fail("support", "no [[support]]: the plate would float (a rigid w = a + b x + c y costs no energy)");
-  PlateSpec spec = read_plate_spec(p, mesh);
+  PlateSpec spec = read_plate_spec(r, p, mesh);
   const PlateRun run(mesh, *approximation, *scheme, std::move(spec));
   nlohmann::json summary = run.summary();
   summary["method"] = meshed.method.name;

@@ -15,7 +15,7 @@
 #include <iostream>
 
 #include "adaptivity/estimate/shell_recovery_estimator.hpp"
-#include "adaptivity/mark/marking.hpp"
+#include "adaptivity/mark/marker.hpp"
 #include "adaptivity/refine/longest_edge_bisection.hpp"
 #include "apps/register_apps.hpp"
 #include "framework/core/error.hpp"
@@ -35,24 +35,11 @@ constexpr std::array<const char*, 3> axis_names{"x", "y", "z"};
 
 Schema shell_schema(const Registries& r) {
   Schema s("a thin (Kirchhoff-Love) shell on a parametric surface, EFG (quadratic) in its parameter domain");
-  Schema surface("the surface X(xi) over the parameter domain [geometry]");
-  surface
-      .required_string("type",
-                       "cylinder: X = (xi1, R sin(xi2/R), R cos(xi2/R)); sphere: X = R (cos psi cos theta, "
-                       "cos psi sin theta, sin psi), xi = (R theta, R psi); plane: X = (xi1, xi2, 0)")
-      .choices({"cylinder", "sphere", "plane", "expression"});
-  surface.add_double("radius", 1.0, "radius of the cylinder or sphere", "m").positive();
-  for (const char* c : axis_names)
-    surface.add_string(c, "0", std::string("expression: X's ") + c + " as an expression of the parameters x, y [m]")
-        .expression();
-  surface.add_double("step", 1e-3, "expression: the central-difference step of the derivatives", "m").positive();
-  s.add_section("surface", surface, "the mid-surface").required();
-  add_geometry_section(s);
-  s.add_section("material", material_schema(2.1e11, 0.3), "isotropic material");
-  Schema section("the shell's cross-section");
-  section.required_double("thickness", "shell thickness t", "m").positive();
-  s.add_section("shell", section, "cross-section").required();
-  add_method_section(s, r, "efg", 2);
+  s.add_selector_section("surface", "type", r.surfaces.alternatives(),
+                         "the mid-surface X(xi) over the parameter domain [geometry]: a surface (xefg list) by "
+                         "name (cylinder, sphere, plane, expression or a plugin's), its keys follow")
+      .required();
+  add_thin_structure_sections(s, r, "shell", "shell thickness t");
   Schema load("load per unit area of the surface (self-weight: [0, 0, -w])");
   load.add_string_list("surface", {"0", "0", "0"}, "force per unit area (expressions of the point x, y, z) [Pa]")
       .length_range(3, 3)
@@ -74,10 +61,7 @@ Schema shell_schema(const Registries& r) {
   symmetry.required_string("boundary", "boundary name of the parameter domain");
   symmetry.required_string("normal", "the plane's normal axis").choices({"x", "y", "z"});
   s.add_table_array("symmetry", symmetry, "symmetry edges");
-  Schema probe("a parameter point where u is reported");
-  probe.required_string("name", "probe name");
-  probe.required_list("at", "the parameter point xi", "m").length(2);
-  s.add_table_array("probe", probe, "probes");
+  add_probe_array(s, "u is");
   Schema reference("a published displacement at a probe, for reference_error = |u - value| / |value| (studies)");
   reference.required_string("probe", "the probe's name");
   reference.required_string("component", "x, y, z, or normal (along the surface normal a3)")
@@ -86,7 +70,8 @@ Schema shell_schema(const Registries& r) {
   s.add_section("reference", reference, "reference value").optional();
   Schema adaptivity("adaptive H: node insertion where the recovery indicator is large (a polygon geometry)");
   adaptivity.add_int("cycles", 0, "refinement cycles after the first solve (0: none)").range(0, 40);
-  adaptivity.add_string("marking", "dorfler", "marking strategy").choices(marking_names());
+  adaptivity.add_string("marking", "dorfler", "a marker (xefg list): dorfler or maximum, reading theta")
+      .choices_from(r.markers.names_function());
   adaptivity.add_double("theta", 0.3, "marking parameter: Dorfler's bulk fraction, or the maximum's ratio", "1")
       .range(0.01, 1.0);
   adaptivity.add_double("target", 0.0, "stop when reference_error falls to this (0: run every cycle)", "1")
@@ -101,14 +86,8 @@ Schema shell_schema(const Registries& r) {
   return s;
 }
 
-std::unique_ptr<ParametricSurface> read_surface(const Parameters& p) {
-  const std::string& type = p.get_string("type");
-  if (type == "cylinder") return cylinder_surface(p.get_double("radius"));
-  if (type == "sphere") return sphere_surface(p.get_double("radius"));
-  if (type == "expression")
-    return expression_surface({expression_of(p, "x"), expression_of(p, "y"), expression_of(p, "z")},
-                              p.get_double("step"));
-  return plane_surface();
+std::shared_ptr<const ParametricSurface> read_surface(const Registries& r, const Parameters& p) {
+  return r.surfaces.get(p.selected()).factory(p);
 }
 
 int axis_of(const Parameters& t, const std::string& key, const std::string& name) {
@@ -117,7 +96,8 @@ int axis_of(const Parameters& t, const std::string& key, const std::string& name
   t.fail(key, "'" + name + "' is not a component; use x, y or z");
 }
 
-ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh) {
+ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh,
+                          const std::shared_ptr<const ParametricSurface>& surface) {
   ShellSpec spec;
   const IsotropicElastic m = read_material(p.section("material"));
   spec.section = {m.youngs_modulus, m.poisson_ratio, p.section("shell").get_double("thickness")};
@@ -156,7 +136,6 @@ ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh) {
     for (const std::string& c : t.get_string_list("fix"))
       spec.point_constraints.push_back({scene_vector<2>(t, "at"), Vec<3>::Unit(axis_of(t, "fix", c)), 0.0, g});
   }
-  const std::shared_ptr<ParametricSurface> surface = read_surface(p.section("surface"));
   for (const Parameters& t : p.table_array("symmetry")) {
     const std::string& boundary = known_boundary<2>(t, mesh);
     const int g = group(boundary + " (symmetry)");
@@ -166,6 +145,7 @@ ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh) {
     spec.constraints.push_back({boundary, true, [surface](const Vec<2>& xi) { return surface->at(xi).normal; }, {}, g});
   }
   spec.boundary_degree = p.section("output").get_int_as<int>("boundary_degree");
+  spec.solver = p.section("solver").get_string("type");
   return spec;
 }
 
@@ -188,8 +168,9 @@ void write_shell_vtu(const std::filesystem::path& file, const Mesh<2>& mesh, con
 
 // One solve on `mesh`: the run's summary (probes, reference), and the indicators η_K² when asked.
 nlohmann::json solve_shell(const Parameters& p, const MethodInfo& method, const Mesh<2>& mesh,
-                           const ParametricSurface& surface, const RunContext& context, bool write_vtk,
-                           std::vector<double>* eta2) {
+                           const std::shared_ptr<const ParametricSurface>& shared_surface, const RunContext& context,
+                           bool write_vtk, std::vector<double>* eta2) {
+  const ParametricSurface& surface = *shared_surface;
   try {  // the nodes of the parameter domain (its corners among them)
     for (const Vec<2>& xi : mesh.nodes) check_regular(surface, xi);
   } catch (const InputError& e) {
@@ -200,7 +181,7 @@ nlohmann::json solve_shell(const Parameters& p, const MethodInfo& method, const 
     p.section("method").fail(
         "type", "the method '" + method.name + "' has no second derivatives; a shell needs efg, basis_order = 2");
   const auto scheme = method.make_scheme_2d(mesh);
-  ShellSpec spec = read_shell_spec(p, mesh);
+  ShellSpec spec = read_shell_spec(p, mesh, shared_surface);
   const ShellSection section = spec.section;
   const ShellRun run(mesh, surface, *approximation, *scheme, std::move(spec));
   nlohmann::json summary = run.summary();
@@ -251,20 +232,19 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
                              "derivatives): efg with basis_order = 2");
   if (p.table_array("support").empty() && p.table_array("symmetry").empty() && p.table_array("point_support").empty())
     p.fail("support", "no [[support]], [[symmetry]] or [[point_support]]: the shell would move as a rigid body");
-  const auto surface = read_surface(p.section("surface"));
+  const auto surface = read_surface(r, p.section("surface"));
   const Parameters& adaptivity = p.section("adaptivity");
   const int cycles = adaptivity.get_int_as<int>("cycles");
   const bool vtk = p.section("output").get_bool("vtk");
   nlohmann::json summary;
   if (cycles == 0) {
-    summary = solve_shell(p, meshed.method, meshed.mesh, *surface, context, vtk, nullptr);
+    summary = solve_shell(p, meshed.method, meshed.mesh, surface, context, vtk, nullptr);
   } else {
     if (meshed.mesh.cell_type != CellType::T3)
       adaptivity.fail("cycles",
                       "adaptive H bisects triangles: give the parameter domain as a polygon geometry "
                       "(a box keeps quadrilaterals for EFG)");
-    const Marking marking = parse_marking(adaptivity.get_string("marking"));
-    const double theta = adaptivity.get_double("theta");
+    const std::unique_ptr<Marker> marker = r.markers.get(adaptivity.get_string("marking")).factory(adaptivity);
     const double target = adaptivity.get_double("target");
     Mesh<2> mesh = meshed.mesh;
     nlohmann::json history = nlohmann::json::array();
@@ -272,7 +252,7 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
       std::vector<double> eta2;
       const bool last = k == cycles;
       try {
-        summary = solve_shell(p, meshed.method, mesh, *surface, context, vtk && last, &eta2);
+        summary = solve_shell(p, meshed.method, mesh, surface, context, vtk && last, &eta2);
       } catch (const NumericalError& e) {
         if (k == 0) throw;
         // Nothing lost: the last good cycle's summary and every cycle so far, with the reason.
@@ -294,10 +274,11 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
       const bool reached =
           target > 0.0 && summary.contains("reference_error") && summary["reference_error"].get<double>() <= target;
       if (last || reached) break;
-      mesh = refine_longest_edge(mesh, mark_cells(eta2, marking, theta));
+      mesh = refine_longest_edge(mesh, marker->mark(eta2));
     }
     for (auto& h : history) h.erase("summary");
     summary["cycles"] = history;
+    summary["adaptivity"] = {{"marking", marker->name()}, {"theta", adaptivity.get_double("theta")}};
   }
   summary["method"] = meshed.method.name;
   summary["method_options"] = meshed.method.options;

@@ -5,6 +5,10 @@
 
 namespace xefg {
 
+std::string to_string(SlopeCondition condition) {
+  return condition == SlopeCondition::Nitsche ? "nitsche" : "lagrange";
+}
+
 double PlateSection::bending_stiffness() const {
   return E * thickness * thickness * thickness / (12.0 * (1.0 - nu * nu));
 }

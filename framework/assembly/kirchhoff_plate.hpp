@@ -8,6 +8,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include "framework/assembly/integrand.hpp"
 
@@ -42,6 +43,12 @@ class KirchhoffPlate final : public Integrand<2> {
  private:
   Eigen::Matrix3d d_;
 };
+
+/// How clamped edges get their slope (the registry's slope conditions): symmetric Nitsche terms
+/// (no rows, so the saddle system keeps only the w rows) or Lagrange multipliers (slope rows
+/// beside the w rows).
+enum class SlopeCondition : int { Nitsche, Lagrange };
+std::string to_string(SlopeCondition condition);
 
 /// The normal slope ∂w/∂n = g on a clamped edge by Nitsche's method (symmetric; on boundary points
 /// with normals and second derivatives, one integration cell per facet of length h):

@@ -1,5 +1,8 @@
 #include "framework/assembly/multiplier_system.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "framework/core/error.hpp"
 #include "framework/solvers/linear_solver.hpp"
 
@@ -57,6 +60,111 @@ Vector solve_symmetric_system(const LinearSystem& sys, const std::string& solver
   check_solution(sys.K, sys.f, solution, report);
   solver_name = report.solver;
   return solution;
+}
+
+namespace {
+
+/// One augmented-Lagrangian Schur solve of K u + Gᵀλ = f, G u = q at the augmentation γ, with one
+/// step of iterative refinement (the same solve on the residuals); out.residual and
+/// out.violation measure the result.
+ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const SparseMatrix& Gt,
+                                const SparseMatrix& GtG, const Vector& q, double gamma, const std::string& solver,
+                                int dim) {
+  ConstrainedSolution out;
+  out.gamma = gamma;
+  const SparseMatrix A = K + gamma * GtG;
+  MatrixTraits traits;
+  traits.symmetric = true;
+  traits.positive_definite = true;
+  traits.n_rows = A.rows();
+  traits.dim = dim;
+  const auto factor = make_linear_solver(solver, traits)->prepare_fixed_spd(A);
+  out.solver = factor->name();
+  const Index m = G.rows();
+  Vector w(A.rows()), Sp(m);
+  // (u, λ) for the right-hand sides (fv, qv): u0 = A⁻¹(fv + γ Gᵀ qv), CG on S λ = G u0 − qv
+  // (S p = G A⁻¹ Gᵀ p), then u = A⁻¹(fv + γ Gᵀ qv − Gᵀ λ).
+  const auto solve_once = [&](const Vector& fv, const Vector& qv, Vector& u, Vector& lambda) {
+    const Vector rhs = fv + gamma * (Gt * qv);
+    u.resize(A.rows());
+    factor->solve(rhs, u);
+    lambda = Vector::Zero(m);
+    Vector r = G * u - qv, p = r;
+    double rr = r.squaredNorm();
+    const double tolerance = 1e-13 * std::max(std::max(std::sqrt(rr), qv.norm()), 1e-300);
+    const int max_iterations = static_cast<int>(std::min<Index>(m, 500)) + 10;
+    for (int it = 0; std::sqrt(rr) > tolerance && it < max_iterations; ++it) {
+      factor->solve(Gt * p, w);
+      Sp = G * w;
+      const double pSp = p.dot(Sp);
+      if (!(pSp > 0.0)) break;  // the rest of r lies in S's null space (round-off of redundant rows)
+      const double alpha = rr / pSp;
+      lambda += alpha * p;
+      r -= alpha * Sp;
+      const double rr_next = r.squaredNorm();
+      p = r + (rr_next / rr) * p;
+      rr = rr_next;
+      ++out.iterations;
+    }
+    factor->solve(rhs - Gt * lambda, u);
+  };
+  solve_once(f, q, out.u, out.lambda);
+  Vector du, dlambda;
+  solve_once(f - K * out.u - Gt * out.lambda, q - G * out.u, du, dlambda);
+  out.u += du;
+  out.lambda += dlambda;
+  const double f_norm = f.norm();
+  out.residual = f_norm > 0.0 ? (K * out.u + Gt * out.lambda - f).norm() / f_norm : 0.0;
+  const double u_norm = out.u.norm(), g_norm = G.norm();
+  out.violation = u_norm > 0.0 && g_norm > 0.0 ? (G * out.u - q).norm() / (g_norm * u_norm) : (G * out.u - q).norm();
+  return out;
+}
+
+}  // namespace
+
+ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const Vector& q,
+                                      const std::string& solver, int dim) {
+  if (G.cols() != K.cols() || q.size() != G.rows() || f.size() != K.rows())
+    throw Error("solve_constrained: G, q or f does not fit K");
+  const SparseMatrix Gt = G.transpose();
+  const SparseMatrix GtG = Gt * G;
+  const double diag_k = K.diagonal().cwiseAbs().mean(), diag_g = GtG.diagonal().cwiseAbs().sum();
+  const Index touched = (GtG.diagonal().array() != 0.0).count();
+  const double unit = touched > 0 && diag_g > 0.0 ? diag_k / (diag_g / static_cast<double>(touched)) : 0.0;
+  // γ = c mean diag K / mean diag GᵀG: large enough to cluster S's spectrum (fewer iterations),
+  // small enough that A keeps K's digits. c = 100 first (the shells: the bordered solve's u to
+  // 1e-10 in 5 … 15 iterations); nearly redundant rows (the plate's slope multipliers) leave S a
+  // spread of tiny eigenvalues that CG does not resolve there, and a larger γ clusters them.
+  std::ostringstream tried;
+  for (const double c : {1e2, 1e4, 1e6}) {
+    ConstrainedSolution out = schur_solve(K, f, G, Gt, GtG, q, c * unit, solver, dim);
+    if (out.residual < 1e-9 && out.violation < 1e-9) return out;
+    tried << (tried.tellp() > 0 ? "; " : "") << "gamma " << c
+          << " x mean diag K / mean diag G^T G: equilibrium residual " << out.residual << ", constraint residual "
+          << out.violation << " after " << out.iterations << " conjugate-gradient iterations";
+  }
+  throw NumericalError("the constrained solve did not converge on the multipliers' Schur complement (" +
+                       std::to_string(G.rows()) + " rows; " + tried.str() +
+                       "); likely cause: inconsistent or nearly redundant constraints (two conditions contradicting "
+                       "each other on one edge, or more multiplier rows than the approximation's trace carries)");
+}
+
+ConstrainedSolution solve_with_multipliers(const LinearSystem& sys, const SparseMatrix& G, const Vector& q,
+                                           const std::string& solver, int dim) {
+  if (solver != "umfpack" && solver != "klu") return solve_constrained(sys.K, sys.f, G, q, solver, dim);
+  LinearSystem bordered = sys;
+  append_multiplier_rows(bordered, G, q);
+  ConstrainedSolution out;
+  const Vector solution = solve_symmetric_system(bordered, solver, dim, out.solver);
+  if (out.solver.empty()) out.solver = solver;
+  const Index n = sys.K.rows();
+  out.u = solution.head(n);
+  out.lambda = solution.tail(G.rows());
+  const double f_norm = sys.f.norm();
+  out.residual = f_norm > 0.0 ? (sys.K * out.u + G.transpose() * out.lambda - sys.f).norm() / f_norm : 0.0;
+  const double u_norm = out.u.norm(), g_norm = G.norm();
+  out.violation = u_norm > 0.0 && g_norm > 0.0 ? (G * out.u - q).norm() / (g_norm * u_norm) : (G * out.u - q).norm();
+  return out;
 }
 
 }  // namespace xefg

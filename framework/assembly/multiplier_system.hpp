@@ -1,7 +1,8 @@
 // A linear system bordered by constraint rows: K u = f with G u = q enforced by multipliers λ
 // becomes the saddle point [K Gᵀ; G 0] [u; λ] = [f; q] (symmetric, indefinite: the solve picks
-// UMFPACK). Shared by the Lagrange essential-BC method of elasticity (lagrange_bc.cpp) and the
-// plate's clamped and simply supported edges. Invariant: K's rows stay sorted in the result.
+// UMFPACK). Shared by the Lagrange essential-BC method of elasticity (lagrange_bc.cpp); the
+// plates and shells solve the same saddle point by solve_constrained (an SPD factor and the
+// Schur complement; the bordered solve is its test oracle). Invariant: K's rows stay sorted.
 #pragma once
 
 #include <string>
@@ -18,5 +19,36 @@ void append_multiplier_rows(LinearSystem& sys, const SparseMatrix& G, const Vect
 /// ("umfpack", "auto", ...), checks the residual (NumericalError with the diagnostic) and
 /// returns the solution; `solver_name` receives the solver that ran.
 Vector solve_symmetric_system(const LinearSystem& sys, const std::string& solver, int dim, std::string& solver_name);
+
+/// The solution of K u + Gᵀλ = f, G u = q.
+struct ConstrainedSolution {
+  Vector u;
+  Vector lambda;
+  std::string solver;      ///< the factorisation of A (below): "cholmod", or a plugin's
+  int iterations = 0;      ///< conjugate-gradient iterations on the Schur complement
+  double gamma = 0.0;      ///< the augmentation γ
+  double residual = 0.0;   ///< ‖K u + Gᵀλ − f‖ / ‖f‖ (0 when f = 0)
+  double violation = 0.0;  ///< ‖G u − q‖ / (‖G‖_F ‖u‖), the constraints' relative residual
+};
+
+/// The same saddle point without factorising the indefinite bordered matrix: the augmented
+/// Lagrangian A = K + γ GᵀG (Fortin & Glowinski 1983; γ = c mean diag K / mean diag GᵀG, c = 100,
+/// then 1e4 and 1e6 when the residuals stay above 1e-9; one step of iterative refinement), SPD
+/// when the rows hold K's rigid motions, factorised once through `solver`'s prepare_fixed_spd
+/// (CHOLMOD for the direct solvers), then conjugate gradients for λ on the Schur complement
+/// S = G A⁻¹ Gᵀ (Benzi, Golub & Liesen 2005, §5; its eigenvalues σ/(1 + γσ) cluster near 1/γ, so
+/// few iterations). Redundant rows (more multipliers than the approximation's trace carries:
+/// graded supports at a corner, slope rows beside value rows) leave S singular but the system
+/// consistent; CG from λ = 0 stays in S's range, so u is the unique solution and λ the minimum-norm
+/// one (reactions Gᵀλ = f − K u are unique). NumericalError when A is not positive definite or CG
+/// does not reach the tolerance (the constraints inconsistent), naming the residuals.
+ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const Vector& q,
+                                      const std::string& solver, int dim);
+
+/// K u + Gᵀλ = f, G u = q for sys = (K, f) by the named direct solver: "umfpack" or "klu"
+/// factorise the bordered indefinite matrix (append_multiplier_rows; the reference path, which
+/// refuses redundant rows as singular); "cholmod" and "auto" take solve_constrained.
+ConstrainedSolution solve_with_multipliers(const LinearSystem& sys, const SparseMatrix& G, const Vector& q,
+                                           const std::string& solver, int dim);
 
 }  // namespace xefg

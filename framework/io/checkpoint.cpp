@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/core/abi_version.hpp"  // generated (framework/core/abi_version.hpp.in)
 #include "framework/io/atomic_file.hpp"
 
 namespace xefg::checkpoint {

@@ -7,9 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-#ifndef XEFG_ABI_VERSION
-#define XEFG_ABI_VERSION 2
-#endif
+#include "framework/core/abi_version.hpp"  // generated (framework/core/abi_version.hpp.in)
 
 namespace xefg {
 

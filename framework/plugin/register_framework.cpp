@@ -238,6 +238,7 @@ void register_framework(Registries& r) {
     r.explicit_integrators.add(m.name, what + ", order " + std::to_string(m.order), Schema{}, m);
   }
   register_finite_strain_materials(r);
+  register_surfaces(r);
   r.partitioners.add("bisection",
                      "recursive coordinate bisection of the cells' centroids: straight cuts at weighted medians, no "
                      "graph, the same on every rank without communication",

@@ -134,6 +134,15 @@ class FiniteStrainMaterial;
 using FiniteStrainMaterialFactory =
     std::function<std::shared_ptr<const FiniteStrainMaterial>(const Parameters& material_section)>;
 
+class ParametricSurface;
+/// A shell's mid-surface (framework/surface/parametric_surface.hpp) from the scene's [surface]
+/// section (type = "cylinder", "sphere", "plane", "expression" or a plugin's, with the entry's
+/// keys): X(xi) and its first and second derivatives over the parameter domain.
+using SurfaceFactory = std::function<std::shared_ptr<const ParametricSurface>(const Parameters& surface_section)>;
+/// How a plate's clamped edges hold the normal slope dw/dn (framework/run/plate_run.hpp): a thin
+/// name -> enum table; the entry's schema lists the [bc] keys the method reads.
+enum class SlopeCondition : int;
+
 /// A distributed run's partitioner of the cells (framework/mesh/cell_partitioner.hpp) from the
 /// scene's [partition] section (the entry's Schema).
 using CellPartitionerFactory = std::function<std::shared_ptr<const CellPartitioner>(const Parameters& section)>;
@@ -164,6 +173,9 @@ struct Registries {
   Registry<FiniteStrainMaterialFactory> finite_strain_materials{"finite-strain material"};
   // Distributed runs: filled by register_framework (bisection) and register_petsc_solvers (ptscotch).
   Registry<CellPartitionerFactory> partitioners{"cell partitioner"};
+  // Plates and shells: filled by register_framework (register_surfaces).
+  Registry<SurfaceFactory> surfaces{"surface"};
+  Registry<SlopeCondition> slope_conditions{"slope condition"};
 };
 
 /// Calls f(registry) for every registry, in listing order (one place to add a new kind).
@@ -188,6 +200,8 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.explicit_integrators);
   f(r.finite_strain_materials);
   f(r.partitioners);
+  f(r.surfaces);
+  f(r.slope_conditions);
 }
 
 /// Registers the framework's own components (methods, solvers, BC methods, explicit integrators).
@@ -197,5 +211,8 @@ void register_framework(Registries& registries);
 void register_petsc_solvers(Registries& registries);
 /// The built-in finite-strain materials (j2, neo-hookean), called by register_framework.
 void register_finite_strain_materials(Registries& registries);
+/// The built-in shell surfaces (cylinder, sphere, plane, expression) and the plate's slope
+/// conditions (nitsche, lagrange), called by register_framework.
+void register_surfaces(Registries& registries);
 
 }  // namespace xefg

@@ -45,7 +45,7 @@ PlateRun::PlateRun(const Mesh<2>& mesh, const Approximation<2>& approximation, c
   std::vector<std::unique_ptr<FacetGauss<2>>> clamped_rules;
   std::vector<const PlateEdge*> clamped_edges;
   std::vector<const QuadratureScheme<2>*> schemes{&scheme};
-  if (spec_.slope_by_nitsche)
+  if (spec_.slope == SlopeCondition::Nitsche)
     for (const PlateEdge& e : spec_.edges)
       if (e.clamped) {
         clamped_rules.push_back(std::make_unique<FacetGauss<2>>(mesh, e.boundary, spec_.boundary_degree));
@@ -73,31 +73,32 @@ PlateRun::PlateRun(const Mesh<2>& mesh, const Approximation<2>& approximation, c
   for (std::size_t e = 0; e < clamped_rules.size(); ++e)
     assembler.add(*clamped_rules[e], PlateSlopeNitsche(spec_.section, spec_.nitsche_factor, clamped_edges[e]->slope),
                   &sys.K, &sys.f);
-  const EdgeRows rows = edge_multiplier_rows(
-      mesh, approximation, dofs, plate_constraints(spec_.edges, !spec_.slope_by_nitsche), spec_.boundary_degree);
+  const EdgeRows rows = edge_multiplier_rows(mesh, approximation, dofs,
+                                             plate_constraints(spec_.edges, spec_.slope == SlopeCondition::Lagrange),
+                                             spec_.boundary_degree);
   n_multipliers_ = rows.n_rows();
-  if (n_multipliers_ > 0) {
-    SparseMatrix G(n_multipliers_, sys.K.cols());
-    G.setFromTriplets(rows.g.begin(), rows.g.end());
-    append_multiplier_rows(sys, G, Eigen::Map<const Vector>(rows.q.data(), n_multipliers_));
-  }
-  assembly_s_ = clock.lap();
   // Without an essential edge the plate floats (rigid w = a + b x + c y): K is singular.
   if (n_multipliers_ == 0)
     throw InputError("the plate has no clamped or simply supported edge ([[support]]): it can move as a rigid body");
-  const Vector solution = solve_symmetric_system(sys, spec_.solver, 2, solver_name_);
+  SparseMatrix G(n_multipliers_, sys.K.cols());
+  G.setFromTriplets(rows.g.begin(), rows.g.end());
+  assembly_s_ = clock.lap();
+  const ConstrainedSolution solved =
+      solve_with_multipliers(sys, G, Eigen::Map<const Vector>(rows.q.data(), n_multipliers_), spec_.solver, 2);
   solve_s_ = clock.lap();
-  w_ = solution.head(sys.n_field_dofs);
+  solver_name_ = solved.solver;
+  constraint_iterations_ = solved.iterations;
+  w_ = solved.u;
   strain_energy_ = 0.5 * w_.dot(K * w_);
   reactions_.assign(spec_.edges.size(), 0.0);
   for (Index r = 0; r < n_multipliers_; ++r) {
     const auto k = static_cast<std::size_t>(r);
-    reactions_[static_cast<std::size_t>(rows.group_of[k])] += solution[sys.n_field_dofs + r] * rows.force_weight[k][0];
+    reactions_[static_cast<std::size_t>(rows.group_of[k])] += solved.lambda[r] * rows.force_weight[k][0];
   }
 }
 
 double PlateRun::deflection(const Vec<2>& x) const {
-  ShapeSet<2> s;
+  thread_local ShapeSet<2> s;  // reused: one evaluation per output node, no allocation after the first
   approximation_.evaluate(x, {}, s);
   double w = 0.0;
   for (int k = 0; k < s.size(); ++k)
@@ -106,7 +107,7 @@ double PlateRun::deflection(const Vec<2>& x) const {
 }
 
 Eigen::Vector3d PlateRun::moments(const Vec<2>& x) const {
-  ShapeTable<2> t;
+  thread_local ShapeTable<2> t;  // reused, as in deflection
   const PointHint<2> hint;
   approximation_.evaluate_group_hessians(std::span<const Vec<2>>(&x, 1), std::span<const PointHint<2>>(&hint, 1), t);
   Mat<2> h = Mat<2>::Zero();
@@ -169,7 +170,8 @@ nlohmann::json PlateRun::summary() const {
   s["reaction_imbalance"] = std::abs(total - load_resultant_) / std::max(std::abs(load_resultant_), 1e-300);
   s["bending_stiffness"] = spec_.section.bending_stiffness();
   s["solver"] = solver_name_;
-  s["slope_method"] = spec_.slope_by_nitsche ? "nitsche" : "lagrange";
+  s["multiplier_iterations"] = constraint_iterations_;
+  s["slope_method"] = to_string(spec_.slope);
   s["timings"]["assembly_s"] = assembly_s_;
   s["timings"]["solve_s"] = solve_s_;
   return s;

@@ -4,8 +4,10 @@
 // multipliers on the edge facets' linear basis ψ, G_kI = ∫_Γ ψ_k φ_I: Nitsche's term for w would
 // need the effective shear V_n = Q_n + ∂M_ns/∂s, third derivatives of the MLS. The slope ∂w/∂n by
 // Nitsche (PlateSlopeNitsche: second derivatives only, and no rows: slope rows beside the w rows
-// outnumber the trace of the MLS space near the edge on coarse or small-support node sets and
-// make the saddle system singular), or optionally by multipliers ∫_Γ ψ_k ∂φ_I/∂n. Free edges
+// outnumber the trace of the MLS space near the edge on coarse or small-support node sets: the
+// bordered LU is singular there; the Schur solve of multiplier_system.hpp takes them, at 170 …
+// 380 CG iterations against 15 … 30 for the w rows alone), or optionally by multipliers
+// ∫_Γ ψ_k ∂φ_I/∂n. Free edges
 // are natural. Multipliers are per
 // (edge, facet node, kind): the normal slope may jump where edges meet; a node two supported
 // edges share carries their w rows only (its slopes follow from them). Invariant: the w
@@ -48,11 +50,11 @@ struct PlateSpec {
   std::vector<PlateEdge> edges;
   std::vector<PlatePointLoad> point_loads;
   int boundary_degree = 6;  ///< Gauss degree of the multiplier integrals on the edge facets
-  /// How clamped edges get their slope: Nitsche (default; no rows, so the saddle system keeps
-  /// only the w rows) or Lagrange multipliers (slope rows beside the w rows).
-  bool slope_by_nitsche = true;
+  SlopeCondition slope = SlopeCondition::Nitsche;
   double nitsche_factor = 100.0;  ///< β of PlateSlopeNitsche
-  std::string solver = "umfpack";
+  /// The direct solver (framework/assembly/multiplier_system.hpp): "cholmod" (the SPD factor of
+  /// the augmented K and CG on the multipliers), or "umfpack" / "klu" (the bordered system).
+  std::string solver = "cholmod";
 };
 
 /// The exact w and its Hessian, for the error norms.
@@ -97,6 +99,7 @@ class PlateRun {
   std::vector<double> reactions_;  ///< per edge
   double assembly_s_ = 0.0, solve_s_ = 0.0;
   std::string solver_name_;
+  int constraint_iterations_ = 0;  ///< CG iterations on the multipliers (solve_constrained)
 };
 
 }  // namespace xefg

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "framework/core/parallel.hpp"
+#include "framework/geometry/scene_geometry.hpp"
 #include "framework/io/scene.hpp"
 #include "framework/run/material_section.hpp"
 
@@ -91,6 +92,32 @@ void add_run_sections(Schema& s, const Registries& r) {
 bool method_has_dimension(const Registries& r, const Registry<MethodFactory>::Entry& method, int dim) {
   const MethodInfo info = method.factory(r, validate(method.schema, parse_scene_string("", "defaults")));
   return dim == 2 ? info.make_2d && info.make_scheme_2d : info.make_3d && info.make_scheme_3d;
+}
+
+void add_thin_structure_sections(Schema& s, const Registries& r, const std::string& section,
+                                 const std::string& thickness_description) {
+  add_geometry_section(s);
+  s.add_section("material", material_schema(2.1e11, 0.3), "isotropic material");
+  Schema cross_section("the " + section + "'s cross-section");
+  cross_section.required_double("thickness", thickness_description, "m").positive();
+  s.add_section(section, cross_section, "cross-section").required();
+  add_method_section(s, r, "efg", 2);
+  Schema solver(
+      "the direct solve of the stiffness with its multiplier rows (framework/assembly/multiplier_system.hpp)");
+  solver
+      .add_string("type", "cholmod",
+                  "cholmod: the SPD factor of K + gamma G^T G and conjugate gradients on the multipliers (redundant "
+                  "rows give the minimum-norm multipliers); umfpack or klu: LU of the bordered indefinite system "
+                  "(singular when rows are redundant)")
+      .choices({"cholmod", "umfpack", "klu"});
+  s.add_section("solver", solver, "linear solver");
+}
+
+void add_probe_array(Schema& s, const std::string& reports) {
+  Schema probe("a point of the domain where " + reports + " reported");
+  probe.required_string("name", "probe name");
+  probe.required_list("at", "the point (of the parameter domain for a shell)", "m").length(2);
+  s.add_table_array("probe", probe, "probes");
 }
 
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim) {

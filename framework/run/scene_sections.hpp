@@ -21,6 +21,15 @@ void add_run_sections(Schema& s, const Registries& r);
 /// Adds the method selector section ([method] type = "fem-q4", ...); dim 2 or 3 offers only
 /// the methods with a form in that dimension, 0 every method.
 void add_method_section(Schema& s, const Registries& r, const std::string& default_method, int dim = 0);
+/// The sections a thin structure's scene opens with (the plate and shell apps): [geometry] (the
+/// 2D domain: the plate or the shell's parameter domain), [material] (isotropic), the required
+/// cross-section [<section>] with its thickness t > 0 [m], [method] (2D, EFG quadratic
+/// by default: C1 shape functions with second derivatives) and [solver] type (the direct solve
+/// of the saddle point: cholmod, umfpack or klu).
+void add_thin_structure_sections(Schema& s, const Registries& r, const std::string& section,
+                                 const std::string& thickness_description);
+/// [[probe]]: named points of the 2D domain where the app reports `reports`.
+void add_probe_array(Schema& s, const std::string& reports);
 /// Whether the method (built with its default options) has a form in dimension dim.
 bool method_has_dimension(const Registry<MethodFactory>::Entry& method, int dim);
 

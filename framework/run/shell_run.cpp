@@ -42,21 +42,23 @@ ShellRun::ShellRun(const Mesh<2>& mesh, const ParametricSurface& surface, const 
   if (n_multipliers_ == 0) throw InputError("the shell has no supported edge: it can move as a rigid body");
   SparseMatrix G(n_multipliers_, sys.K.cols());
   G.setFromTriplets(rows.g.begin(), rows.g.end());
-  append_multiplier_rows(sys, G, Eigen::Map<const Vector>(rows.q.data(), n_multipliers_));
   assembly_s_ = clock.lap();
-  const Vector solution = solve_symmetric_system(sys, spec_.solver, 3, solver_name_);
+  const ConstrainedSolution solved =
+      solve_with_multipliers(sys, G, Eigen::Map<const Vector>(rows.q.data(), n_multipliers_), spec_.solver, 3);
   solve_s_ = clock.lap();
-  u_ = solution.head(sys.n_field_dofs);
+  solver_name_ = solved.solver;
+  constraint_iterations_ = solved.iterations;
+  u_ = solved.u;
   strain_energy_ = 0.5 * u_.dot(K * u_);
   reactions_.assign(spec_.group_names.size(), Vec<3>::Zero());
   for (Index r = 0; r < n_multipliers_; ++r) {
     const auto k = static_cast<std::size_t>(r);
-    reactions_[static_cast<std::size_t>(rows.group_of[k])] += solution[sys.n_field_dofs + r] * rows.force_weight[k];
+    reactions_[static_cast<std::size_t>(rows.group_of[k])] += solved.lambda[r] * rows.force_weight[k];
   }
 }
 
 Vec<3> ShellRun::displacement(const Vec<2>& xi) const {
-  ShapeSet<2> s;
+  thread_local ShapeSet<2> s;  // reused: one evaluation per output node, no allocation after the first
   approximation_.evaluate(xi, {}, s);
   Vec<3> u = Vec<3>::Zero();
   for (int i = 0; i < s.size(); ++i)
@@ -78,6 +80,7 @@ nlohmann::json ShellRun::summary() const {
   }
   s["reaction_sum"] = {total[0], total[1], total[2]};
   s["solver"] = solver_name_;
+  s["multiplier_iterations"] = constraint_iterations_;
   s["timings"]["assembly_s"] = assembly_s_;
   s["timings"]["solve_s"] = solve_s_;
   return s;

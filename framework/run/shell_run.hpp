@@ -33,7 +33,9 @@ struct ShellSpec {
   std::vector<PointConstraint> point_constraints;
   std::vector<std::string> group_names;
   int boundary_degree = 6;
-  std::string solver = "umfpack";
+  /// The direct solver (framework/assembly/multiplier_system.hpp): "cholmod" (the SPD factor of
+  /// the augmented K and CG on the multipliers), or "umfpack" / "klu" (the bordered system).
+  std::string solver = "cholmod";
 };
 
 class ShellRun {
@@ -57,6 +59,7 @@ class ShellRun {
   std::vector<Vec<3>> reactions_;  ///< per group
   double assembly_s_ = 0.0, solve_s_ = 0.0;
   std::string solver_name_;
+  int constraint_iterations_ = 0;  ///< CG iterations on the multipliers (solve_constrained)
 };
 
 }  // namespace xefg

@@ -68,8 +68,9 @@ TEST(PlateConvergence, ClampedCircularPlateConvergesAtTheMeasuredRates) {
 }
 
 TEST(PlateConvergence, ClampedCircleWithSlopeMultipliersConvergesAtTheSameRates) {
-  // Slope by multipliers, dilation 3 (2.5 leaves the saddle system singular at sizes 0.2 and
-  // 0.05): measured energy 3.1e-2, 2.2e-2, 1.7e-2 (rate 0.88), L2 3.8e-3, 1.9e-3, 9.2e-4 (2.04).
+  // Slope by multipliers, dilation 3 (at 2.5 the bordered LU is singular at size 0.05, where the
+  // default Schur solve gives 64 w = 0.99907 in 275 CG iterations): measured energy 3.1e-2, 2.2e-2, 1.7e-2 (rate 0.88),
+  // L2 3.8e-3, 1.9e-3, 9.2e-4 (2.04).
   const CircleRates lagrange =
       clamped_circle_rates({0.1, 0.07, 0.05}, {"bc.slope=\"lagrange\"", "method.dilation=3.0"});
   std::printf("multiplier slope: rates in h: energy %.2f, L2 %.2f\n", lagrange.energy, lagrange.l2);

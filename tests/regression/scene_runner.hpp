@@ -10,6 +10,7 @@
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,21 @@ inline Registries& test_registries() {
   return registries;
 }
 
+/// A --set style override, or "!section.key": the key removed from the scene (a test that
+/// switches a selector to an alternative without that key, [surface] type without radius).
+inline void apply_test_override(SceneSource& scene, const std::string& set) {
+  if (set.empty() || set[0] != '!') return apply_override(scene, set);
+  const std::size_t dot = set.find('.');
+  toml::table* section = scene.table[set.substr(1, dot - 1)].as_table();
+  if (dot == std::string::npos || section == nullptr || section->erase(set.substr(dot + 1)) == 0)
+    throw std::logic_error("scene has no key " + set.substr(1));
+}
+
 inline nlohmann::json run(const std::filesystem::path& scene_file, const std::vector<std::string>& sets = {},
                           bool expect_ok = true) {
   Registries& registries = test_registries();
   SceneSource scene = parse_scene_file(scene_file);
-  for (const auto& s : sets) apply_override(scene, s);
+  for (const auto& s : sets) apply_test_override(scene, s);
   std::string name = scene_file.stem().string();
   for (const auto& s : sets) {
     name += '_';
@@ -62,7 +73,7 @@ inline nlohmann::json run(const std::filesystem::path& scene_file, const std::ve
 /// "no InputError".
 inline std::string input_error_of(const std::filesystem::path& scene_file, const std::vector<std::string>& sets) {
   SceneSource scene = parse_scene_file(scene_file);
-  for (const auto& s : sets) apply_override(scene, s);
+  for (const auto& s : sets) apply_test_override(scene, s);
   try {
     run_scene(test_registries(), scene, std::filesystem::temp_directory_path() / "xefg-input-errors", false);
   } catch (const InputError& e) {
@@ -81,7 +92,7 @@ inline std::string file_bytes(const std::filesystem::path& path) {
 inline nlohmann::json run_restart(const std::filesystem::path& scene_file, const std::vector<std::string>& sets,
                                   const std::filesystem::path& folder) {
   SceneSource scene = parse_scene_file(scene_file);
-  for (const auto& s : sets) apply_override(scene, s);
+  for (const auto& s : sets) apply_test_override(scene, s);
   nlohmann::json summary = run_scene(test_registries(), scene, folder, false, false, sets, true);
   EXPECT_EQ(summary["status"], "ok") << scene_file << ": " << summary.value("error", "");
   return summary;

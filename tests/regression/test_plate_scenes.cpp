@@ -49,6 +49,19 @@ TEST(PlateScenes, PatchAndPointLoadsSuperpose) {
   EXPECT_NEAR(centre(point) / 0.01160, 1.0, 0.03);
 }
 
+TEST(PlateScenes, TheMultipliersBoundaryRuleDegreeChangesTheCentreBelowItsDiscretisationError) {
+  // output.boundary_degree: the Gauss degree of the w multipliers' edge integrals (default 6), on
+  // the clamped circle (curved facets, Nitsche slope). Measured 64 w / (q a^4 / D): 0.996233 (degree 3),
+  // 0.996009 (6), 0.996009 (10).
+  const std::string scene = (source_dir / "apps/plate/circle-clamped.toml").string();
+  const auto low = run(scene, {"output.vtk=false", "output.boundary_degree=3"});
+  const auto high = run(scene, {"output.vtk=false", "output.boundary_degree=10"});
+  const double a = low["probes"]["centre"]["w"].get<double>(), b = high["probes"]["centre"]["w"].get<double>();
+  EXPECT_NE(a, b);
+  EXPECT_NEAR(a / b, 1.0, 1e-3);
+  EXPECT_NEAR(b * 64.0, 1.0, 0.01);  // the exact q a^4 / (64 D)
+}
+
 std::string input_error(const std::vector<std::string>& sets, const char* file = "square-simply-supported.toml") {
   return input_error_of(source_dir / "apps/plate" / file, sets);
 }

@@ -3,10 +3,12 @@
 // Gauss per cell, at the resolutions stated; and bad input named at its key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "framework/core/error.hpp"
+#include "framework/surface/parametric_surface.hpp"
 #include "tests/regression/scene_runner.hpp"
 
 namespace xefg::apps {
@@ -32,6 +34,15 @@ TEST(ShellScenes, ScordelisLoRoofWithinOnePercentAndConvergingMonotonically) {
   }
   EXPECT_NEAR(ratio[1], 1.0, 0.01);
   EXPECT_NEAR(ratio[2], 1.0, 0.01);
+  // The bordered LU solvers give the Schur solve's roof (12 × 8) to round-off.
+  const double schur =
+      -vertical(run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false"}), "free_edge_midspan");
+  for (const char* lu : {"umfpack", "klu"}) {
+    const auto s = run(source_dir / "apps/shell/scordelis-lo.toml",
+                       {"output.vtk=false", std::string("solver.type=\"") + lu + "\""});
+    EXPECT_EQ(s["solver"], lu);
+    EXPECT_NEAR(-vertical(s, "free_edge_midspan") / schur, 1.0, 1e-9) << lu;
+  }
   EXPECT_LT(ratio[0], ratio[1]);
   EXPECT_LT(ratio[1], ratio[2]);
 }
@@ -40,10 +51,30 @@ TEST(ShellScenes, AnExpressionMapOfTheCylinderGivesTheBuiltInCylindersRoof) {
   // X = (x, 25 sin(y/25), 25 cos(y/25)) with differenced derivatives against the closed-form ones.
   const auto exact = run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false"});
   const auto map = run(source_dir / "apps/shell/scordelis-lo.toml",
-                       {"output.vtk=false", "surface.type=\"expression\"", "surface.x=\"x\"",
+                       {"output.vtk=false", "!surface.radius", "surface.type=\"expression\"", "surface.x=\"x\"",
                         "surface.y=\"25*sin(y/25)\"", "surface.z=\"25*cos(y/25)\""});
   EXPECT_EQ(map["surface"], "expression map");
   EXPECT_NEAR(vertical(map, "free_edge_midspan") / vertical(exact, "free_edge_midspan"), 1.0, 1e-6);
+}
+
+TEST(ShellScenes, ASurfaceAddedToTheRegistryIsAShellScenesSurfaceType) {
+  // A plugin's surface, as a plugin registers it: here the cylinder under another name, with its
+  // own key; the roof on it is the built-in cylinder's, bit for bit.
+  Registries& r = test_registries();
+  if (!r.surfaces.contains("test-cylinder")) {
+    Schema keys("a cylinder given by its diameter");
+    keys.required_double("diameter", "diameter D", "m").positive();
+    r.surfaces.add("test-cylinder", "the cylinder by its diameter", std::move(keys),
+                   [](const Parameters& p) { return cylinder_surface(0.5 * p.get_double("diameter")); });
+  }
+  const auto built_in = run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false"});
+  const auto plugin =
+      run(source_dir / "apps/shell/scordelis-lo.toml",
+          {"output.vtk=false", "!surface.radius", "surface.type=\"test-cylinder\"", "surface.diameter=50.0"});
+  EXPECT_EQ(vertical(plugin, "free_edge_midspan"), vertical(built_in, "free_edge_midspan"));
+  const std::string unknown =
+      input_error_of(source_dir / "apps/shell/scordelis-lo.toml", {"surface.type=\"cylindre\""});
+  EXPECT_NE(unknown.find("did you mean 'cylinder'"), std::string::npos) << unknown;
 }
 
 TEST(ShellScenes, PinchedCylinderWithinTwoPercent) {
@@ -95,6 +126,65 @@ TEST(ShellScenes, AdaptiveHOnThePinchedCylinderNeedsFewerNodesThanUniformRefinem
   EXPECT_LT(cycles.back()["reference_error"].get<double>(), cycles[11]["reference_error"].get<double>());
 }
 
+TEST(ShellScenes, OnThePlaneTheShellIsThePlate) {
+  // The plane surface: the shell's u_z is the plate app's w on the same nodes, rule and supports
+  // (the bending part is Kirchhoff's plate, the membrane part unloaded and uncoupled), and both
+  // are near Navier's series. Measured: the ratio is 1 to 1.5e-14, u_x = u_y = 0, 0.99689 of Navier.
+  const auto shell = run(source_dir / "apps/shell/simply-supported-square.toml", {"output.vtk=false"});
+  const auto plate = run(source_dir / "apps/plate/square-simply-supported.toml", {"output.vtk=false"});
+  EXPECT_EQ(shell["surface"], "plane");
+  const auto& u = shell["probes"]["centre"]["u"];
+  const double w = plate["probes"]["centre"]["w"].get<double>();
+  EXPECT_NEAR(u[2].get<double>() / w, 1.0, 1e-9);
+  EXPECT_LT(std::hypot(u[0].get<double>(), u[1].get<double>()), 1e-12 * w);
+  EXPECT_NEAR(shell["reference_ratio"].get<double>(), 1.0, 0.01);
+}
+
+TEST(ShellScenes, AdaptiveHGoesOnWhereTheBorderedSystemIsSingular) {
+  // Cycles 15 … 20 (381 … 787 nodes): the multiplier rows on the graded corner outnumber the
+  // small supports' trace, the bordered LU is singular there (the umfpack run stops at cycle 15),
+  // and the Schur solve goes on. Measured: 0.0055, 0.0042, 0.0036, 0.0028, 0.0016, 0.0009.
+  const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
+                     {"output.vtk=false", "adaptivity.cycles=20", "adaptivity.target=0"});
+  const auto& cycles = s["cycles"];
+  ASSERT_EQ(cycles.size(), 21u) << s.value("adaptivity_stopped", "");
+  for (std::size_t k = 15; k < cycles.size(); ++k) EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.006) << k;
+  EXPECT_LT(cycles.back()["reference_error"].get<double>(), 0.002);
+  EXPECT_EQ(s["solver"], "cholmod");
+  const auto lu = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
+                      {"output.vtk=false", "adaptivity.cycles=16", "solver.type=\"umfpack\""});
+  EXPECT_EQ(lu["cycles"].size(), 15u);
+  EXPECT_NE(lu.value("adaptivity_stopped", "").find("singular"), std::string::npos) << lu.dump();
+}
+
+TEST(ShellScenes, MaximumMarkingAlsoRefinesThePinchedCylinderBelowTwoPercent) {
+  // The registry's other marker: every triangle with eta >= theta max eta, theta = 0.5. Measured
+  // reference errors (nodes): 0.39 (112), 0.22, 0.023, 0.11, 0.015, 0.0015 (148), 0.032, 0.013,
+  // 0.035, 0.0148 (228), 0.013 (260), 0.0081 (312), 0.0074 (336), 0.0034 (461), 0.0038 (551). It
+  // scatters more than Dorfler's: within 2 % from 228 nodes on.
+  const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
+                     {"output.vtk=false", "adaptivity.marking=\"maximum\"", "adaptivity.theta=0.5"});
+  const auto& cycles = s["cycles"];
+  ASSERT_EQ(cycles.size(), 15u) << s.value("adaptivity_stopped", "");
+  for (std::size_t k = 9; k < cycles.size(); ++k) {
+    EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.02) << k;
+    EXPECT_LT(cycles[k]["nodes"].get<int>(), 625) << k;
+  }
+  EXPECT_EQ(s["adaptivity"]["marking"], "maximum");
+}
+
+TEST(ShellScenes, TheMultipliersBoundaryRuleDegreeChangesTheRoofBelowItsDiscretisationError) {
+  // output.boundary_degree: the Gauss degree of the edge multipliers' integrals (default 6).
+  // Measured −u_z at 12 × 8: 0.291356 (degree 3), 0.291391 (6), 0.291392 (10), against a
+  // discretisation error of 3.6 %.
+  const auto coarse =
+      run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false", "output.boundary_degree=3"});
+  const auto fine = run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false", "output.boundary_degree=10"});
+  const double a = vertical(coarse, "free_edge_midspan"), b = vertical(fine, "free_edge_midspan");
+  EXPECT_NE(a, b);
+  EXPECT_NEAR(a / b, 1.0, 1e-3);
+}
+
 std::string input_error(const std::vector<std::string>& sets) {
   return input_error_of(source_dir / "apps/shell/scordelis-lo.toml", sets);
 }
@@ -107,8 +197,8 @@ TEST(ShellScenes, BadInputIsAnInputErrorNamingTheKey) {
   EXPECT_NE(pole.find("surface.type"), std::string::npos) << pole;
   EXPECT_NE(pole.find("singular"), std::string::npos) << pole;
   // A map whose base vectors are parallel everywhere (X depends on x + y only).
-  const std::string cusp =
-      input_error({"surface.type=\"expression\"", "surface.x=\"x+y\"", "surface.y=\"0\"", "surface.z=\"(x+y)^2\""});
+  const std::string cusp = input_error({"!surface.radius", "surface.type=\"expression\"", "surface.x=\"x+y\"",
+                                        "surface.y=\"0\"", "surface.z=\"(x+y)^2\""});
   EXPECT_NE(cusp.find("surface.type"), std::string::npos) << cusp;
   const std::string thickness = input_error({"shell.thickness=0"});
   EXPECT_NE(thickness.find("shell.thickness"), std::string::npos) << thickness;

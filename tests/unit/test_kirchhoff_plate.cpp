@@ -92,7 +92,7 @@ double patch_error(int n, double perturbation, int gauss_points, bool twist = tr
   for (const auto& [b, n_out] : sides)
     spec.edges.push_back({b, true, exact, [gradient, n_out](const Vec<2>& x) { return gradient(x).dot(n_out); }});
   spec.boundary_degree = 8;
-  spec.slope_by_nitsche = nitsche;
+  spec.slope = nitsche ? SlopeCondition::Nitsche : SlopeCondition::Lagrange;
   const PlateRun run(mesh, *mls, scheme, spec);
   double error = 0.0;
   for (double x = 0.05; x < 1.0; x += 0.1)
