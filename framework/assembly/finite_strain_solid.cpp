@@ -260,9 +260,13 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
   }
   Lambda /= Jbar;
   // B_q (nF × nd): dF_c = Σ_a ∂φ_a/∂X_J du_{a,i} for c = (i, J), and dF_zz = φ_a/R du_{a,r}.
-  thread_local Eigen::Matrix<double, nF, Eigen::Dynamic> B, AB;
+  // The tangent Σ_q w_q B_qᵀ A_q B_q is one product of the stacked blocks (w_q B_q) and (A_q B_q),
+  // nF n_q rows each, so that its inner dimension is nF n_q rather than nF per point.
+  thread_local Eigen::Matrix<double, nF, Eigen::Dynamic> B;
+  thread_local Matrix WB_all, AB_all;
   thread_local Vector v, m, ell;
   B.resize(nF, nd);
+  if (tangent) WB_all.resize(nF * nq, nd), AB_all.resize(nF * nq, nd);
   if (f_bar) {
     v.setZero(nd), m.setZero(nd), ell.setZero(nd);
   }
@@ -285,8 +289,8 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
     if (!tangent) continue;
     FMatrix<dim> A = t.dS_dF;
     if (f_bar) A += (Lambda / W) * t.dh_dF;
-    AB.noalias() = A * B;
-    ke.noalias() += (t.w * B.transpose()) * AB;
+    WB_all.middleRows(nF * q, nF) = t.w * B;
+    AB_all.middleRows(nF * q, nF).noalias() = A * B;
     if (f_bar) {
       v.noalias() += (t.w / W) * (B.transpose() * t.h);
       m.noalias() += t.w * (B.transpose() * t.dS_dJbar);
@@ -294,6 +298,7 @@ void FiniteStrainSolid<dim>::add_cell(const CellContext<dim>& ctx, MatrixRef ke,
       sum_ds_dJbar += t.w * t.ds_dJbar;
     }
   }
+  if (tangent) ke.noalias() += WB_all.transpose() * AB_all;
   if (tangent && f_bar) {
     ell += ((sum_ds_dJbar - Lambda) / Jbar) * v;
     ke.noalias() += m * v.transpose() + v * ell.transpose();

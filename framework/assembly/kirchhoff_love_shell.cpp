@@ -1,6 +1,9 @@
 #include "framework/assembly/kirchhoff_love_shell.hpp"
 
+#include <cmath>
 #include <vector>
+
+#include <Eigen/Cholesky>
 
 namespace xefg {
 
@@ -41,24 +44,26 @@ ShellStrainOperators shell_strain_operators(const SurfacePoint& p, const Vec<2>&
 }
 
 void KirchhoffLoveShell::add_cell_matrix(const PointValues<2>& pv, MatrixRef ke) const {
-  // ke += Σ_q JxW J (t B_mᵀ C B_m + t³/12 B_bᵀ C B_b), B = [B_0 … B_{n−1}] (3 columns per shape).
-  const int n = pv.n_shapes();
-  thread_local Eigen::Matrix<double, 3, Eigen::Dynamic> bm, bb;
-  bm.resize(3, 3 * n);
-  bb.resize(3, 3 * n);
+  // ke += Σ_q JxW J (t B_mᵀ C B_m + t³/12 B_bᵀ C B_b), B = [B_0 … B_{n−1}] (3 columns per shape),
+  // as one product ke += Mᵀ M: with C = L Lᵀ (Cholesky), the rows of M are √(JxW J t) Lᵀ B_m and
+  // √(JxW J t³/12) Lᵀ B_b of every point, so the product's inner dimension is 6 n_q, not 3.
+  const int n = pv.n_shapes(), nq = pv.n_points();
+  thread_local Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic> m;
+  m.resize(6 * nq, 3 * n);
   const double t = section_.thickness;
-  for (int q = 0; q < pv.n_points(); ++q) {
+  for (int q = 0; q < nq; ++q) {
     const SurfacePoint p = surface_.at(pv.x(q));
-    const Eigen::Matrix3d C = shell_material_matrix(section_, p);
+    const Eigen::Matrix3d lt = Eigen::LLT<Eigen::Matrix3d>(shell_material_matrix(section_, p)).matrixU();
+    const double w = pv.JxW(q) * p.area;
+    const Eigen::Matrix3d membrane_factor = std::sqrt(w * t) * lt,
+                          bending_factor = std::sqrt(w * t * t * t / 12.0) * lt;
     for (int i = 0; i < n; ++i) {
       const ShellStrainOperators s = shell_strain_operators(p, pv.grad(i, q), pv.hessian(i, q));
-      bm.middleCols<3>(3 * i) = s.membrane;
-      bb.middleCols<3>(3 * i) = s.bending;
+      m.block<3, 3>(6 * q, 3 * i).noalias() = membrane_factor * s.membrane;
+      m.block<3, 3>(6 * q + 3, 3 * i).noalias() = bending_factor * s.bending;
     }
-    const double w = pv.JxW(q) * p.area;
-    ke.noalias() += bm.transpose() * ((w * t) * C) * bm;
-    ke.noalias() += bb.transpose() * ((w * t * t * t / 12.0) * C) * bb;
   }
+  ke.noalias() += m.transpose() * m;
 }
 
 void ShellSurfaceLoad::add_cell_vector(const PointValues<2>& pv, VectorRef fe) const {

@@ -35,8 +35,10 @@ std::vector<std::string> first_50_mm(std::vector<std::string> sets) {
 
 /// The Newton run's punch force at the reported strokes, stroke → N: the first test's run
 /// (with R), measured on this project's 2-core machine on 2026-12-22 and stored in
-/// tests/regression/data/wheel_forging_newton_forces.csv. That test keeps its run within 0.5 %
-/// of them (so they cannot drift unseen); the explicit test compares with them within 3 %.
+/// tests/regression/data/wheel_forging_newton_forces.csv; re-measured on 2026-12-25 after the
+/// finite-strain tangent became one stacked product (the same sum in another order): the forces
+/// moved by +0.05, +0.01, −0.08, +0.64 and +0.06 %, the late stroke's through the remaps' nodes. That test keeps its
+/// run within 0.5 % of them (so they cannot drift unseen); the explicit test compares with them within 3 %.
 std::map<double, double> newton_forces() {
   const auto columns = read_csv_columns(source_dir / "tests/regression/data/wheel_forging_newton_forces.csv");
   std::map<double, double> out;
