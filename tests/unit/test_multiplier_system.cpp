@@ -65,6 +65,18 @@ TEST(MultiplierSystem, TheSchurSolveOfTheAugmentedSystemIsTheClosedFormAndTheBor
   EXPECT_NEAR(schur.lambda[0], bordered.lambda[0], 1e-12 * force);
 }
 
+TEST(MultiplierSystem, APrescribedValueShiftsTheChainInBothSolves) {
+  // u_0 = 0.5 through a row with coefficient 2 (2 u_0 = 1): u_i = 0.5 + i F / k.
+  const LinearSystem sys = spring_chain();
+  const SparseMatrix G = rows_matrix({{{0, 2.0}}});
+  const Vector q = Vector::Constant(1, 1.0);
+  for (const char* solver : {"cholmod", "umfpack"}) {
+    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], 0.5 + i * force / k, 1e-12 * n * force / k) << solver << " " << i;
+    EXPECT_NEAR((G.transpose() * s.lambda)[0], force, 1e-12 * force) << solver;
+  }
+}
+
 TEST(MultiplierSystem, RedundantRowsGiveTheUniqueDisplacementWhereTheBorderedMatrixIsSingular) {
   // u_0 = 0 three times over (twice scaled): the rows are dependent, the bordered matrix singular.
   const LinearSystem sys = spring_chain();
