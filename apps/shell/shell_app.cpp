@@ -87,7 +87,9 @@ Schema shell_schema(const Registries& r) {
 }
 
 std::shared_ptr<const ParametricSurface> read_surface(const Registries& r, const Parameters& p) {
-  return r.surfaces.get(p.selected()).factory(p);
+  auto surface = r.surfaces.get(p.selected()).factory(p);
+  if (!surface) throw Error("the surface '" + p.selected() + "' (registry entry) built no surface");
+  return surface;
 }
 
 int axis_of(const Parameters& t, const std::string& key, const std::string& name) {

@@ -1,9 +1,12 @@
 #include "framework/assembly/kirchhoff_love_shell.hpp"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
+
+#include "framework/core/error.hpp"
 
 namespace xefg {
 
@@ -53,7 +56,13 @@ void KirchhoffLoveShell::add_cell_matrix(const PointValues<2>& pv, MatrixRef ke)
   const double t = section_.thickness;
   for (int q = 0; q < nq; ++q) {
     const SurfacePoint p = surface_.at(pv.x(q));
-    const Eigen::Matrix3d lt = Eigen::LLT<Eigen::Matrix3d>(shell_material_matrix(section_, p)).matrixU();
+    const Eigen::LLT<Eigen::Matrix3d> llt(shell_material_matrix(section_, p));
+    if (llt.info() != Eigen::Success || !(pv.JxW(q) > 0.0))
+      throw NumericalError(
+          "KirchhoffLoveShell: the material matrix is not positive definite, or a negative "
+          "quadrature weight, at the parameter point (" +
+          std::to_string(pv.x(q)[0]) + ", " + std::to_string(pv.x(q)[1]) + ")");
+    const Eigen::Matrix3d lt = llt.matrixU();
     const double w = pv.JxW(q) * p.area;
     const Eigen::Matrix3d membrane_factor = std::sqrt(w * t) * lt,
                           bending_factor = std::sqrt(w * t * t * t / 12.0) * lt;

@@ -1,5 +1,6 @@
 #include "framework/assembly/multiplier_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -64,6 +65,17 @@ Vector solve_symmetric_system(const LinearSystem& sys, const std::string& solver
 
 namespace {
 
+/// The residuals of a solution: equilibrium ‖K u + Gᵀλ − f‖ over the largest of ‖f‖, ‖K u‖ and
+/// ‖Gᵀλ‖ (a prescribed value without load has f = 0), and the constraints ‖G u − q‖ / (‖G‖ ‖u‖).
+void measure_residuals(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const Vector& q,
+                       ConstrainedSolution& out) {
+  const Vector ku = K * out.u, g_lambda = G.transpose() * out.lambda;
+  const double scale = std::max({f.norm(), ku.norm(), g_lambda.norm()});
+  out.residual = scale > 0.0 ? (ku + g_lambda - f).norm() / scale : 0.0;
+  const double u_norm = out.u.norm(), g_norm = G.norm();
+  out.violation = u_norm > 0.0 && g_norm > 0.0 ? (G * out.u - q).norm() / (g_norm * u_norm) : (G * out.u - q).norm();
+}
+
 /// One augmented-Lagrangian Schur solve of K u + Gᵀλ = f, G u = q at the augmentation γ, with one
 /// step of iterative refinement (the same solve on the residuals); out.residual and
 /// out.violation measure the result.
@@ -92,7 +104,7 @@ ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const Sp
     Vector r = G * u - qv, p = r;
     double rr = r.squaredNorm();
     const double tolerance = 1e-13 * std::max(std::max(std::sqrt(rr), qv.norm()), 1e-300);
-    const int max_iterations = static_cast<int>(std::min<Index>(m, 500)) + 10;
+    const int max_iterations = static_cast<int>(2 * m) + 10;  // CG ends in m steps in exact arithmetic
     for (int it = 0; std::sqrt(rr) > tolerance && it < max_iterations; ++it) {
       factor->solve(Gt * p, w);
       Sp = G * w;
@@ -113,10 +125,7 @@ ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const Sp
   solve_once(f - K * out.u - Gt * out.lambda, q - G * out.u, du, dlambda);
   out.u += du;
   out.lambda += dlambda;
-  const double f_norm = f.norm();
-  out.residual = f_norm > 0.0 ? (K * out.u + Gt * out.lambda - f).norm() / f_norm : 0.0;
-  const double u_norm = out.u.norm(), g_norm = G.norm();
-  out.violation = u_norm > 0.0 && g_norm > 0.0 ? (G * out.u - q).norm() / (g_norm * u_norm) : (G * out.u - q).norm();
+  measure_residuals(K, f, G, q, out);
   return out;
 }
 
@@ -135,13 +144,30 @@ ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, co
   // small enough that A keeps K's digits. c = 100 first (the shells: the bordered solve's u to
   // 1e-10 in 5 … 15 iterations); nearly redundant rows (the plate's slope multipliers) leave S a
   // spread of tiny eigenvalues that CG does not resolve there, and a larger γ clusters them.
+  // When no γ converges, or A is not positive definite (K indefinite: a Nitsche term below its
+  // stability bound), the bordered LU is the last resort; its solver name says so in the summary.
   std::ostringstream tried;
   for (const double c : {1e2, 1e4, 1e6}) {
-    ConstrainedSolution out = schur_solve(K, f, G, Gt, GtG, q, c * unit, solver, dim);
+    tried << (tried.tellp() > 0 ? "; " : "") << "gamma " << c << " x mean diag K / mean diag G^T G: ";
+    try {
+      ConstrainedSolution out = schur_solve(K, f, G, Gt, GtG, q, c * unit, solver, dim);
+      if (out.residual < 1e-9 && out.violation < 1e-9) return out;
+      tried << "equilibrium residual " << out.residual << ", constraint residual " << out.violation << " after "
+            << out.iterations << " conjugate-gradient iterations";
+    } catch (const NumericalError& e) {
+      tried << e.what();
+    }
+  }
+  LinearSystem bordered;
+  bordered.K = K;
+  bordered.f = f;
+  bordered.n_field_dofs = K.rows();
+  try {
+    ConstrainedSolution out = solve_with_multipliers(bordered, G, q, "umfpack", dim);
     if (out.residual < 1e-9 && out.violation < 1e-9) return out;
-    tried << (tried.tellp() > 0 ? "; " : "") << "gamma " << c
-          << " x mean diag K / mean diag G^T G: equilibrium residual " << out.residual << ", constraint residual "
-          << out.violation << " after " << out.iterations << " conjugate-gradient iterations";
+    tried << "; the bordered LU: equilibrium residual " << out.residual << ", constraint residual " << out.violation;
+  } catch (const NumericalError& e) {
+    tried << "; the bordered LU: " << e.what();
   }
   throw NumericalError("the constrained solve did not converge on the multipliers' Schur complement (" +
                        std::to_string(G.rows()) + " rows; " + tried.str() +
@@ -160,10 +186,7 @@ ConstrainedSolution solve_with_multipliers(const LinearSystem& sys, const Sparse
   const Index n = sys.K.rows();
   out.u = solution.head(n);
   out.lambda = solution.tail(G.rows());
-  const double f_norm = sys.f.norm();
-  out.residual = f_norm > 0.0 ? (sys.K * out.u + G.transpose() * out.lambda - sys.f).norm() / f_norm : 0.0;
-  const double u_norm = out.u.norm(), g_norm = G.norm();
-  out.violation = u_norm > 0.0 && g_norm > 0.0 ? (G * out.u - q).norm() / (g_norm * u_norm) : (G * out.u - q).norm();
+  measure_residuals(sys.K, sys.f, G, q, out);
   return out;
 }
 

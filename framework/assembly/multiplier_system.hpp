@@ -27,7 +27,7 @@ struct ConstrainedSolution {
   std::string solver;      ///< the factorisation of A (below): "cholmod", or a plugin's
   int iterations = 0;      ///< conjugate-gradient iterations on the Schur complement
   double gamma = 0.0;      ///< the augmentation γ
-  double residual = 0.0;   ///< ‖K u + Gᵀλ − f‖ / ‖f‖ (0 when f = 0)
+  double residual = 0.0;   ///< ‖K u + Gᵀλ − f‖ / max(‖f‖, ‖K u‖, ‖Gᵀλ‖)
   double violation = 0.0;  ///< ‖G u − q‖ / (‖G‖_F ‖u‖), the constraints' relative residual
 };
 
@@ -40,8 +40,9 @@ struct ConstrainedSolution {
 /// few iterations). Redundant rows (more multipliers than the approximation's trace carries:
 /// graded supports at a corner, slope rows beside value rows) leave S singular but the system
 /// consistent; CG from λ = 0 stays in S's range, so u is the unique solution and λ the minimum-norm
-/// one (reactions Gᵀλ = f − K u are unique). NumericalError when A is not positive definite or CG
-/// does not reach the tolerance (the constraints inconsistent), naming the residuals.
+/// one (reactions Gᵀλ = f − K u are unique in total; their split between rows that share nodes is
+/// not). When no γ reaches residuals of 1e-9, or A is not positive definite (K indefinite), the
+/// bordered LU is tried last; NumericalError naming every attempt's residuals when that fails too.
 ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const Vector& q,
                                       const std::string& solver, int dim);
 

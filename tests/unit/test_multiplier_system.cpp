@@ -77,6 +77,22 @@ TEST(MultiplierSystem, APrescribedValueShiftsTheChainInBothSolves) {
   }
 }
 
+TEST(MultiplierSystem, APrescribedValueWithoutLoadIsCheckedAgainstTheInternalForces) {
+  // f = 0, u_0 = 0 and u_{n-1} = 1: the chain stretched uniformly, u_i = i / (n − 1); the
+  // equilibrium residual is relative to ‖K u‖ (‖f‖ = 0).
+  LinearSystem sys = spring_chain();
+  sys.f.setZero();
+  const SparseMatrix G = rows_matrix({{{0, 1.0}}, {{n - 1, 1.0}}});
+  Vector q(2);
+  q << 0.0, 1.0;
+  for (const char* solver : {"cholmod", "umfpack"}) {
+    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], i / (n - 1.0), 1e-12) << solver << " " << i;
+    EXPECT_LT(s.residual, 1e-12) << solver;
+    EXPECT_NEAR(s.lambda[1], -k / (n - 1.0), 1e-12 * k) << solver;  // the end's spring force
+  }
+}
+
 TEST(MultiplierSystem, RedundantRowsGiveTheUniqueDisplacementWhereTheBorderedMatrixIsSingular) {
   // u_0 = 0 three times over (twice scaled): the rows are dependent, the bordered matrix singular.
   const LinearSystem sys = spring_chain();
