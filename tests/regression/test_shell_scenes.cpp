@@ -100,6 +100,7 @@ TEST(ShellScenes, PinchedHemisphereWithinTwoPercentAndConvergingMonotonically) {
                        {std::string("geometry.divisions=") + divisions, "output.vtk=false"});
     ratio.push_back(s["reference_ratio"].get<double>());
     EXPECT_LT(std::abs(s["reactions"]["point_support[0]"][2].get<double>()), 1e-8);
+    EXPECT_EQ(s["solver"], "cholmod");  // the Schur solve, not its fallback to the bordered LU
   }
   EXPECT_LT(ratio[0], ratio[1]);
   EXPECT_LT(ratio[1], ratio[2]);

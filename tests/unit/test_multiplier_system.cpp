@@ -72,6 +72,7 @@ TEST(MultiplierSystem, APrescribedValueShiftsTheChainInBothSolves) {
   const Vector q = Vector::Constant(1, 1.0);
   for (const char* solver : {"cholmod", "umfpack"}) {
     const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    EXPECT_EQ(s.solver, solver);  // the Schur solve itself, not its fallback to the bordered LU
     for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], 0.5 + i * force / k, 1e-12 * n * force / k) << solver << " " << i;
     EXPECT_NEAR((G.transpose() * s.lambda)[0], force, 1e-12 * force) << solver;
   }
@@ -87,6 +88,7 @@ TEST(MultiplierSystem, APrescribedValueWithoutLoadIsCheckedAgainstTheInternalFor
   q << 0.0, 1.0;
   for (const char* solver : {"cholmod", "umfpack"}) {
     const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    EXPECT_EQ(s.solver, solver);  // the Schur solve itself, not its fallback to the bordered LU
     for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], i / (n - 1.0), 1e-12) << solver << " " << i;
     EXPECT_LT(s.residual, 1e-12) << solver;
     EXPECT_NEAR(s.lambda[1], -k / (n - 1.0), 1e-12 * k) << solver;  // the end's spring force
@@ -99,6 +101,7 @@ TEST(MultiplierSystem, RedundantRowsGiveTheUniqueDisplacementWhereTheBorderedMat
   const SparseMatrix G = rows_matrix({{{0, 1.0}}, {{0, 2.0}}, {{0, -0.5}}});
   const Vector q = Vector::Zero(3);
   const ConstrainedSolution schur = solve_with_multipliers(sys, G, q, "cholmod", 1);
+  EXPECT_EQ(schur.solver, "cholmod");
   expect_chain_solution(schur, G);
   // The minimum-norm multipliers: λ parallel to the rows' coefficients (1, 2, −0.5).
   EXPECT_NEAR(schur.lambda[1] / schur.lambda[0], 2.0, 1e-9);
