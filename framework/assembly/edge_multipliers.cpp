@@ -1,5 +1,6 @@
 #include "framework/assembly/edge_multipliers.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <tuple>
@@ -9,6 +10,71 @@
 
 namespace xefg {
 
+namespace {
+
+// The unit direction of a facet of `boundary` through `node` (its first and last vertex).
+Vec<2> facet_tangent_at(const Mesh<2>& mesh, const std::string& boundary, Index node) {
+  for (const BoundaryFacet& facet : mesh.boundary(boundary)) {
+    const auto cell = mesh.cell_nodes(facet.cell);
+    const auto local = face_nodes(mesh.cell_type, facet.face);
+    const auto at = [&](std::size_t m) { return cell[static_cast<std::size_t>(local[m])]; };
+    const Index first = at(0), last = at(local.size() - 1);
+    if (first == node || last == node) {
+      const Vec<2> t = mesh.nodes[static_cast<std::size_t>(last)] - mesh.nodes[static_cast<std::size_t>(first)];
+      return t.normalized();
+    }
+  }
+  return Vec<2>::Zero();
+}
+
+// Whether d lies in the span of the columns of `values` (relative residual of the least-squares fit).
+bool in_span(const Vec<3>& d, const std::vector<Vec<3>>& values) {
+  if (values.empty()) return false;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> v(3, static_cast<Index>(values.size()));
+  for (std::size_t j = 0; j < values.size(); ++j) v.col(static_cast<Index>(j)) = values[j];
+  const Vec<3> fit = v * v.colPivHouseholderQr().solve(d);
+  return (d - fit).norm() <= 1e-10 * d.norm();
+}
+
+}  // namespace
+
+std::set<std::pair<std::size_t, Index>> implied_corner_slopes(const Mesh<2>& mesh,
+                                                              const std::vector<EdgeConstraint>& constraints,
+                                                              int n_components) {
+  std::map<Index, std::set<std::string>> boundaries_at;
+  for (const EdgeConstraint& c : constraints)
+    for (const Index node : mesh.boundary_nodes(c.boundary)) boundaries_at[node].insert(c.boundary);
+  const auto direction = [n_components](const EdgeConstraint& c, const Vec<2>& x) {
+    Vec<3> d = c.direction ? c.direction(x) : Vec<3>::UnitX();
+    for (int k = n_components; k < 3; ++k) d[k] = 0.0;
+    return d;
+  };
+  std::set<std::pair<std::size_t, Index>> implied;
+  for (const auto& [node, names] : boundaries_at) {
+    if (names.size() < 2) continue;
+    const Vec<2>& x = mesh.nodes[static_cast<std::size_t>(node)];
+    std::map<std::string, std::vector<Vec<3>>> values;  // per boundary: its value rows' directions at x
+    for (const EdgeConstraint& c : constraints)
+      if (!c.slope && names.contains(c.boundary)) values[c.boundary].push_back(direction(c, x));
+    for (std::size_t ci = 0; ci < constraints.size(); ++ci) {
+      const EdgeConstraint& a = constraints[ci];
+      if (!a.slope || !names.contains(a.boundary)) continue;
+      const Vec<3> d = direction(a, x);
+      const Vec<2> t_a = facet_tangent_at(mesh, a.boundary, node);
+      for (const std::string& b : names) {
+        if (b == a.boundary || !in_span(d, values[b])) continue;
+        // ∂/∂n_A is ±∂/∂t_B when the edges meet at a right angle; otherwise it also takes ∂/∂t_A.
+        const bool right_angle = std::abs(t_a.dot(facet_tangent_at(mesh, b, node))) < 1e-8;
+        if (right_angle || in_span(d, values[a.boundary])) {
+          implied.insert({ci, node});
+          break;
+        }
+      }
+    }
+  }
+  return implied;
+}
+
 EdgeRows edge_multiplier_rows(const Mesh<2>& mesh, const Approximation<2>& approximation, const DofMap& dofs,
                               const std::vector<EdgeConstraint>& constraints, int degree) {
   EdgeRows out;
@@ -16,10 +82,7 @@ EdgeRows edge_multiplier_rows(const Mesh<2>& mesh, const Approximation<2>& appro
   std::map<std::tuple<std::size_t, Index>, Index> row_of;  // (constraint, facet node)
   const CellType ft = face_type(mesh.cell_type);
   const int n_face_nodes = cell_info(ft).n_nodes;
-  // Nodes on two or more constrained boundaries (corners).
-  std::map<Index, std::set<std::string>> boundaries_at;
-  for (const EdgeConstraint& c : constraints)
-    for (const Index node : mesh.boundary_nodes(c.boundary)) boundaries_at[node].insert(c.boundary);
+  const std::set<std::pair<std::size_t, Index>> implied = implied_corner_slopes(mesh, constraints, nc);
   PointValues<2> pv;
   for (std::size_t ci = 0; ci < constraints.size(); ++ci) {
     const EdgeConstraint& c = constraints[ci];
@@ -38,7 +101,7 @@ EdgeRows edge_multiplier_rows(const Mesh<2>& mesh, const Approximation<2>& appro
         const double g = c.value ? c.value(p.x) : 0.0;
         for (int m = 0; m < n_face_nodes; ++m) {
           const Index node = cell[static_cast<std::size_t>(local[static_cast<std::size_t>(m)])];
-          if (c.slope && boundaries_at[node].size() > 1) continue;
+          if (c.slope && implied.contains({ci, node})) continue;
           const auto [it, added] = row_of.emplace(std::tuple{ci, node}, out.n_rows());
           if (added) {
             out.q.push_back(0.0);

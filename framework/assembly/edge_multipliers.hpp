@@ -4,13 +4,17 @@
 // Σ_k d_k ∂u_k/∂n = g — and gives one row per (constraint, facet node):
 //   G_r,(I,k) = ∫_Γ ψ_r d_k φ_I   (or ∂φ_I/∂n),   q_r = ∫_Γ ψ_r g.
 // A plate's w and ∂w/∂n (one component), a shell's displacement components and the rotation
-// about a symmetry edge (d = a₃) are such rows. A slope row at a node that two constrained
-// boundaries share (a corner) is left out: there the slope follows from the other edge's value
-// rows, and keeping it makes the saddle system singular. Invariant: for value rows,
+// about a symmetry edge (d = a₃) are such rows. At a node that two constrained boundaries A and
+// B share (a corner), A's slope row is left out when B's value rows imply it: d in the span of
+// B's value directions there, and the edges at a right angle (∂/∂n_A = ±∂/∂t_B) or d also in A's
+// value span. A clamped plate's corner is such; a corner of two symmetry planes is not, and
+// dropping its rotation rows there softens the shell at a load on that corner. Value directions
+// are taken as constant along an edge (fixed axes, as the apps give). Invariant: for value rows,
 // Σ_r λ_r ∫ψ_r d is the force the edge takes (K's null space holds the translations).
 #pragma once
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +48,11 @@ struct PointConstraint {
   double value = 0.0;
   int group = 0;
 };
+
+/// The (constraint index, corner node) pairs whose slope row the other edge's value rows imply.
+std::set<std::pair<std::size_t, Index>> implied_corner_slopes(const Mesh<2>& mesh,
+                                                              const std::vector<EdgeConstraint>& constraints,
+                                                              int n_components);
 
 /// The rows of every constraint, integrated by Gauss of `degree` on the edges' facets.
 EdgeRows edge_multiplier_rows(const Mesh<2>& mesh, const Approximation<2>& approximation, const DofMap& dofs,

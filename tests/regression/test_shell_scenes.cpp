@@ -77,18 +77,29 @@ TEST(ShellScenes, ASurfaceAddedToTheRegistryIsAShellScenesSurfaceType) {
   EXPECT_NE(unknown.find("did you mean 'cylinder'"), std::string::npos) << unknown;
 }
 
-TEST(ShellScenes, PinchedCylinderWithinTwoPercent) {
-  // Measured −u_z / 1.8248e-5 under the load: 0.555 (8 × 8), 0.944 (16 × 16), 1.0089 (24 × 24),
-  // 1.0181 (32 × 32), 1.0179 (40 × 40), 1.0161 (48 × 48), 1.0127 (64 × 64): within 2 % from 24 × 24,
-  // past the peak near 32 × 32 converging from above.
-  for (const char* divisions : {"[24, 24]", "[48, 48]"}) {
+TEST(ShellScenes, PinchedCylinderWithinTwoPercentAndConvergingMonotonically) {
+  // Measured −u_z / 1.8248e-5 under the load, from below: at dilation 2.5 (the scene's) 0.7350
+  // (16 × 16), 0.8779 (24 × 24), 0.9290 (32 × 32), 0.9662 (48 × 48), 0.9801 (64 × 64); at dilation
+  // 3.0 0.8573, 0.9460, 0.9725, 0.9888 (48 × 48): within 2 % from 48 × 48. (Before the rotation rows
+  // at the load's corner of two symmetry planes were kept, the cylinder was too soft there and
+  // overshot to 1.018 near 32 × 32.)
+  std::vector<double> ratio;
+  for (const char* divisions : {"[16, 16]", "[32, 32]", "[48, 48]"}) {
     const auto s = run(source_dir / "apps/shell/pinched-cylinder.toml",
-                       {std::string("geometry.divisions=") + divisions, "output.vtk=false"});
-    EXPECT_NEAR(-vertical(s, "under_load") / 1.8248e-5, 1.0, 0.02) << divisions;
+                       {std::string("geometry.divisions=") + divisions, "method.dilation=3.0", "output.vtk=false"});
+    ratio.push_back(-vertical(s, "under_load") / 1.8248e-5);
   }
+  EXPECT_LT(ratio[0], ratio[1]);
+  EXPECT_LT(ratio[1], ratio[2]);
+  EXPECT_LT(ratio[2], 1.0);
+  EXPECT_NEAR(ratio[2], 1.0, 0.02);
   const auto s = run(source_dir / "apps/shell/pinched-cylinder.toml");
   EXPECT_TRUE(std::filesystem::exists(last_run_folder / "shell.vtu"));
   EXPECT_EQ(s["surface"], "cylinder");
+  const auto finer =
+      run(source_dir / "apps/shell/pinched-cylinder.toml", {"geometry.divisions=[32, 32]", "output.vtk=false"});
+  EXPECT_LT(s["reference_ratio"].get<double>(), finer["reference_ratio"].get<double>());
+  EXPECT_LT(finer["reference_ratio"].get<double>(), 1.0);
 }
 
 TEST(ShellScenes, PinchedHemisphereWithinTwoPercentAndConvergingMonotonically) {
@@ -108,20 +119,21 @@ TEST(ShellScenes, PinchedHemisphereWithinTwoPercentAndConvergingMonotonically) {
 }
 
 TEST(ShellScenes, AdaptiveHOnThePinchedCylinderNeedsFewerNodesThanUniformRefinement) {
-  // Measured reference errors per cycle (nodes): 0.39 (112), 0.30 (115), 0.074, 0.086, 0.082,
-  // 0.0146 (129), 0.0147, 0.036, 0.031, 0.034, 0.026, 0.0208 (224), 0.0161 (255), 0.0114 (288),
-  // 0.0090 (333). Uniform refinement: the 24 × 24 grid (625 nodes) is the first within 2 %; CGAL
-  // triangles of the same polygon at sizes 20 … 9 give 1.025, 0.966, 0.943, 0.985 (928 … 4,535
-  // nodes): a point load's displacement on unstructured nodes scatters by a few per cent.
+  // Measured reference errors per cycle (nodes): 0.68 (112), 0.45, 0.17, 0.30, 0.27, 0.16, 0.23,
+  // 0.067 (137), 0.050, 0.036, 0.039, 0.033, 0.030 (227), 0.0178 (243), 0.0134 (272). Uniform
+  // refinement is first within 2 % at 48 × 48 with dilation 3.0 (2,401 nodes) and at 64 × 64 with
+  // the scene's 2.5 (4,225 nodes). CGAL triangles of the same polygon scatter by a few per cent:
+  // a point load's displacement on unstructured nodes depends on the nodes around it.
   const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml", {"output.vtk=false"});
   const auto& cycles = s["cycles"];
   ASSERT_EQ(cycles.size(), 15u) << s.value("adaptivity_stopped", "");
-  for (std::size_t k = 12; k < cycles.size(); ++k) {
+  for (std::size_t k = 13; k < cycles.size(); ++k) {
     EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.02) << k;
-    EXPECT_LT(cycles[k]["nodes"].get<int>(), 625) << k;
+    EXPECT_LT(cycles[k]["nodes"].get<int>(), 2401) << k;
   }
-  // The estimate falls at every cycle, and the nodes gather at the load (a corner of the domain).
-  for (std::size_t k = 1; k < cycles.size(); ++k)
+  // The estimate falls at every cycle once the load's corner is resolved (from cycle 7, 137 nodes;
+  // before, it rises twice: 0.43 → 0.48 at cycle 1 and 0.35 → 0.39 at cycle 5).
+  for (std::size_t k = 8; k < cycles.size(); ++k)
     EXPECT_LT(cycles[k]["estimated_relative_error"].get<double>(),
               cycles[k - 1]["estimated_relative_error"].get<double>());
   EXPECT_LT(cycles.back()["reference_error"].get<double>(), cycles[11]["reference_error"].get<double>());
@@ -142,34 +154,37 @@ TEST(ShellScenes, OnThePlaneTheShellIsThePlate) {
 }
 
 TEST(ShellScenes, AdaptiveHGoesOnWhereTheBorderedSystemIsSingular) {
-  // Cycles 15 … 20 (381 … 787 nodes): the multiplier rows on the graded corner outnumber the
-  // small supports' trace, the bordered LU is singular there (the umfpack run stops at cycle 15),
-  // and the Schur solve goes on. Measured: 0.0055, 0.0042, 0.0036, 0.0028, 0.0016, 0.0009.
+  // Cycles 15 … 20 (300 … 600 nodes). At cycle 20 the multiplier rows on the graded corner
+  // outnumber the small supports' trace: the bordered LU is singular there (the umfpack run stops
+  // at cycle 20), and the Schur solve goes on. Measured: 0.0144, 0.0110, 0.0054, 0.0042, 0.0042, 0.0028.
   const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
                      {"output.vtk=false", "adaptivity.cycles=20", "adaptivity.target=0"});
   const auto& cycles = s["cycles"];
   ASSERT_EQ(cycles.size(), 21u) << s.value("adaptivity_stopped", "");
-  for (std::size_t k = 15; k < cycles.size(); ++k) EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.006) << k;
-  EXPECT_LT(cycles.back()["reference_error"].get<double>(), 0.002);
+  for (std::size_t k = 17; k < cycles.size(); ++k) EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.006) << k;
+  EXPECT_LT(cycles.back()["reference_error"].get<double>(), 0.003);
   EXPECT_EQ(s["solver"], "cholmod");
   const auto lu = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
-                      {"output.vtk=false", "adaptivity.cycles=16", "solver.type=\"umfpack\""});
-  EXPECT_EQ(lu["cycles"].size(), 15u);
+                      {"output.vtk=false", "adaptivity.cycles=20", "adaptivity.target=0", "solver.type=\"umfpack\""});
+  EXPECT_EQ(lu["cycles"].size(), 20u);
   EXPECT_NE(lu.value("adaptivity_stopped", "").find("singular"), std::string::npos) << lu.dump();
+  for (std::size_t k = 0; k < 20; ++k)  // the same displacement where both solve
+    EXPECT_NEAR(lu["cycles"][k]["reference_error"].get<double>(), cycles[k]["reference_error"].get<double>(), 1e-8)
+        << k;
 }
 
 TEST(ShellScenes, MaximumMarkingAlsoRefinesThePinchedCylinderBelowTwoPercent) {
   // The registry's other marker: every triangle with eta >= theta max eta, theta = 0.5. Measured
-  // reference errors (nodes): 0.39 (112), 0.22, 0.023, 0.11, 0.015, 0.0015 (148), 0.032, 0.013,
-  // 0.035, 0.0148 (228), 0.013 (260), 0.0081 (312), 0.0074 (336), 0.0034 (461), 0.0038 (551). It
-  // scatters more than Dorfler's: within 2 % from 228 nodes on.
+  // reference errors (nodes): 0.68 (112), 0.34, 0.12, 0.11, 0.056, 0.068 (142), 0.059, 0.036,
+  // 0.0180 (233), 0.0124 (251), 0.0089 (345), 0.0044, 0.0038, 0.0025, 0.0018 (663): within 2 % from
+  // 233 nodes on.
   const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml",
                      {"output.vtk=false", "adaptivity.marking=\"maximum\"", "adaptivity.theta=0.5"});
   const auto& cycles = s["cycles"];
   ASSERT_EQ(cycles.size(), 15u) << s.value("adaptivity_stopped", "");
   for (std::size_t k = 9; k < cycles.size(); ++k) {
     EXPECT_LT(cycles[k]["reference_error"].get<double>(), 0.02) << k;
-    EXPECT_LT(cycles[k]["nodes"].get<int>(), 625) << k;
+    EXPECT_LT(cycles[k]["nodes"].get<int>(), 2401) << k;  // uniform: 48 × 48 at dilation 3.0
   }
   EXPECT_EQ(s["adaptivity"]["marking"], "maximum");
 }
