@@ -121,7 +121,7 @@ PlateSpec read_plate_spec(const Registries& r, const Parameters& p, const Mesh<2
   for (const Parameters& t : p.table_array("point_load"))
     spec.point_loads.push_back({scene_vector<2>(t, "at"), t.get_double("force")});
   spec.boundary_degree = p.section("output").get_int_as<int>("boundary_degree");
-  spec.solver = p.section("solver").get_string("type");
+  spec.solver = read_solver_maker(r, p.section("solver"));
   const Parameters& bc = p.section("bc");
   spec.slope = r.slope_conditions.get(bc.selected()).factory;
   if (spec.slope == SlopeCondition::Nitsche) spec.nitsche_factor = bc.get_double("nitsche_factor");

@@ -68,17 +68,16 @@ Schema shell_schema(const Registries& r) {
       .choices({"x", "y", "z", "normal"});
   reference.required_double("value", "the reference value", "m");
   s.add_section("reference", reference, "reference value").optional();
-  Schema adaptivity("adaptive H: node insertion where the recovery indicator is large (a polygon geometry)");
-  adaptivity.add_int("cycles", 0, "refinement cycles after the first solve (0: none)").range(0, 40);
-  adaptivity.add_string("marking", "dorfler", "a marker (xefg list): dorfler or maximum, reading theta")
-      .choices_from(r.markers.names_function());
-  adaptivity.add_double("theta", 0.3, "marking parameter: Dorfler's bulk fraction, or the maximum's ratio", "1")
-      .range(0.01, 1.0);
-  adaptivity.add_double("target", 0.0, "stop when reference_error falls to this (0: run every cycle)", "1")
-      .non_negative();
-  adaptivity.add_int("gauss_points", 3, "Gauss points (degree 2n-1 on triangles) of the indicator's integrals")
-      .range(1, 8);
-  s.add_section("adaptivity", adaptivity, "adaptive H refinement");
+  // [adaptivity] is selected by its marker (the markers registry: dorfler, maximum, a plugin's),
+  // whose own keys (theta for both built-in ones) follow the loop's.
+  Schema loop;
+  loop.add_int("cycles", 0, "refinement cycles after the first solve (0: none)").range(0, 40);
+  loop.add_double("target", 0.0, "stop when reference_error falls to this (0: run every cycle)", "1").non_negative();
+  loop.add_int("gauss_points", 3, "Gauss points (degree 2n-1 on triangles) of the indicator's integrals").range(1, 8);
+  s.add_selector_section("adaptivity", "marking", with_shared_keys(r.markers.alternatives(), std::move(loop)),
+                         "adaptive H: node insertion where the recovery indicator is large (a polygon geometry); "
+                         "marking names a marker (xefg list), whose keys the section also takes")
+      .default_selection("dorfler");
   Schema output("what the run writes besides summary.json");
   output.add_bool("vtk", true, "write shell.vtu (the surface and its displacement)");
   output.add_int("boundary_degree", 6, "Gauss degree of the multiplier integrals on the edges").range(1, 20);
@@ -98,7 +97,7 @@ int axis_of(const Parameters& t, const std::string& key, const std::string& name
   t.fail(key, "'" + name + "' is not a component; use x, y or z");
 }
 
-ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh,
+ShellSpec read_shell_spec(const Registries& r, const Parameters& p, const Mesh<2>& mesh,
                           const std::shared_ptr<const ParametricSurface>& surface) {
   ShellSpec spec;
   const IsotropicElastic m = read_material(p.section("material"));
@@ -147,7 +146,7 @@ ShellSpec read_shell_spec(const Parameters& p, const Mesh<2>& mesh,
     spec.constraints.push_back({boundary, true, [surface](const Vec<2>& xi) { return surface->at(xi).normal; }, {}, g});
   }
   spec.boundary_degree = p.section("output").get_int_as<int>("boundary_degree");
-  spec.solver = p.section("solver").get_string("type");
+  spec.solver = read_solver_maker(r, p.section("solver"));
   return spec;
 }
 
@@ -169,7 +168,7 @@ void write_shell_vtu(const std::filesystem::path& file, const Mesh<2>& mesh, con
 }
 
 // One solve on `mesh`: the run's summary (probes, reference), and the indicators η_K² when asked.
-nlohmann::json solve_shell(const Parameters& p, const MethodInfo& method, const Mesh<2>& mesh,
+nlohmann::json solve_shell(const Registries& r, const Parameters& p, const MethodInfo& method, const Mesh<2>& mesh,
                            const std::shared_ptr<const ParametricSurface>& shared_surface, const RunContext& context,
                            bool write_vtk, std::vector<double>* eta2) {
   const ParametricSurface& surface = *shared_surface;
@@ -183,7 +182,7 @@ nlohmann::json solve_shell(const Parameters& p, const MethodInfo& method, const 
     p.section("method").fail(
         "type", "the method '" + method.name + "' has no second derivatives; a shell needs efg, basis_order = 2");
   const auto scheme = method.make_scheme_2d(mesh);
-  ShellSpec spec = read_shell_spec(p, mesh, shared_surface);
+  ShellSpec spec = read_shell_spec(r, p, mesh, shared_surface);
   const ShellSection section = spec.section;
   const ShellRun run(mesh, surface, *approximation, *scheme, std::move(spec));
   nlohmann::json summary = run.summary();
@@ -240,13 +239,13 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
   const bool vtk = p.section("output").get_bool("vtk");
   nlohmann::json summary;
   if (cycles == 0) {
-    summary = solve_shell(p, meshed.method, meshed.mesh, surface, context, vtk, nullptr);
+    summary = solve_shell(r, p, meshed.method, meshed.mesh, surface, context, vtk, nullptr);
   } else {
     if (meshed.mesh.cell_type != CellType::T3)
       adaptivity.fail("cycles",
                       "adaptive H bisects triangles: give the parameter domain as a polygon geometry "
                       "(a box keeps quadrilaterals for EFG)");
-    const std::unique_ptr<Marker> marker = r.markers.get(adaptivity.get_string("marking")).factory(adaptivity);
+    const std::unique_ptr<Marker> marker = r.markers.get(adaptivity.selected()).factory(adaptivity);
     const double target = adaptivity.get_double("target");
     Mesh<2> mesh = meshed.mesh;
     nlohmann::json history = nlohmann::json::array();
@@ -254,7 +253,7 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
       std::vector<double> eta2;
       const bool last = k == cycles;
       try {
-        summary = solve_shell(p, meshed.method, mesh, surface, context, vtk && last, &eta2);
+        summary = solve_shell(r, p, meshed.method, mesh, surface, context, vtk && last, &eta2);
       } catch (const NumericalError& e) {
         if (k == 0) throw;
         // Nothing lost: the last good cycle's summary and every cycle so far, with the reason.
@@ -280,7 +279,8 @@ nlohmann::json run_shell(const Registries& r, const Parameters& p, const RunCont
     }
     for (auto& h : history) h.erase("summary");
     summary["cycles"] = history;
-    summary["adaptivity"] = {{"marking", marker->name()}, {"theta", adaptivity.get_double("theta")}};
+    summary["adaptivity"] = adaptivity.to_json();  // the loop's keys and the marker's own
+    summary["adaptivity"]["marking"] = marker->name();
   }
   summary["method"] = meshed.method.name;
   summary["method_options"] = meshed.method.options;

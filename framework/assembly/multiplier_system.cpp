@@ -49,17 +49,17 @@ void append_multiplier_rows(LinearSystem& sys, const SparseMatrix& G, const Vect
   sys.positive_definite = false;
 }
 
-Vector solve_symmetric_system(const LinearSystem& sys, const std::string& solver, int dim, std::string& solver_name) {
+Vector solve_symmetric_system(const LinearSystem& sys, const SolverMaker& make, int dim, std::string& solver_name) {
   MatrixTraits traits;
   traits.symmetric = true;
   traits.positive_definite = sys.positive_definite;
   traits.n_rows = sys.K.rows();
   traits.dim = dim;
-  const auto linear = make_linear_solver(solver, traits);
+  const auto linear = make(traits);
   SolveReport report;
   Vector solution = linear->solve(sys.K, sys.f, report);
   check_solution(sys.K, sys.f, solution, report);
-  solver_name = report.solver;
+  solver_name = report.solver.empty() ? linear->name() : report.solver;
   return solution;
 }
 
@@ -80,7 +80,7 @@ void measure_residuals(const SparseMatrix& K, const Vector& f, const SparseMatri
 /// step of iterative refinement (the same solve on the residuals); out.residual and
 /// out.violation measure the result.
 ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const SparseMatrix& Gt,
-                                const SparseMatrix& GtG, const Vector& q, double gamma, const std::string& solver,
+                                const SparseMatrix& GtG, const Vector& q, double gamma, const SolverMaker& make,
                                 int dim) {
   ConstrainedSolution out;
   out.gamma = gamma;
@@ -90,7 +90,7 @@ ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const Sp
   traits.positive_definite = true;
   traits.n_rows = A.rows();
   traits.dim = dim;
-  const auto factor = make_linear_solver(solver, traits)->prepare_fixed_spd(A);
+  const auto factor = make(traits)->prepare_fixed_spd(A);
   out.solver = factor->name();
   const Index m = G.rows();
   Vector w(A.rows()), Sp(m);
@@ -132,7 +132,7 @@ ConstrainedSolution schur_solve(const SparseMatrix& K, const Vector& f, const Sp
 }  // namespace
 
 ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, const SparseMatrix& G, const Vector& q,
-                                      const std::string& solver, int dim) {
+                                      const SolverMaker& make, int dim) {
   if (G.cols() != K.cols() || q.size() != G.rows() || f.size() != K.rows())
     throw Error("solve_constrained: G, q or f does not fit K");
   const SparseMatrix Gt = G.transpose();
@@ -150,7 +150,7 @@ ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, co
   for (const double c : {1e2, 1e4, 1e6}) {
     tried << (tried.tellp() > 0 ? "; " : "") << "gamma " << c << " x mean diag K / mean diag G^T G: ";
     try {
-      ConstrainedSolution out = schur_solve(K, f, G, Gt, GtG, q, c * unit, solver, dim);
+      ConstrainedSolution out = schur_solve(K, f, G, Gt, GtG, q, c * unit, make, dim);
       if (out.residual < 1e-9 && out.violation < 1e-9) return out;
       tried << "equilibrium residual " << out.residual << ", constraint residual " << out.violation << " after "
             << out.iterations << " conjugate-gradient iterations";
@@ -163,7 +163,7 @@ ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, co
   bordered.f = f;
   bordered.n_field_dofs = K.rows();
   try {
-    ConstrainedSolution out = solve_with_multipliers(bordered, G, q, "umfpack", dim);
+    ConstrainedSolution out = solve_with_multipliers(bordered, G, q, named_solver("umfpack"), dim);
     if (out.residual < 1e-9 && out.violation < 1e-9) return out;
     tried << "; the bordered LU: equilibrium residual " << out.residual << ", constraint residual " << out.violation;
   } catch (const NumericalError& e) {
@@ -176,13 +176,15 @@ ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, co
 }
 
 ConstrainedSolution solve_with_multipliers(const LinearSystem& sys, const SparseMatrix& G, const Vector& q,
-                                           const std::string& solver, int dim) {
-  if (solver != "umfpack" && solver != "klu") return solve_constrained(sys.K, sys.f, G, q, solver, dim);
+                                           const SolverMaker& make, int dim) {
+  MatrixTraits spd;
+  spd.n_rows = sys.K.rows();
+  spd.dim = dim;
+  if (!make(spd)->factorises_indefinite()) return solve_constrained(sys.K, sys.f, G, q, make, dim);
   LinearSystem bordered = sys;
   append_multiplier_rows(bordered, G, q);
   ConstrainedSolution out;
-  const Vector solution = solve_symmetric_system(bordered, solver, dim, out.solver);
-  if (out.solver.empty()) out.solver = solver;
+  const Vector solution = solve_symmetric_system(bordered, make, dim, out.solver);
   const Index n = sys.K.rows();
   out.u = solution.head(n);
   out.lambda = solution.tail(G.rows());

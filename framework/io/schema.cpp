@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "framework/core/error.hpp"
@@ -566,6 +568,26 @@ SchemaAlternatives::SchemaAlternatives(std::initializer_list<std::pair<const std
 SchemaAlternatives::SchemaAlternatives(std::string kind, NamesFunction names, FindFunction find)
     : kind_(std::move(kind)), names_(std::move(names)), find_(std::move(find)) {
   if (!names_ || !find_) throw Error("SchemaAlternatives: empty callback");
+}
+
+SchemaAlternatives with_shared_keys(const SchemaAlternatives& entries, Schema shared) {
+  struct Composed {
+    SchemaAlternatives entries;
+    Schema shared;
+    std::map<std::string, std::unique_ptr<Schema>, std::less<>> schemas;
+  };
+  auto state = std::make_shared<Composed>(Composed{entries, std::move(shared), {}});
+  return SchemaAlternatives(
+      entries.kind(), [state] { return state->entries.names(); },
+      [state](std::string_view name) -> const Schema* {
+        const Schema* own = state->entries.find(name);
+        if (own == nullptr) return nullptr;
+        if (const auto it = state->schemas.find(name); it != state->schemas.end()) return it->second.get();
+        auto schema = std::make_unique<Schema>(own->description());
+        schema->extend(state->shared);
+        schema->extend(*own);
+        return state->schemas.emplace(std::string(name), std::move(schema)).first->second.get();
+      });
 }
 
 }  // namespace xefg

@@ -221,4 +221,10 @@ class SchemaAlternatives {
   FindFunction find_;
 };
 
+/// `entries` with each alternative's schema preceded by the keys of `shared` (keys every
+/// alternative takes: the [solver] keys of an elasticity solve, a shell's adaptivity loop before
+/// its marker's own), composed when first asked for and kept while the alternatives live (a
+/// validated scene holds pointers to them).
+SchemaAlternatives with_shared_keys(const SchemaAlternatives& entries, Schema shared);
+
 }  // namespace xefg

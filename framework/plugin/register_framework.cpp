@@ -128,6 +128,7 @@ class ChosenSolver final : public LinearSolver {
     chosen_->set_rigid_body_modes(modes, block_size);
   }
   [[nodiscard]] bool wants_rigid_body_modes() const override { return chosen_->wants_rigid_body_modes(); }
+  [[nodiscard]] bool factorises_indefinite() const override { return chosen_->factorises_indefinite(); }
   [[nodiscard]] std::unique_ptr<FixedSpdSolve> prepare_fixed_spd(const SparseMatrix& S) const override {
     return chosen_->prepare_fixed_spd(S);
   }

@@ -25,6 +25,7 @@
 #include "framework/assembly/kirchhoff_plate.hpp"
 #include "framework/mesh/mesh.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
+#include "framework/solvers/linear_solver.hpp"
 
 namespace xefg {
 
@@ -52,9 +53,10 @@ struct PlateSpec {
   int boundary_degree = 6;  ///< Gauss degree of the multiplier integrals on the edge facets
   SlopeCondition slope = SlopeCondition::Nitsche;
   double nitsche_factor = 100.0;  ///< β of PlateSlopeNitsche
-  /// The direct solver (framework/assembly/multiplier_system.hpp): "cholmod" (the SPD factor of
-  /// the augmented K and CG on the multipliers), or "umfpack" / "klu" (the bordered system).
-  std::string solver = "cholmod";
+  /// The scene's [solver] (read_solver(...).make): an LU (umfpack, klu) factorises the bordered
+  /// system, others go through the SPD augmented K and CG on the multipliers
+  /// (framework/assembly/multiplier_system.hpp: solve_with_multipliers).
+  SolverMaker solver = named_solver("cholmod");
 };
 
 /// The exact w and its Hessian, for the error norms.

@@ -41,36 +41,12 @@ Schema shared_solver_keys() {
   return s;
 }
 
-/// The [solver] section of one solver: the shared keys and the entry's own (its Schema), composed
-/// once per entry and kept (validation holds pointers to the composed schemas; entries are never
-/// removed, and a plugin's later entries are composed when first asked for).
-class SolverAlternatives {
- public:
-  explicit SolverAlternatives(const Registries& r) : entries_(r.solvers.alternatives()) {}
-  const Schema* find(std::string_view name) {
-    const Schema* own = entries_.find(name);
-    if (own == nullptr) return nullptr;
-    if (const auto it = composed_.find(name); it != composed_.end()) return it->second.get();
-    auto schema = std::make_unique<Schema>(own->description());
-    schema->extend(shared_solver_keys());
-    schema->extend(*own);
-    return composed_.emplace(std::string(name), std::move(schema)).first->second.get();
-  }
-  const SchemaAlternatives& entries() const { return entries_; }
-
- private:
-  SchemaAlternatives entries_;
-  std::map<std::string, std::unique_ptr<Schema>, std::less<>> composed_;
-};
-
 }  // namespace
 
-void add_solver_section(Schema& s, const Registries& r, std::string description) {
-  auto alternatives = std::make_shared<SolverAlternatives>(r);
+void add_solver_section(Schema& s, const Registries& r, std::string description, SolverKeys keys) {
+  const SchemaAlternatives entries = r.solvers.alternatives();
   s.add_selector_section("solver", "type",
-                         SchemaAlternatives(
-                             "solver", [alternatives] { return alternatives->entries().names(); },
-                             [alternatives](std::string_view name) { return alternatives->find(name); }),
+                         keys == SolverKeys::with_shared ? with_shared_keys(entries, shared_solver_keys()) : entries,
                          std::move(description))
       .default_selection("auto");
 }
@@ -102,15 +78,13 @@ void add_thin_structure_sections(Schema& s, const Registries& r, const std::stri
   cross_section.required_double("thickness", thickness_description, "m").positive();
   s.add_section(section, cross_section, "cross-section").required();
   add_method_section(s, r, "efg", 2);
-  Schema solver(
-      "the direct solve of the stiffness with its multiplier rows (framework/assembly/multiplier_system.hpp)");
-  solver
-      .add_string("type", "cholmod",
-                  "cholmod: the SPD factor of K + gamma G^T G and conjugate gradients on the multipliers (redundant "
-                  "rows give the minimum-norm multipliers); umfpack or klu: LU of the bordered indefinite system "
-                  "(singular when rows are redundant)")
-      .choices({"cholmod", "umfpack", "klu"});
-  s.add_section("solver", solver, "linear solver");
+  add_solver_section(s, r,
+                     "the solve of the stiffness with its multiplier rows (xefg list; "
+                     "framework/assembly/multiplier_system.hpp): an LU (umfpack, klu) factorises the bordered "
+                     "indefinite system (singular when rows are redundant); cholmod, auto and the Krylov solvers "
+                     "factorise K + gamma G^T G and take the multipliers by conjugate gradients on their Schur "
+                     "complement (redundant rows give the minimum-norm multipliers)",
+                     SolverKeys::entry_only);
 }
 
 void add_probe_array(Schema& s, const std::string& reports) {
@@ -136,14 +110,19 @@ MethodInfo read_method(const Registries& r, const Parameters& method_section) {
   return r.methods.get(method_section.selected()).factory(r, method_section);
 }
 
+SolverMaker read_solver_maker(const Registries& r, const Parameters& p) {
+  const std::string& name = p.get_string("type");
+  if (parallel::size() > 1 && !r.solvers.get(name).distributed)
+    p.fail("type", "solver '" + name + "' solves on one process; a distributed run (mpirun -n " +
+                       std::to_string(parallel::size()) + ") needs petsc-cg-gamg, petsc-gmres-hypre, petsc or auto");
+  // The entry's factory with the section's own keys (ksp, rtol, ...), called per solve.
+  return [factory = r.solvers.get(name).factory, p](const MatrixTraits& traits) { return factory(traits, p); };
+}
+
 SolverOptions read_solver(const Registries& r, const Parameters& p) {
   SolverOptions s;
   s.solver = p.get_string("type");
-  if (parallel::size() > 1 && !r.solvers.get(s.solver).distributed)
-    p.fail("type", "solver '" + s.solver + "' solves on one process; a distributed run (mpirun -n " +
-                       std::to_string(parallel::size()) + ") needs petsc-cg-gamg, petsc-gmres-hypre, petsc or auto");
-  // The entry's factory with the section's own keys (ksp, rtol, ...), called per solve.
-  s.make = [factory = r.solvers.get(s.solver).factory, p](const MatrixTraits& traits) { return factory(traits, p); };
+  s.make = read_solver_maker(r, p);
   s.n_threads = p.get_int_as<int>("threads");
   s.enriched_preconditioner = p.get_bool("enriched_preconditioner");
   s.condition_estimate = p.get_bool("condition_estimate");

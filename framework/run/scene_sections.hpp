@@ -14,7 +14,11 @@ Schema bc_schema(const Registries& r);
 /// The [solver] selector section: `type` names a registered solver (default "auto"), whose own
 /// keys (its Schema: rtol, ksp, ... for PETSc) join the keys every solver shares (threads,
 /// enriched_preconditioner, condition_estimate).
-void add_solver_section(Schema& s, const Registries& r, std::string description);
+/// Whether a [solver] section also takes the keys every elasticity solve reads (threads,
+/// enriched_preconditioner, condition_estimate), or only the registry entry's own.
+enum class SolverKeys { with_shared, entry_only };
+void add_solver_section(Schema& s, const Registries& r, std::string description,
+                        SolverKeys keys = SolverKeys::with_shared);
 Schema output_schema();
 /// Adds the [bc], [solver] and [output] sections every elasticity app shares.
 void add_run_sections(Schema& s, const Registries& r);
@@ -40,5 +44,8 @@ MethodInfo read_method(const Registries& r, const Parameters& method_section);
 /// The [solver] section (type, threads), with the registered solver's factory bound to the
 /// section's keys.
 SolverOptions read_solver(const Registries& r, const Parameters& solver_section);
+/// The selected solver registry entry's factory with its section's own keys (a distributed run
+/// refuses an entry that is not `distributed`).
+SolverMaker read_solver_maker(const Registries& r, const Parameters& solver_section);
 
 }  // namespace xefg

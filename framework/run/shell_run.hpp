@@ -17,6 +17,7 @@
 #include "framework/assembly/edge_multipliers.hpp"
 #include "framework/assembly/kirchhoff_love_shell.hpp"
 #include "framework/quadrature/quadrature_scheme.hpp"
+#include "framework/solvers/linear_solver.hpp"
 
 namespace xefg {
 
@@ -33,9 +34,10 @@ struct ShellSpec {
   std::vector<PointConstraint> point_constraints;
   std::vector<std::string> group_names;
   int boundary_degree = 6;
-  /// The direct solver (framework/assembly/multiplier_system.hpp): "cholmod" (the SPD factor of
-  /// the augmented K and CG on the multipliers), or "umfpack" / "klu" (the bordered system).
-  std::string solver = "cholmod";
+  /// The scene's [solver] (read_solver(...).make): an LU (umfpack, klu) factorises the bordered
+  /// system, others go through the SPD augmented K and CG on the multipliers
+  /// (framework/assembly/multiplier_system.hpp: solve_with_multipliers).
+  SolverMaker solver = named_solver("cholmod");
 };
 
 class ShellRun {

@@ -67,7 +67,8 @@ struct KluLU : Eigen::KLU<SparseMatrix> {
 template <class Factorisation>
 class DirectSolver final : public LinearSolver {
  public:
-  DirectSolver(std::string name, std::string failure) : name_(std::move(name)), failure_(std::move(failure)) {}
+  DirectSolver(std::string name, std::string failure, bool indefinite)
+      : name_(std::move(name)), failure_(std::move(failure)), indefinite_(indefinite) {}
   Vector solve(const SparseMatrix& K, const Vector& f, SolveReport& report) override {
     check_unused_dofs(K);
     auto t0 = std::chrono::steady_clock::now();
@@ -95,9 +96,11 @@ class DirectSolver final : public LinearSolver {
     return u;
   }
   [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] bool factorises_indefinite() const override { return indefinite_; }
 
  private:
   std::string name_, failure_;
+  bool indefinite_;
   Factorisation factor_;
   std::uint64_t pattern_ = 0;
   bool analysed_ = false;
@@ -105,18 +108,25 @@ class DirectSolver final : public LinearSolver {
 
 std::unique_ptr<LinearSolver> make_cholmod() {
   return std::make_unique<DirectSolver<CholmodLLT>>(
-      "cholmod", "CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint() +
-                     " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".");
+      "cholmod",
+      "CHOLMOD: the matrix is not positive definite (factorisation failed)." + singular_hint() +
+          " For indefinite systems (Lagrange multipliers) use solver = \"umfpack\" or \"klu\".",
+      false);
 }
 std::unique_ptr<LinearSolver> make_umfpack() {
-  return std::make_unique<DirectSolver<UmfpackLU>>("umfpack",
-                                                   "UMFPACK: the matrix is singular (LU failed)." + singular_hint());
+  return std::make_unique<DirectSolver<UmfpackLU>>(
+      "umfpack", "UMFPACK: the matrix is singular (LU failed)." + singular_hint(), true);
 }
 std::unique_ptr<LinearSolver> make_klu() {
-  return std::make_unique<DirectSolver<KluLU>>("klu", "KLU: the matrix is singular (LU failed)." + singular_hint());
+  return std::make_unique<DirectSolver<KluLU>>("klu", "KLU: the matrix is singular (LU failed)." + singular_hint(),
+                                               true);
 }
 
 }  // namespace
+
+SolverMaker named_solver(std::string name) {
+  return [name = std::move(name)](const MatrixTraits& traits) { return make_linear_solver(name, traits); };
+}
 
 std::uint64_t pattern_fingerprint(const SparseMatrix& K) {
   // FNV-1a over the size and, column by column, the count and row indices of the stored entries.

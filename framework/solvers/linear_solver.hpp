@@ -83,6 +83,10 @@ class LinearSolver {
   virtual void set_rigid_body_modes(const Matrix& /*modes*/, int /*block_size*/) {}
   /// Whether set_rigid_body_modes is read (callers skip building the modes otherwise).
   [[nodiscard]] virtual bool wants_rigid_body_modes() const { return false; }
+  /// Whether solve() factorises symmetric indefinite matrices (an LU: UMFPACK, KLU). A saddle
+  /// point of multipliers is then bordered and factorised whole; otherwise (Cholesky, Krylov) it
+  /// is solved through an SPD matrix (framework/assembly/multiplier_system.hpp).
+  [[nodiscard]] virtual bool factorises_indefinite() const { return false; }
   /// The counterpart of this solver for a fixed SPD matrix solved for many right-hand sides (the
   /// constraint system of explicit dynamics): CHOLMOD's factor (SpdFactorisation) for the direct
   /// solvers, a kept Krylov solve for the iterative ones. Throws NumericalError when S is not
@@ -127,6 +131,12 @@ class SpdFactorisation final : public FixedSpdSolve {
 
 /// "cholmod", "umfpack", "klu", or "auto" (CHOLMOD for SPD, UMFPACK otherwise).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const MatrixTraits& traits);
+
+/// A solver for a matrix with the given traits: a solver registry entry's factory with its
+/// [solver] section (read_solver), or a built-in solver by name (named_solver).
+using SolverMaker = std::function<std::unique_ptr<LinearSolver>(const MatrixTraits&)>;
+/// make_linear_solver(name, ·) as a SolverMaker.
+SolverMaker named_solver(std::string name);
 
 /// A fingerprint of K's sparsity pattern (size, and a hash of the compressed index arrays):
 /// solvers kept across solves compare it to decide whether their pattern-dependent set-up holds.

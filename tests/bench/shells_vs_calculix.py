@@ -31,10 +31,10 @@ XEFG = pathlib.Path(os.environ.get("XEFG", str(ROOT / "build/bin/xefg")))
 CASES = {
     "roof": dict(scene="apps/shell/scordelis-lo.toml", tolerance=0.01, ref=ccx.ROOF["ref"],
                  efg=[[12, 8], [16, 12], [20, 14], [24, 16], [32, 24]], s8r=[2, 3, 4, 5, 6, 8],
-                 probe="free_edge_midspan", sign=-1.0),
+                 probe="free_edge_midspan", sign=-1.0, sets=[]),
     "cylinder": dict(scene="apps/shell/pinched-cylinder.toml", tolerance=0.02, ref=ccx.CYLINDER["ref"],
-                     efg=[[16, 16], [20, 20], [24, 24], [32, 32]], s8r=[8, 10, 12, 14, 16],
-                     probe="under_load", sign=-1.0),
+                     efg=[[24, 24], [32, 32], [40, 40], [48, 48], [56, 56]], s8r=[8, 10, 12, 14, 16],
+                     probe="under_load", sign=-1.0, sets=["method.dilation=3.0"]),
 }
 
 
@@ -43,6 +43,8 @@ def run_xefg(work, case, divisions):
     out = work / f"xefg_{case}_{divisions[0]}x{divisions[1]}"
     cmd = [str(XEFG), "run", str(ROOT / c["scene"]), "--out", str(out), "--set", "output.vtk=false",
            "--set", f"geometry.divisions=[{divisions[0]}, {divisions[1]}]"]
+    for extra in c["sets"]:
+        cmd += ["--set", extra]
     wall, cpu, _ = ccx.run_timed(cmd, work, dict(os.environ, OMP_NUM_THREADS="1"))
     s = json.loads((out / "summary.json").read_text())
     disp = c["sign"] * s["probes"][c["probe"]]["u"][2]

@@ -3,10 +3,13 @@
 // Gauss per cell, at the resolutions stated; and bad input named at its key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "adaptivity/mark/marker.hpp"
 #include "framework/core/error.hpp"
 #include "framework/surface/parametric_surface.hpp"
 #include "tests/regression/scene_runner.hpp"
@@ -19,8 +22,8 @@ double vertical(const nlohmann::json& s, const char* probe) {
 }
 
 TEST(ShellScenes, ScordelisLoRoofWithinOnePercentAndConvergingMonotonically) {
-  // Measured −u_z / 0.3024 at the free edge's mid-point: 0.9636 (12 × 8 cells), 0.9881 (16 × 12),
-  // 0.9921 (24 × 16), 0.9936 (32 × 24), 0.9938 (48 × 32): the Kirchhoff–Love limit 0.3005 (the
+  // Measured −u_z / 0.3024 at the free edge's mid-point: 0.9632 (12 × 8 cells), 0.9879 (16 × 12),
+  // 0.9920 (24 × 16), 0.9935 (36 × 24), 0.9938 (48 × 32): the Kirchhoff–Love limit 0.3005 (the
   // value the isogeometric KL shells of Kiendl et al. 2009 converge to; 0.3024 includes shear).
   std::vector<double> ratio;
   for (const char* divisions : {"[12, 8]", "[24, 16]", "[48, 32]"}) {
@@ -34,9 +37,17 @@ TEST(ShellScenes, ScordelisLoRoofWithinOnePercentAndConvergingMonotonically) {
   }
   EXPECT_NEAR(ratio[1], 1.0, 0.01);
   EXPECT_NEAR(ratio[2], 1.0, 0.01);
-  // The bordered LU solvers give the Schur solve's roof (12 × 8) to round-off.
-  const double schur =
-      -vertical(run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false"}), "free_edge_midspan");
+  // The [solver] comes from the solver registry: auto (the default) takes CHOLMOD's factor of the
+  // augmented K, as cholmod does; the bordered LU solvers give the Schur solve's roof (12 × 8) to
+  // round-off.
+  const auto by_default = run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false"});
+  const double schur = -vertical(by_default, "free_edge_midspan");
+  EXPECT_EQ(by_default["solver"], "cholmod");
+  const auto cholmod =
+      run(source_dir / "apps/shell/scordelis-lo.toml", {"output.vtk=false", "solver.type=\"cholmod\""});
+  EXPECT_EQ(-vertical(cholmod, "free_edge_midspan"), schur);
+  EXPECT_EQ(cholmod["multiplier_iterations"], by_default["multiplier_iterations"]);
+  EXPECT_GT(cholmod["multiplier_iterations"].get<int>(), 0);
   for (const char* lu : {"umfpack", "klu"}) {
     const auto s = run(source_dir / "apps/shell/scordelis-lo.toml",
                        {"output.vtk=false", std::string("solver.type=\"") + lu + "\""});
@@ -187,6 +198,54 @@ TEST(ShellScenes, MaximumMarkingAlsoRefinesThePinchedCylinderBelowTwoPercent) {
     EXPECT_LT(cycles[k]["nodes"].get<int>(), 2401) << k;  // uniform: 48 × 48 at dilation 3.0
   }
   EXPECT_EQ(s["adaptivity"]["marking"], "maximum");
+}
+
+// A plugin's marker with a key of its own: the `count` cells of largest eta.
+class TopCountMarker final : public Marker {
+ public:
+  explicit TopCountMarker(std::size_t count) : count_(count) {}
+  [[nodiscard]] std::string name() const override { return "test-top-count"; }
+  [[nodiscard]] std::vector<char> mark(std::span<const double> eta2) const override {
+    std::vector<std::size_t> order(eta2.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return eta2[a] > eta2[b]; });
+    std::vector<char> marked(eta2.size(), 0);
+    for (std::size_t i = 0; i < std::min(count_, order.size()); ++i) marked[order[i]] = 1;
+    return marked;
+  }
+
+ private:
+  std::size_t count_;
+};
+
+TEST(ShellScenes, AMarkerAddedToTheRegistryBringsItsOwnKeysToTheShellsAdaptivity) {
+  Registries& r = test_registries();
+  if (!r.markers.contains("test-top-count")) {
+    Schema keys("the count cells of largest eta");
+    keys.add_int("count", 1, "cells marked per cycle").range(1, 1000);
+    r.markers.add("test-top-count", "the count cells of largest eta", std::move(keys), [](const Parameters& p) {
+      return std::make_unique<TopCountMarker>(static_cast<std::size_t>(p.get_int("count")));
+    });
+  }
+  const std::vector<std::string> sets{"output.vtk=false", "adaptivity.cycles=3", "!adaptivity.theta",
+                                      "adaptivity.marking=\"test-top-count\"", "adaptivity.count=2"};
+  const auto s = run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml", sets);
+  EXPECT_EQ(s["adaptivity"]["marking"], "test-top-count");
+  EXPECT_FALSE(s["adaptivity"].contains("theta"));
+  EXPECT_EQ(s["adaptivity"]["count"], 2);
+  const auto& cycles = s["cycles"];
+  ASSERT_EQ(cycles.size(), 4u);
+  for (std::size_t k = 1; k < cycles.size(); ++k)  // two bisected triangles (and their closure) per cycle
+    EXPECT_GT(cycles[k]["nodes"].get<int>(), cycles[k - 1]["nodes"].get<int>());
+  // theta belongs to the built-in markers, not to this one: an unknown key at [adaptivity].
+  std::vector<std::string> with_theta = sets;
+  with_theta.back() = "adaptivity.theta=0.3";
+  try {
+    (void)run(source_dir / "apps/shell/pinched-cylinder-adaptive.toml", with_theta);
+    ADD_FAILURE() << "theta accepted for a marker without it";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("theta"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ShellScenes, TheMultipliersBoundaryRuleDegreeChangesTheRoofBelowItsDiscretisationError) {

@@ -55,8 +55,8 @@ TEST(MultiplierSystem, TheSchurSolveOfTheAugmentedSystemIsTheClosedFormAndTheBor
   const LinearSystem sys = spring_chain();
   const SparseMatrix G = rows_matrix({{{0, 1.0}}});
   const Vector q = Vector::Zero(1);
-  const ConstrainedSolution schur = solve_with_multipliers(sys, G, q, "cholmod", 1);
-  const ConstrainedSolution bordered = solve_with_multipliers(sys, G, q, "umfpack", 1);
+  const ConstrainedSolution schur = solve_with_multipliers(sys, G, q, named_solver("cholmod"), 1);
+  const ConstrainedSolution bordered = solve_with_multipliers(sys, G, q, named_solver("umfpack"), 1);
   EXPECT_EQ(schur.solver, "cholmod");
   EXPECT_GT(schur.gamma, 0.0);
   EXPECT_GE(schur.iterations, 1);
@@ -71,7 +71,7 @@ TEST(MultiplierSystem, APrescribedValueShiftsTheChainInBothSolves) {
   const SparseMatrix G = rows_matrix({{{0, 2.0}}});
   const Vector q = Vector::Constant(1, 1.0);
   for (const char* solver : {"cholmod", "umfpack"}) {
-    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, named_solver(solver), 1);
     EXPECT_EQ(s.solver, solver);  // the Schur solve itself, not its fallback to the bordered LU
     for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], 0.5 + i * force / k, 1e-12 * n * force / k) << solver << " " << i;
     EXPECT_NEAR((G.transpose() * s.lambda)[0], force, 1e-12 * force) << solver;
@@ -87,7 +87,7 @@ TEST(MultiplierSystem, APrescribedValueWithoutLoadIsCheckedAgainstTheInternalFor
   Vector q(2);
   q << 0.0, 1.0;
   for (const char* solver : {"cholmod", "umfpack"}) {
-    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, solver, 1);
+    const ConstrainedSolution s = solve_with_multipliers(sys, G, q, named_solver(solver), 1);
     EXPECT_EQ(s.solver, solver);  // the Schur solve itself, not its fallback to the bordered LU
     for (int i = 0; i < n; ++i) EXPECT_NEAR(s.u[i], i / (n - 1.0), 1e-12) << solver << " " << i;
     EXPECT_LT(s.residual, 1e-12) << solver;
@@ -100,13 +100,13 @@ TEST(MultiplierSystem, RedundantRowsGiveTheUniqueDisplacementWhereTheBorderedMat
   const LinearSystem sys = spring_chain();
   const SparseMatrix G = rows_matrix({{{0, 1.0}}, {{0, 2.0}}, {{0, -0.5}}});
   const Vector q = Vector::Zero(3);
-  const ConstrainedSolution schur = solve_with_multipliers(sys, G, q, "cholmod", 1);
+  const ConstrainedSolution schur = solve_with_multipliers(sys, G, q, named_solver("cholmod"), 1);
   EXPECT_EQ(schur.solver, "cholmod");
   expect_chain_solution(schur, G);
   // The minimum-norm multipliers: λ parallel to the rows' coefficients (1, 2, −0.5).
   EXPECT_NEAR(schur.lambda[1] / schur.lambda[0], 2.0, 1e-9);
   EXPECT_NEAR(schur.lambda[2] / schur.lambda[0], -0.5, 1e-9);
-  EXPECT_THROW((void)solve_with_multipliers(sys, G, q, "umfpack", 1), NumericalError);
+  EXPECT_THROW((void)solve_with_multipliers(sys, G, q, named_solver("umfpack"), 1), NumericalError);
 }
 
 TEST(MultiplierSystem, ContradictingRowsAreANumericalErrorNamingTheResiduals) {
@@ -115,7 +115,7 @@ TEST(MultiplierSystem, ContradictingRowsAreANumericalErrorNamingTheResiduals) {
   Vector q(2);
   q << 0.0, 1.0;  // u_0 = 0 and u_0 = 1
   try {
-    (void)solve_with_multipliers(sys, G, q, "cholmod", 1);
+    (void)solve_with_multipliers(sys, G, q, named_solver("cholmod"), 1);
     ADD_FAILURE() << "no error";
   } catch (const NumericalError& e) {
     const std::string m = e.what();
