@@ -3,7 +3,7 @@
 machine: the Scordelis-Lo roof to 1 % of 0.3024 and the pinched cylinder to 2 % of 1.8248e-5
 (issue 31's performance point). CalculiX's decks come from calculix_shells.py (same folder;
 its docstring states the models); xefg runs apps/shell/scordelis-lo.toml and
-pinched-cylinder.toml with --set geometry.divisions.
+pinched-cylinder.toml (at dilation 3.0, which converges faster there) with --set geometry.divisions.
 
 Per run: dofs (S8R: 6 x shell nodes; EFG: 3 x nodes), the ratio to the reference, the
 process's CPU time (getrusage(RUSAGE_CHILDREN) user + sys: start-up, input, solve and output
