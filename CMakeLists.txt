@@ -31,6 +31,14 @@ function(xefg_precompile target)
   endif()
 endfunction()
 
+# Unity builds of the five libraries: batches of 8 sources compiled as one translation unit, so
+# the headers and the shared template instantiations (Eigen's) are compiled once per batch, not
+# once per file (measured, cold ASan build: the framework's objects 379 s of CPU against 672 s);
+# a cold build on two cores is the bulk of CI. Off for an edit-compile loop (one changed file
+# recompiles its batch). A library's sources keep their file-local names unique across it; the
+# CGAL object libraries (their own -frounding-math), the tests and the CLI build file by file.
+option(XEFG_UNITY_BUILD "Compile the libraries' sources in batches (faster cold builds)" ON)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(XEFG_SANITIZE)
   # Four UBSan checks made the Eigen-heavy MLS and SPH kernels take 180-250 s each to compile at
@@ -52,6 +60,10 @@ add_subdirectory(enrichment)
 add_subdirectory(adaptivity)
 add_subdirectory(apps)
 add_subdirectory(cli)
+if(XEFG_UNITY_BUILD)
+  set_target_properties(xefg_framework xefg_meshfree xefg_enrichment xefg_adaptivity xefg_apps
+                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 if(XEFG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

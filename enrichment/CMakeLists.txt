@@ -5,6 +5,7 @@
 file(GLOB XEFG_ENRICHMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(REMOVE_ITEM XEFG_ENRICHMENT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/crack/crack_cells.cpp)
 add_library(xefg_enrichment_cgal OBJECT crack/crack_cells.cpp)
+set_target_properties(xefg_enrichment_cgal PROPERTIES UNITY_BUILD OFF)
 target_include_directories(xefg_enrichment_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xefg_enrichment_cgal PRIVATE Eigen3::Eigen CGAL::CGAL)
 add_library(xefg_enrichment SHARED ${XEFG_ENRICHMENT_SOURCES} $<TARGET_OBJECTS:xefg_enrichment_cgal>)

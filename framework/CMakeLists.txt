@@ -32,6 +32,7 @@ set_source_files_properties(core/memory_guard.cpp core/parallel.cpp plugin/regis
   SKIP_PRECOMPILE_HEADERS ON
   COMPILE_DEFINITIONS XEFG_HAVE_PETSC=${xefg_have_petsc})
 add_library(xefg_cgal_mesher OBJECT ${XEFG_CGAL_SOURCES})
+set_target_properties(xefg_cgal_mesher PROPERTIES UNITY_BUILD OFF)
 target_include_directories(xefg_cgal_mesher PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xefg_cgal_mesher PRIVATE Eigen3::Eigen CGAL::CGAL)
 

@@ -86,11 +86,20 @@ list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/sph/(slab-perforation-quarter[^/
 list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/impact_fe/slab-perforation-quarter\\.toml$")
 # wheel-forging: its full scene is a papers/ run (about 18 min); WheelForging runs it coarse.
 list(FILTER xefg_app_scenes EXCLUDE REGEX "apps/forging/wheel-forging\\.toml$")
+# A scene's "# smoke-test: --set key=value ..." line shortens its smoke run (a long explicit run
+# to a fraction of its end time); the full scene stays a papers/ or bench run.
 foreach(scene IN LISTS xefg_app_scenes)
   get_filename_component(app_dir ${scene} DIRECTORY)
   get_filename_component(app ${app_dir} NAME)
   get_filename_component(stem ${scene} NAME_WE)
-  add_test(NAME app.${app}.${stem} COMMAND $<TARGET_FILE:xefg> run ${scene} --out ${CMAKE_BINARY_DIR}/app-out/${app}-${stem})
+  file(STRINGS ${scene} smoke REGEX "^# smoke-test: ")
+  set(smoke_args "")
+  if(smoke)
+    string(REGEX REPLACE "^# smoke-test: " "" smoke "${smoke}")
+    separate_arguments(smoke_args UNIX_COMMAND "${smoke}")
+  endif()
+  add_test(NAME app.${app}.${stem} COMMAND $<TARGET_FILE:xefg> run ${scene} --out ${CMAKE_BINARY_DIR}/app-out/${app}-${stem}
+                                           ${smoke_args})
   set_tests_properties(app.${app}.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "status ok" LABELS regression)
 endforeach()
 foreach(study study distortion_study)

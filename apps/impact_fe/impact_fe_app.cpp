@@ -197,7 +197,7 @@ double constant_from(const std::vector<double>& t, const std::vector<double>& v,
   return from;
 }
 
-nlohmann::json run(const Registries& registries, const Parameters& p, const RunContext& context) {
+nlohmann::json run_impact_fe(const Registries& registries, const Parameters& p, const RunContext& context) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::vector<Parameters>& tables = p.table_array("material");
   if (tables.size() != 1) p.fail("material", "impact-fe takes exactly one [[material]]: the plate's");
@@ -359,7 +359,7 @@ void register_impact_fe(Registries& r) {
   s.add_section("impact", impact_fe_schema(), "impact measures");
   s.add_section("time", fe_time_schema(), "time integration");
   r.apps.add("impact-fe", "explicit FE (H8) with element erosion: a rigid projectile strikes a plate (the seed's slab)",
-             std::move(s), [&r](const Parameters& p, const RunContext& c) { return run(r, p, c); });
+             std::move(s), [&r](const Parameters& p, const RunContext& c) { return run_impact_fe(r, p, c); });
 }
 
 }  // namespace xefg::apps

@@ -34,10 +34,6 @@ Crack::Crack(std::vector<Vec<2>> points, bool first_is_tip, bool last_is_tip)
 
 namespace {
 
-double cross(const Vec<2>& a, const Vec<2>& b) {
-  return a[0] * b[1] - a[1] * b[0];
-}
-
 // Whether the closed segments ab and cd share a point (crossing or touching), with distances
 // below `tolerance` taken as contact.
 bool segments_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d, double tolerance) {

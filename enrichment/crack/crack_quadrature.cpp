@@ -6,14 +6,6 @@
 
 namespace xefg {
 
-namespace {
-
-double cross(const Vec<2>& a, const Vec<2>& b) {
-  return a[0] * b[1] - a[1] * b[0];
-}
-
-}  // namespace
-
 CrackQuadrature::CrackQuadrature(const CrackCells& cells, const QuadratureScheme<2>& uncut,
                                  CrackQuadratureOptions options, const std::vector<char>& rich)
     : cells_(cells), uncut_(uncut), options_(options) {

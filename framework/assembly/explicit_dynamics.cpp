@@ -9,14 +9,11 @@
 
 #include "framework/assembly/finite_strain_solid.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/timer.hpp"
 
 namespace xefg {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// The lumped mass's integrand: ∫ρN_I dV per component (the consistent mass's row sum).
 template <int dim>

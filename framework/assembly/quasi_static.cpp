@@ -7,14 +7,9 @@
 
 #include "framework/assembly/rigid_body_modes.hpp"
 #include "framework/core/error.hpp"
+#include "framework/core/timer.hpp"
 
 namespace xefg {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 template <int dim>
 QuasiStaticSolver<dim>::QuasiStaticSolver(const Approximation<dim>& approximation, const Mesh<dim>& boundary_mesh,

@@ -11,18 +11,6 @@
 
 namespace xefg {
 
-namespace {
-
-/// Whole megabytes, or three significant digits below 100 MB (a limit of 0.001 MB is no "0 MB").
-std::string megabytes(double bytes) {
-  const double mb = bytes / 1048576.0;
-  char text[48];
-  std::snprintf(text, sizeof text, mb >= 100.0 ? "%.0f MB" : "%.3g MB", mb);
-  return text;
-}
-
-}  // namespace
-
 double memory_limit_bytes() {
   if (const char* v = std::getenv("XEFG_MAX_MEMORY_MB"); v && *v) {
     char* end = nullptr;
@@ -75,6 +63,13 @@ void check_problem_size(double n_nodes, int dim, const std::string& what) {
 
 bool problem_fits(double n_nodes, int dim) {
   return problem_bytes(n_nodes, dim) <= memory_limit_bytes();
+}
+
+std::string megabytes(double bytes) {
+  const double mb = bytes / 1048576.0;
+  char text[48];
+  std::snprintf(text, sizeof text, mb >= 100.0 ? "%.0f MB" : "%.3g MB", mb);
+  return text;
 }
 
 }  // namespace xefg

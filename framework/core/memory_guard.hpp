@@ -44,6 +44,9 @@ double problem_bytes(double n_nodes, int dim);
 /// of Y MB (XEFG_MAX_MEMORY_MB, ...)", for a caller that names the scene key.
 std::string memory_refusal(double bytes, const std::string& what);
 
+/// Whole megabytes (MiB), or three significant digits below 100 MB (a limit of 0.001 MB is no "0 MB").
+std::string megabytes(double bytes);
+
 /// Throws InputError "<what>: about N nodes and M dofs need an estimated X MB, above the
 /// memory limit of Y MB (...)" when n_nodes · dim dofs need more than the limit.
 void check_problem_size(double n_nodes, int dim, const std::string& what);

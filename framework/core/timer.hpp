@@ -24,6 +24,11 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Seconds of the steady clock since t0.
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 /// Peak resident set size of this process in MiB (getrusage ru_maxrss).
 double peak_rss_mb();
 

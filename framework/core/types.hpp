@@ -25,4 +25,10 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, Index>;
 template <int dim>
 inline constexpr int n_voigt = dim == 2 ? 3 : 6;
 
+/// The 2D cross product a × b = a₀ b₁ − a₁ b₀ (the z component of the 3D one; twice the signed
+/// area of the triangle (0, a, b)).
+inline double cross(const Vec<2>& a, const Vec<2>& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+
 }  // namespace xefg

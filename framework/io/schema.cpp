@@ -13,7 +13,7 @@ namespace xefg {
 
 namespace {
 
-std::string format_number(double x) {
+std::string format_bound(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buffer[64];
@@ -79,11 +79,11 @@ std::string format_value(const ParamValue& value) {
   struct Visitor {
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(std::int64_t i) const { return std::to_string(i); }
-    std::string operator()(double x) const { return format_number(x); }
+    std::string operator()(double x) const { return format_bound(x); }
     std::string operator()(const std::string& s) const { return "'" + s + "'"; }
     std::string operator()(const std::vector<double>& list) const {
       std::string out = "[";
-      for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + format_number(list[i]);
+      for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + format_bound(list[i]);
       return out + "]";
     }
     std::string operator()(const std::vector<std::string>& list) const {
@@ -96,8 +96,8 @@ std::string format_value(const ParamValue& value) {
 }
 
 std::string format_range(const ParamSpec& spec) {
-  return std::string(spec.min_exclusive || !spec.min ? "(" : "[") + (spec.min ? format_number(*spec.min) : "-inf") +
-         ", " + (spec.max ? format_number(*spec.max) : "inf") + (spec.max_exclusive || !spec.max ? ")" : "]");
+  return std::string(spec.min_exclusive || !spec.min ? "(" : "[") + (spec.min ? format_bound(*spec.min) : "-inf") +
+         ", " + (spec.max ? format_bound(*spec.max) : "inf") + (spec.max_exclusive || !spec.max ? ")" : "]");
 }
 
 bool in_range(const ParamSpec& spec, double x) {

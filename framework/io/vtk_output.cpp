@@ -45,7 +45,7 @@ static_assert(vtk_cell_type::vertex == VTK_VERTEX && vtk_cell_type::line == VTK_
 
 namespace {
 
-std::string quoted(const std::filesystem::path& path) {
+std::string vtk_quoted(const std::filesystem::path& path) {
   return "'" + path.string() + "'";
 }
 
@@ -346,7 +346,7 @@ void write_xml(const std::filesystem::path& path, Data* data, const char* what) 
     const int ok = writer->Write();
     if (ok != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || !errors->message().empty() ||
         !pipeline_errors->message().empty()) {
-      throw Error(std::string(what) + " " + quoted(path) + ": " +
+      throw Error(std::string(what) + " " + vtk_quoted(path) + ": " +
                   vtk_failure(writer->GetErrorCode(), *errors, *pipeline_errors));
     }
   });
@@ -358,7 +358,7 @@ void write_vtu(const std::filesystem::path& path, const VtkGrid& grid) {
   try {
     check_vtk_grid(grid);
   } catch (const Error& e) {
-    throw Error("write_vtu " + quoted(path) + ": invalid grid: " + e.what());
+    throw Error("write_vtu " + vtk_quoted(path) + ": invalid grid: " + e.what());
   }
   const vtkNew<vtkUnstructuredGrid> vtk_grid = to_vtk(grid);
   write_xml<vtkXMLUnstructuredGridWriter>(path, vtk_grid.Get(), "write_vtu");
@@ -369,7 +369,7 @@ void write_vtp(const std::filesystem::path& path, const VtkGrid& cloud) {
     if (cloud.n_cells() != 0) throw Error("a point cloud has no cells");
     check_vtk_grid(cloud);
   } catch (const Error& e) {
-    throw Error("write_vtp " + quoted(path) + ": invalid point cloud: " + e.what());
+    throw Error("write_vtp " + vtk_quoted(path) + ": invalid point cloud: " + e.what());
   }
   const auto n = static_cast<vtkIdType>(cloud.n_points());
   vtkNew<vtkPoints> points;
@@ -393,7 +393,7 @@ void write_vtp(const std::filesystem::path& path, const VtkGrid& cloud) {
 VtkGrid read_vtu(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw Error("read_vtu " + quoted(path) + ": no such file");
+    throw Error("read_vtu " + vtk_quoted(path) + ": no such file");
   }
   vtkNew<VtkErrorCollector> errors;
   vtkNew<VtkErrorCollector> pipeline_errors;
@@ -401,13 +401,13 @@ VtkGrid read_vtu(const std::filesystem::path& path) {
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipeline_errors);
   if (reader->CanReadFile(path.c_str()) != 1) {
-    throw Error("read_vtu " + quoted(path) + ": not a VTK XML unstructured grid file");
+    throw Error("read_vtu " + vtk_quoted(path) + ": not a VTK XML unstructured grid file");
   }
   reader->SetFileName(path.c_str());
   reader->Update();
   if (reader->GetErrorCode() != vtkErrorCode::NoError || !errors->message().empty() ||
       !pipeline_errors->message().empty()) {
-    throw Error("read_vtu " + quoted(path) + ": " + vtk_failure(reader->GetErrorCode(), *errors, *pipeline_errors));
+    throw Error("read_vtu " + vtk_quoted(path) + ": " + vtk_failure(reader->GetErrorCode(), *errors, *pipeline_errors));
   }
   vtkUnstructuredGrid* in = reader->GetOutput();
   VtkGrid grid;
@@ -433,14 +433,14 @@ VtkGrid read_vtu(const std::filesystem::path& path) {
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_path) : pvd_path_(std::move(pvd_path)) {
   if (pvd_path_.filename().empty()) {
-    throw Error("PvdSeries: " + quoted(pvd_path_) + " does not name a file");
+    throw Error("PvdSeries: " + vtk_quoted(pvd_path_) + " does not name a file");
   }
   pvd_dir_ = std::filesystem::absolute(pvd_path_).lexically_normal().parent_path();
 }
 
 void PvdSeries::add(double time, const std::filesystem::path& vtu_file) {
   if (!std::isfinite(time)) {
-    throw Error("PvdSeries " + quoted(pvd_path_) + ": time of " + quoted(vtu_file) + " is not finite");
+    throw Error("PvdSeries " + vtk_quoted(pvd_path_) + ": time of " + vtk_quoted(vtu_file) + " is not finite");
   }
   const std::filesystem::path absolute = std::filesystem::absolute(vtu_file).lexically_normal();
   std::filesystem::path relative = absolute.lexically_relative(pvd_dir_);

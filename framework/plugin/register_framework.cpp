@@ -138,12 +138,6 @@ class ChosenSolver final : public LinearSolver {
   std::string why_;
 };
 
-std::string megabytes(double bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.0f MB", bytes / 1048576.0);
-  return text;
-}
-
 /// The direct solver while the memory guard's estimate of its factor fits the limit
 /// (framework/core/memory_guard.hpp), else the registered CG + GAMG with its defaults (SPD
 /// systems; when this build has it). Unsymmetric and indefinite systems stay with UMFPACK.

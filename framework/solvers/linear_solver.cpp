@@ -11,13 +11,10 @@
 
 #include "framework/core/error.hpp"
 #include "framework/core/memory_guard.hpp"
+#include "framework/core/timer.hpp"
 
 namespace xefg {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string singular_hint() {
   return " Likely cause: rigid-body modes left free (no essential BC, or constraints on too few "
@@ -41,13 +38,23 @@ void check_unused_dofs(const SparseMatrix& K) {
                          unused + (count > 5 ? ", ..." : "") + "); no integration point touches their basis function.");
 }
 
+}  // namespace
+
 // Thin subclasses that expose the factor data Eigen keeps protected, for condition estimates.
+// CholmodLLT is a member of SpdFactorisation::Impl, so it has this file's linkage by name
+// (detail), not the anonymous namespace's.
+namespace detail {
 struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   // A failed factorisation (not positive definite) becomes a NumericalError with a diagnostic
   // (or a caller's fallback to LU): CHOLMOD's own message on stderr would only add noise.
   CholmodLLT() { cholmod().print = 0; }
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : -1.0; }
 };
+}  // namespace detail
+using detail::CholmodLLT;
+
+namespace {
+
 struct UmfpackLU : Eigen::UmfPackLU<SparseMatrix> {
   [[nodiscard]] double rcond() const { return m_umfpackInfo[UMFPACK_RCOND]; }
 };

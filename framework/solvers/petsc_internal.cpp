@@ -16,10 +16,6 @@ void check(PetscErrorCode code, const char* call) {
                        std::to_string(static_cast<int>(code)) + ")");
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 void refuse(const PetscSolverOptions& options, const std::string& key, const std::string& why) {
   if (options.refuse) options.refuse(key, why);
   throw InputError("key '" + key + "': " + why);

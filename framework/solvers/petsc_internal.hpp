@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/timer.hpp"
 #include "framework/solvers/linear_solver.hpp"
 #include "framework/solvers/petsc_solver.hpp"
 
@@ -17,8 +18,6 @@ namespace xefg::petsc {
 
 /// Throws NumericalError naming the PETSc call when code is not 0.
 void check(PetscErrorCode code, const char* call);
-
-double seconds_since(std::chrono::steady_clock::time_point t0);
 
 /// Owns one PETSc object and destroys it (Mat, Vec, KSP, MatNullSpace, VecScatter).
 template <class T, PetscErrorCode (*destroy)(T*)>

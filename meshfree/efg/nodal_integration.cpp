@@ -13,10 +13,6 @@
 namespace xefg {
 namespace {
 
-double cross(const Vec<2>& u, const Vec<2>& v) {
-  return u[0] * v[1] - u[1] * v[0];
-}
-
 /// The half-plane (x − m)·d ≤ 0. For the bisector of nodes L and J, m = (x_L + x_J)/2 and
 /// d = x_J − x_L: swapping L and J negates d exactly, so the crossing parameter fa/(fa − fb)
 /// of a segment with the bisector is bitwise the same seen from either cell.

@@ -10,7 +10,7 @@ namespace xefg {
 namespace {
 
 template <int dim>
-std::string point_text(const Vec<dim>& x) {
+std::string lattice_point_text(const Vec<dim>& x) {
   std::ostringstream out;
   out << "(" << x.transpose() << ")";
   return out.str();
@@ -46,16 +46,16 @@ void check_no_overlap(const std::vector<Vec<dim>>& x, const std::vector<std::siz
       std::ostringstream why;
       if (d_i == d_j) {
         if (r >= block_overlap_fraction * d_i) return;
-        why << "overlaps block[" << block_of[i] << "]: particles " << point_text<dim>(x[i]) << " and "
-            << point_text<dim>(x[uj]) << " are " << r / d_i << " d0 apart (less than " << block_overlap_fraction
+        why << "overlaps block[" << block_of[i] << "]: particles " << lattice_point_text<dim>(x[i]) << " and "
+            << lattice_point_text<dim>(x[uj]) << " are " << r / d_i << " d0 apart (less than " << block_overlap_fraction
             << " d0: the volumes overlap); a fluid or solid must not reach into a wall or another body";
       } else {
         // Lattices of different spacings: the particles' cells (cubes of side d about them)
         // may share faces, not volume.
         const double touching = 0.5 * (d_i + d_j) * (1.0 - cell_overlap_tolerance);
         if (((x[i] - x[uj]).cwiseAbs().array() >= touching).any()) return;
-        why << "overlaps block[" << block_of[i] << "]: the cells of particles " << point_text<dim>(x[i]) << " (spacing "
-            << d_i << " m) and " << point_text<dim>(x[uj]) << " (spacing " << d_j
+        why << "overlaps block[" << block_of[i] << "]: the cells of particles " << lattice_point_text<dim>(x[i])
+            << " (spacing " << d_i << " m) and " << lattice_point_text<dim>(x[uj]) << " (spacing " << d_j
             << " m) share volume (closer than (d_i + d_j)/2 along every axis); blocks of different spacings must "
             << "meet on cell faces (cut the finer block by the coarser one's cells)";
       }
@@ -81,9 +81,9 @@ void check_symmetry_sides(const std::vector<Vec<dim>>& x, const std::vector<std:
       const Parameters& block = blocks[block_of[i]];
       const std::string name = "block[" + std::to_string(block_of[i]) + "]";
       const std::string where =
-          point_text<dim>(x[i]) + (on_plane(i) ? " lies on it"
-                                               : " and " + point_text<dim>(x[0]) + " (block[" +
-                                                     std::to_string(block_of[0]) + "]) lie on either side");
+          lattice_point_text<dim>(x[i]) + (on_plane(i) ? " lies on it"
+                                                       : " and " + lattice_point_text<dim>(x[0]) + " (block[" +
+                                                             std::to_string(block_of[0]) + "]) lie on either side");
       if (block_of[i] != block_of[0])
         planes[j].fail("point", "puts " + name + " and block[" + std::to_string(block_of[0]) +
                                     "] on different sides of the symmetry plane: particles " + where +
@@ -112,7 +112,7 @@ void check_inside_periodic_box(const std::vector<Vec<dim>>& x, const std::vector
       std::ostringstream why;
       why.precision(12);
       why << "with periodic_lo makes the periodic box [" << lo << ", " << hi << ") m along axis " << k
-          << ", which does not hold block[" << block_of[i] << "]: its particle " << point_text<dim>(x[i])
+          << ", which does not hold block[" << block_of[i] << "]: its particle " << lattice_point_text<dim>(x[i])
           << " lies outside, and the periodic images would fold the block onto itself; the box must hold every block";
       sph.fail(x[i][k] < lo ? "periodic_lo" : "periodic_hi", why.str());
     }

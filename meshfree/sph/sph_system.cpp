@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "framework/core/error.hpp"
+#include "framework/core/timer.hpp"
 #include "framework/materials/j2_plasticity.hpp"
 #include "framework/materials/saint_venant_kirchhoff.hpp"
 #include "meshfree/kernels/sph_kernel.hpp"
@@ -22,9 +23,6 @@ namespace xefg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 template <class F>
 void with_form(MomentumForm form, F&& f) {

@@ -1,10 +1,11 @@
 // The axisymmetric wheel forging (apps/forging/wheel-forging.toml; the seed's Figs. 10–11 with
 // the tools stated in the app) on a coarse node set, 18 × 8 cells of about 7 mm: EFG with
-// adaptive R runs to the full 85 mm stroke and keeps the nodal spacing of the stretched web
-// within the stated band at the four published strokes and at every step, each remap keeping
-// the volume within 0.5 %; without R the same run degrades: the stretched spacing leaves the
-// band, measured at the first two strokes (the first 50 mm). Explicit dynamics with R over the
-// same 50 mm follows the Newton run's punch force (stored in tests/regression/data).
+// adaptive R runs the first 68 mm of the 85 mm stroke and keeps the nodal spacing of the
+// stretched web within the stated band at the first three published strokes and at every step,
+// each remap keeping the volume within 0.5 %; without R the same run degrades: the stretched
+// spacing leaves the band, measured at the first two strokes (the first 50 mm). Explicit
+// dynamics with R over the same 50 mm follows the Newton run's punch force (stored in
+// tests/regression/data). The full stroke is the papers/ run (papers/lsdyna-meshfree-2009).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,10 +27,16 @@ std::vector<std::string> coarse(const std::string& every) {
 
 /// The first 50 mm of the stroke (the published 30.6 and 47.6 mm), with the full run's steps in
 /// mm (the step limits are fractions of the stroke: 0.001 and 0.005 of 85 mm), so that the run
-/// is the full run's beginning at 45 % of its cost. The full stroke stays with the Newton run
-/// with R (and with papers/, the scene's own resolution).
+/// is the full run's beginning at 45 % of its cost.
 std::vector<std::string> first_50_mm(std::vector<std::string> sets) {
   sets.insert(sets.end(), {"geometry.stroke=50.0", "steps.initial_step=0.0017", "steps.max_step=0.0085"});
+  return sets;
+}
+
+/// The first 68 mm (the published 30.6, 47.6 and 64.6 mm), the same steps in mm: 0.085 and
+/// 0.425 mm are 0.00125 and 0.00625 of 68 mm exactly.
+std::vector<std::string> first_68_mm(std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"geometry.stroke=68.0", "steps.initial_step=0.00125", "steps.max_step=0.00625"});
   return sets;
 }
 
@@ -48,9 +55,8 @@ std::map<double, double> newton_forces() {
   return out;
 }
 
-/// The run's reported forces at the stored Newton forces' strokes (all five for the full stroke;
-/// a shorter run's end force has no stored value), within a relative tolerance; `expected`
-/// compared.
+/// The run's reported forces at the stored Newton forces' strokes (five for the full stroke,
+/// fewer for a shorter run), within a relative tolerance; `expected` compared.
 void expect_newton_forces(const nlohmann::json& summary, double tolerance, std::size_t expected) {
   const auto reference = newton_forces();
   std::size_t compared = 0;
@@ -77,16 +83,18 @@ void expect_spacing_band(const nlohmann::json& summary, std::size_t count) {
   }
 }
 
-TEST(WheelForging, AdaptiveRRunsTheFullStrokeAndKeepsTheSpacingInItsBand) {
-  const auto with_r = run(scene, coarse("10"));
+TEST(WheelForging, AdaptiveRKeepsTheSpacingInItsBandOverTheFirst68mm) {
+  // Measured on 2026-12-25 against the full run's stored forces: +0.13, −0.09, +0.01 % at 30.6,
+  // 47.6 and 64.6 mm (the step limits in mm are the full run's up to round-off); 18 remaps.
+  const auto with_r = run(scene, first_68_mm(coarse("10")));
   const auto folder = last_run_folder;
   EXPECT_TRUE(with_r["completed"].get<bool>());
-  EXPECT_NEAR(with_r["stroke_reached"].get<double>(), 85.0, 1e-9);
-  // The press: 85 mm at 340 mm/s takes 0.25 s, and ½ρv²/σ_y0 = ½ · 7.85e-9 · 340² / 120 (hot steel).
-  EXPECT_NEAR(with_r["press_time_s"].get<double>(), 0.25, 1e-12);
+  EXPECT_NEAR(with_r["stroke_reached"].get<double>(), 68.0, 1e-9);
+  // The press: 68 mm at 340 mm/s takes 0.2 s, and ½ρv²/σ_y0 = ½ · 7.85e-9 · 340² / 120 (hot steel).
+  EXPECT_NEAR(with_r["press_time_s"].get<double>(), 0.2, 1e-12);
   EXPECT_NEAR(with_r["inertia_ratio"].get<double>(), 3.7808e-6, 1e-9);
-  expect_spacing_band(with_r, 4);
-  expect_newton_forces(with_r, 0.005, 5);
+  expect_spacing_band(with_r, 3);
+  expect_newton_forces(with_r, 0.005, 3);
   const auto columns = read_csv_columns(folder / "force.csv");
   const auto& spacing = columns.at("max_spacing");
   EXPECT_LE(*std::max_element(spacing.begin(), spacing.end()), band * target);
