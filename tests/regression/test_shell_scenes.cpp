@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "adaptivity/mark/marker.hpp"
@@ -48,11 +49,15 @@ TEST(ShellScenes, ScordelisLoRoofWithinOnePercentAndConvergingMonotonically) {
   EXPECT_EQ(-vertical(cholmod, "free_edge_midspan"), schur);
   EXPECT_EQ(cholmod["multiplier_iterations"], by_default["multiplier_iterations"]);
   EXPECT_GT(cholmod["multiplier_iterations"].get<int>(), 0);
-  for (const char* lu : {"umfpack", "klu"}) {
+  // Each LU to its own accuracy on the bordered saddle matrix, measured against the Schur solve on
+  // two builds of the same code (file by file and unity, whose round-off differs): UMFPACK 2.1e-13
+  // and 1.0e-12, KLU (partial pivoting without UMFPACK's symmetric strategy) 4.2e-10 and 1.7e-9.
+  // Both are far below the discretisation error (3.7 %).
+  for (const auto& [lu, tolerance] : {std::pair{"umfpack", 1e-10}, std::pair{"klu", 1e-8}}) {
     const auto s = run(source_dir / "apps/shell/scordelis-lo.toml",
                        {"output.vtk=false", std::string("solver.type=\"") + lu + "\""});
     EXPECT_EQ(s["solver"], lu);
-    EXPECT_NEAR(-vertical(s, "free_edge_midspan") / schur, 1.0, 1e-9) << lu;
+    EXPECT_NEAR(-vertical(s, "free_edge_midspan") / schur, 1.0, tolerance) << lu;
   }
   EXPECT_LT(ratio[0], ratio[1]);
   EXPECT_LT(ratio[1], ratio[2]);
