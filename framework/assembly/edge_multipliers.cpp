@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -12,19 +13,20 @@ namespace xefg {
 
 namespace {
 
-// The unit direction of a facet of `boundary` through `node` (its first and last vertex).
-Vec<2> facet_tangent_at(const Mesh<2>& mesh, const std::string& boundary, Index node) {
+// The unit direction of a facet of `boundary` with `node` as a vertex (face_nodes lists a face's
+// two vertices first, then a quadratic face's mid-side node); nullopt when no facet has it.
+std::optional<Vec<2>> facet_tangent_at(const Mesh<2>& mesh, const std::string& boundary, Index node) {
   for (const BoundaryFacet& facet : mesh.boundary(boundary)) {
     const auto cell = mesh.cell_nodes(facet.cell);
     const auto local = face_nodes(mesh.cell_type, facet.face);
     const auto at = [&](std::size_t m) { return cell[static_cast<std::size_t>(local[m])]; };
-    const Index first = at(0), last = at(local.size() - 1);
-    if (first == node || last == node) {
-      const Vec<2> t = mesh.nodes[static_cast<std::size_t>(last)] - mesh.nodes[static_cast<std::size_t>(first)];
+    const Index first = at(0), second = at(1);
+    if (first == node || second == node) {
+      const Vec<2> t = mesh.nodes[static_cast<std::size_t>(second)] - mesh.nodes[static_cast<std::size_t>(first)];
       return t.normalized();
     }
   }
-  return Vec<2>::Zero();
+  return std::nullopt;
 }
 
 // Whether d lies in the span of the columns of `values` (relative residual of the least-squares fit).
@@ -60,12 +62,18 @@ std::set<std::pair<std::size_t, Index>> implied_corner_slopes(const Mesh<2>& mes
       const EdgeConstraint& a = constraints[ci];
       if (!a.slope || !names.contains(a.boundary)) continue;
       const Vec<3> d = direction(a, x);
-      const Vec<2> t_a = facet_tangent_at(mesh, a.boundary, node);
+      const std::optional<Vec<2>> t_a = facet_tangent_at(mesh, a.boundary, node);
+      if (!t_a) continue;  // no facet of A at the node: keep the row
       for (const std::string& b : names) {
         if (b == a.boundary || !in_span(d, values[b])) continue;
-        // ∂/∂n_A is ±∂/∂t_B when the edges meet at a right angle; otherwise it also takes ∂/∂t_A.
-        const bool right_angle = std::abs(t_a.dot(facet_tangent_at(mesh, b, node))) < 1e-8;
-        if (right_angle || in_span(d, values[a.boundary])) {
+        const std::optional<Vec<2>> t_b = facet_tangent_at(mesh, b, node);
+        if (!t_b) continue;
+        // ∂/∂n_A is ±∂/∂t_B when the edges meet at a right angle; at another angle it is a
+        // combination of ∂/∂t_A and ∂/∂t_B, and at none (collinear edges) it follows from neither.
+        const double cosine = t_a->dot(*t_b), sine = cross(*t_a, *t_b);
+        const bool right_angle = std::abs(cosine) < 1e-8;
+        const bool at_an_angle = std::abs(sine) > 1e-8;
+        if (right_angle || (at_an_angle && in_span(d, values[a.boundary]))) {
           implied.insert({ci, node});
           break;
         }

@@ -7,9 +7,11 @@
 // about a symmetry edge (d = a₃) are such rows. At a node that two constrained boundaries A and
 // B share (a corner), A's slope row is left out when B's value rows imply it: d in the span of
 // B's value directions there, and the edges at a right angle (∂/∂n_A = ±∂/∂t_B) or d also in A's
-// value span. A clamped plate's corner is such; a corner of two symmetry planes is not, and
-// dropping its rotation rows there softens the shell at a load on that corner. Value directions
-// are taken as constant along an edge (fixed axes, as the apps give). Invariant: for value rows,
+// value span (never where the edges are collinear). A clamped plate's corner is such; a corner of
+// two symmetry planes is not, and dropping its rotation rows there softens the shell at a load on
+// that corner. Value directions are taken as constant along an edge (fixed axes, as the apps
+// give), and an edge's direction at the corner is its facet's chord (a curved edge's chord is not
+// its tangent: a right angle to an arc reads as another angle, and the row stays). Invariant: for value rows,
 // Σ_r λ_r ∫ψ_r d is the force the edge takes (K's null space holds the translations).
 #pragma once
 

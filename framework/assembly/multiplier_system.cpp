@@ -168,6 +168,8 @@ ConstrainedSolution solve_constrained(const SparseMatrix& K, const Vector& f, co
     tried << "; the bordered LU: equilibrium residual " << out.residual << ", constraint residual " << out.violation;
   } catch (const NumericalError& e) {
     tried << "; the bordered LU: " << e.what();
+  } catch (const InputError& e) {  // the memory guard refuses the factor of an oversized system
+    tried << "; the bordered LU: " << e.what();
   }
   throw NumericalError("the constrained solve did not converge on the multipliers' Schur complement (" +
                        std::to_string(G.rows()) + " rows; " + tried.str() +

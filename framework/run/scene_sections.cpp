@@ -78,13 +78,15 @@ void add_thin_structure_sections(Schema& s, const Registries& r, const std::stri
   cross_section.required_double("thickness", thickness_description, "m").positive();
   s.add_section(section, cross_section, "cross-section").required();
   add_method_section(s, r, "efg", 2);
-  add_solver_section(s, r,
-                     "the solve of the stiffness with its multiplier rows (xefg list; "
-                     "framework/assembly/multiplier_system.hpp): an LU (umfpack, klu) factorises the bordered "
-                     "indefinite system (singular when rows are redundant); cholmod, auto and the Krylov solvers "
-                     "factorise K + gamma G^T G and take the multipliers by conjugate gradients on their Schur "
-                     "complement (redundant rows give the minimum-norm multipliers)",
-                     SolverKeys::entry_only);
+  add_solver_section(
+      s, r,
+      "the solve of the stiffness with its multiplier rows (xefg list; "
+      "framework/assembly/multiplier_system.hpp): an LU (umfpack, klu) factorises the bordered "
+      "indefinite system (singular when rows are redundant); the others solve with K + gamma G^T G (cholmod "
+      "and auto factorise it, a PETSc Krylov solver iterates on it) and take the multipliers by "
+      "conjugate gradients on their Schur complement (redundant rows give the minimum-norm "
+      "multipliers)",
+      SolverKeys::entry_only);
 }
 
 void add_probe_array(Schema& s, const std::string& reports) {

@@ -3,7 +3,9 @@
 // 2 × 2 box of Q4 cells: a clamped plate (implied), two symmetry planes of a shell (not implied:
 // each fixes another displacement component than the rotation's), a rigid diaphragm beside a
 // symmetry plane (implied: the diaphragm holds the rotation's direction), and a sheared box whose
-// corners are not right angles (implied only where the slope's own edge also holds the value).
+// corners are not right angles (implied only where the slope's own edge also holds the value),
+// the same on quadratic facets (T6, Q9: a face lists its vertices, then its mid-side node), and
+// two collinear edges (never implied).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -16,9 +18,10 @@
 namespace xefg {
 namespace {
 
-Mesh<2> box() {
+Mesh<2> box(CellType type = CellType::Q4) {
   BoxSpec<2> spec;
   spec.divisions = {2, 2};
+  spec.cell_type = type;
   return structured_mesh(spec);
 }
 
@@ -74,6 +77,32 @@ TEST(EdgeMultiplierCorners, AtACornerThatIsNotARightAngleTheSlopesOwnEdgeMustHol
   EXPECT_EQ(implied_corner_slopes(mesh, clamped, 1), (std::set<std::pair<std::size_t, Index>>{{1, o}, {3, o}}));
   // On the unsheared box the symmetry edge's rotation at the clamped corner is implied.
   EXPECT_EQ(implied_corner_slopes(box(), symmetry, 1), (std::set<std::pair<std::size_t, Index>>{{2, o}}));
+}
+
+TEST(EdgeMultiplierCorners, QuadraticFacetsGiveTheCornersAngleFromTheirVertices) {
+  for (const CellType type : {CellType::Q9, CellType::T6}) {
+    Mesh<2> mesh = box(type);
+    for (Vec<2>& x : mesh.nodes) x[0] += 0.5 * x[1];
+    const Index o = corner(mesh, 0.0, 0.0);
+    const std::vector<EdgeConstraint> symmetry{value("ymin", 0), slope("ymin", 0), slope("xmin", 0)};
+    EXPECT_TRUE(implied_corner_slopes(mesh, symmetry, 1).empty()) << static_cast<int>(type);
+    const std::vector<EdgeConstraint> clamped{value("ymin", 0), slope("ymin", 0), value("xmin", 0), slope("xmin", 0)};
+    EXPECT_EQ(implied_corner_slopes(mesh, clamped, 1), (std::set<std::pair<std::size_t, Index>>{{1, o}, {3, o}}))
+        << static_cast<int>(type);
+    EXPECT_EQ(implied_corner_slopes(box(type), symmetry, 1), (std::set<std::pair<std::size_t, Index>>{{2, o}}))
+        << static_cast<int>(type);
+  }
+}
+
+TEST(EdgeMultiplierCorners, TwoCollinearClampedEdgesKeepTheirSlopeRows) {
+  // ymin split at x = 0.5 into two named edges: ∂w/∂n there follows from no tangential derivative.
+  Mesh<2> mesh = box();
+  const auto& ymin = mesh.boundaries.at("ymin");
+  ASSERT_EQ(ymin.size(), 2u);
+  mesh.boundaries["left"] = {ymin[0]};
+  mesh.boundaries["right"] = {ymin[1]};
+  const std::vector<EdgeConstraint> c{value("left", 0), slope("left", 0), value("right", 0), slope("right", 0)};
+  EXPECT_TRUE(implied_corner_slopes(mesh, c, 1).empty());
 }
 
 }  // namespace
