@@ -9,7 +9,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Plugin ABI: bumped whenever a plugin built against older headers would break (see
 # framework/plugin/plugin_loader.hpp).
-set(XEFG_PLUGIN_ABI_VERSION 15)
+set(XEFG_PLUGIN_ABI_VERSION 16)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -8,6 +8,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "framework/assembly/block_accumulator.hpp"
 #include "framework/core/error.hpp"
 
 namespace xefg {
@@ -75,31 +76,36 @@ void Assembler<dim>::build_pattern(const std::vector<const QuadratureScheme<dim>
     std::sort(graph_cols_.begin() + row_start, graph_cols_.end());
     graph_offsets_[i + 1] = static_cast<Index>(graph_cols_.size());
   }
-  // Scatter offsets per cell, 16 bits each, within the memory bound (Σ n_c² ≤ 4 nnz(K)).
+  // The cells' supports are kept per scheme (add() takes a cell whose ids are these as inside
+  // the pattern), and with them the scatter offsets per cell, 16 bits each, within the memory
+  // bound (Σ n_c² ≤ 4 nnz(K)).
   offsets_.clear();
   const auto nnz = static_cast<std::size_t>(graph_offsets_.back()) *
                    static_cast<std::size_t>(dofs_.n_components() * dofs_.n_components());
   std::vector<Index> slot;
   Index longest_row = 0;
   for (std::size_t i = 0; i < n; ++i) longest_row = std::max(longest_row, graph_offsets_[i + 1] - graph_offsets_[i]);
-  for (std::size_t si = 0; si < schemes.size() && keep_offsets_ && longest_row <= 65535; ++si) {
+  for (std::size_t si = 0; si < schemes.size(); ++si) {
+    if (offsets_.contains(schemes[si])) continue;
     std::size_t n_positions = 0;
     for (std::size_t c = 0; c + 1 < support_offsets[si].size(); ++c) {
       const auto nc = static_cast<std::size_t>(support_offsets[si][c + 1] - support_offsets[si][c]);
       n_positions += nc * nc;
     }
-    if (n_positions > 4 * nnz || offsets_.contains(schemes[si])) continue;
     CellOffsets kept;  // the supports move in (not needed after this loop)
     kept.cell_start = std::move(support_offsets[si]);
     kept.ids = std::move(support_ids[si]);
-    const auto& off = kept.cell_start;
-    kept.positions.resize(n_positions);
-    kept.position_start.assign(1, 0);
-    for (std::size_t c = 0; c + 1 < off.size(); ++c) {
-      const std::span<const Index> cell_ids(kept.ids.data() + off[c], static_cast<std::size_t>(off[c + 1] - off[c]));
-      find_offsets(cell_ids, slot,
-                   kept.positions.data() + kept.position_start.back());  // in the pattern by construction
-      kept.position_start.push_back(kept.position_start.back() + cell_ids.size() * cell_ids.size());
+    kept.has_positions = keep_offsets_ && longest_row <= 65535 && n_positions <= 4 * nnz;
+    if (kept.has_positions) {
+      const auto& off = kept.cell_start;
+      kept.positions.resize(n_positions);
+      kept.position_start.assign(1, 0);
+      for (std::size_t c = 0; c + 1 < off.size(); ++c) {
+        const std::span<const Index> cell_ids(kept.ids.data() + off[c], static_cast<std::size_t>(off[c + 1] - off[c]));
+        find_offsets(cell_ids, slot,
+                     kept.positions.data() + kept.position_start.back());  // in the pattern by construction
+        kept.position_start.push_back(kept.position_start.back() + cell_ids.size() * cell_ids.size());
+      }
     }
     offsets_[schemes[si]] = std::move(kept);
   }
@@ -258,6 +264,9 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
   const bool contextual = integrand.uses_cell_context();
   std::vector<Index> position;           // per (a, b) pair: offset of a within graph row b
   thread_local std::vector<Index> slot;  // for find_offsets (n_basis entries, kept per thread)
+  thread_local BlockAccumulator block;   // the dense block (its memory kept per thread)
+  block.reset(0, nc, 0);                 // empty, and no capacity until a cell needs it
+  const BasisGraphView graph{graph_offsets_.data(), graph_cols_.data()};
   for (Index e = 0; e < n_cells; ++e) {
     const Index c = cells ? cells[e] : e;
     scheme.reinit(c, approximation_, pv);
@@ -298,60 +307,32 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
         kv.setZero();
         integrand.add_cell_matrix(pv, kv);
       }
-      // Offsets of the cell's shapes in each graph row b: kept from build_pattern when the
-      // cell's ids are those seen there, else found now.
+      // A cell whose ids are those build_pattern saw is inside the pattern: its offsets in each
+      // graph row b are kept from there, or it goes into the dense block. Else they are found now.
       const std::uint16_t* kept_positions = nullptr;
+      bool in_pattern = false;
       if (kept) {
         const auto cu = static_cast<std::size_t>(c);
-        if (cu + 1 < kept->cell_start.size() && kept->cell_start[cu + 1] - kept->cell_start[cu] == n &&
-            std::equal(ids.begin(), ids.end(), kept->ids.data() + kept->cell_start[cu]))
-          kept_positions = kept->positions.data() + kept->position_start[cu];
+        in_pattern = cu + 1 < kept->cell_start.size() && kept->cell_start[cu + 1] - kept->cell_start[cu] == n &&
+                     std::equal(ids.begin(), ids.end(), kept->ids.data() + kept->cell_start[cu]);
+        if (in_pattern && kept->has_positions) kept_positions = kept->positions.data() + kept->position_start[cu];
       }
-      if (!kept_positions) {
-        position.resize(static_cast<std::size_t>(n * n));
-        if (!find_offsets(ids, slot, position.data()))
-          throw Error("Assembler: integration cell couples basis functions outside the pattern (scheme '" +
-                      scheme.name() + "' was not passed to build_pattern)");
-      }
-      // Column dof(b, l) starts at graph_offsets_[b]·nc² + l · (row length · nc). The component
-      // count is a compile-time constant for 2 and 3 (unrolled inner loops).
-      auto scatter = [&](auto components, const auto* positions) {
-        constexpr int NC = decltype(components)::value;
-        const int ncv = NC > 0 ? NC : nc;
-        const Index ld = kv.outerStride();
-        for (int b = 0; b < n; ++b) {
-          const auto row_b = static_cast<std::size_t>(ids[static_cast<std::size_t>(b)]);
-          const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
-          const std::size_t base =
-              static_cast<std::size_t>(graph_offsets_[row_b]) * static_cast<std::size_t>(ncv * ncv);
-          const auto* pos = positions + static_cast<std::size_t>(b) * static_cast<std::size_t>(n);
-          for (int l = 0; l < ncv; ++l) {
-            double* __restrict col =
-                values + base + static_cast<std::size_t>(l) * static_cast<std::size_t>(row_len * ncv);
-            const double* __restrict src = kv.data() + static_cast<std::ptrdiff_t>(b * ncv + l) * ld;
-            for (int a = 0; a < n; ++a) {
-              double* dst = col + static_cast<std::size_t>(pos[a]) * static_cast<std::size_t>(ncv);
-              if constexpr (NC == 2) {  // one SIMD add per node block row
-                Eigen::Map<Eigen::Array2d>(dst) += Eigen::Map<const Eigen::Array2d>(src + 2 * a);
-              } else {
-                for (int k = 0; k < ncv; ++k) dst[k] += src[a * ncv + k];
-              }
-            }
-          }
+      if (!kept_positions && in_pattern && dense_blocks_ && block.capacity() == 0)
+        block.reset(dofs_.n_basis(), nc, std::max(2 * n, dense_block_dofs / nc));
+      if (!kept_positions && in_pattern && dense_blocks_ && n <= block.capacity()) {
+        block.add(ids, kv.data(), kv.outerStride(), graph, values);
+      } else {
+        if (!kept_positions) {
+          position.resize(static_cast<std::size_t>(n * n));
+          if (!find_offsets(ids, slot, position.data()))
+            throw Error("Assembler: integration cell couples basis functions outside the pattern (scheme '" +
+                        scheme.name() + "' was not passed to build_pattern)");
         }
-      };
-      auto scatter_with = [&](const auto* positions) {
-        if (nc == 2)
-          scatter(std::integral_constant<int, 2>{}, positions);
-        else if (nc == 3)
-          scatter(std::integral_constant<int, 3>{}, positions);
+        if (kept_positions)
+          scatter_cell(ids, kv.data(), kv.outerStride(), kept_positions, values);
         else
-          scatter(std::integral_constant<int, 0>{}, positions);
-      };
-      if (kept_positions)
-        scatter_with(kept_positions);
-      else
-        scatter_with(position.data());
+          scatter_cell(ids, kv.data(), kv.outerStride(), position.data(), values);
+      }
     }
     if (rhs) {
       if (fe.size() < nd) fe.resize(nd);
@@ -364,6 +345,44 @@ void Assembler<dim>::add_cells(const QuadratureScheme<dim>& scheme, const Integr
         for (int k = 0; k < nc; ++k) rhs[dofs_.dof(ids[static_cast<std::size_t>(a)], k)] += fv(a * nc + k);
     }
   }
+  block.flush(graph, values);
+}
+
+template <int dim>
+template <class Offset>
+void Assembler<dim>::scatter_cell(std::span<const Index> ids, const double* ke, Index ld, const Offset* positions,
+                                  double* values) const {
+  // Column dof(b, l) starts at graph_offsets_[b]·nc² + l · (row length · nc). The component
+  // count is a compile-time constant for 2 and 3 (unrolled inner loops).
+  const auto n = static_cast<int>(ids.size());
+  auto scatter = [&](auto components) {
+    constexpr int NC = decltype(components)::value;
+    const int ncv = NC > 0 ? NC : dofs_.n_components();
+    for (int b = 0; b < n; ++b) {
+      const auto row_b = static_cast<std::size_t>(ids[static_cast<std::size_t>(b)]);
+      const Index row_len = graph_offsets_[row_b + 1] - graph_offsets_[row_b];
+      const std::size_t base = static_cast<std::size_t>(graph_offsets_[row_b]) * static_cast<std::size_t>(ncv * ncv);
+      const Offset* pos = positions + static_cast<std::size_t>(b) * static_cast<std::size_t>(n);
+      for (int l = 0; l < ncv; ++l) {
+        double* __restrict col = values + base + static_cast<std::size_t>(l) * static_cast<std::size_t>(row_len * ncv);
+        const double* __restrict src = ke + static_cast<std::ptrdiff_t>(b * ncv + l) * ld;
+        for (int a = 0; a < n; ++a) {
+          double* dst = col + static_cast<std::size_t>(pos[a]) * static_cast<std::size_t>(ncv);
+          if constexpr (NC == 2) {  // one SIMD add per node block row
+            Eigen::Map<Eigen::Array2d>(dst) += Eigen::Map<const Eigen::Array2d>(src + 2 * a);
+          } else {
+            for (int k = 0; k < ncv; ++k) dst[k] += src[a * ncv + k];
+          }
+        }
+      }
+    }
+  };
+  if (dofs_.n_components() == 2)
+    scatter(std::integral_constant<int, 2>{});
+  else if (dofs_.n_components() == 3)
+    scatter(std::integral_constant<int, 3>{});
+  else
+    scatter(std::integral_constant<int, 0>{});
 }
 
 template <int dim>
@@ -425,8 +444,12 @@ void Assembler<dim>::add_with(const QuadratureScheme<dim>& scheme, const Integra
     const Index n_tiles = sc.color_offsets[k + 1] - first_tile;
     pool_->run([&](int t) {
       const Index tb = first_tile + n_tiles * t / n_threads, te = first_tile + n_tiles * (t + 1) / n_threads;
-      const Index b = sc.tile_offsets[static_cast<std::size_t>(tb)], e = sc.tile_offsets[static_cast<std::size_t>(te)];
-      add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs, nonlinear);
+      // Tile by tile, so the dense blocks (and with them the sums) do not depend on the split.
+      for (Index tile = tb; tile < te; ++tile) {
+        const Index b = sc.tile_offsets[static_cast<std::size_t>(tile)];
+        const Index e = sc.tile_offsets[static_cast<std::size_t>(tile) + 1];
+        add_cells(scheme, integrand, sc.cells.data() + b, e - b, kept, values, rhs, nonlinear);
+      }
     });
   }
 }

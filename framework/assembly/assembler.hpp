@@ -11,8 +11,11 @@
 // count. Scatter offsets: where each (a, b) pair of a cell's shapes sits in K is found once, in
 // build_pattern, and kept per scheme and cell (16 bits each) when that takes at most the
 // memory of K's values (Σ_cells n_c² ≤ 4 nnz(K); they take about 1/10 of it for FE and 1/3–1/2
-// for MLS at dilation 2); add() uses them when the cell's ids are the ones seen then, and
-// finds the offsets on the fly otherwise.
+// for MLS at dilation 2); add() uses them when the cell's ids are the ones seen then. Cells
+// without kept offsets but with those ids (large supports: the EFG quadratic) are summed in
+// dense blocks over the union of neighbouring cells' shapes, each block added into K once
+// through the graph (BlockAccumulator; on the adaptive L-shape's EFG quadratic it halves the
+// scatter's cost); any other cell finds its offsets on the fly, the plain reference path.
 #pragma once
 
 #include <cstdint>
@@ -54,10 +57,16 @@ class Assembler {
 
   [[nodiscard]] Index n_graph_edges() const { return graph_offsets_.empty() ? 0 : graph_offsets_.back(); }
   /// Whether the scatter offsets of this scheme's cells are kept (see the header comment).
-  [[nodiscard]] bool keeps_offsets(const QuadratureScheme<dim>& scheme) const { return offsets_.contains(&scheme); }
+  [[nodiscard]] bool keeps_offsets(const QuadratureScheme<dim>& scheme) const {
+    const auto found = offsets_.find(&scheme);
+    return found != offsets_.end() && found->second.has_positions;
+  }
   /// Keep (default) or never keep scatter offsets in later build_pattern calls (the memory
   /// bound above still applies); for memory-tight runs and for tests of both paths.
   void set_keep_offsets(bool keep) { keep_offsets_ = keep; }
+  /// Sum the cells without kept offsets in dense blocks (default) or scatter each cell on its
+  /// own through offsets found per cell (the plain reference path, for tests).
+  void set_dense_blocks(bool dense) { dense_blocks_ = dense; }
   [[nodiscard]] const Approximation<dim>& approximation() const { return approximation_; }
   [[nodiscard]] const DofMap& dofs() const { return dofs_; }
 
@@ -78,6 +87,7 @@ class Assembler {
     std::vector<Index> ids;
     std::vector<std::size_t> position_start;
     std::vector<std::uint16_t> positions;
+    bool has_positions = false;  ///< positions kept (else only the supports)
   };
   struct NonlinearInput {
     const Vector* u = nullptr;
@@ -96,6 +106,11 @@ class Assembler {
   /// in the pattern. slot: a map basis id → offset of n_basis entries (stale entries allowed).
   template <class Offset>
   bool find_offsets(std::span<const Index> ids, std::vector<Index>& slot, Offset* out) const;
+  /// Adds the cell matrix ke (leading dimension ld) of the shapes ids into K's values, shape a
+  /// of graph row ids[b] at offset positions[b · n + a].
+  template <class Offset>
+  void scatter_cell(std::span<const Index> ids, const double* ke, Index ld, const Offset* positions,
+                    double* values) const;
   const Approximation<dim>& approximation_;
   const DofMap& dofs_;
   int n_threads_;
@@ -104,6 +119,9 @@ class Assembler {
   std::map<const QuadratureScheme<dim>*, Schedule> schedules_;
   std::map<const QuadratureScheme<dim>*, CellOffsets> offsets_;
   bool keep_offsets_ = true;
+  bool dense_blocks_ = true;
+  /// Block size (dofs per side) of the dense accumulation: ~1.2 MB of doubles, inside L2.
+  static constexpr int dense_block_dofs = 384;
   std::vector<Index> graph_offsets_;  ///< CSR of the basis graph: neighbours of basis I, sorted
   std::vector<Index> graph_cols_;
 };

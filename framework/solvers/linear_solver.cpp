@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+#include <vector>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/KLUSupport>
@@ -49,6 +51,82 @@ struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   // (or a caller's fallback to LU): CHOLMOD's own message on stderr would only add noise.
   CholmodLLT() { cholmod().print = 0; }
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : -1.0; }
+  /// The symbolic analysis. A K made of dense b × b node blocks (b = 2, 3: a vector field on
+  /// interleaved dofs) is ordered by AMD on its node graph, b² times fewer entries, the order
+  /// expanded to the dofs and given to CHOLMOD (node_block_ordering); other matrices get
+  /// CHOLMOD's own choice (AMD on the dofs). On the adaptive L-shape's EFG quadratic (2.7e6
+  /// entries) the analysis takes about a third of the time, with the same fill.
+  void analyze_pattern(const SparseMatrix& K) {
+    const int b = node_block_size(K);
+    if (b == 1) {
+      analyzePattern(K);
+      return;
+    }
+    std::vector<int> perm = node_block_ordering(K, b);
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    cholmod_sparse A = Eigen::viewAsCholmod(K.selfadjointView<Eigen::Lower>());
+    const int nmethods = cholmod().nmethods, ordering = cholmod().method[0].ordering;
+    cholmod().nmethods = 1;
+    cholmod().method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &cholmod());
+    cholmod().nmethods = nmethods;
+    cholmod().method[0].ordering = ordering;
+    m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
+
+  /// b when every column's entries are whole b × b blocks on rows b·J … b·J + b − 1, the same
+  /// rows in each of a node's b columns (sorted, compressed storage), else 1.
+  static int node_block_size(const SparseMatrix& K) {
+    if (!K.isCompressed() || K.rows() != K.cols()) return 1;
+    const Index* outer = K.outerIndexPtr();
+    const Index* inner = K.innerIndexPtr();
+    for (const int b : {3, 2}) {
+      if (K.rows() % b != 0) continue;
+      bool blocked = true;
+      for (Index j = 0; j < K.cols() && blocked; ++j) {
+        const Index begin = outer[j], end = outer[j + 1], first = outer[j - j % b];
+        blocked = (end - begin) % b == 0 && end - begin == outer[j - j % b + 1] - first;
+        for (Index p = begin; p < end && blocked; p += b) {
+          blocked = inner[p] % b == 0 && inner[first + (p - begin)] == inner[p];
+          for (int k = 1; k < b && blocked; ++k) blocked = inner[p + k] == inner[p] + k;
+        }
+      }
+      if (blocked) return b;
+    }
+    return 1;
+  }
+
+  /// AMD (cholmod_amd) on the node graph of a K of b × b blocks, expanded to the dofs: dof
+  /// b·J + k of the order is b·P[J] + k.
+  std::vector<int> node_block_ordering(const SparseMatrix& K, int b) {
+    const Index nb = K.rows() / b;
+    const Index* outer = K.outerIndexPtr();
+    const Index* inner = K.innerIndexPtr();
+    const auto nnz = static_cast<std::size_t>(K.nonZeros() / (b * b));
+    cholmod_sparse* graph = cholmod_allocate_sparse(static_cast<std::size_t>(nb), static_cast<std::size_t>(nb), nnz, 1,
+                                                    1, -1, CHOLMOD_PATTERN, &cholmod());
+    if (!graph) throw NumericalError("CHOLMOD: no memory for the node graph of the ordering");
+    auto* gp = static_cast<int*>(graph->p);
+    auto* gi = static_cast<int*>(graph->i);
+    gp[0] = 0;
+    int pos = 0;
+    for (Index J = 0; J < nb; ++J) {
+      for (Index p = outer[J * b]; p < outer[J * b + 1]; p += b) gi[pos++] = inner[p] / b;
+      gp[J + 1] = pos;
+    }
+    std::vector<int> block_perm(static_cast<std::size_t>(nb));
+    const int ok = cholmod_amd(graph, nullptr, 0, block_perm.data(), &cholmod());
+    cholmod_free_sparse(&graph, &cholmod());
+    if (!ok) throw NumericalError("CHOLMOD: AMD failed on the node graph");
+    std::vector<int> perm(static_cast<std::size_t>(K.rows()));
+    for (Index J = 0; J < nb; ++J)
+      for (int k = 0; k < b; ++k)
+        perm[static_cast<std::size_t>(J * b + k)] = block_perm[static_cast<std::size_t>(J)] * b + k;
+    return perm;
+  }
 };
 }  // namespace detail
 using detail::CholmodLLT;
@@ -72,6 +150,14 @@ struct KluLU : Eigen::KLU<SparseMatrix> {
 // symbolic analysis (fill-reducing ordering, elimination tree, supernodes), which gives the
 // numbers a fresh compute() would, bit for bit.
 template <class Factorisation>
+void analyze(Factorisation& factor, const SparseMatrix& K) {
+  if constexpr (std::is_same_v<Factorisation, CholmodLLT>)
+    factor.analyze_pattern(K);
+  else
+    factor.analyzePattern(K);
+}
+
+template <class Factorisation>
 class DirectSolver final : public LinearSolver {
  public:
   DirectSolver(std::string name, std::string failure, bool indefinite)
@@ -81,7 +167,7 @@ class DirectSolver final : public LinearSolver {
     auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t pattern = pattern_fingerprint(K);
     if (!analysed_ || pattern != pattern_) {
-      factor_.analyzePattern(K);
+      analyze(factor_, K);
       pattern_ = pattern, analysed_ = true, report.pattern_setup = true;
     }
     factor_.factorize(K);

@@ -26,19 +26,11 @@ Triangle triangle_of(const Mesh<2>& mesh, Index c) {
   return t;
 }
 
-}  // namespace
-
-QuadraticConsistentIntegration::QuadraticConsistentIntegration(const Mesh<2>& mesh) : mesh_(mesh) {
-  if (mesh.cell_type != CellType::T3)
-    throw InputError("integration 'qc3' needs a background mesh of linear triangles (T3); this mesh has " +
-                     std::string(cell_info(mesh.cell_type).name) + " cells");
-}
-
-void QuadraticConsistentIntegration::cell_points(Index c, std::vector<QuadraturePoint<2>>& out) const {
+/// The three interior points of the degree-2 triangle rule in t (weights |T|/3).
+void interior_points(const Triangle& t, Index c, std::vector<QuadraturePoint<2>>& out) {
   static const ReferenceRule rule = reference_rule(CellType::T3, 2);
-  const Triangle t = triangle_of(mesh_, c);
-  out.resize(n_interior);
-  for (int p = 0; p < n_interior; ++p) {
+  out.resize(QuadraticConsistentIntegration::n_interior);
+  for (int p = 0; p < QuadraticConsistentIntegration::n_interior; ++p) {
     const double xi = rule.point(p)[0], eta = rule.point(p)[1];
     QuadraturePoint<2>& q = out[static_cast<std::size_t>(p)];
     q = QuadraturePoint<2>{};
@@ -49,10 +41,22 @@ void QuadraticConsistentIntegration::cell_points(Index c, std::vector<Quadrature
   }
 }
 
+}  // namespace
+
+QuadraticConsistentIntegration::QuadraticConsistentIntegration(const Mesh<2>& mesh) : mesh_(mesh) {
+  if (mesh.cell_type != CellType::T3)
+    throw InputError("integration 'qc3' needs a background mesh of linear triangles (T3); this mesh has " +
+                     std::string(cell_info(mesh.cell_type).name) + " cells");
+}
+
+void QuadraticConsistentIntegration::cell_points(Index c, std::vector<QuadraturePoint<2>>& out) const {
+  interior_points(triangle_of(mesh_, c), c, out);
+}
+
 void QuadraticConsistentIntegration::all_points(Index c, std::vector<QuadraturePoint<2>>& out) const {
   static const ReferenceRule line = gauss_legendre(n_edge);
-  cell_points(c, out);
   const Triangle t = triangle_of(mesh_, c);
+  interior_points(t, c, out);
   out.resize(n_interior + 3 * n_edge);
   const Vec<2> reference_vertex[3] = {Vec<2>(0.0, 0.0), Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0)};
   for (int e = 0; e < 3; ++e) {
@@ -92,9 +96,14 @@ void QuadraticConsistentIntegration::reinit(Index c, const Approximation<2>& app
   all.request_values_only(true);
   all_points(c, all.points());
   all.evaluate(approximation);
-  const Triangle t = triangle_of(mesh_, c);
-  const Vec<2> centre = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
-  const double h = std::sqrt(t.area);
+  // The triangle's centre and scale from the interior points (their mean is the centroid;
+  // their weights sum to |T|), so the cell is not rebuilt here.
+  constexpr int n_edge_points = 3 * n_edge;
+  double area = 0.0;
+  Vec<2> centre = Vec<2>::Zero();
+  for (int p = 0; p < n_interior; ++p) area += all.JxW(p), centre += all.x(p);
+  centre /= static_cast<double>(n_interior);
+  const double h = std::sqrt(area);
   const auto q_of = [&](const Vec<2>& x) { return Vec<3>(1.0, (x[0] - centre[0]) / h, (x[1] - centre[1]) / h); };
   // Q: the basis at the interior points; M = Qᵀ W Q, the moment matrix of the interior rule.
   Eigen::Matrix3d Q, M = Eigen::Matrix3d::Zero();
@@ -102,19 +111,26 @@ void QuadraticConsistentIntegration::reinit(Index c, const Approximation<2>& app
     Q.row(p) = q_of(all.x(p)).transpose();
     M += all.JxW(p) * Q.row(p).transpose() * Q.row(p);
   }
-  // ∇̃Ψ_I at the interior points = Q M⁻¹ r_I, r_I (3 × 2) the right-hand sides of the identity.
+  // ∇̃Ψ_I at the interior points = Q M⁻¹ r_I, r_I (3 × 2) the right-hand sides of the identity:
+  //   r_I = Σ_e Ψ_I(x_e) E_e − (∫ Ψ_I / h) [0 0; 1 0; 0 1],  E_e = w_e q(x_e) n_eᵀ (once per cell).
   const Eigen::Matrix3d T = Q * M.inverse();
+  Eigen::Matrix<double, 3, 2> E[n_edge_points];
+  for (int e = 0; e < n_edge_points; ++e) {
+    const int q = n_interior + e;
+    E[e] = all.JxW(q) * q_of(all.x(q)) * all.point(q).normal.transpose();
+  }
+  double w[n_interior];
+  for (int p = 0; p < n_interior; ++p) w[p] = all.JxW(p) / h;
   const int n = all.n_shapes();
   values.resize(static_cast<std::size_t>(n_interior * n));
   grads.resize(static_cast<std::size_t>(n_interior * n));
   for (int i = 0; i < n; ++i) {
-    Eigen::Matrix<double, 3, 2> r = Eigen::Matrix<double, 3, 2>::Zero();
-    for (int e = n_interior; e < all.n_points(); ++e)
-      r += (all.shape(i, e) * all.JxW(e)) * q_of(all.x(e)) * all.point(e).normal.transpose();
-    double integral = 0.0;  // ∫ Ψ_I over the cell (∇q_1 = (1/h, 0), ∇q_2 = (0, 1/h))
-    for (int p = 0; p < n_interior; ++p) integral += all.shape(i, p) * all.JxW(p);
-    r(1, 0) -= integral / h;
-    r(2, 1) -= integral / h;
+    Eigen::Matrix<double, 3, 2> r = all.shape(i, n_interior) * E[0];
+    for (int e = 1; e < n_edge_points; ++e) r += all.shape(i, n_interior + e) * E[e];
+    double integral = 0.0;  // ∫ Ψ_I / h over the cell (∇q_1 = (1/h, 0), ∇q_2 = (0, 1/h))
+    for (int p = 0; p < n_interior; ++p) integral += all.shape(i, p) * w[p];
+    r(1, 0) -= integral;
+    r(2, 1) -= integral;
     const Eigen::Matrix<double, 3, 2> g = T * r;
     for (int p = 0; p < n_interior; ++p) {
       values[static_cast<std::size_t>(p * n + i)] = all.shape(i, p);

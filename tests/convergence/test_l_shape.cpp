@@ -142,6 +142,17 @@ TEST(LShapeAdaptive, EfgLinearDorflerBeatsTheUniformRate) {
   test::expect_effectivity_within(a.effectivity);
 }
 
+// The EFG quadratic runs' common claim: rate ≥ 0.9 over the last eight cycles, 0.1 % reached,
+// with fewer than max_dofs dofs.
+void expect_quadratic_rate_to_a_tenth_of_a_percent(const AdaptiveRun& a, const std::string& label, double max_dofs) {
+  const double r = rate(a.levels, 8);
+  std::cerr << label << " adaptive rate " << r << ", error " << a.levels.back().error << " at " << a.levels.back().dofs
+            << " dofs\n";
+  EXPECT_GE(r, 0.9) << label;
+  EXPECT_LT(a.levels.back().error, 1e-3) << label;
+  EXPECT_LT(a.levels.back().dofs, max_dofs) << label;
+}
+
 // H-adaptive EFG quadratic (dilation 3) with the Wendland C2 weight: rate ≥ 0.9 over the last
 // eight cycles (optimal 1.0; measured 0.97 from 2.5e3 to 6.4e3 dofs) and the 0.1 % energy error
 // reached, at 6.4e3 dofs in 39 cycles (GetFEM P2 needs 2.6e4). The weight matters: the cubic
@@ -156,12 +167,7 @@ TEST(LShapeAdaptive, EfgQuadraticDorflerReachesATenthOfAPercentAtTheQuadraticRat
       adaptive({"method.type=efg", "method.spacing=mean", "bc.method=transformation", "method.basis_order=2",
                 "method.dilation=3", "method.kernel=wendland_c2", "adaptivity.max_cycles=39"});
   ASSERT_EQ(a.levels.size(), 39U);
-  const double r = rate(a.levels, 8);
-  std::cerr << "EFG quadratic adaptive rate " << r << ", error " << a.levels.back().error << " at "
-            << a.levels.back().dofs << " dofs\n";
-  EXPECT_GE(r, 0.9);
-  EXPECT_LT(a.levels.back().error, 1e-3);
-  EXPECT_LT(a.levels.back().dofs, 1e4);
+  expect_quadratic_rate_to_a_tenth_of_a_percent(a, "EFG quadratic", 1e4);
 }
 
 // The same problem with the quadratically consistent 3-point integration (qc3: 3 points per cell
@@ -177,12 +183,7 @@ TEST(LShapeAdaptive, EfgQuadraticQc3DorflerReachesATenthOfAPercentAtTheQuadratic
                 "method.dilation=3", "method.kernel=wendland_c2", "method.integration=qc3", "adaptivity.max_cycles=19",
                 "adaptivity.bisections=2", "adaptivity.reuse_shape_tables=true"});
   ASSERT_EQ(a.levels.size(), 19U);
-  const double r = rate(a.levels, 8);
-  std::cerr << "EFG quadratic qc3 adaptive rate " << r << ", error " << a.levels.back().error << " at "
-            << a.levels.back().dofs << " dofs\n";
-  EXPECT_GE(r, 0.9);
-  EXPECT_LT(a.levels.back().error, 1e-3);
-  EXPECT_LT(a.levels.back().dofs, 1.2e4);
+  expect_quadratic_rate_to_a_tenth_of_a_percent(a, "EFG quadratic qc3", 1.2e4);
   EXPECT_EQ(a.summary["integration"], "qc3");
   auto c = read_csv_columns(last_run_folder / "cycles.csv");
   for (std::size_t k = 0; k < c["cycle"].size(); ++k)

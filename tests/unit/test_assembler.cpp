@@ -133,10 +133,11 @@ TEST(Assembler, MlsPerCellEqualsMlsPerPoint) {
 }
 
 SparseMatrix assemble(const Approximation<2>& approximation, const QuadratureScheme<2>& scheme, int threads,
-                      bool keep_offsets = true) {
+                      bool keep_offsets = true, bool dense_blocks = true) {
   const DofMap dofs(approximation.n_basis(), 2);
   Assembler<2> assembler(approximation, dofs, threads);
   assembler.set_keep_offsets(keep_offsets);
+  assembler.set_dense_blocks(dense_blocks);
   assembler.build_pattern({&scheme});
   EXPECT_EQ(assembler.keeps_offsets(scheme), keep_offsets) << approximation.name();
   SparseMatrix K = assembler.make_matrix();
@@ -167,11 +168,13 @@ TEST(Assembler, CellsOutsideThePatternAreRefused) {
   }
 }
 
-// Scatter offsets kept from build_pattern and offsets found during add give the same matrix
-// (FE, MLS on lexicographic nodes, MLS on nodes in reverse order, whose neighbour lists the
-// cell list returns unsorted), and the offsets are kept where the memory bound allows it.
+// Scatter offsets kept from build_pattern, the cells summed in dense blocks, and offsets found
+// per cell during add (the plain reference) give the same matrix (FE, MLS on lexicographic
+// nodes, MLS on nodes in reverse order, whose neighbour lists the cell list returns unsorted):
+// bit for bit where each entry's sum keeps its order (kept against found), to round-off for
+// the blocks (a block's entries are summed apart, then added; mutation 88 drops a flush).
 TEST(Assembler, KeptScatterOffsetsGiveTheSameMatrixAsFoundOnes) {
-  const Mesh<2> mesh = perturbed_grid<2>(8);
+  const Mesh<2> mesh = perturbed_grid<2>(20);  // 441 nodes: the dense blocks (192 bases) fill and flush
   const LagrangeFE<2> fe(mesh);
   const auto mls = Mls<2>::on_mesh_nodes(mesh, MlsOptions{});
   std::vector<Vec<2>> nodes(mesh.nodes.rbegin(), mesh.nodes.rend());
@@ -192,10 +195,14 @@ TEST(Assembler, KeptScatterOffsetsGiveTheSameMatrixAsFoundOnes) {
       }
     }
     const SparseMatrix kept = assemble(*approximation, gauss, 1, true);
-    const SparseMatrix found = assemble(*approximation, gauss, 1, false);
+    const SparseMatrix found = assemble(*approximation, gauss, 1, false, false);
+    const SparseMatrix blocks = assemble(*approximation, gauss, 1, false, true);
     ASSERT_EQ(kept.nonZeros(), found.nonZeros());
-    const Eigen::Map<const Vector> vk(kept.valuePtr(), kept.nonZeros()), vf(found.valuePtr(), found.nonZeros());
+    ASSERT_EQ(blocks.nonZeros(), found.nonZeros());
+    const Eigen::Map<const Vector> vk(kept.valuePtr(), kept.nonZeros()), vf(found.valuePtr(), found.nonZeros()),
+        vb(blocks.valuePtr(), blocks.nonZeros());
     EXPECT_EQ((vk - vf).cwiseAbs().maxCoeff(), 0.0) << approximation->name();
+    EXPECT_LT((vb - vf).cwiseAbs().maxCoeff(), 1e-14 * vf.cwiseAbs().maxCoeff()) << approximation->name();
     EXPECT_GT(vk.cwiseAbs().maxCoeff(), 0.0);
   }
 }
@@ -243,16 +250,18 @@ TEST(Assembler, ThreadCountsGiveTheSameMatrix) {
   const auto gauss = MeshGauss<2>::with_points_per_direction(mesh, 2);
   for (const Approximation<2>* approximation :
        {static_cast<const Approximation<2>*>(mls.get()), static_cast<const Approximation<2>*>(&fe)}) {
-    const SparseMatrix one = assemble(*approximation, gauss, 1);
-    const SparseMatrix two = assemble(*approximation, gauss, 2);
-    const SparseMatrix three = assemble(*approximation, gauss, 3);
-    ASSERT_EQ(one.nonZeros(), two.nonZeros());
-    ASSERT_EQ(two.nonZeros(), three.nonZeros());
-    const Eigen::Map<const Vector> v1(one.valuePtr(), one.nonZeros()), v2(two.valuePtr(), two.nonZeros()),
-        v3(three.valuePtr(), three.nonZeros());
-    EXPECT_EQ((v2 - v3).cwiseAbs().maxCoeff(), 0.0) << approximation->name();
-    EXPECT_LT((v1 - v2).cwiseAbs().maxCoeff(), 1e-13 * v1.cwiseAbs().maxCoeff()) << approximation->name();
-    EXPECT_GT(v1.cwiseAbs().maxCoeff(), 0.0);
+    for (const bool keep_offsets : {true, false}) {  // false: the dense blocks, tile by tile
+      const SparseMatrix one = assemble(*approximation, gauss, 1, keep_offsets);
+      const SparseMatrix two = assemble(*approximation, gauss, 2, keep_offsets);
+      const SparseMatrix three = assemble(*approximation, gauss, 3, keep_offsets);
+      ASSERT_EQ(one.nonZeros(), two.nonZeros());
+      ASSERT_EQ(two.nonZeros(), three.nonZeros());
+      const Eigen::Map<const Vector> v1(one.valuePtr(), one.nonZeros()), v2(two.valuePtr(), two.nonZeros()),
+          v3(three.valuePtr(), three.nonZeros());
+      EXPECT_EQ((v2 - v3).cwiseAbs().maxCoeff(), 0.0) << approximation->name();
+      EXPECT_LT((v1 - v2).cwiseAbs().maxCoeff(), 1e-13 * v1.cwiseAbs().maxCoeff()) << approximation->name();
+      EXPECT_GT(v1.cwiseAbs().maxCoeff(), 0.0);
+    }
   }
 }
 

@@ -154,10 +154,10 @@ TEST(LongestEdgeBisection, NeighbouringSpacingsStayWithinTheGradingRatio) {
   EXPECT_LE(worst, 3.0);
 }
 
-// The parent map, and two bisections per cycle (BisectionStrategy, [adaptivity] bisections = 2):
-// the marked cells' area is then covered by at least four cells each, every one of them inside
-// its parent (centroid test), and the mesh stays valid.
-TEST(LongestEdgeBisection, TwoBisectionsPerCycleGiveEachMarkedCellFourDescendants) {
+// The parent map, and k bisections per cycle (BisectionStrategy, [adaptivity] bisections = 1, 2,
+// 3, every value the schema allows): each marked cell's area is then covered by at least 2^k
+// cells, every one of them inside its parent (centroid test), and the mesh stays valid.
+TEST(LongestEdgeBisection, KBisectionsPerCycleGiveEachMarkedCellTwoToTheKDescendants) {
   const Mesh<2> mesh = l_shape_mesh(false);
   std::vector<char> marked(static_cast<std::size_t>(mesh.n_cells()), 0);
   marked[0] = marked[static_cast<std::size_t>(mesh.n_cells() / 2)] = 1;
@@ -180,13 +180,15 @@ TEST(LongestEdgeBisection, TwoBisectionsPerCycleGiveEachMarkedCellFourDescendant
   };
   for (Index k = 0; k < once.n_cells(); ++k)
     EXPECT_TRUE(inside(centroid(once, k), parent[static_cast<std::size_t>(k)]));
-  const BisectionStrategy twice(false, {}, 2);
-  const Mesh<2> fine = twice.adapt(mesh, ErrorEstimate{}, marked);
-  check_valid(mesh, fine);
-  for (const Index c : {Index{0}, mesh.n_cells() / 2}) {
-    int descendants = 0;
-    for (Index k = 0; k < fine.n_cells(); ++k) descendants += inside(centroid(fine, k), c) ? 1 : 0;
-    EXPECT_GE(descendants, 4) << "cell " << c;
+  for (const int bisections : {1, 2, 3}) {
+    const BisectionStrategy strategy(false, {}, bisections);
+    const Mesh<2> fine = strategy.adapt(mesh, ErrorEstimate{}, marked);
+    check_valid(mesh, fine);
+    for (const Index c : {Index{0}, mesh.n_cells() / 2}) {
+      int descendants = 0;
+      for (Index k = 0; k < fine.n_cells(); ++k) descendants += inside(centroid(fine, k), c) ? 1 : 0;
+      EXPECT_GE(descendants, 1 << bisections) << "cell " << c << ", " << bisections << " bisections";
+    }
   }
 }
 

@@ -2,6 +2,11 @@
 // cantilever; singular systems stop with a diagnostic instead of returning NaN.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
 #include "apps/cantilever/cantilever.hpp"
 #include "framework/approx/lagrange_fe.hpp"
 #include "framework/assembly/static_elasticity.hpp"
@@ -44,6 +49,60 @@ TEST(Solvers, CholmodUmfpackAndKluAgree) {
   const Vector u_klu = beam.solve("klu").u;
   EXPECT_LT((u_chol - u_umf).norm() / u_chol.norm(), 1e-10);
   EXPECT_LT((u_chol - u_klu).norm() / u_chol.norm(), 1e-10);
+}
+
+// CHOLMOD orders a matrix of dense b × b node blocks by AMD on its node graph (b = 2, 3) and any
+// other by its own AMD on the dofs: both solve as a dense Cholesky does, for blocked matrices
+// (a 2D grid Laplacian ⊗ a b × b SPD block) and for a tridiagonal chain, which has no blocks.
+TEST(Solvers, CholmodOnNodeBlocksAndOnScalarsSolvesAsDenseCholesky) {
+  const auto grid_laplacian = [](int m) {  // m × m nodes, 5-point stencil, shifted SPD
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        const int a = i * m + j;
+        t.emplace_back(a, a, 4.5);
+        if (i + 1 < m) t.emplace_back(a, a + m, -1.0), t.emplace_back(a + m, a, -1.0);
+        if (j + 1 < m) t.emplace_back(a, a + 1, -1.0), t.emplace_back(a + 1, a, -1.0);
+      }
+    SparseMatrix L(m * m, m * m);
+    L.setFromTriplets(t.begin(), t.end());
+    return L;
+  };
+  std::vector<SparseMatrix> systems;
+  for (const int b : {2, 3}) {
+    const SparseMatrix L = grid_laplacian(9);
+    Matrix block = Matrix::Identity(b, b) * 2.0;
+    block(0, b - 1) = block(b - 1, 0) = 0.5;
+    std::vector<Eigen::Triplet<double>> t;
+    for (Index j = 0; j < L.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(L, j); it; ++it)
+        for (int k = 0; k < b; ++k)
+          for (int l = 0; l < b; ++l)
+            t.emplace_back(static_cast<Index>(it.row() * b + k), static_cast<Index>(j * b + l),
+                           it.value() * block(k, l) + (it.row() == j && k == l ? 1.0 : 0.0));
+    SparseMatrix K(L.rows() * b, L.cols() * b);
+    K.setFromTriplets(t.begin(), t.end());
+    systems.push_back(K);
+  }
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < 60; ++i) {
+      t.emplace_back(i, i, 3.0);
+      if (i + 1 < 60) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
+    }
+    SparseMatrix K(60, 60);
+    K.setFromTriplets(t.begin(), t.end());
+    systems.push_back(K);
+  }
+  for (const SparseMatrix& K : systems) {
+    Vector f(K.rows());
+    for (Index i = 0; i < K.rows(); ++i) f[i] = std::sin(0.37 * static_cast<double>(i)) + 0.1;
+    const Vector dense = Eigen::LLT<Matrix>(Matrix(K)).solve(f);
+    SolveReport report;
+    const Vector u = make_linear_solver("cholmod", {})->solve(K, f, report);
+    EXPECT_LT((u - dense).norm() / dense.norm(), 1e-13) << K.rows() << " unknowns";
+    EXPECT_TRUE(report.pattern_setup);
+  }
 }
 
 TEST(Solvers, SaddlePointSystemsUseLuAndAgree) {
