@@ -7,7 +7,7 @@ install(TARGETS xefg_framework xefg_meshfree xefg_enrichment xefg_adaptivity EXP
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS xefg_apps LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS xefg_apps xefg_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS xefg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # petsc_internal.hpp includes PETSc's headers: internal to the solvers' translation units.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xefg/framework

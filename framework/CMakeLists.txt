@@ -61,8 +61,18 @@ set_source_files_properties(study/study.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS O
 target_link_libraries(xefg_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE xefg_suitesparse ${XEFG_GMP_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML
-    ${XEFG_GMSH_LIBRARY} ${XEFG_MUPARSER_LIBRARY} SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
-target_include_directories(xefg_framework SYSTEM PRIVATE ${XEFG_GMSH_INCLUDE_DIR} ${XEFG_MUPARSER_INCLUDE_DIR})
+    ${XEFG_MUPARSER_LIBRARY} SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+target_include_directories(xefg_framework SYSTEM PRIVATE ${XEFG_MUPARSER_INCLUDE_DIR})
+# Gmsh in a module of its own, dlopen-ed by the first gmsh_mesh call (framework/geometry/
+# gmsh_module.hpp): a run that does not mesh with Gmsh does not load it. Built next to libxefg.so
+# (CMAKE_LIBRARY_OUTPUT_DIRECTORY) and installed beside it; every target that runs xefg depends
+# on it (xefg_runs_with_modules).
+add_library(xefg_gmsh MODULE geometry/gmsh/gmsh_module.cpp)
+target_link_libraries(xefg_gmsh PRIVATE xefg_framework ${XEFG_GMSH_LIBRARY})
+target_include_directories(xefg_gmsh SYSTEM PRIVATE ${XEFG_GMSH_INCLUDE_DIR})
+function(xefg_runs_with_modules target)
+  add_dependencies(${target} xefg_gmsh)
+endfunction()
 if(XEFG_PETSC)
   # PT-Scotch (PETSc's partitioner): petsc_partitioner.cpp seeds its random generator.
   find_library(XEFG_PTSCOTCH ptscotch REQUIRED)

@@ -16,6 +16,7 @@ function(xefg_test_layer layer)
   endif()
   add_executable(xefg_${layer}_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/source_dir.cpp)
   target_link_libraries(xefg_${layer}_tests PRIVATE xefg_framework xefg_apps GTest::gtest_main)
+  xefg_runs_with_modules(xefg_${layer}_tests)
   xefg_precompile(xefg_${layer}_tests)
   gtest_discover_tests(xefg_${layer}_tests TEST_PREFIX "${layer}." PROPERTIES LABELS ${layer}
     DISCOVERY_TIMEOUT 60)
@@ -36,6 +37,7 @@ if(XEFG_PETSC)
   file(GLOB petsc_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_petsc_*.cpp)
   add_executable(xefg_unit_petsc_tests ${petsc_unit_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/source_dir.cpp)
   target_link_libraries(xefg_unit_petsc_tests PRIVATE xefg_framework xefg_apps GTest::gtest_main)
+  xefg_runs_with_modules(xefg_unit_petsc_tests)
   xefg_precompile(xefg_unit_petsc_tests)
   # DISCOVERY_TIMEOUT before PROPERTIES: after it, it would end the property list (and with it
   # the ENVIRONMENT).
