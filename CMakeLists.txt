@@ -39,7 +39,11 @@ endfunction()
 # CGAL object libraries (their own -frounding-math), the tests and the CLI build file by file.
 option(XEFG_UNITY_BUILD "Compile the libraries' sources in batches (faster cold builds)" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# -Wno-psabi: GCC notes that a function returning a 4-double pack "changes the ABI" without AVX;
+# the wide-pack code (framework/core/simd.hpp, the kernels' pack overloads) is always inlined
+# into run_wide's AVX2 code and never called across a boundary, so the note concerns calls that
+# cannot happen. It showed or not with how the unity build batched the sources that meet it.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-psabi)
 if(XEFG_SANITIZE)
   # Four UBSan checks made the Eigen-heavy MLS and SPH kernels take 180-250 s each to compile at
   # -O1 (79 s without them, the same as ASan alone; dropping any one or two of them saves

@@ -67,6 +67,20 @@ struct MethodInfo {
   bool mesh_free = false;
 };
 
+/// A meshfree method's domain integration rule on its node mesh, as [method] integration =
+/// <name> selects it (registries.domain_integrations: the built-in gauss, background, scni,
+/// nodal and qc3, and any a plugin adds). Its factory gets the method's integration keys and
+/// returns the scheme makers; a null make_3d means 2D only.
+struct DomainIntegrationInput {
+  int gauss_points = 4;          ///< [method] gauss_points: points per direction per cell
+  double background_size = 0.0;  ///< [method] background_size [m]: a background grid's cell size (0: mean cell size)
+};
+struct DomainSchemeMakers {
+  std::function<std::unique_ptr<QuadratureScheme<2>>(const Mesh<2>& mesh)> make_2d;
+  std::function<std::unique_ptr<QuadratureScheme<3>>(const Mesh<3>& mesh)> make_3d;
+};
+using DomainIntegrationFactory = std::function<DomainSchemeMakers(const DomainIntegrationInput& input)>;
+
 /// A Lagrange FE method by name (fem-t3, fem-t6, fem-q4, fem-q9, fem-h8); gauss_points 0 =
 /// the element's default rule.
 MethodInfo fem_method(const std::string& name, int gauss_points = 0);
@@ -152,6 +166,7 @@ struct Registries {
   Registry<MethodFactory> methods{"method"};
   Registry<SolverFactory> solvers{"solver"};
   Registry<BcMethodFactory> bc_methods{"essential-BC method"};
+  Registry<DomainIntegrationFactory> domain_integrations{"domain integration"};
   Registry<ExactSolutionFactory> exact_solutions{"exact solution"};
   // SPH and its material library: filled by register_framework and register_sph_choices.
   Registry<EquationOfStateFactory> equations_of_state{"equation of state"};
@@ -185,6 +200,7 @@ void for_each_registry(const Registries& r, F&& f) {
   f(r.methods);
   f(r.solvers);
   f(r.bc_methods);
+  f(r.domain_integrations);
   f(r.exact_solutions);
   f(r.equations_of_state);
   f(r.strength_models);

@@ -63,6 +63,15 @@ ${PROJECT_SOURCE_DIR}/apps/cantilever/efg.toml --out ${CMAKE_BINARY_DIR}/plugin-
 set_tests_properties(plugin.bc_method PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
   PASS_REGULAR_EXPRESSION "\"bc_method\": \"plugin-nitsche\"")
 
+# A domain integration a plugin registers runs in a built-in app, chosen by name in [method]:
+# the EFG cantilever with the plugin's Gauss rule of gauss_points + 1 = 4 per direction gives the
+# built-in 4-point run's status line, bit for bit, and summary.json names the plugin's rule.
+add_test(NAME plugin.domain_integration COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domain_integration.sh
+  $<TARGET_FILE:xefg> ${PLUGIN_PATH} ${PROJECT_SOURCE_DIR}/apps/cantilever/efg.toml
+  ${CMAKE_BINARY_DIR}/plugin-out-integration)
+set_tests_properties(plugin.domain_integration PROPERTIES FIXTURES_REQUIRED plugin_built LABELS plugin
+  PASS_REGULAR_EXPRESSION "\nSAME")
+
 # run.json records the --plugin libraries; a restart without them is refused (exit 2), loading
 # nothing by itself.
 add_test(NAME plugin.restart_needs_the_plugin COMMAND bash -c "$<TARGET_FILE:xefg> --plugin ${PLUGIN_PATH} run \

@@ -107,6 +107,17 @@ extern "C" void xefg_plugin_register(xefg::Registries* registries) {
       "plugin-nitsche", "Nitsche under a plugin's name (example of a plugin BC method)", xefg::Schema{},
       xefg::BcMethodFactory{[](const xefg::BcOptions& o) { return std::make_unique<RenamedBc<2>>(o); },
                             [](const xefg::BcOptions& o) { return std::make_unique<RenamedBc<3>>(o); }});
+  // A domain integration for EFG ([method] integration = "plugin-gauss-plus-one"): Gauss on the
+  // node cells with one point per direction more than gauss_points asks for.
+  registries->domain_integrations.add(
+      "plugin-gauss-plus-one", "Gauss with gauss_points + 1 per direction (example of a plugin integration)",
+      xefg::Schema{}, [](const xefg::DomainIntegrationInput& in) -> xefg::DomainSchemeMakers {
+        const int g = in.gauss_points + 1;
+        return {[g](const xefg::Mesh<2>& mesh) -> std::unique_ptr<xefg::QuadratureScheme<2>> {
+                  return std::make_unique<xefg::MeshGauss<2>>(xefg::MeshGauss<2>::with_points_per_direction(mesh, g));
+                },
+                nullptr};
+      });
   xefg::Schema s("bar under axial tension (plugin example)");
   s.add_double("length", 10.0, "bar length", "m").positive();
   s.add_double("E", 200e9, "Young's modulus", "Pa").positive();
