@@ -8,7 +8,8 @@
 // coloured greedily so that no two tiles of one colour share a basis function (≤ 64 colours).
 // add() runs colour after colour, the tiles of a colour split over the threads, all writing
 // straight into K — no private copies, and the same sums in the same order for any thread
-// count. Scatter offsets: where each (a, b) pair of a cell's shapes sits in K is found once, in
+// count from 2 up (one thread, or fewer than 4000 cells, takes the plain Z-order instead: the
+// same matrix to round-off). Scatter offsets: where each (a, b) pair of a cell's shapes sits in K is found once, in
 // build_pattern, and kept per scheme and cell (16 bits each) when that takes at most the
 // memory of K's values (Σ_cells n_c² ≤ 4 nnz(K); they take about 1/10 of it for FE and 1/3–1/2
 // for MLS at dilation 2); add() uses them when the cell's ids are the ones seen then. Cells

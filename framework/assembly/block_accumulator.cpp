@@ -1,8 +1,11 @@
 #include "framework/assembly/block_accumulator.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include <Eigen/Core>
+
+#include "framework/core/error.hpp"
 
 namespace xefg {
 
@@ -24,6 +27,9 @@ void BlockAccumulator::reset(Index n_basis, int nc, int capacity) {
 
 void BlockAccumulator::add(std::span<const Index> ids, const double* ke, Index ld, const BasisGraphView& graph,
                            double* values) {
+  if (ids.size() > static_cast<std::size_t>(capacity_))
+    throw Error("BlockAccumulator: a cell of " + std::to_string(ids.size()) + " shapes in a block of " +
+                std::to_string(capacity_));
   std::size_t fresh = 0;
   for (const Index i : ids) fresh += local_[static_cast<std::size_t>(i)] == 0;
   if (members_.size() + fresh > static_cast<std::size_t>(capacity_)) flush(graph, values);

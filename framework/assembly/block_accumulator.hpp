@@ -30,7 +30,7 @@ class BlockAccumulator {
   [[nodiscard]] int capacity() const { return capacity_; }
   /// Adds the n·nc square cell matrix ke (column-major, leading dimension ld; shape a's
   /// component k is row a·nc + k) of the shapes ids; flushes first when they do not fit.
-  /// Needs n ≤ capacity.
+  /// Needs n ≤ capacity (Error otherwise).
   void add(std::span<const Index> ids, const double* ke, Index ld, const BasisGraphView& graph, double* values);
   /// Adds the block into K's values (every (member, member) pair must be in the graph: only
   /// graph entries are written, the rest is dropped) and empties it.

@@ -2,8 +2,10 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
 #include <mutex>
 #include <string>
+#include <system_error>
 
 #include "framework/core/error.hpp"
 #include "framework/geometry/gmsh_module.hpp"
@@ -18,8 +20,11 @@ const GmshModule& gmsh_module() {
     // The module sits next to this library (the build tree's lib/ and the installed libdir).
     Dl_info self{};
     std::filesystem::path path = "libxefg_gmsh.so";
-    if (dladdr(reinterpret_cast<void*>(&gmsh_module), &self) != 0 && self.dli_fname)
-      path = std::filesystem::path(self.dli_fname).parent_path() / path;
+    if (dladdr(reinterpret_cast<void*>(&gmsh_module), &self) != 0 && self.dli_fname) {
+      std::error_code ec;  // dli_fname may be relative (a relative LD_LIBRARY_PATH entry)
+      const auto library = std::filesystem::canonical(self.dli_fname, ec);
+      path = (ec ? std::filesystem::path(self.dli_fname) : library).parent_path() / path;
+    }
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
@@ -33,6 +38,7 @@ const GmshModule& gmsh_module() {
       return;
     }
     module = entry();
+    if (!module) failure = path.string() + ": xefg_gmsh_module returned no table";
   });
   if (!module) throw Error("the Gmsh module cannot be loaded (" + failure + "); it is built with xefg");
   return *module;

@@ -1,4 +1,5 @@
-// Meshes from Gmsh (its C++ API; gmsh.h stays inside gmsh_mesh.cpp): a .geo or CAD file
+// Meshes from Gmsh (its C++ API; gmsh.h stays inside the Gmsh module, gmsh/gmsh_module.cpp,
+// loaded by the first call: gmsh_module.hpp): a .geo or CAD file
 // (.step, .stp, .brep, .iges) meshed at a given size, or a ready .msh read as it is. Physical
 // groups name things: of dimension dim they become regions (cell lists), of dimension dim − 1
 // boundary groups (the exterior facets they cover), of dimension 0 node sets. Invariants of the
@@ -24,7 +25,8 @@ struct GmshOptions {
 /// transfinite volumes) or, failing that, by Gmsh's all-hex subdivision of tetrahedra; T4/T10 as
 /// Gmsh's tetrahedra (order 1/2; on curved faces the T10 edge nodes lie on the surface). Throws
 /// InputError naming the file for: a missing or unreadable file, Gmsh's meshing errors (its last
-/// message), a mesh of another dimension or of element types that are not the wanted one.
+/// message), a mesh of another dimension or of element types that are not the wanted one; Error
+/// when the Gmsh module cannot be loaded (its path and the loader's message).
 template <int dim>
 Mesh<dim> gmsh_mesh(const GmshOptions& options, CellType wanted);
 

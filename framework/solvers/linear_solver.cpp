@@ -53,8 +53,9 @@ struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : -1.0; }
   /// The symbolic analysis. A K made of dense b × b node blocks (b = 2, 3: a vector field on
   /// interleaved dofs) is ordered by AMD on its node graph, b² times fewer entries, the order
-  /// expanded to the dofs and given to CHOLMOD (node_block_ordering); other matrices get
-  /// CHOLMOD's own choice (AMD on the dofs). On the adaptive L-shape's EFG quadratic (2.7e6
+  /// expanded to the dofs and given to CHOLMOD (node_block_ordering; METIS too where CHOLMOD's
+  /// own choice would try it); other matrices get CHOLMOD's own choice (AMD on the dofs, METIS
+  /// where AMD's fill is poor). On the adaptive L-shape's EFG quadratic (2.7e6
   /// entries) the analysis takes about a third of the time, with the same fill.
   void analyze_pattern(const SparseMatrix& K) {
     const int b = node_block_size(K);
@@ -71,9 +72,21 @@ struct CholmodLLT : Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
     m_cholmodFactor = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &cholmod());
     cholmod().nmethods = nmethods;
     cholmod().method[0].ordering = ordering;
+    if (!m_cholmodFactor)
+      throw NumericalError("CHOLMOD: the symbolic analysis failed (status " + std::to_string(cholmod().status) +
+                           ", out of memory or a bad ordering)");
+    // CHOLMOD's own choice tries METIS as well when AMD's fill is poor (cholmod_analyze: flops
+    // per factor entry ≥ 500 and factor entries ≥ 5 × those of A, large 3D meshes): the same test
+    // here, and the smaller factor kept.
+    const double lnz = cholmod().lnz, anz = 0.5 * static_cast<double>(K.nonZeros() + K.rows());
+    if (cholmod().fl >= 500.0 * lnz && lnz >= 5.0 * anz) {
+      cholmod_factor* own = cholmod_analyze(&A, &cholmod());
+      if (own && cholmod().lnz < lnz) std::swap(own, m_cholmodFactor);
+      if (own) cholmod_free_factor(&own, &cholmod());
+    }
     m_isInitialized = true;
-    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
-    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_info = Eigen::Success;
+    m_analysisIsOk = true;
     m_factorizationIsOk = false;
   }
 
@@ -148,7 +161,8 @@ struct KluLU : Eigen::KLU<SparseMatrix> {
 // condition, solve (timed). Factorisation is one of the Eigen wrappers above, kept across solves:
 // while the pattern stays (a Newton loop) only the numeric factorisation is redone, on the same
 // symbolic analysis (fill-reducing ordering, elimination tree, supernodes), which gives the
-// numbers a fresh compute() would, bit for bit.
+// numbers a fresh analysis and factorisation would, bit for bit (for CHOLMOD, analyze_pattern's:
+// SpdFactorisation's compute() keeps Eigen's own analysis, AMD on the dofs).
 template <class Factorisation>
 void analyze(Factorisation& factor, const SparseMatrix& K) {
   if constexpr (std::is_same_v<Factorisation, CholmodLLT>)

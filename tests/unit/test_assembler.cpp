@@ -207,6 +207,38 @@ TEST(Assembler, KeptScatterOffsetsGiveTheSameMatrixAsFoundOnes) {
   }
 }
 
+// An integrand that fails part-way through an assembly on the dense-block path leaves the
+// thread's block with pending cells; the next assembly on that thread starts clean (the block
+// and its index map emptied), so it equals the per-cell reference to round-off.
+TEST(Assembler, AFailedBlockAssemblyLeavesNothingForTheNext) {
+  struct FailingElasticity final : Integrand<2> {
+    LinearElasticity<2> elasticity{ElasticModel::PlaneStress, IsotropicElastic{1.0, 0.3}};
+    mutable int cells = 0;
+    [[nodiscard]] bool has_matrix() const override { return true; }
+    [[nodiscard]] bool has_vector() const override { return false; }
+    void add_cell_matrix(const PointValues<2>& pv, MatrixRef ke) const override {
+      if (++cells == 150) throw NumericalError("the 150th cell fails");
+      elasticity.add_cell_matrix(pv, ke);
+    }
+    [[nodiscard]] std::string name() const override { return "failing elasticity"; }
+  };
+  const Mesh<2> mesh = perturbed_grid<2>(20);
+  const auto mls = Mls<2>::on_mesh_nodes(mesh, MlsOptions{});
+  const auto gauss = MeshGauss<2>::with_points_per_direction(mesh, 3);
+  const DofMap dofs(mls->n_basis(), 2);
+  Assembler<2> assembler(*mls, dofs, 1);
+  assembler.set_keep_offsets(false);
+  assembler.build_pattern({&gauss});
+  SparseMatrix failed = assembler.make_matrix();
+  const FailingElasticity failing;
+  EXPECT_THROW(assembler.add(gauss, failing, &failed, nullptr), NumericalError);
+  const SparseMatrix after = assemble(*mls, gauss, 1, false, true);
+  const SparseMatrix reference = assemble(*mls, gauss, 1, false, false);
+  ASSERT_EQ(after.nonZeros(), reference.nonZeros());
+  const Eigen::Map<const Vector> va(after.valuePtr(), after.nonZeros()), vr(reference.valuePtr(), reference.nonZeros());
+  EXPECT_LT((va - vr).cwiseAbs().maxCoeff(), 1e-14 * vr.cwiseAbs().maxCoeff());
+}
+
 // After release_pattern() the assembler holds no pattern: adding into a matrix, or making one,
 // is refused (an Error, not a write through freed offsets), loads still assemble, and a new
 // build_pattern() assembles the same matrix as before, bit for bit.
